@@ -1,0 +1,33 @@
+# tirecasadi: every target that needs the venv depends on setup, so on a fresh
+# machine `make demo` and `make test` do all set-up (venv, install, compile).
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+LIB := tirecasadi/_lib/libtirecasadi_ring.so
+GEN_C := generated/tirecasadi_ring.c
+
+.PHONY: setup test demo regenerate clean
+
+setup: $(VENV)/.installed $(LIB)
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[test]"
+	touch $@
+
+$(LIB): $(GEN_C) $(VENV)/.installed
+	$(PY) -m tirecasadi.compiled build
+
+test: setup
+	$(PY) -m pytest -q
+
+demo: setup
+	$(PY) -m tirecasadi.demo
+
+regenerate: setup
+	$(PY) -m derive.generate
+	$(PY) -m tirecasadi.compiled build
+
+clean:
+	rm -rf $(VENV) tirecasadi/_lib build *.egg-info

@@ -1,0 +1,12 @@
+"""tirecasadi: contact pressure of a rolling radial tire with camber.
+
+Model: Hiraoka-type spring-bedded belt ring with a trapezoidal contact belt
+(see docs/model.md for the paper, notation and equation map).  SI units.
+"""
+from .errors import InputError, SolveError, SpeedError, TireFileError
+from .ring import RingSolution, critical_speed, solve_ring
+from .tire import Tire, load_tire
+
+__all__ = ["InputError", "SolveError", "SpeedError", "TireFileError", "RingSolution",
+           "critical_speed", "solve_ring", "Tire", "load_tire"]
+__version__ = "0.1.0"

@@ -1,0 +1,157 @@
+"""Tire parameters: one TOML file per tire, SI units, validated on load."""
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from .errors import TireFileError
+
+
+def _pos(x):
+    return x > 0
+
+
+def _nonneg(x):
+    return x >= 0
+
+
+# name: (section, unit, check, check text, meaning).  Order = parameter-vector order
+# of the compiled solver (tirecasadi.ring.PARAM_NAMES).
+SPEC = {
+    "a": ("geometry", "m", _pos, "> 0", "belt radius"),
+    "b": ("geometry", "m", _pos, "> 0", "belt (contact) width"),
+    "p": ("inflation", "Pa", _pos, "> 0", "inflation pressure"),
+    "r_C": ("inflation", "m", _pos, "> 0", "radius of the carcass turning point C"),
+    "r_D": ("inflation", "m", _pos, "> 0", "radius of the sidewall end D at the belt"),
+    "phi_D": ("inflation", "rad", lambda x: 0 < x < math.pi, "in (0, pi)", "carcass tangent angle at D"),
+    "D_x": ("belt", "N m^2", _pos, "> 0", "out-of-plane bending stiffness of the belt ring"),
+    "D_z": ("belt", "N m^2", _pos, "> 0", "in-plane (lateral) bending stiffness of the belt ring"),
+    "Gamma": ("belt", "N m^2", _pos, "> 0", "torsional stiffness of the belt ring"),
+    "I": ("belt", "kg m", _nonneg, ">= 0", "rotary inertia of the belt per unit length about y"),
+    "rho": ("belt", "kg/m^2", _nonneg, ">= 0", "belt and tread mass per unit area"),
+    "K_r0": ("sidewall", "N/m^2", _pos, "> 0", "radial sidewall spring at zero deflection"),
+    "kappa_r": ("sidewall", "1", lambda x: 0 <= x < 0.8, "in [0, 0.8)", "softening of the radial spring"),
+    "xi_s": ("sidewall", "m", _pos, "> 0", "deflection scale of the softening"),
+    "K_t": ("sidewall", "N/m^2", _nonneg, ">= 0", "tangential sidewall spring"),
+    "K_s": ("sidewall", "N/m^2", _pos, "> 0", "lateral sidewall spring"),
+}
+PARAM_NAMES = tuple(SPEC)
+
+
+@dataclass(frozen=True)
+class Tire:
+    """Parameters of one tire at one inflation pressure, SI units (see docs/model.md)."""
+
+    name: str
+    a: float
+    b: float
+    p: float
+    r_C: float
+    r_D: float
+    phi_D: float
+    D_x: float
+    D_z: float
+    Gamma: float
+    I: float  # noqa: E741  (paper's symbol)
+    rho: float
+    K_r0: float
+    kappa_r: float
+    xi_s: float
+    K_t: float
+    K_s: float
+    notes: dict = dataclasses.field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self):
+        validate(self)
+
+    def vector(self):
+        """Parameter vector in PARAM_NAMES order (input of the compiled solver)."""
+        return [float(getattr(self, k)) for k in PARAM_NAMES]
+
+    def replace(self, **changes) -> "Tire":
+        """A copy with some parameters changed (validated)."""
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def N_x(self) -> float:
+        """Eq (36): widthwise inflation membrane force [N/m]."""
+        return self.p * (self.r_D**2 - self.r_C**2) / (2 * self.r_D)
+
+    @property
+    def N_y(self) -> float:
+        """Eq (37): circumferential inflation membrane force [N/m]."""
+        return self.p * self.r_D * (1 - (self.r_D**2 - self.r_C**2) / (self.r_D * self.b)
+                                    / math.tan(self.phi_D))
+
+
+def validate(t: Tire) -> None:
+    for k, (_, unit, check, text, _) in SPEC.items():
+        x = getattr(t, k)
+        if isinstance(x, bool) or not isinstance(x, (int, float)):
+            raise TireFileError(k, f"must be a number in {unit}, got {x!r}")
+        if not math.isfinite(x) or not check(x):
+            raise TireFileError(k, f"must be {text} [{unit}], got {x!r}")
+    if t.r_C >= t.r_D:
+        raise TireFileError("r_C", f"must be smaller than r_D = {t.r_D} m, got {t.r_C} m")
+    if t.b >= t.a:
+        raise TireFileError("b", f"belt width {t.b} m must be smaller than the radius a = {t.a} m")
+    if t.N_y <= 0:
+        raise TireFileError("phi_D", f"gives a non-positive circumferential tension N_y = {t.N_y:.4g} N/m "
+                            "by eq (37); check phi_D, r_C, r_D, b")
+
+
+def load_tire(path: str | Path | None = None) -> Tire:
+    """Load a tire TOML file; without a path, the default 175SR14 at 0.18 MPa."""
+    if path is None:
+        text = resources.files("tirecasadi").joinpath("data/175SR14.toml").read_text()
+        where = "175SR14.toml"
+    else:
+        path = Path(path)
+        if not path.is_file():
+            raise TireFileError("path", f"no tire file {str(path)!r}")
+        text = path.read_text()
+        where = str(path)
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise TireFileError("path", f"{where} is not valid TOML: {e}") from None
+    return tire_from_dict(doc, where)
+
+
+def tire_from_dict(doc: dict, where: str = "<dict>") -> Tire:
+    """Build a Tire from the TOML structure {section: {name: {value, unit, note}}}."""
+    doc = dict(doc)
+    meta = doc.pop("tire", {})
+    name = meta.get("name", "unnamed") if isinstance(meta, dict) else "unnamed"
+    values, notes = {}, {}
+    for section, entries in doc.items():
+        if not isinstance(entries, dict):
+            raise TireFileError(section, f"unknown top-level key in {where}")
+        for key, entry in entries.items():
+            full = f"{section}.{key}"
+            if key not in SPEC or SPEC[key][0] != section:
+                raise TireFileError(full, f"unknown parameter in {where}; known: "
+                                    + ", ".join(f"{s[0]}.{k}" for k, s in SPEC.items()))
+            if isinstance(entry, dict):
+                unknown = set(entry) - {"value", "unit", "note"}
+                if unknown:
+                    raise TireFileError(full, f"unknown field(s) {sorted(unknown)}")
+                if "value" not in entry:
+                    raise TireFileError(full, "has no value")
+                unit = entry.get("unit", SPEC[key][1])
+                if unit != SPEC[key][1]:
+                    raise TireFileError(full, f"unit must be {SPEC[key][1]!r} (SI), got {unit!r}")
+                val, notes[key] = entry["value"], entry.get("note", "")
+            else:
+                val = entry
+            if isinstance(val, bool) or not isinstance(val, (int, float)):
+                raise TireFileError(full, f"must be a number, got {val!r}")
+            values[key] = float(val)
+    missing = [f"{SPEC[k][0]}.{k}" for k in SPEC if k not in values]
+    if missing:
+        raise TireFileError(missing[0], f"missing from {where} (missing: {', '.join(missing)})")
+    return Tire(name=name, notes=notes, **values)
