@@ -29,12 +29,17 @@ THETA0_MAX = 0.5             # rad; c = a theta0 up to ~150 mm, beyond any passe
 CAMBER_MAX = math.radians(6.0)
 FORMULATIONS = ("consistent", "paper")
 OP_NAMES = ("theta0", "camber", "speed")
-NEWTON_ABSTOL = 1e-13        # on the scaled rows (lengths / a), see RESIDUAL_TOL
+NEWTON_ABSTOL = 1e-15        # on the scaled rows (lengths / a): stop at the round-off floor
+NEWTON_ABSTOLSTEP = 1e-16    # a step this small is no progress
 NEWTON_MAX_ITER = 40
-# A solve is converged when the infinity norm of the scaled residual is below
-# RESIDUAL_TOL.  Rows are O(|v|/a) ~ 1e-2 sums of ~20 terms, so round-off leaves
-# ~1e-16; 1e-11 is far above that floor and far below any physical change.
-RESIDUAL_TOL = 1e-11
+# A solve is converged when the infinity norm of the scaled residual is at most
+# RESIDUAL_TOL.  The rows are sums of ~20 terms of size |v|/a <~ 0.1 that cancel
+# to O(h^6): evaluating them leaves a floor of ~3e-16 (measured).  1e-14 is 30x
+# that floor.  The 7-point stencil (9) is ill-conditioned (cond(J) ~ 5e10,
+# ||J^-1||_inf ~ 1e9 at 240 intervals), so two solves of the same point from
+# different starts agree to ~5e-8 relative, not to machine precision; the
+# discretisation error (~1e-3) is far larger (docs/model.md, "Accuracy").
+RESIDUAL_TOL = 1e-14
 
 
 def n_unknowns(n: int) -> int:
@@ -151,7 +156,8 @@ def functions(n: int, formulation: str = "consistent", ex=None) -> dict:
     residual = ca.Function(f"ring_residual_{tag}", [X, P], [r], ["x", "p"], ["r"])
     outputs = ca.Function(f"ring_outputs_{tag}", [X, P], [out], ["x", "p"], ["zeta_F_T_M"])
     newton = ca.rootfinder(f"ring_newton_{tag}", "fast_newton", residual,
-                           {"abstol": NEWTON_ABSTOL, "abstolStep": 1e-16, "max_iter": NEWTON_MAX_ITER})
+                           {"abstol": NEWTON_ABSTOL, "abstolStep": NEWTON_ABSTOLSTEP, "max_iter": NEWTON_MAX_ITER,
+                            "error_on_fail": False})
     x0 = ca.MX.sym("x0", X.shape[0])
     p = ca.MX.sym("p", P.shape[0])
     x = newton(x0, p)

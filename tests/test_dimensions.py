@@ -1,0 +1,75 @@
+"""Every derived equation of the ring is dimensionally homogeneous (derive/dims.py).
+
+The checker assigns SI dimensions to the paper's symbols and rejects a sum whose
+terms differ; the last test shows it rejects the printed delta_1 of eq (5).
+"""
+import pytest
+import sympy as sp
+from sympy.physics.units import force, length
+
+from derive import ring as r
+from derive.dims import DimensionError, dimension, same
+
+COEFS = {"alpha1": 1, "alpha2": 1, "alpha3": 1, "delta1": 1, "delta2": 1,
+         "delta3": length, "delta4": length, "gamma1": length, "gamma2": length,
+         "f_plus": force / length, "f_minus": force / length, "c_r": length**2 / force,
+         "int_u": length}
+ONE = sp.S.One
+
+
+def dim(e):
+    return dimension(e, COEFS)
+
+
+def test_prestress_eq36_37():
+    Nx, Ny = r.prestress()
+    assert same(dim(Nx), force / length) and same(dim(Ny), force / length)
+
+
+@pytest.mark.parametrize("which", ["derived", "printed"])
+def test_alphas_eq3(which):
+    al = r.alphas_derived() if which == "derived" else r.alphas_printed()
+    for e in al[:3]:
+        assert same(dim(e), ONE)
+    assert same(dim(al[3] * r.K_r), ONE)  # c_r K_r is the K_r part of alpha_2
+
+
+def test_inplane_ode_eq1():
+    op, _, _ = r.inplane_equation()
+    assert same(dim(op), length)  # every term of (1) is a length (v and its theta-derivatives)
+
+
+def test_deltas_gammas_eq5_7():
+    d1, d2, d3, d4 = r.deltas()
+    assert same(dim(d1), ONE) and same(dim(d2), ONE)
+    assert same(dim(d3), length) and same(dim(d4), length)
+    for g in r.gammas(r.K_r):
+        assert same(dim(g), length)
+
+
+def test_sidewall_law():
+    K, f, ft = r.sidewall_radial()
+    assert same(dim(K), force / length**2) and same(dim(f), force / length)
+    assert same(dim(ft), force / length**2)
+
+
+def test_rows_and_bcs_are_lengths():
+    rows = [r.inplane_row(), *r.outofplane_rows(), *r.bc_inplane(r.horizontal_exact()),
+            *r.bc_inplane(r.horizontal_printed()), *r.bc_outofplane_common(), r.bc_slope(),
+            r.bc_shear_printed(sp.Symbol("int_u")),
+            r.spring_row(sp.Symbol("c_r"), sp.Symbol("f_plus"), sp.Symbol("f_minus"))]
+    for row in rows:
+        assert same(dim(row), length), row
+
+
+def test_outputs_eq23_24():
+    assert same(dim(r.zeta_expr()), length)
+    assert same(dim(r.shear_force()), force)
+    assert same(dim(r.torque()), force * length)
+    assert same(dim(r.moment()), force * length)
+
+
+def test_checker_catches_printed_delta1():
+    """The printed delta_1 = -N_y a^2/D_z - Gamma/D_z + ... mixes 1/m with 1."""
+    with pytest.raises(DimensionError):
+        dim(r.deltas_printed()[0])

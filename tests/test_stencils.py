@@ -1,0 +1,100 @@
+"""The difference equations derived by SymPy equal the paper's printed formulas.
+
+The derivation (derive/ring.py) builds them from the differential equations
+with finite-difference weights; here the paper's eqs (10), (12)-(14), (17),
+(22)-(24) are typed in as printed (with j*dtheta -> theta0) and compared
+symbolically (exact, so no tolerance).
+"""
+import sympy as sp
+
+from derive import ring as r
+
+h, th0, a = r.h, r.theta0, r.a
+a1, a2, a3 = r.alpha1, r.alpha2, r.alpha3
+v, u, phi = r.v_, r.u_, r.phi_
+
+
+def eq(x, y):
+    return sp.simplify(sp.expand(x - y)) == 0
+
+
+def test_betas_eq10():
+    paper = (-6 + a1 * h**2,
+             15 - 4 * a1 * h**2 + a2 * h**4,
+             -20 + 6 * a1 * h**2 - 2 * a2 * h**4 + a3 * h**6,
+             15 - 4 * a1 * h**2 + a2 * h**4,
+             -6 + a1 * h**2)
+    derived = r.betas()
+    assert all(eq(d, q) for d, q in zip(derived, paper))
+    row = r.inplane_row()  # eq (9): unit coefficients on v_{i+-3}
+    assert eq(row.coeff(v[3]), 1) and eq(row.coeff(v[-3]), 1)
+
+
+def test_nu_lambda_gamma_eq17():
+    d1, d2, d3, d4, g1, g2 = r.delta1, r.delta2, r.delta3, r.delta4, r.gamma1, r.gamma2
+    paper = (d1 * h**2 - 4, 6 - 2 * d1 * h**2 + d2 * h**4, d3 * h**2, d4 * h**4 - 2 * d3 * h**2,
+             g2 * h**2 - 2 * g1)
+    assert all(eq(x, y) for x, y in zip(r.nu_lambda_gamma(), paper))
+    r4, r6 = r.outofplane_rows()
+    # eq (15): unit coefficients on u_{i+-2} and lambda_1 symmetric; (16): u_{i+-1}, gamma_1
+    assert eq(r4.coeff(u[2]), 1) and eq(r4.coeff(u[-2]), 1)
+    assert eq(r4.coeff(phi[-1]), r4.coeff(phi[1]))
+    assert eq(r6.coeff(u[1]), 1) and eq(r6.coeff(u[0]), -2) and eq(r6.coeff(phi[1]), g1)
+
+
+def test_inplane_bcs_eq12_to_14():
+    r12, r13, r14 = r.bc_inplane(r.horizontal_printed())
+    assert eq(r12, v[1] + (-2 + h**2) * v[0] + v[-1] + a * th0 * h**2)        # (12): = -j a dth^3
+    assert eq(r13, v[2] - (2 - h**2) * v[1] + (2 - h**2) * v[-1] - v[-2])      # (13)
+    lhs14 = -v[1] * sp.sin(th0) + 2 * h * v[0] * sp.cos(th0) + v[-1] * sp.sin(th0)
+    assert eq(r14, lhs14 - a / 3 * th0**3 * h)                                  # (14): (a/3) j^3 dth^4
+    # the consistent variant differs only by the exact horizontal shift a(theta0 - sin theta0)
+    c14 = r.bc_inplane(r.horizontal_exact())[2]
+    assert eq(c14 - r14, -2 * h * a * (th0 - sp.sin(th0) - th0**3 / 6))
+
+
+def test_outofplane_bcs_eq20_to_22():
+    r20, r21 = r.bc_outofplane_common()
+    alpha, zeta = r.alpha, r.zeta
+    assert eq(r20 / a, phi[0] + alpha)                                          # (20)
+    assert eq(r21, u[0] - (a * (1 - sp.cos(th0)) + zeta) * sp.tan(alpha))       # (21), Z = a(1-cos)
+    I_u = sp.Symbol("int_u")
+    Dz, G, Ks = r.D_z, r.Gamma, r.K_s
+    paper22 = (Dz * ((u[2] - 2 * u[1] + 2 * u[-1] - u[-2]) / (2 * a**3 * h**3)
+                     + (phi[1] - phi[-1]) / (2 * a**2 * h))
+               + G * ((phi[1] - phi[-1]) / (2 * a**2 * h) - (u[1] - u[-1]) / (2 * a**3 * h))
+               - Ks * a * I_u)
+    assert eq(r.bc_shear_printed(I_u), paper22 * 2 * h**3 * a**3 / Dz)
+
+
+def test_outputs_eq23_24():
+    G, Dz = r.Gamma, r.D_z
+    T24 = G / (2 * a * h) * (phi[1] - phi[-1] - (u[1] - u[-1]) / a)
+    assert eq(r.torque(), T24)
+    g1, g2 = r.gamma1, r.gamma2
+    M23 = Dz * g1 / (a**2 * h**2) * (phi[1] + (-2 + h**2 * (g2 - a) / g1) * phi[0] + phi[-1])
+    assert eq(r.moment(), M23)
+
+
+def test_alpha_derivation_against_print():
+    """Eq (3): the energy + Lagrange-Euler derivation reproduces alpha1, alpha3 and
+    the static part of alpha2; the inertia term of alpha2 is +2 rho a^4 b Omega^2/D_x,
+    where the paper prints -6 (docs/model.md, eq 3)."""
+    d1, d2, d3, c_r = r.alphas_derived()
+    p1, p2, p3, pc = r.alphas_printed()
+    assert eq(d1, p1) and eq(d3, p3) and eq(c_r, pc)
+    Om = r.V / r.a
+    assert eq(d2 - p2, 8 * r.rho * r.a**4 * r.b * Om**2 / r.D_x)
+    assert eq(d2.subs(r.V, 0), p2.subs(r.V, 0))
+
+
+def test_generated_module_matches_derivation():
+    """The generated Python evaluates to the derivation at a random point."""
+    import random
+
+    from tirecasadi.generated import ring_expr as gx
+    rnd = random.Random(7)
+    vals = {s: rnd.uniform(0.5, 2.0) for s in (r.a, r.b, r.D_x, r.N_y, r.rho, r.V, r.K_t)}
+    got = gx.alpha_consistent(*[vals[s] for s in (r.a, r.b, r.D_x, r.N_y, r.rho, r.V, r.K_t)])
+    want = [float(e.subs(vals)) for e in r.alphas_derived()]
+    assert max(abs(g - w) / abs(w) for g, w in zip(got, want)) < 1e-14  # float rounding only
