@@ -3,8 +3,8 @@
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
-LIB := tirecasadi/_lib/libtirecasadi_ring.so
-GEN_C := generated/tirecasadi_ring.c
+LIB := tirecasadi/_lib/libtirecasadi.so
+GEN_C := generated/tirecasadi_ring.c generated/tirecasadi_coupled.c generated/tirecasadi_dims.h tirecasadi/csrc/tirecasadi.c tirecasadi/csrc/tirecasadi.h
 
 .PHONY: setup test demo regenerate clean
 

@@ -1,27 +1,53 @@
-"""CasADi code-generation stage of derive/: the compiled ring solver's C."""
+"""CasADi code-generation stage of derive/: the compiled solvers' C.
+
+generated/tirecasadi_ring.{c,h}:    ring_solve/residual/outputs (eqs 1-24), both formulations
+generated/tirecasadi_coupled.{c,h}: coupled_step/residual/ring_outputs (eqs 1-73), both formulations
+"""
 from __future__ import annotations
 
 from pathlib import Path
 
 import casadi as ca
 
-C_NAME = "tirecasadi_ring"
 
-
-def write_c(outdir: Path, ring_expr) -> Path:
-    """Generate generated/tirecasadi_ring.{c,h} from the ring's casadi.Functions."""
-    from tirecasadi import ring
-
-    cg = ca.CodeGenerator(f"{C_NAME}.c", {"with_header": True, "with_export": True})
-    for form in ring.FORMULATIONS:
-        fns = ring.functions(ring.DEFAULT_NODES, form, ring_expr)
-        for key in ("solve", "residual", "outputs"):
-            cg.add(fns[key])
-    cg.generate(str(outdir) + "/")
+def _stamp(outdir: Path, name: str, what: str) -> None:
     for ext in ("c", "h"):
-        path = outdir / f"{C_NAME}.{ext}"
-        text = path.read_text()
+        path = outdir / f"{name}.{ext}"
         stamp = (f"/* GENERATED FILE - DO NOT EDIT. Written by derive/generate.py (derive/casadi_c.py) "
-                 f"with CasADi {ca.__version__} from the Functions of tirecasadi/ring.py. */\n")
-        path.write_text(stamp + text)
-    return outdir / f"{C_NAME}.c"
+                 f"with CasADi {ca.__version__} from the Functions of {what}. */\n")
+        path.write_text(stamp + path.read_text())
+
+
+def _generate(outdir: Path, name: str, fns) -> None:
+    cg = ca.CodeGenerator(f"{name}.c", {"with_header": True, "with_export": True})
+    for f in fns:
+        cg.add(f)
+    cg.generate(str(outdir) + "/")
+
+
+def write_c(outdir: Path) -> None:
+    """Generate the C of the ring and coupled solvers at the default resolution."""
+    from tirecasadi import contact, ring
+
+    n = ring.DEFAULT_NODES
+    fns = []
+    for form in ring.FORMULATIONS:
+        r = ring.functions(n, form)
+        fns += [r["solve"], r["residual"], r["outputs"]]
+    _generate(outdir, "tirecasadi_ring", fns)
+    _stamp(outdir, "tirecasadi_ring", "tirecasadi/ring.py")
+    fns = []
+    for form in ring.FORMULATIONS:
+        c = contact.functions(n, form)
+        fns += [c["step"], c["residual"], c["outputs"]]
+    _generate(outdir, "tirecasadi_coupled", fns)
+    _stamp(outdir, "tirecasadi_coupled", "tirecasadi/contact.py")
+    from tirecasadi.tire import PARAM_NAMES
+    (outdir / "tirecasadi_dims.h").write_text(
+        "/* GENERATED FILE - DO NOT EDIT. Written by derive/generate.py (derive/casadi_c.py): "
+        "sizes of the generated solvers for the hand-written driver tirecasadi/csrc/tirecasadi.c. */\n"
+        "#ifndef TIRECASADI_DIMS_H\n#define TIRECASADI_DIMS_H\n"
+        f"#define TC_GEN_NODES {n}\n"
+        f"#define TC_GEN_N_TIRE {len(PARAM_NAMES)}\n"
+        f"#define TC_GEN_N_CONTACT {contact.N_CONTACT}\n"
+        "#endif\n")

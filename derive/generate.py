@@ -7,6 +7,7 @@ are pinned exactly in pyproject.toml; both versions are stamped in the files).
 """
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import sys
 from pathlib import Path
@@ -14,7 +15,7 @@ from pathlib import Path
 import jinja2
 import sympy as sp
 
-from . import ring
+from . import contact, ring
 from .codeprint import render_function
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -32,11 +33,32 @@ def write_expr_module(outdir: Path, filename: str, source: str, title: str, gens
     return path
 
 
-def _load_module(path: Path, name: str):
-    spec = importlib.util.spec_from_file_location(name, path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+@contextlib.contextmanager
+def _expressions_from(outdir: Path):
+    """Make tirecasadi.generated.{ring,contact}_expr the freshly written modules."""
+    saved = {}
+    try:
+        for name in ("ring_expr", "contact_expr"):
+            full = f"tirecasadi.generated.{name}"
+            saved[full] = sys.modules.get(full)
+            spec = importlib.util.spec_from_file_location(full, outdir / f"{name}.py")
+            mod = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(mod)
+            sys.modules[full] = mod
+            import tirecasadi.generated as pkg
+            setattr(pkg, name, mod)
+        yield
+    finally:
+        import tirecasadi.generated as pkg
+        for full, mod in saved.items():
+            name = full.rsplit(".", 1)[1]
+            if mod is None:
+                sys.modules.pop(full, None)
+                if hasattr(pkg, name):
+                    delattr(pkg, name)
+            else:
+                sys.modules[full] = mod
+                setattr(pkg, name, mod)
 
 
 def main(argv=None) -> int:
@@ -46,13 +68,17 @@ def main(argv=None) -> int:
     init = outdir / "__init__.py"
     init.write_text("# GENERATED FILE - DO NOT EDIT. Written by derive/generate.py.\n"
                     '"""Output of derive/: SymPy-derived expressions and CasADi-generated C."""\n')
-    ring_py = write_expr_module(outdir, "ring_expr.py", "ring.py",
-                                "Contact-free belt (paper eqs 1-24, 36-37): derived expressions.",
-                                ring.functions())
-    # CasADi stage: assemble the Functions from the freshly written expressions
-    # (not the installed copy) and let CasADi generate the C.
+    write_expr_module(outdir, "ring_expr.py", "ring.py",
+                      "Contact-free belt (paper eqs 1-24, 36-37): derived expressions.", ring.functions())
+    write_expr_module(outdir, "contact_expr.py", "contact.py",
+                      "Contact belt (paper eqs 25-73): closed-form Galerkin integrals over the trapezoid.",
+                      contact.functions())
+    # CasADi stage: the Functions are assembled by tirecasadi from the expression
+    # modules just written (when outdir is not generated/, those are loaded in place
+    # of the installed ones) and CasADi generates the C.
     from . import casadi_c
-    casadi_c.write_c(outdir, _load_module(ring_py, "_ring_expr_fresh"))
+    with _expressions_from(outdir):
+        casadi_c.write_c(outdir)
     return 0
 
 

@@ -5,10 +5,10 @@
 """Contact-free belt (paper eqs 1-24, 36-37): derived expressions.
 
 Every function takes plain scalars (float or casadi SX/MX) and returns a tuple;
-arithmetic only, plus casadi's elementwise sin/cos/tan/tanh, which also accept
+arithmetic only, plus casadi's elementwise atan/cos/sin/sqrt/tan/tanh, which also accept
 floats.
 """
-from casadi import cos, sin, tan, tanh  # noqa: F401
+from casadi import atan, cos, sin, sqrt, tan, tanh  # noqa: F401
 
 __all__ = ["membrane_prestress", "alpha_consistent", "alpha_paper", "delta_coefficients", "gamma_coefficients", "sidewall_radial", "inplane_row", "spring_row", "staggered_w", "centered_w", "outofplane_rows", "bc_inplane_consistent", "bc_inplane_paper", "contact_end_zeta", "bc_outofplane_common", "bc_slope", "bc_shear_paper", "contact_end_outputs"]
 

@@ -7,6 +7,7 @@ source hash differs from the current generated C is rebuilt on first use.
 """
 from __future__ import annotations
 
+import ctypes
 import hashlib
 import os
 import shutil
@@ -18,41 +19,60 @@ from importlib import resources
 from pathlib import Path
 
 import casadi as ca
+import numpy as np
 
-C_NAME = "tirecasadi_ring"
+LIB_NAME = "libtirecasadi.so"
+GENERATED_C = ("tirecasadi_ring.c", "tirecasadi_coupled.c")
+DRIVER_C = Path(__file__).resolve().parent / "csrc" / "tirecasadi.c"
 LIB_DIR = Path(__file__).resolve().parent / "_lib"
-CFLAGS = ["-O2", "-shared", "-fPIC"]   # -O2: as fast as -O3 here (shared/reference/anchors.md)
+CFLAGS = ["-O2", "-fPIC"]   # -O2: as fast as -O3 here (shared/reference/anchors.md)
 
 
-def c_source() -> Path:
-    return Path(str(resources.files("tirecasadi.generated").joinpath(f"{C_NAME}.c")))
+def generated_dir() -> Path:
+    return Path(str(resources.files("tirecasadi.generated")))
 
 
-def _digest(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+def sources() -> list[Path]:
+    gen = generated_dir()
+    return [gen / name for name in GENERATED_C] + [DRIVER_C]
+
+
+def _digest() -> str:
+    h = hashlib.sha256()
+    for path in sources() + [DRIVER_C.with_suffix(".h"), generated_dir() / "tirecasadi_dims.h"]:
+        h.update(path.read_bytes())
+    return h.hexdigest()
 
 
 def library_path() -> Path:
-    return LIB_DIR / f"lib{C_NAME}.so"
+    return LIB_DIR / LIB_NAME
 
 
 def build(dest: Path | None = None, cc: str | None = None, verbose: bool = False) -> Path:
-    """Compile the generated C into a shared library; returns its path."""
-    src = c_source()
+    """Compile the generated C and the driver into one shared library (objects in parallel)."""
     dest = Path(dest) if dest else library_path()
     cc = cc or os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise RuntimeError("no C compiler found (set CC); the compiled backend needs one, "
                            "or use backend='casadi'")
     dest.parent.mkdir(parents=True, exist_ok=True)
+    inc = ["-I", str(generated_dir()), "-I", str(DRIVER_C.parent)]
     with tempfile.TemporaryDirectory(dir=dest.parent) as tmp:
+        objs, procs = [], []
+        for src in sources():
+            obj = Path(tmp) / (src.stem + ".o")
+            cmd = [cc, *CFLAGS, *inc, "-c", str(src), "-o", str(obj)]
+            if verbose:
+                print(" ".join(cmd), file=sys.stderr)
+            procs.append((subprocess.Popen(cmd), cmd))
+            objs.append(obj)
+        for proc, cmd in procs:
+            if proc.wait() != 0:
+                raise RuntimeError(f"compilation failed: {' '.join(cmd)}")
         out = Path(tmp) / dest.name
-        cmd = [cc, *CFLAGS, str(src), "-o", str(out), "-lm"]
-        if verbose:
-            print(" ".join(cmd), file=sys.stderr)
-        subprocess.run(cmd, check=True)
+        subprocess.run([cc, "-shared", *map(str, objs), "-o", str(out), "-lm"], check=True)
         os.replace(out, dest)
-    dest.with_suffix(".sha256").write_text(_digest(src) + "\n")
+    dest.with_suffix(".sha256").write_text(_digest() + "\n")
     return dest
 
 
@@ -63,7 +83,7 @@ def ensure_library() -> Path:
         return Path(env)
     lib = library_path()
     stamp = lib.with_suffix(".sha256")
-    if not lib.exists() or not stamp.exists() or stamp.read_text().strip() != _digest(c_source()):
+    if not lib.exists() or not stamp.exists() or stamp.read_text().strip() != _digest():
         build(lib)
     return lib
 
@@ -73,6 +93,42 @@ def ring_solve(formulation: str) -> ca.Function:
     """The compiled ring_solve_<formulation>_n<N> Function (x0, p) -> (x, |r|_inf, outputs)."""
     from .ring import DEFAULT_NODES
     return ca.external(f"ring_solve_{formulation}_n{DEFAULT_NODES}", str(ensure_library()))
+
+
+_D = ctypes.POINTER(ctypes.c_double)
+
+
+@lru_cache(maxsize=None)
+def clib() -> ctypes.CDLL:
+    """The library with the hand-written C API of csrc/tirecasadi.h."""
+    lib = ctypes.CDLL(str(ensure_library()))
+    lib.tc_work_size.restype = ctypes.c_longlong
+    lib.tc_solve.argtypes = [ctypes.c_int, _D, _D, ctypes.c_double, ctypes.c_int, _D,
+                             ctypes.POINTER(ctypes.c_int), _D, _D]
+    lib.tc_residual.argtypes = [ctypes.c_int, _D, _D, _D, _D]
+    return lib
+
+
+FORMULATION_CODE = {"consistent": 0, "paper": 1}
+STATUS = {0: "converged", 1: "not converged", 2: "bad input"}
+
+
+def coupled_solve(formulation: str, params, z0, tol: float, max_iter: int):
+    """tc_solve: (status, z, residual_norm, iterations, ring_out[4]); caller-owned buffers."""
+    lib = clib()
+    p = np.ascontiguousarray(params, dtype=float)
+    z = np.array(z0, dtype=float, copy=True)
+    if p.size != lib.tc_n_params() or z.size != lib.tc_n_unknowns():
+        raise ValueError(f"compiled library expects {lib.tc_n_params()} parameters and "
+                         f"{lib.tc_n_unknowns()} unknowns; rebuild it (make setup)")
+    work = np.empty(lib.tc_work_size())
+    out = np.zeros(4)
+    rn = ctypes.c_double(np.inf)
+    it = ctypes.c_int(0)
+    ptr = lambda a: a.ctypes.data_as(_D)  # noqa: E731
+    status = lib.tc_solve(FORMULATION_CODE[formulation], ptr(p), ptr(z), tol, max_iter,
+                          ctypes.byref(rn), ctypes.byref(it), ptr(out), ptr(work))
+    return status, z, rn.value, it.value, out
 
 
 def main(argv=None) -> int:

@@ -292,6 +292,16 @@ def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.
     if not converged:
         raise SolveError("ring Newton solve", rn, RESIDUAL_TOL,
                          {"theta0": theta0, "camber": camber, "speed": speed, "nodes": n})
+    return solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn, (zeta, F, T, M))
+
+
+def solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn, outputs=None):
+    """RingSolution from the unknown vector (nodes 0..n; v, u in metres)."""
+    x = np.asarray(x, float)
+    if outputs is None:
+        outputs = np.asarray(_outputs_function(n, formulation)(
+            x, np.array(tire.vector() + [theta0, camber, speed]))).ravel()
+    zeta, F, T, M = (float(q) for q in outputs)
     a = tire.a
     h = (math.pi - theta0) / n
     v_full = np.concatenate([x[: n + 3], [0.0], -x[n + 2:2:-1][: 3]]) * a  # v_-3 .. v_(n+3)
@@ -300,6 +310,11 @@ def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.
     u = x[n + 3 + 2: 2 * n + 6] * a
     phi = x[2 * n + 6 + 1:]
     return RingSolution(theta=theta0 + h * np.arange(n + 1), v=v, w=w, u=u, phi=phi,
-                        zeta=zeta, shear=F, torque=T, moment=M, residual_norm=rn,
-                        converged=converged, theta0=float(theta0), camber=float(camber),
+                        zeta=zeta, shear=F, torque=T, moment=M, residual_norm=float(rn),
+                        converged=True, theta0=float(theta0), camber=float(camber),
                         speed=float(speed), nodes=n, formulation=formulation, backend=backend, x=x)
+
+
+@lru_cache(maxsize=16)
+def _outputs_function(n, formulation):
+    return _casadi_functions(n, formulation)["outputs"]

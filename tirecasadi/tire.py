@@ -38,6 +38,17 @@ SPEC = {
     "xi_s": ("sidewall", "m", _pos, "> 0", "deflection scale of the softening"),
     "K_t": ("sidewall", "N/m^2", _nonneg, ">= 0", "tangential sidewall spring"),
     "K_s": ("sidewall", "N/m^2", _pos, "> 0", "lateral sidewall spring"),
+    "D_xx": ("contact_belt", "N m", _pos, "> 0", "widthwise plate bending stiffness of the contact belt"),
+    "D_yy": ("contact_belt", "N m", _pos, "> 0", "circumferential plate bending stiffness"),
+    "D_xy": ("contact_belt", "N m", _nonneg, ">= 0", "coupling (Poisson) plate bending stiffness"),
+    "D_ss": ("contact_belt", "N m", _nonneg, ">= 0", "twisting plate stiffness"),
+    "h": ("contact_belt", "m", _pos, "> 0", "belt thickness (eq 40)"),
+    "E_m": ("contact_belt", "Pa", _pos, "> 0", "modulus in eq (41)"),
+    "alpha0": ("contact_belt", "rad", lambda x: 0 < x < math.pi / 2, "in (0, pi/2)", "belt cord bias angle (eq 41)"),
+    "K_m": ("tread", "N/m^3", _pos, "> 0", "tread rubber foundation stiffness (eq 48)"),
+    "C_m": ("tread", "N s/m^3", _nonneg, ">= 0", "tread rubber viscous coefficient (eq 48)"),
+    "G": ("tread", "Pa", _pos, "> 0", "tread rubber shear modulus (eq 33)"),
+    "H": ("tread", "m", _pos, "> 0", "tread rubber thickness (eq 33)"),
 }
 PARAM_NAMES = tuple(SPEC)
 
@@ -63,6 +74,17 @@ class Tire:
     xi_s: float
     K_t: float
     K_s: float
+    D_xx: float
+    D_yy: float
+    D_xy: float
+    D_ss: float
+    h: float
+    E_m: float
+    alpha0: float
+    K_m: float
+    C_m: float
+    G: float
+    H: float
     notes: dict = dataclasses.field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):

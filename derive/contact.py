@@ -1,0 +1,257 @@
+"""Contact belt, paper sections 4-8 (eqs 25-73), derived with SymPy (build time).
+
+The Galerkin integrals (67)-(70) and the load and moment integrals (56)-(60) are
+taken in closed form over the trapezoid.  With y = ybar(x) s, s in [-1, 1], every
+integrand is a polynomial in (x, s) (the trial function (61), the weights (65),
+(66) and the shear membrane force (44) all are), so each operator is expanded into
+monomials x^n s^m and integrated term by term
+(int_-1^1 s^m ds = 2/(m+1) for even m, int_-b/2^b/2 x^n dx likewise), which is
+fast where a naive ``sympy.integrate`` of the whole residual is not.
+
+The only non-polynomial integrands are those of the nonlinear sidewall law
+(59), (60), (69); the generated code integrates them by Gauss-Legendre
+quadrature with nodes computed here by SymPy (deterministic digits).
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from .ring import Gen
+
+# ---------------------------------------------------------------- symbols
+x, y, s = sp.symbols("x y s", real=True)
+b, c, tb = sp.symbols("b c tan_beta", real=True)          # width, mean half length, tan(beta)
+a = sp.Symbol("a", positive=True)
+A = sp.symbols("a0:6", real=True)                           # f(x) coefficients, eq (63)
+omega1, omega2 = sp.symbols("omega1 omega2", real=True)
+D_xx, D_yy, D_xy, D_ss = sp.symbols("D_xx D_yy D_xy D_ss", positive=True)
+p, rho, V = sp.symbols("p rho V", real=True)
+K_m, C_m = sp.symbols("K_m C_m", real=True)
+N_x, N_y, N_B = sp.symbols("N_x N_y N_B", real=True)       # eqs (38)-(40)
+GAH = sp.Symbol("GA_H", real=True)                          # G A / H of eqs (33), (44)
+G, H, h_belt, E_m, alpha0 = sp.symbols("G H h E_m alpha0", positive=True)
+alpha, theta0 = sp.symbols("alpha theta0", real=True)
+zeta = sp.Symbol("zeta", real=True)
+ybar_i = sp.Symbol("ybar_i", positive=True)
+
+ybar = c - tb * x          # eq (32) with (53): ybar(-b/2) = ybar1, ybar(b/2) = ybar2
+f = sum(A[k] * x**k for k in range(6))                     # eq (63)
+wbar = f * (ybar**2 - y**2) ** 2                           # eq (61)
+rho1 = (ybar**2 - y**2) ** 2                               # eq (65)
+rho2 = x * rho1                                            # eq (66)
+
+
+# ---------------------------------------------------------------- geometry (25)-(28), (53)
+def patch():
+    """Eqs (27), (53): beta, ybar1, ybar2 from theta0 and camber alpha."""
+    beta = sp.atan(sp.tan(alpha) / theta0)
+    cc = a * theta0
+    tanb = sp.tan(alpha) / theta0
+    return beta, cc, cc + b / 2 * tanb, cc - b / 2 * tanb, tanb
+
+
+def deflection():
+    """Eq (28): delta = (Z1 + zeta1) cos(alpha), Z1 = a (1 - cos theta1), sin theta1 = ybar1/a."""
+    y1 = sp.Symbol("ybar1", positive=True)
+    return (a * (1 - sp.sqrt(1 - (y1 / a) ** 2)) + zeta) * sp.cos(alpha), y1
+
+
+def relative_movement():
+    """Eq (29): A = a/4 sin^4(theta1)/cos(theta1) sin(alpha) cos(alpha), sin theta1 = ybar1/a."""
+    y1 = sp.Symbol("ybar1", positive=True)
+    sn = y1 / a
+    return a / 4 * sn**4 / sp.sqrt(1 - sn**2) * sp.sin(alpha) * sp.cos(alpha), y1
+
+
+def membrane_bending():
+    """Eqs (40)-(42): N_B = h E_y / R_0, E_y = E_m (1 - cot^2 a0 + cot^4 a0), 1/R_0 = sin(alpha)/a."""
+    E_y = E_m * (1 - sp.cot(alpha0) ** 2 + sp.cot(alpha0) ** 4)
+    return h_belt * E_y * sp.sin(alpha) / a, E_y
+
+
+def N_xy():
+    """Eq (44): N_xy = -(G A/H)(y - y^3/(3 ybar^2)); with y = ybar s: -(GA/H) ybar (s - s^3/3)."""
+    return -GAH * (y - y**3 / (3 * ybar**2))
+
+
+# ---------------------------------------------------------------- the operators
+def d(e, *vars_):
+    return sp.diff(e, *vars_)
+
+
+def field_residual(formulation="consistent"):
+    """Eq (71): e(x, y) = D w_bar terms + p + rho V^2 wbar_yy - q - N_x wbar_xx - N_y wbar_yy - 2 N_xy wbar_xy.
+
+    q = K_m (omega1 + omega2 x - wbar) + C_m V wbar_y (eqs 45, 46, 48).  K_m does not
+    multiply the membrane forces (eq 64 as printed is dimensionally wrong).
+    """
+    q = K_m * (omega1 + omega2 * x - wbar) + C_m * V * d(wbar, y)
+    Ny = N_y + N_B * x
+    e = (D_xx * d(wbar, x, 4) + 2 * (D_xy + 2 * D_ss) * d(wbar, x, 2, y, 2) + D_yy * d(wbar, y, 4)
+         + p + rho * V**2 * d(wbar, y, 2) - q - N_x * d(wbar, x, 2) - Ny * d(wbar, y, 2)
+         - 2 * N_xy() * d(wbar, x, y))
+    return e, q
+
+
+def _to_s(expr):
+    """Substitute y = ybar(x) s and cancel the ybar denominators of (44)."""
+    return sp.expand(sp.cancel(expr.subs(y, ybar * s)))
+
+
+def _integrate_s(poly_expr):
+    """int_-1^1 ds of a polynomial in s (coefficients anything)."""
+    P = sp.Poly(poly_expr, s)
+    out = 0
+    for (m,), coef in P.terms():
+        if m % 2 == 0:
+            out += coef * sp.Rational(2, m + 1)
+    return out
+
+
+def _integrate_x(poly_expr):
+    """int_-b/2^b/2 dx of a polynomial in x."""
+    P = sp.Poly(sp.expand(poly_expr), x)
+    out = 0
+    for (n,), coef in P.terms():
+        if n % 2 == 0:
+            out += coef * 2 * (b / 2) ** (n + 1) / (n + 1)
+    return out
+
+
+def trapezoid_integral(integrand):
+    """int_-b/2^b/2 int_-ybar^ybar integrand dy dx, exactly (integrand polynomial after y = ybar s)."""
+    return sp.expand(_integrate_x(_integrate_s(_to_s(integrand) * ybar)))
+
+
+def _linear_parts(e, unknowns):
+    """Split e = sum_k u_k e_k + e_0 (e is linear in the unknowns)."""
+    parts = {u: sp.expand(d(e, u)) for u in unknowns}
+    rest = sp.expand(e.subs({u: 0 for u in unknowns}))
+    return parts, rest
+
+
+UNKNOWNS = list(A) + [omega1, omega2]
+
+
+def galerkin_field():
+    """Eqs (67), (68): int int e rho_i dy dx as linear forms in (a0..a5, omega1, omega2) + constant."""
+    e, _ = field_residual()
+    parts, rest = _linear_parts(e, UNKNOWNS)
+    rows = []
+    for w in (rho1, rho2):
+        row = sum(u * trapezoid_integral(parts[u] * w) for u in UNKNOWNS) + trapezoid_integral(rest * w)
+        rows.append(row)
+    return rows
+
+
+def edge_polynomial(side):
+    """Polynomial parts of (69), (70) on side 1 (x = -b/2) or 2 (x = +b/2).
+
+    (69): int (D_xy + 2 D_ss) wbar_xyy + D_xx wbar_xxx) rho1 dy   [the spring part is quadrature]
+    (70): int (D_xx wbar_xx + D_xy wbar_yy) rho1 dy
+    y = ybar_i s, dy = ybar_i ds.
+    """
+    xi_ = -b / 2 if side == 1 else b / 2
+    e1 = (D_xy + 2 * D_ss) * d(wbar, x, y, 2) + D_xx * d(wbar, x, 3)
+    e2 = D_xx * d(wbar, x, 2) + D_xy * d(wbar, y, 2)
+    out = []
+    for e in (e1, e2):
+        integrand = (e * rho1).subs(x, xi_)
+        yb = ybar.subs(x, xi_)
+        integrand = sp.expand(integrand.subs(y, yb * s) * yb)
+        out.append(sp.expand(_integrate_s(integrand)))
+    return out
+
+
+def load_integrals():
+    """Eq (56) exactly: int int q dA = K_m (omega1 A0 + omega2 A1 - int int wbar) + C_m V int int wbar_y.
+
+    and the x-moment int int x q dA and int int x dA for (60).
+    """
+    _, q = field_residual()
+    Wq = trapezoid_integral(q)
+    Mq = trapezoid_integral(x * q)
+    area = trapezoid_integral(sp.S.One)
+    mx = trapezoid_integral(x)
+    return sp.expand(Wq), sp.expand(Mq), sp.expand(area), sp.expand(mx)
+
+
+def camber_thrust():
+    """Eq (35) from (33): Q_x = (G A / H) int int (1 - y^2/ybar^2) dA."""
+    return sp.factor(trapezoid_integral(GAH * (1 - y**2 / ybar**2)))
+
+
+def gauss_legendre(n, digits=30):
+    """Nodes and weights on [-1, 1] (SymPy, deterministic digits)."""
+    from sympy.integrals.quadrature import gauss_legendre as gl
+    xs, ws = gl(n, digits)
+    return [sp.Float(v, 17) for v in xs], [sp.Float(v, 17) for v in ws]
+
+
+# ---------------------------------------------------------------- generated functions
+def functions():
+    beta, cc, y1, y2, tanb = patch()
+    rows = galerkin_field()
+    e69_1, e70_1 = edge_polynomial(1)
+    e69_2, e70_2 = edge_polynomial(2)
+    Wq, Mq, area, mx = load_integrals()
+    delta_, y1s = deflection()
+    Arel, _ = relative_movement()
+    NB, Ey = membrane_bending()
+    geo = [b, c, tb]
+    mat = [D_xx, D_yy, D_xy, D_ss, p, rho, V, K_m, C_m, N_x, N_y, N_B, GAH]
+    return [
+        Gen("patch_geometry", "Eqs (27), (53): beta, c, ybar1, ybar2, tan(beta).", [a, b, theta0, alpha],
+            [beta, cc, y1, y2, tanb], ["beta", "c", "ybar1", "ybar2", "tan_beta"]),
+        Gen("deflection", "Eq (28): total deflection delta of side 1 [m].", [a, y1s, zeta, alpha], [delta_],
+            ["delta"]),
+        Gen("relative_movement", "Eq (29): maximum relative movement A [m].", [a, y1s, alpha], [Arel], ["A"]),
+        Gen("membrane_bending", "Eqs (40)-(42): N_B [N/m^2] and E_y [Pa].", [h_belt, E_m, alpha0, alpha, a],
+            [NB, Ey], ["N_B", "E_y"]),
+        Gen("camber_thrust", "Eqs (33), (35): Q_x = (G A/H) int int (1 - y^2/ybar^2) dA [N].", geo + [GAH],
+            [camber_thrust()], ["Q_x"]),
+        Gen("galerkin_field", "Eqs (67), (68): Galerkin integrals of (71) with rho1, rho2 [N m^4], [N m^5].",
+            list(A) + [omega1, omega2] + geo + mat, rows, ["r67", "r68"]),
+        Gen("galerkin_edges", "Eqs (69), (70): polynomial parts on sides 1 and 2 (spring part by quadrature).",
+            list(A) + geo + [D_xx, D_xy, D_ss], [e69_1, e69_2, e70_1, e70_2],
+            ["r69_1", "r69_2", "r70_1", "r70_2"]),
+        Gen("load_integrals", "Eqs (56), (60): int int q dA [N], int int x q dA [N m], area [m^2], int int x dA [m^3].",
+            list(A) + [omega1, omega2] + geo + [K_m, C_m, V], [Wq, Mq, area, mx],
+            ["W_q", "M_q", "area", "x_area"]),
+        *sidewall_gens(),
+        Gen("wbar_value", "Eq (61) and its y-derivative at (x, y) [m], [1].", list(A) + [c, tb, x, y],
+            [wbar, d(wbar, y)], ["wbar", "wbar_y"]),
+    ]
+
+
+def quadrature_nodes(n=12):
+    """Gauss-Legendre nodes/weights written into the generated module (12 points: see tests)."""
+    return gauss_legendre(n)
+
+
+def sidewall_gens(n_gl=12):
+    """Sidewall integrals of (57), (60), (69) by n_gl-point Gauss-Legendre, and the paper's (59) term.
+
+    S0 = int_-ybar^ybar K_r(xi) xi dy,  S1 = int K_r(xi) xi (ybar^2 - y^2)^2 dy,
+    xi(y) = (ybar^2 - y^2)/(2a) + zeta (51), (52).
+    """
+    from .ring import sidewall_radial, xi as xi_sym, K_r0, kappa_r, xi_s
+    Ksec, fxi, _ = sidewall_radial()
+    nodes, weights = gauss_legendre(n_gl)
+    S0 = 0
+    S1 = 0
+    for sj, wj in zip(nodes, weights):
+        yj = ybar_i * sj
+        xij = (ybar_i**2 - yj**2) / (2 * a) + zeta
+        fj = fxi.subs(xi_sym, xij)
+        S0 += wj * ybar_i * fj
+        S1 += wj * ybar_i * fj * (ybar_i**2 - yj**2) ** 2
+    xi_mean = ybar_i**2 / (3 * a) + zeta
+    paper59 = Ksec.subs(xi_sym, xi_mean) * (ybar_i**3 / (3 * a) + 2 * zeta * ybar_i)
+    args = [ybar_i, zeta, a, K_r0, kappa_r, xi_s]
+    return [
+        Gen("sidewall_integrals", f"Eqs (57), (60), (69): int K_r(xi) xi dy [N], int K_r(xi) xi rho1 dy [N m^4]; "
+            f"{n_gl}-point Gauss-Legendre.", args, [S0, S1], ["S0", "S1"]),
+        Gen("sidewall_paper59", "Eq (59) as printed: K_r(xi_mean) (ybar^3/(3a) + 2 zeta ybar) [N], "
+            "xi_mean = ybar^2/(3a) + zeta.", args, [paper59], ["W_side"]),
+    ]

@@ -1,0 +1,304 @@
+"""The coupled solve from the load: tc.solve(tire, load, camber, speed) (paper eqs 1-73)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from . import contact, ring
+from .errors import InputError, SolveError
+from .ring import RingSolution
+from .tire import Tire
+
+BACKENDS = ("compiled", "casadi", "reference")
+
+
+def _cx():
+    from .generated import contact_expr
+    return contact_expr
+
+
+@dataclass(frozen=True)
+class Patch:
+    """Trapezoidal contact patch (eqs 27, 32, 53); side 1 at x = -b/2."""
+
+    ybar1: float   # half length on side 1 (x = -b/2) [m]
+    ybar2: float   # half length on side 2 (x = +b/2) [m]
+    width: float   # b [m]
+    beta: float    # taper angle (27) [rad]
+    c: float       # mean half length a theta0 [m]
+
+    @property
+    def area(self) -> float:
+        """2 b c [m^2]."""
+        return 2 * self.width * self.c
+
+    def ybar(self, x):
+        """Eq (32): half length at x [m]."""
+        return self.c - np.asarray(x, float) * math.tan(self.beta)
+
+    def contains(self, x, y):
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        return (np.abs(x) <= self.width / 2) & (np.abs(y) <= self.ybar(x))
+
+
+@dataclass(frozen=True)
+class Lifted:
+    """Where the model's q(x, y) < 0 (floating-up; pressure reported as 0 there)."""
+
+    area: float          # [m^2]
+    fraction: float      # of the patch area
+    x: np.ndarray        # sample grid (x, y) over the patch [m]
+    y: np.ndarray
+    mask: np.ndarray     # True where q < 0
+
+    def __bool__(self) -> bool:
+        return self.area > 0
+
+
+@dataclass(frozen=True)
+class Solution:
+    """Converged coupled solution at one operating point (SI units)."""
+
+    load: float
+    camber: float
+    speed: float
+    formulation: str
+    backend: str
+    converged: bool
+    residual_norm: float
+    iterations: int
+    theta0: float
+    omega1: float            # uniform tread compression (45) [m]
+    omega2: float            # rotation about y (45) [rad]
+    coefficients: np.ndarray  # a0..a5 of f(x) (63), SI: a_k in m^(-3-k)
+    deflection: float        # delta (28), side 1 [m]
+    camber_thrust: float     # Q_x (35) [N]
+    patch: Patch
+    ring: RingSolution
+    tire: Tire = field(repr=False)
+    z: np.ndarray = field(repr=False)
+
+    def wbar(self, x, y):
+        """Eq (61): additional deflection w_bar(x, y) [m] (0 outside the patch)."""
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        w, _ = _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
+        return np.where(self.patch.contains(x, y), w, 0.0)
+
+    def pressure(self, x, y, clip: bool = True):
+        """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        t = self.tire
+        w, wy = _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
+        q = t.K_m * (self.omega1 + self.omega2 * x - w) + t.C_m * self.speed * wy
+        q = np.where(self.patch.contains(x, y), q, 0.0)
+        return np.maximum(q, 0.0) if clip else q
+
+    def membrane_force_y(self, x, y):
+        """Eqs (39)-(42): N_y = N_y_bar + N_B x over the contact belt [N/m] (nan outside the patch)."""
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        t = self.tire
+        N_B = _cx().membrane_bending(t.h, t.E_m, t.alpha0, self.camber, t.a)[0]
+        return np.where(self.patch.contains(x, y), t.N_y + N_B * x, np.nan)
+
+    @cached_property
+    def lifted(self) -> Lifted:
+        """Floating-up region: q < 0 on a 201 x 201 grid in (x, s), y = ybar(x) s."""
+        n = 201
+        xs = np.linspace(-self.patch.width / 2, self.patch.width / 2, n)
+        ss = np.linspace(-1, 1, n)
+        X, S = np.meshgrid(xs, ss, indexing="ij")
+        Y = self.patch.ybar(X) * S
+        mask = self.pressure(X, Y, clip=False) < 0
+        # trapezoidal rule for the area of {q < 0}: dA = ybar(x) ds dx
+        wx = np.full(n, xs[1] - xs[0]); wx[[0, -1]] /= 2
+        ws = np.full(n, ss[1] - ss[0]); ws[[0, -1]] /= 2
+        dA = wx[:, None] * ws[None, :] * self.patch.ybar(X)
+        area = float(np.sum(dA * mask))
+        return Lifted(area=area, fraction=area / self.patch.area, x=X, y=Y, mask=mask)
+
+    @property
+    def peak_pressure(self) -> float:
+        """Largest q over the patch sample grid [Pa]."""
+        lf = self.lifted
+        return float(np.max(self.pressure(lf.x, lf.y)))
+
+
+# ------------------------------------------------------------------ inputs
+def check_inputs(tire, load, camber, speed, formulation, backend, nodes):
+    if not isinstance(tire, Tire):
+        raise InputError("tire", f"must be a tirecasadi.Tire (tc.load_tire()), got {type(tire).__name__}")
+    for name, val in (("load", load), ("camber", camber), ("speed", speed)):
+        if isinstance(val, bool) or not isinstance(val, (int, float, np.floating, np.integer)):
+            raise InputError(name, f"must be a real number, got {val!r}")
+        if not math.isfinite(val):
+            raise InputError(name, f"must be finite, got {val!r}")
+    if load <= 0:
+        raise InputError("load", f"must be > 0 N, got {load!r}")
+    if abs(camber) > ring.CAMBER_MAX:
+        raise InputError("camber", f"|camber| must be <= {ring.CAMBER_MAX:.6g} rad (6 deg), got {camber!r}")
+    if speed < 0:
+        raise InputError("speed", f"must be >= 0 m/s, got {speed!r}")
+    if formulation not in ring.FORMULATIONS:
+        raise InputError("formulation", f"must be one of {ring.FORMULATIONS}, got {formulation!r}")
+    if backend not in BACKENDS:
+        raise InputError("backend", f"must be one of {BACKENDS}, got {backend!r}")
+    n = ring.DEFAULT_NODES if nodes is None else nodes
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 16:
+        raise InputError("nodes", f"must be an integer >= 16, got {nodes!r}")
+    if backend == "compiled" and n != ring.DEFAULT_NODES:
+        raise InputError("nodes", f"the compiled library is generated for nodes={ring.DEFAULT_NODES}; "
+                         f"use backend='casadi' for nodes={n}")
+    vc = ring.critical_speed(tire, formulation)
+    if speed >= vc:
+        from .errors import SpeedError
+        raise SpeedError(float(speed), vc)
+    return int(n)
+
+
+# ------------------------------------------------------------------ Newton
+def _initial_guess(tire, load, n):
+    """Cheap start: theta0 from the default tire's load-theta0 trend, uniform compression."""
+    th = float(np.clip(0.19 * (load / 4000.0) ** 0.9, 0.03, 0.45))
+    z = np.zeros(contact.n_unknowns(n))
+    nr = ring.n_unknowns(n)
+    z[nr + 6] = load / (tire.K_m * 2 * tire.b * tire.a * th) / tire.a
+    z[nr + 8] = th
+    return z
+
+
+def _newton_casadi(formulation, n, P, z0, tol, max_iter):
+    """The same iteration as csrc/tirecasadi.c, evaluating the Functions in process."""
+    step = contact.casadi_functions(n, formulation)["step"]
+    z = np.array(z0, float)
+    k = 0
+    while True:
+        zn, rn = step(z, P)
+        rn = float(rn)
+        if not math.isfinite(rn):
+            return 1, z, rn, k
+        if rn <= tol:
+            return 0, z, rn, k
+        if k >= max_iter:
+            return 1, z, rn, k
+        zn = np.asarray(zn, float).ravel()
+        if not np.all(np.isfinite(zn)):
+            return 1, z, rn, k
+        z = zn
+        k += 1
+
+
+def _run(backend, formulation, n, P, z0):
+    if backend == "compiled":
+        from .compiled import coupled_solve
+        status, z, rn, it, _ = coupled_solve(formulation, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
+        if status == 2:
+            raise InputError("load", "the compiled solver rejected the input (non-finite or non-positive)")
+        return status, z, rn, it
+    return _newton_casadi(formulation, n, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
+
+
+def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
+    """Load at which ybar2 = 0 (side 2 just touches): theta0^2 = b tan|alpha| / (2a), eq (53)."""
+    if camber == 0:
+        return 0.0
+    th = math.sqrt(tire.b * math.tan(abs(camber)) / (2 * tire.a))
+    return load_from_theta0(tire, th, abs(camber), speed, formulation)
+
+
+def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent"):
+    """Eq (57)/(59): the upward load W carried at a contact half angle theta0 [N]."""
+    cx = _cx()
+    r = ring.solve_ring(tire, theta0, camber, speed, formulation=formulation)
+    _, c, y1, y2, _ = cx.patch_geometry(tire.a, tire.b, theta0, camber)
+    law = (tire.a, tire.K_r0, tire.kappa_r, tire.xi_s)
+    base = 2 * tire.p * tire.b * c + 2 * r.shear
+    if formulation == "consistent":
+        side = sum(0.5 * math.cos(camber) * cx.sidewall_integrals(y, r.zeta, *law)[0] for y in (y1, max(y2, 0.0)))
+    else:
+        side = sum(cx.sidewall_paper59(y, r.zeta, *law)[0] for y in (y1, max(y2, 0.0)))
+    return float(base + side)
+
+
+def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
+          backend: str = "compiled", formulation: str = "consistent", nodes: int | None = None,
+          z0=None) -> Solution:
+    """Contact pressure of the tire at load W [N], camber [rad], speed [m/s] (eqs 1-73).
+
+    Newton on the coupled ring + contact-belt system; raises SolveError (never an
+    unconverged result), InputError naming a bad argument.
+    """
+    n = check_inputs(tire, load, camber, speed, formulation, backend, nodes)
+    load, camber, speed = float(load), float(camber), float(speed)
+    if backend == "reference":
+        return _solve_reference(tire, load, camber, speed, formulation, n)
+    P = np.array(tire.vector() + [load, camber, speed])
+    z = _initial_guess(tire, load, n) if z0 is None else np.asarray(z0, float)
+    if z.shape != (contact.n_unknowns(n),):
+        raise InputError("z0", f"must have {contact.n_unknowns(n)} entries for nodes={n}")
+    status, z, rn, it = _run(backend, formulation, n, P, z)
+    total = it
+    if status != 0:
+        # fallback: continuation in camber from the symmetric solution, then in load
+        zc = _initial_guess(tire, load, n)
+        path = [(load, camber * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+        for W_k, al_k in path:
+            Pk = np.array(tire.vector() + [W_k, al_k, speed])
+            status, zc, rn, it = _run(backend, formulation, n, Pk, zc)
+            total += it
+            if status != 0:
+                break
+        z = zc
+    if status != 0:
+        raise SolveError("coupled Newton solve", rn, contact.RESIDUAL_TOL,
+                         {"load": load, "camber": camber, "speed": speed, "iterations": total})
+    return _package(tire, load, camber, speed, formulation, backend, n, z, rn, total)
+
+
+def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iterations):
+    cx = _cx()
+    nr = ring.n_unknowns(n)
+    coeffs, omega1, omega2, theta0 = contact.unscale(z[nr:], tire.a, tire.b)
+    beta, c, y1, y2, tanb = cx.patch_geometry(tire.a, tire.b, theta0, camber)
+    if y2 <= 0 or y1 <= 0:
+        wmin = min_load_both_shoulders(tire, camber, speed, formulation)
+        raise InputError("load", f"{load:.6g} N is too small for both shoulders to touch the road at camber "
+                         f"{math.degrees(camber):.3g} deg (the patch's short side has zero length); "
+                         f"the model needs a load above about {wmin:.0f} N here (paper, Fig 8 remark)")
+    if not (0 < theta0 <= ring.THETA0_MAX):
+        raise SolveError(f"coupled solve gave theta0 = {theta0:.4g} outside (0, {ring.THETA0_MAX}]", rn,
+                         contact.RESIDUAL_TOL, {"load": load, "camber": camber, "speed": speed})
+    rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn)
+    (A,) = cx.relative_movement(tire.a, y1, camber)
+    (Qx,) = cx.camber_thrust(tire.b, c, tanb, tire.G * A / tire.H)
+    (delta,) = cx.deflection(tire.a, y1, rs.zeta, camber)
+    patch = Patch(ybar1=float(y1), ybar2=float(y2), width=tire.b, beta=float(beta), c=float(c))
+    return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
+                    converged=True, residual_norm=float(rn), iterations=int(iterations),
+                    theta0=float(theta0), omega1=float(omega1), omega2=float(omega2),
+                    coefficients=np.array(coeffs, float), deflection=float(delta),
+                    camber_thrust=float(Qx), patch=patch, ring=rs, tire=tire, z=np.asarray(z, float))
+
+
+def _solve_reference(tire, load, camber, speed, formulation, n):
+    if formulation != "consistent":
+        raise InputError("formulation", "the reference backend implements formulation='consistent' only")
+    from . import reference
+    r = reference.solve_reference(tire, load, camber, speed, nodes=n)
+    cx = _cx()
+    beta, c, y1, y2, tanb = cx.patch_geometry(tire.a, tire.b, r["theta0"], camber)
+    rg = r["ring"]
+    rs = RingSolution(theta=rg["theta"], v=rg["v"], w=rg["w"], u=rg["u"], phi=rg["phi"], zeta=rg["zeta"],
+                      shear=rg["shear"], torque=rg["torque"], moment=rg["moment"],
+                      residual_norm=rg["residual_norm"], converged=True, theta0=r["theta0"],
+                      camber=camber, speed=speed, nodes=n, formulation=formulation, backend="reference",
+                      x=np.array([]))
+    patch = Patch(ybar1=float(r["ybar1"]), ybar2=float(r["ybar2"]), width=tire.b, beta=float(r["beta"]),
+                  c=float(r["c"]))
+    return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend="reference",
+                    converged=True, residual_norm=float(r["residual_norm"]), iterations=int(r.get("iterations", -1)),
+                    theta0=float(r["theta0"]), omega1=float(r["omega1"]), omega2=float(r["omega2"]),
+                    coefficients=np.asarray(r["coefficients"], float), deflection=float(r["deflection"]),
+                    camber_thrust=float(r["camber_thrust"]), patch=patch, ring=rs, tire=tire, z=np.array([]))
