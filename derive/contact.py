@@ -149,16 +149,20 @@ def edge_polynomial(side):
 
     (69): int (D_xy + 2 D_ss) wbar_xyy + D_xx wbar_xxx) rho1 dy   [the spring part is quadrature]
     (70): int (D_xx wbar_xx + D_xy wbar_yy) rho1 dy
-    y = ybar_i s, dy = ybar_i ds.
+    Written in the side's own half length ybar_i (ybar(x) = ybar_i - tan_beta (x - x_i)),
+    not expanded in c and tan_beta, so that no cancellation between c and (b/2) tan_beta
+    enters; y = ybar_i s, dy = ybar_i ds.
     """
     xi_ = -b / 2 if side == 1 else b / 2
-    e1 = (D_xy + 2 * D_ss) * d(wbar, x, y, 2) + D_xx * d(wbar, x, 3)
-    e2 = D_xx * d(wbar, x, 2) + D_xy * d(wbar, y, 2)
+    yb_local = ybar_i - tb * (x - xi_)
+    w = f * (yb_local**2 - y**2) ** 2
+    r1 = (yb_local**2 - y**2) ** 2
+    e1 = (D_xy + 2 * D_ss) * d(w, x, y, 2) + D_xx * d(w, x, 3)
+    e2 = D_xx * d(w, x, 2) + D_xy * d(w, y, 2)
     out = []
     for e in (e1, e2):
-        integrand = (e * rho1).subs(x, xi_)
-        yb = ybar.subs(x, xi_)
-        integrand = sp.expand(integrand.subs(y, yb * s) * yb)
+        integrand = sp.expand((e * r1).subs(x, xi_))
+        integrand = sp.expand(integrand.subs(y, ybar_i * s) * ybar_i)
         out.append(sp.expand(_integrate_s(integrand)))
     return out
 
@@ -212,9 +216,10 @@ def functions():
             [camber_thrust()], ["Q_x"]),
         Gen("galerkin_field", "Eqs (67), (68): Galerkin integrals of (71) with rho1, rho2 [N m^4], [N m^5].",
             list(A) + [omega1, omega2] + geo + mat, rows, ["r67", "r68"]),
-        Gen("galerkin_edges", "Eqs (69), (70): polynomial parts on sides 1 and 2 (spring part by quadrature).",
-            list(A) + geo + [D_xx, D_xy, D_ss], [e69_1, e69_2, e70_1, e70_2],
-            ["r69_1", "r69_2", "r70_1", "r70_2"]),
+        Gen("galerkin_edge1", "Eqs (69), (70) on side 1 (x = -b/2): polynomial parts (spring part by quadrature).",
+            list(A) + [b, ybar_i, tb, D_xx, D_xy, D_ss], [e69_1, e70_1], ["r69", "r70"]),
+        Gen("galerkin_edge2", "Eqs (69), (70) on side 2 (x = +b/2): polynomial parts (spring part by quadrature).",
+            list(A) + [b, ybar_i, tb, D_xx, D_xy, D_ss], [e69_2, e70_2], ["r69", "r70"]),
         Gen("load_integrals", "Eqs (56), (60): int int q dA [N], int int x q dA [N m], area [m^2], int int x dA [m^3].",
             list(A) + [omega1, omega2] + geo + [K_m, C_m, V], [Wq, Mq, area, mx],
             ["W_q", "M_q", "area", "x_area"]),
@@ -224,12 +229,9 @@ def functions():
     ]
 
 
-def quadrature_nodes(n=12):
-    """Gauss-Legendre nodes/weights written into the generated module (12 points: see tests)."""
-    return gauss_legendre(n)
 
 
-def sidewall_gens(n_gl=12):
+def sidewall_gens(n_gl=20):
     """Sidewall integrals of (57), (60), (69) by n_gl-point Gauss-Legendre, and the paper's (59) term.
 
     S0 = int_-ybar^ybar K_r(xi) xi dy,  S1 = int K_r(xi) xi (ybar^2 - y^2)^2 dy,

@@ -66,14 +66,17 @@ def contact_rows(zc, ring_out, prm, formulation, cx=None, rx=None):
 
     N_x, N_y = rx.membrane_prestress(p, prm["r_C"], prm["r_D"], prm["phi_D"], b)
     beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
-    (A,) = cx.relative_movement(a, y1, al)
+    # (29) on the longer ("front") side: side 1 for camber > 0, side 2 for camber < 0, so
+    # that camber -> -camber mirrors the model in x (A is odd in camber through sin(alpha)).
+    (A,) = cx.relative_movement(a, ca.fmax(y1, y2), al)
     GA_H = prm["G"] * A / prm["H"]
     N_B = cx.membrane_bending(prm["h"], prm["E_m"], prm["alpha0"], al, a)[0]
     D = (prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"])
     r67, r68 = cx.galerkin_field(*coeffs, omega1, omega2, b, c, tanb, *D, p, prm["rho"], V,
                                  prm["K_m"], prm["C_m"], N_x, N_y, N_B, GA_H)
-    r69_1, r69_2, r70_1, r70_2 = cx.galerkin_edges(*coeffs, b, c, tanb, prm["D_xx"], prm["D_xy"],
-                                                   prm["D_ss"])
+    Dedge = (prm["D_xx"], prm["D_xy"], prm["D_ss"])
+    r69_1, r70_1 = cx.galerkin_edge1(*coeffs, b, y1, tanb, *Dedge)
+    r69_2, r70_2 = cx.galerkin_edge2(*coeffs, b, y2, tanb, *Dedge)
     law = (a, prm["K_r0"], prm["kappa_r"], prm["xi_s"])
     S0_1, S1_1 = cx.sidewall_integrals(y1, zeta, *law)
     S0_2, S1_2 = cx.sidewall_integrals(y2, zeta, *law)

@@ -49,17 +49,21 @@ THETA0_BRACKET = (0.03, 0.5)   # rad, bracket of the 1-D root of eq (57)
 # Sidewall law (docs/model.md "Radial sidewall spring")
 # ----------------------------------------------------------------------------------
 
+def _spring_params(tire: Tire, xi):
+    """(K_r0, kappa_r, xi_s) in the precision of xi (long double for the ring residual)."""
+    vals = (tire.K_r0, tire.kappa_r, tire.xi_s)
+    return tuple(LD(v) for v in vals) if np.asarray(xi).dtype == LD else vals
+
+
 def radial_spring_force(tire: Tire, xi):
     """f(xi) = K_r(xi) xi with the secant K_r = K_r0 (1 - kappa_r tanh(xi/xi_s))."""
-    k0, kap, xs = (LD(tire.K_r0), LD(tire.kappa_r), LD(tire.xi_s)) if _is_ld(xi) else \
-        (tire.K_r0, tire.kappa_r, tire.xi_s)
+    k0, kap, xs = _spring_params(tire, xi)
     return k0 * (1 - kap * np.tanh(xi / xs)) * xi
 
 
 def radial_spring_tangent(tire: Tire, xi):
     """f'(xi) = K_r0 [1 - kappa_r (tanh t + t sech^2 t)], t = xi/xi_s."""
-    k0, kap, xs = (LD(tire.K_r0), LD(tire.kappa_r), LD(tire.xi_s)) if _is_ld(xi) else \
-        (tire.K_r0, tire.kappa_r, tire.xi_s)
+    k0, kap, xs = _spring_params(tire, xi)
     t = xi / xs
     return k0 * (1 - kap * (np.tanh(t) + t / np.cosh(t) ** 2))
 
@@ -68,10 +72,6 @@ def radial_spring_curvature(tire: Tire, xi):
     """f''(xi) = -(2 K_r0 kappa_r / xi_s) sech^2 t (1 - t tanh t) (Newton Jacobian only)."""
     t = np.asarray(xi, dtype=float) / tire.xi_s
     return -2 * tire.K_r0 * tire.kappa_r / tire.xi_s / np.cosh(t) ** 2 * (1 - t * np.tanh(t))
-
-
-def _is_ld(x) -> bool:
-    return np.asarray(x).dtype == LD
 
 
 # ----------------------------------------------------------------------------------
@@ -372,7 +372,7 @@ def contact_geometry(tire: Tire, theta0: float, camber: float) -> dict:
     c = a * theta0
     tb = math.tan(camber) / theta0
     y1, y2 = c + b / 2 * tb, c - b / 2 * tb
-    s1 = y1 / a
+    s1 = max(y1, y2) / a   # theta1 of (28), (29) on the longer (front) side: mirror-symmetric in camber
     cos1 = math.sqrt(1 - s1 * s1)
     A = a / 4 * s1**4 / cos1 * math.sin(camber) * math.cos(camber)
     cot0 = 1 / math.tan(tire.alpha0)
@@ -401,8 +401,8 @@ class _ContactProblem:
 
     def __init__(self, tire: Tire, load: float, camber: float, speed: float, nodes: int,
                  quad=(20, 20, 40)):
-        self.tire, self.W, self.alpha, self.V, self.nodes = tire, float(load), float(camber), \
-            float(speed), int(nodes)
+        self.tire, self.W, self.alpha = tire, float(load), float(camber)
+        self.V, self.nodes = float(speed), int(nodes)
         self.gx, self.gs, self.ge = (np.polynomial.legendre.leggauss(m) for m in quad)
         self._ring_cache = {}
         b = tire.b
@@ -424,7 +424,7 @@ class _ContactProblem:
 
     # -- sidewall (51), (52), (57) ----------------------------------------------------
     def sidewall(self, ybar_i: float, zeta: float):
-        """S_i = 1/2 cos(alpha) int K_r(xi_i) xi_i dy and the spring term 1/2 cos(alpha) int K_r xi_i rho1 dy."""
+        """(S_i, spring term of (69)) = 1/2 cos(alpha) int K_r(xi_i) xi_i (1, rho1) dy, xi_i of (51), (52)."""
         if ybar_i <= 0.0:
             return 0.0, 0.0
         t, w = self.ge
@@ -533,8 +533,9 @@ def solve_reference(tire: Tire, load: float, camber: float, speed: float, nodes:
         if lo > THETA0_BRACKET[0]:
             raise InputError("load", f"{load:.6g} N is too small for both shoulders to touch at "
                              f"camber {math.degrees(camber):.3g} deg: eq (57) is balanced before the "
-                             f"short side ybar2 = c - (b/2) tan(beta) becomes positive "
-                             f"(theta0 <= {theta_touch:.4g} rad)")
+                             f"short side (ybar2 = c - (b/2) tan(beta) for camber > 0, ybar1 for "
+                             f"camber < 0) becomes positive, at theta0 = {theta_touch:.4g} rad "
+                             f"(needs load > {load + g_lo:.6g} N)")
         raise InputError("load", f"{load:.6g} N is below the range of theta0 >= {lo} rad")
     if g_hi <= 0:
         raise InputError("load", f"{load:.6g} N needs theta0 > {hi} rad (outside the model's range)")

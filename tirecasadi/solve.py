@@ -74,12 +74,13 @@ class Solution:
     omega1: float            # uniform tread compression (45) [m]
     omega2: float            # rotation about y (45) [rad]
     coefficients: np.ndarray  # a0..a5 of f(x) (63), SI: a_k in m^(-3-k)
-    deflection: float        # delta (28), side 1 [m]
+    deflection: float        # delta (28) of the longer (front) side [m]
     camber_thrust: float     # Q_x (35) [N]
     patch: Patch
     ring: RingSolution
     tire: Tire = field(repr=False)
     z: np.ndarray = field(repr=False)
+    q_model: object = field(default=None, repr=False, compare=False)  # reference backend's own q(x, y)
 
     def wbar(self, x, y):
         """Eq (61): additional deflection w_bar(x, y) [m] (0 outside the patch)."""
@@ -91,8 +92,11 @@ class Solution:
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         t = self.tire
-        w, wy = _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
-        q = t.K_m * (self.omega1 + self.omega2 * x - w) + t.C_m * self.speed * wy
+        if self.q_model is not None:
+            q = self.q_model(x, y)
+        else:
+            w, wy = _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
+            q = t.K_m * (self.omega1 + self.omega2 * x - w) + t.C_m * self.speed * wy
         q = np.where(self.patch.contains(x, y), q, 0.0)
         return np.maximum(q, 0.0) if clip else q
 
@@ -271,9 +275,10 @@ def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iteratio
         raise SolveError(f"coupled solve gave theta0 = {theta0:.4g} outside (0, {ring.THETA0_MAX}]", rn,
                          contact.RESIDUAL_TOL, {"load": load, "camber": camber, "speed": speed})
     rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn)
-    (A,) = cx.relative_movement(tire.a, y1, camber)
+    y_front = max(y1, y2)   # the longer ("front") side: side 1 for camber >= 0
+    (A,) = cx.relative_movement(tire.a, y_front, camber)
     (Qx,) = cx.camber_thrust(tire.b, c, tanb, tire.G * A / tire.H)
-    (delta,) = cx.deflection(tire.a, y1, rs.zeta, camber)
+    (delta,) = cx.deflection(tire.a, y_front, rs.zeta, camber)
     patch = Patch(ybar1=float(y1), ybar2=float(y2), width=tire.b, beta=float(beta), c=float(c))
     return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
                     converged=True, residual_norm=float(rn), iterations=int(iterations),
@@ -287,9 +292,7 @@ def _solve_reference(tire, load, camber, speed, formulation, n):
         raise InputError("formulation", "the reference backend implements formulation='consistent' only")
     from . import reference
     r = reference.solve_reference(tire, load, camber, speed, nodes=n)
-    cx = _cx()
-    beta, c, y1, y2, tanb = cx.patch_geometry(tire.a, tire.b, r["theta0"], camber)
-    rg = r["ring"]
+    rg = reference.solve_ring_reference(tire, r["theta0"], camber, speed, nodes=n)
     rs = RingSolution(theta=rg["theta"], v=rg["v"], w=rg["w"], u=rg["u"], phi=rg["phi"], zeta=rg["zeta"],
                       shear=rg["shear"], torque=rg["torque"], moment=rg["moment"],
                       residual_norm=rg["residual_norm"], converged=True, theta0=r["theta0"],
@@ -298,7 +301,9 @@ def _solve_reference(tire, load, camber, speed, formulation, n):
     patch = Patch(ybar1=float(r["ybar1"]), ybar2=float(r["ybar2"]), width=tire.b, beta=float(r["beta"]),
                   c=float(r["c"]))
     return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend="reference",
-                    converged=True, residual_norm=float(r["residual_norm"]), iterations=int(r.get("iterations", -1)),
+                    converged=True, residual_norm=float(r["residual_norm"]),
+                    iterations=int(r.get("iterations", -1)),
                     theta0=float(r["theta0"]), omega1=float(r["omega1"]), omega2=float(r["omega2"]),
                     coefficients=np.asarray(r["coefficients"], float), deflection=float(r["deflection"]),
-                    camber_thrust=float(r["camber_thrust"]), patch=patch, ring=rs, tire=tire, z=np.array([]))
+                    camber_thrust=float(r["camber_thrust"]), patch=patch, ring=rs, tire=tire, z=np.array([]),
+                    q_model=r["pressure"])

@@ -1,0 +1,219 @@
+"""The coupled solve (eqs 1-73): equilibrium, symmetries, monotonicity, backends, bad input."""
+import math
+
+import numpy as np
+import pytest
+
+import tirecasadi as tc
+from tirecasadi import contact, ring
+
+TIRE = tc.load_tire()
+DEG = math.radians(1.0)
+XG, WG = np.polynomial.legendre.leggauss(24)
+
+
+def integrate_patch(sol, fun):
+    """int int fun dA over the trapezoid, Gauss-Legendre 24 x 24 in (x, s), y = ybar(x) s
+    (exact for the polynomial q of degree <= 16 in x and y)."""
+    b = sol.patch.width
+    x = b / 2 * XG
+    yb = sol.patch.ybar(x)
+    X = np.repeat(x[:, None], XG.size, 1)
+    Y = yb[:, None] * XG[None, :]
+    return float(np.sum((b / 2 * WG)[:, None] * yb[:, None] * WG[None, :] * fun(X, Y)))
+
+
+@pytest.fixture(scope="module")
+def sols():
+    pts = {}
+    for al in (-2, -1, 0, 1, 2):
+        for V in (0.0, 60 / 3.6):
+            pts[(al, V)] = tc.solve(TIRE, 4000.0, al * DEG, V)
+    return pts
+
+
+# ---------------------------------------------------------------- equilibrium
+@pytest.mark.parametrize("al, V", [(0, 0.0), (2, 60 / 3.6), (-1, 0.0)])
+def test_equilibrium_consistent(sols, al, V):
+    """(56): int int q dA = W.  The model's q (unclipped) integrates to W to the Newton
+    tolerance (1e-10 relative on the load rows); clipping the floating-up part (q < 0)
+    can only add load, by exactly the negative part."""
+    s = sols[(al, V)]
+    Wq = integrate_patch(s, lambda x, y: s.pressure(x, y, clip=False))
+    assert Wq == pytest.approx(4000.0, rel=1e-9)
+    Wc = integrate_patch(s, lambda x, y: s.pressure(x, y))
+    neg = integrate_patch(s, lambda x, y: np.minimum(s.pressure(x, y, clip=False), 0.0))
+    assert Wc == pytest.approx(Wq - neg, rel=1e-12)
+
+
+def test_equilibrium_paper_formulation():
+    """The paper's (58) drops int int wbar dA from (56), so its q integrates to
+    W + K_m int int wbar dA; we check it is off by exactly that (and say how much)."""
+    s = tc.solve(TIRE, 4000.0, 2 * DEG, 10 / 3.6, formulation="paper")
+    Wq = integrate_patch(s, lambda x, y: s.pressure(x, y, clip=False))
+    wbar_int = integrate_patch(s, lambda x, y: s.wbar(x, y))
+    assert Wq == pytest.approx(4000.0 - TIRE.K_m * wbar_int, rel=1e-9)
+    assert abs(Wq - 4000.0) / 4000.0 > 1e-3   # the dropped term is not negligible
+
+
+def test_load_balance_two_ways(sols):
+    """(57): the upward load from the free belt, springs and inflation equals W too."""
+    from tirecasadi.solve import load_from_theta0
+    for (al, V), s in sols.items():
+        W57 = load_from_theta0(TIRE, s.theta0, al * DEG, V)
+        # the ring inside the coupled solve and the separate ring solve agree to the
+        # ring's round-off floor (~1e-7 relative on F, see ring.RESIDUAL_TOL)
+        assert W57 == pytest.approx(4000.0, rel=1e-6)
+
+
+# ---------------------------------------------------------------- symmetries
+def _grid(s):
+    b = s.patch.width
+    x = np.linspace(-0.45 * b, 0.45 * b, 9)
+    return x
+
+
+def test_camber_zero_symmetric_in_x(sols):
+    s = sols[(0, 60 / 3.6)]
+    assert abs(s.camber_thrust) == 0.0 and abs(s.omega2) < 1e-12
+    for x in _grid(s):
+        ys = np.linspace(-1, 1, 7) * s.patch.ybar(x) * 0.99
+        np.testing.assert_allclose(s.pressure(x, ys, clip=False), s.pressure(-x, ys, clip=False),
+                                   rtol=1e-8, atol=1e-6 * TIRE.p)
+
+
+@pytest.mark.parametrize("al", [1, 2])
+@pytest.mark.parametrize("V", [0.0, 60 / 3.6])
+def test_negative_camber_mirrors(sols, al, V):
+    """camber -> -camber: q(x, y) -> q(-x, y), Q_x -> -Q_x, same deflection and theta0.
+    Tolerance 1e-7 relative: the ring's round-off floor (~5e-8, ring.RESIDUAL_TOL)."""
+    p, m = sols[(al, V)], sols[(-al, V)]
+    assert m.camber_thrust == pytest.approx(-p.camber_thrust, rel=1e-7)
+    assert p.camber_thrust > 0
+    assert m.theta0 == pytest.approx(p.theta0, rel=1e-7)
+    assert m.deflection == pytest.approx(p.deflection, rel=1e-7)
+    assert m.omega2 == pytest.approx(-p.omega2, rel=1e-6)
+    assert m.patch.ybar1 == pytest.approx(p.patch.ybar2, rel=1e-7)
+    for x in _grid(p):
+        ys = np.linspace(-1, 1, 7) * p.patch.ybar(x) * 0.99
+        np.testing.assert_allclose(m.pressure(-x, ys, clip=False), p.pressure(x, ys, clip=False),
+                                   rtol=0, atol=1e-6 * TIRE.p)
+
+
+def test_speed_zero_symmetric_in_y(sols):
+    """V = 0 (or C_m = 0): q(x, y) = q(x, -y); with V > 0 the viscous term breaks it."""
+    for key, sym in (((2, 0.0), True), ((2, 60 / 3.6), False)):
+        s = sols[key]
+        x = -0.0415
+        ys = np.linspace(0.1, 0.95, 6) * s.patch.ybar(x)
+        d = np.max(np.abs(s.pressure(x, ys, clip=False) - s.pressure(x, -ys, clip=False)))
+        assert (d < 1e-6 * TIRE.p) == sym, (key, d)
+    s = tc.solve(TIRE.replace(C_m=0.0), 4000.0, 2 * DEG, 60 / 3.6)
+    ys = np.linspace(0.1, 0.95, 6) * s.patch.ybar(-0.0415)
+    np.testing.assert_allclose(s.pressure(-0.0415, ys, clip=False), s.pressure(-0.0415, -ys, clip=False),
+                               rtol=0, atol=1e-6 * TIRE.p)
+
+
+def test_deflection_increases_with_load():
+    d = [tc.solve(TIRE, W, 1 * DEG, 10 / 3.6).deflection for W in np.arange(2000.0, 6001.0, 500.0)]
+    assert all(b > a for a, b in zip(d, d[1:]))
+
+
+# ---------------------------------------------------------------- backends
+@pytest.mark.parametrize("formulation", ring.FORMULATIONS)
+def test_compiled_equals_casadi(formulation):
+    c = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, formulation=formulation)
+    p = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, formulation=formulation, backend="casadi")
+    assert c.iterations == p.iterations
+    scale = np.max(np.abs(p.z))
+    assert np.max(np.abs(c.z - p.z)) <= 1e-10 * scale
+    for q in ("theta0", "omega1", "omega2", "deflection", "camber_thrust"):
+        assert getattr(c, q) == pytest.approx(getattr(p, q), rel=1e-10, abs=1e-300)
+
+
+@pytest.mark.parametrize("al, V", [(0, 0.0), (1, 10 / 3.6), (2, 60 / 3.6), (-2, 0.0)])
+def test_compiled_equals_reference(sols, al, V):
+    """The independent NumPy/SciPy oracle (tirecasadi/reference.py): 1e-6 relative on
+    theta0, omega1, omega2, a, delta, Q_x and the pressure at sample points.  (Both
+    solve the same discrete ring; what differs is the ring's round-off floor, ~5e-8.)"""
+    c = sols[(al, V)] if (al, V) in sols else tc.solve(TIRE, 4000.0, al * DEG, V)
+    r = tc.solve(TIRE, 4000.0, al * DEG, V, backend="reference")
+    for q in ("theta0", "omega1", "deflection"):
+        assert getattr(c, q) == pytest.approx(getattr(r, q), rel=1e-6), q
+    if al:
+        assert c.omega2 == pytest.approx(r.omega2, rel=1e-6)
+        assert c.camber_thrust == pytest.approx(r.camber_thrust, rel=1e-6)
+    L = TIRE.b / 2
+    scale = np.array([L**k for k in range(6)])        # compare a_k (b/2)^k: the terms of f
+    ca_, ra_ = c.coefficients * scale, r.coefficients * scale
+    assert np.max(np.abs(ca_ - ra_)) <= 1e-6 * np.max(np.abs(ra_))
+    x = np.linspace(-0.9, 0.9, 7) * L
+    for xi in x:
+        ys = np.linspace(-0.95, 0.95, 9) * c.patch.ybar(xi)
+        np.testing.assert_allclose(c.pressure(xi, ys, clip=False), r.pressure(xi, ys, clip=False),
+                                   rtol=0, atol=1e-6 * np.max(np.abs(r.pressure(xi, ys, clip=False))))
+
+
+# ---------------------------------------------------------------- sweep
+def test_sweep_converges_everywhere_it_is_defined():
+    """1-6 kN, camber 0-2 deg, speed 0-60 km/h: every point converges, except where the
+    load is below the documented minimum for both shoulders to touch (then InputError)."""
+    failures = []
+    for W in np.arange(1000.0, 6001.0, 500.0):
+        for al in (0.0, 0.5, 1.0, 1.5, 2.0):
+            wmin = tc.min_load_both_shoulders(TIRE, al * DEG)
+            for V in (0.0, 30 / 3.6, 60 / 3.6):
+                try:
+                    s = tc.solve(TIRE, W, al * DEG, V)
+                    assert s.converged and s.residual_norm <= contact.RESIDUAL_TOL
+                    assert W > wmin * 0.98
+                except tc.InputError as e:
+                    assert e.argument == "load" and W < wmin * 1.02, (W, al, V, str(e))
+                except tc.SolveError as e:   # pragma: no cover - reported below
+                    failures.append((W, al, V, str(e)))
+    assert not failures
+
+
+# ---------------------------------------------------------------- bad input
+@pytest.mark.parametrize("kw, name", [
+    (dict(load=0.0), "load"), (dict(load=-5.0), "load"), (dict(load=float("nan")), "load"),
+    (dict(camber=float("nan")), "camber"), (dict(camber=0.2), "camber"),
+    (dict(speed=-1.0), "speed"), (dict(speed=1e3), "speed"),
+    (dict(backend="gpu"), "backend"), (dict(formulation="x"), "formulation"),
+    (dict(nodes=100), "nodes"), (dict(load="4 kN"), "load"),
+])
+def test_bad_input_names_argument(kw, name):
+    args = dict(load=4000.0, camber=DEG, speed=10.0, **{k: v for k, v in kw.items() if k not in ("load", "camber", "speed")})
+    for k in ("load", "camber", "speed"):
+        if k in kw:
+            args[k] = kw[k]
+    with pytest.raises(ValueError) as e:
+        tc.solve(TIRE, **args)
+    assert isinstance(e.value, tc.InputError) and e.value.argument == name, str(e.value)
+
+
+def test_too_small_load_is_a_clear_error():
+    wmin = tc.min_load_both_shoulders(TIRE, 2 * DEG)
+    with pytest.raises(tc.InputError, match="both shoulders") as e:
+        tc.solve(TIRE, 0.8 * wmin, 2 * DEG, 0.0)
+    assert e.value.argument == "load"
+    tc.solve(TIRE, 1.1 * wmin, 2 * DEG, 0.0)
+
+
+def test_unconverged_is_never_returned(monkeypatch):
+    monkeypatch.setattr(contact, "RESIDUAL_TOL", 1e-30)
+    for backend in ("compiled", "casadi"):
+        with pytest.raises(tc.SolveError) as e:
+            tc.solve(TIRE, 4000.0, DEG, 10.0, backend=backend)
+        msg = str(e.value)
+        assert "residual norm" in msg and "load=4000" in msg and "iterations" in msg
+
+
+def test_lifted_region_consistent(sols):
+    s = sols[(2, 0.0)]
+    lf = s.lifted
+    q = s.pressure(lf.x, lf.y, clip=False)
+    assert np.array_equal(lf.mask, q < 0)
+    assert np.all(s.pressure(lf.x[lf.mask], lf.y[lf.mask]) == 0.0)
+    assert 0 <= lf.fraction < 1 and lf.area == pytest.approx(lf.fraction * s.patch.area)
+    assert np.all(s.pressure(np.array([0.0, 0.2]), np.array([1.0, 0.0])) == 0.0)  # outside the patch
