@@ -1,4 +1,4 @@
-"""`make demo`: the free belt's contact-end quantities for the default tire over theta0."""
+"""`make demo`: the paper's worked example (175SR14, p = 0.18 MPa, W = 4 kN) and the free belt."""
 from __future__ import annotations
 
 import math
@@ -8,21 +8,41 @@ import numpy as np
 import tirecasadi as tc
 
 
+def worked_example(tire) -> None:
+    print(f"\nThe paper's worked example: {tire.name}, W = 4 kN (compiled backend, formulation='consistent')")
+    head = (f"{'camber':>6} {'V':>5} {'theta0':>8} {'delta':>7} {'ybar1':>7} {'ybar2':>7} {'Q_x':>7} "
+            f"{'q_max':>7} {'lifted':>8} {'it':>3} {'|r|':>8}")
+    units = (f"{'[deg]':>6} {'[km/h]':>5} {'[rad]':>8} {'[mm]':>7} {'[mm]':>7} {'[mm]':>7} {'[N]':>7} "
+             f"{'[kPa]':>7} {'[cm^2]':>8} {'':>3} {'':>8}")
+    print(head)
+    print(units)
+    for camber_deg in (0.0, 1.0, 2.0):
+        for speed_kmh in (0.0, 10.0, 60.0):
+            s = tc.solve(tire, 4000.0, math.radians(camber_deg), speed_kmh / 3.6)
+            print(f"{camber_deg:6.0f} {speed_kmh:5.0f} {s.theta0:8.4f} {s.deflection * 1e3:7.2f} "
+                  f"{s.patch.ybar1 * 1e3:7.2f} {s.patch.ybar2 * 1e3:7.2f} {s.camber_thrust:7.2f} "
+                  f"{s.peak_pressure / 1e3:7.0f} {s.lifted.area * 1e4:8.2f} {s.iterations:3d} "
+                  f"{s.residual_norm:8.1e}")
+
+
+def free_belt(tire) -> None:
+    print(f"\nContact-free belt ring alone (eqs 1-24), camber 1 deg, 10 km/h, {tc.ring.DEFAULT_NODES} intervals")
+    print(f"{'theta0':>8} {'c=a*theta0':>10} {'zeta':>9} {'F':>9} {'T':>9} {'M':>9} {'|r|':>9}")
+    print(f"{'[rad]':>8} {'[mm]':>10} {'[mm]':>9} {'[N]':>9} {'[N m]':>9} {'[N m]':>9} {'':>9}")
+    for theta0 in np.arange(0.10, 0.351, 0.05):
+        r = tc.solve_ring(tire, theta0=float(theta0), camber=math.radians(1.0), speed=10 / 3.6)
+        print(f"{theta0:8.3f} {tire.a * theta0 * 1e3:10.1f} {r.zeta * 1e3:9.3f} {r.shear:9.2f} "
+              f"{r.torque:9.3f} {r.moment:9.3f} {r.residual_norm:9.1e}")
+
+
 def main() -> int:
     tire = tc.load_tire()
-    print(f"tirecasadi demo - contact-free belt ring (paper eqs 1-24), tire {tire.name}")
+    print(f"tirecasadi demo - tire {tire.name}")
     print(f"N_x = {tire.N_x:.0f} N/m, N_y = {tire.N_y:.0f} N/m (eqs 36, 37); "
-          f"critical speed {tc.critical_speed(tire) * 3.6:.0f} km/h")
-    for camber_deg, speed_kmh in ((0.0, 0.0), (1.0, 10.0), (2.0, 60.0)):
-        print(f"\ncamber {camber_deg:.0f} deg, speed {speed_kmh:.0f} km/h, compiled backend, "
-              f"{tc.ring.DEFAULT_NODES} intervals")
-        print(f"{'theta0':>8} {'c=a*theta0':>10} {'zeta':>9} {'F':>9} {'T':>9} {'M':>9} {'|r|':>9}")
-        print(f"{'[rad]':>8} {'[mm]':>10} {'[mm]':>9} {'[N]':>9} {'[N m]':>9} {'[N m]':>9} {'':>9}")
-        for theta0 in np.arange(0.10, 0.351, 0.05):
-            r = tc.solve_ring(tire, theta0=float(theta0), camber=math.radians(camber_deg),
-                              speed=speed_kmh / 3.6)
-            print(f"{theta0:8.3f} {tire.a * theta0 * 1e3:10.1f} {r.zeta * 1e3:9.3f} {r.shear:9.2f} "
-                  f"{r.torque:9.3f} {r.moment:9.3f} {r.residual_norm:9.1e}")
+          f"critical speed {tc.critical_speed(tire) * 3.6:.0f} km/h; "
+          f"minimum load for both shoulders at 2 deg: {tc.min_load_both_shoulders(tire, math.radians(2)):.0f} N")
+    worked_example(tire)
+    free_belt(tire)
     return 0
 
 
