@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 LIB := tirecasadi/_lib/libtirecasadi.so
 GEN_C := generated/tirecasadi_ring.c generated/tirecasadi_coupled.c generated/tirecasadi_dims.h tirecasadi/csrc/tirecasadi.c tirecasadi/csrc/tirecasadi.h
 
-.PHONY: setup test demo regenerate clean
+.PHONY: setup test demo regenerate figures calibrate clean
 
 setup: $(VENV)/.installed $(LIB)
 
@@ -24,6 +24,13 @@ test: setup
 
 demo: setup
 	$(PY) -m tirecasadi.demo
+	$(VENV)/bin/tirecasadi figures --out docs/figures
+
+figures: setup
+	$(VENV)/bin/tirecasadi figures --out docs/figures
+
+calibrate: setup
+	$(PY) -m tirecasadi.calibration
 
 regenerate: setup
 	$(PY) -m derive.generate

@@ -50,4 +50,7 @@ def write_c(outdir: Path) -> None:
         f"#define TC_GEN_NODES {n}\n"
         f"#define TC_GEN_N_TIRE {len(PARAM_NAMES)}\n"
         f"#define TC_GEN_N_CONTACT {contact.N_CONTACT}\n"
-        "#endif\n")
+        + "".join(f"#define TC_GEN_{kind.upper()}_{form.upper()} coupled_{kind}_{form}_n{n}\n"
+                  f"#define TC_GEN_{kind.upper()}_{form.upper()}_WORK coupled_{kind}_{form}_n{n}_work\n"
+                  for kind in ("step", "residual", "ring_outputs") for form in ring.FORMULATIONS)
+        + "#endif\n")

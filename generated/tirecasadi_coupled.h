@@ -18,114 +18,114 @@ extern "C" {
 #define casadi_int long long int
 #endif
 
-int coupled_step_consistent_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int coupled_step_consistent_n240_checkout(void);
-void coupled_step_consistent_n240_release(int mem);
-void coupled_step_consistent_n240_incref(void);
-void coupled_step_consistent_n240_decref(void);
-casadi_int coupled_step_consistent_n240_n_in(void);
-casadi_int coupled_step_consistent_n240_n_out(void);
-casadi_real coupled_step_consistent_n240_default_in(casadi_int i);
-const char* coupled_step_consistent_n240_name_in(casadi_int i);
-const char* coupled_step_consistent_n240_name_out(casadi_int i);
-const casadi_int* coupled_step_consistent_n240_sparsity_in(casadi_int i);
-const casadi_int* coupled_step_consistent_n240_sparsity_out(casadi_int i);
-int coupled_step_consistent_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int coupled_step_consistent_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_step_consistent_n240_SZ_ARG 4
-#define coupled_step_consistent_n240_SZ_RES 3
-#define coupled_step_consistent_n240_SZ_IW 0
-#define coupled_step_consistent_n240_SZ_W 26288
-int coupled_residual_consistent_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int coupled_residual_consistent_n240_checkout(void);
-void coupled_residual_consistent_n240_release(int mem);
-void coupled_residual_consistent_n240_incref(void);
-void coupled_residual_consistent_n240_decref(void);
-casadi_int coupled_residual_consistent_n240_n_in(void);
-casadi_int coupled_residual_consistent_n240_n_out(void);
-casadi_real coupled_residual_consistent_n240_default_in(casadi_int i);
-const char* coupled_residual_consistent_n240_name_in(casadi_int i);
-const char* coupled_residual_consistent_n240_name_out(casadi_int i);
-const casadi_int* coupled_residual_consistent_n240_sparsity_in(casadi_int i);
-const casadi_int* coupled_residual_consistent_n240_sparsity_out(casadi_int i);
-int coupled_residual_consistent_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int coupled_residual_consistent_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_residual_consistent_n240_SZ_ARG 2
-#define coupled_residual_consistent_n240_SZ_RES 1
-#define coupled_residual_consistent_n240_SZ_IW 0
-#define coupled_residual_consistent_n240_SZ_W 0
-int coupled_ring_outputs_consistent_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int coupled_ring_outputs_consistent_n240_checkout(void);
-void coupled_ring_outputs_consistent_n240_release(int mem);
-void coupled_ring_outputs_consistent_n240_incref(void);
-void coupled_ring_outputs_consistent_n240_decref(void);
-casadi_int coupled_ring_outputs_consistent_n240_n_in(void);
-casadi_int coupled_ring_outputs_consistent_n240_n_out(void);
-casadi_real coupled_ring_outputs_consistent_n240_default_in(casadi_int i);
-const char* coupled_ring_outputs_consistent_n240_name_in(casadi_int i);
-const char* coupled_ring_outputs_consistent_n240_name_out(casadi_int i);
-const casadi_int* coupled_ring_outputs_consistent_n240_sparsity_in(casadi_int i);
-const casadi_int* coupled_ring_outputs_consistent_n240_sparsity_out(casadi_int i);
-int coupled_ring_outputs_consistent_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int coupled_ring_outputs_consistent_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_ring_outputs_consistent_n240_SZ_ARG 2
-#define coupled_ring_outputs_consistent_n240_SZ_RES 1
-#define coupled_ring_outputs_consistent_n240_SZ_IW 0
-#define coupled_ring_outputs_consistent_n240_SZ_W 0
-int coupled_step_paper_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int coupled_step_paper_n240_checkout(void);
-void coupled_step_paper_n240_release(int mem);
-void coupled_step_paper_n240_incref(void);
-void coupled_step_paper_n240_decref(void);
-casadi_int coupled_step_paper_n240_n_in(void);
-casadi_int coupled_step_paper_n240_n_out(void);
-casadi_real coupled_step_paper_n240_default_in(casadi_int i);
-const char* coupled_step_paper_n240_name_in(casadi_int i);
-const char* coupled_step_paper_n240_name_out(casadi_int i);
-const casadi_int* coupled_step_paper_n240_sparsity_in(casadi_int i);
-const casadi_int* coupled_step_paper_n240_sparsity_out(casadi_int i);
-int coupled_step_paper_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int coupled_step_paper_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_step_paper_n240_SZ_ARG 4
-#define coupled_step_paper_n240_SZ_RES 3
-#define coupled_step_paper_n240_SZ_IW 0
-#define coupled_step_paper_n240_SZ_W 86961
-int coupled_residual_paper_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int coupled_residual_paper_n240_checkout(void);
-void coupled_residual_paper_n240_release(int mem);
-void coupled_residual_paper_n240_incref(void);
-void coupled_residual_paper_n240_decref(void);
-casadi_int coupled_residual_paper_n240_n_in(void);
-casadi_int coupled_residual_paper_n240_n_out(void);
-casadi_real coupled_residual_paper_n240_default_in(casadi_int i);
-const char* coupled_residual_paper_n240_name_in(casadi_int i);
-const char* coupled_residual_paper_n240_name_out(casadi_int i);
-const casadi_int* coupled_residual_paper_n240_sparsity_in(casadi_int i);
-const casadi_int* coupled_residual_paper_n240_sparsity_out(casadi_int i);
-int coupled_residual_paper_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int coupled_residual_paper_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_residual_paper_n240_SZ_ARG 2
-#define coupled_residual_paper_n240_SZ_RES 1
-#define coupled_residual_paper_n240_SZ_IW 0
-#define coupled_residual_paper_n240_SZ_W 0
-int coupled_ring_outputs_paper_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int coupled_ring_outputs_paper_n240_checkout(void);
-void coupled_ring_outputs_paper_n240_release(int mem);
-void coupled_ring_outputs_paper_n240_incref(void);
-void coupled_ring_outputs_paper_n240_decref(void);
-casadi_int coupled_ring_outputs_paper_n240_n_in(void);
-casadi_int coupled_ring_outputs_paper_n240_n_out(void);
-casadi_real coupled_ring_outputs_paper_n240_default_in(casadi_int i);
-const char* coupled_ring_outputs_paper_n240_name_in(casadi_int i);
-const char* coupled_ring_outputs_paper_n240_name_out(casadi_int i);
-const casadi_int* coupled_ring_outputs_paper_n240_sparsity_in(casadi_int i);
-const casadi_int* coupled_ring_outputs_paper_n240_sparsity_out(casadi_int i);
-int coupled_ring_outputs_paper_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int coupled_ring_outputs_paper_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_ring_outputs_paper_n240_SZ_ARG 2
-#define coupled_ring_outputs_paper_n240_SZ_RES 1
-#define coupled_ring_outputs_paper_n240_SZ_IW 0
-#define coupled_ring_outputs_paper_n240_SZ_W 0
+int coupled_step_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_step_consistent_n320_checkout(void);
+void coupled_step_consistent_n320_release(int mem);
+void coupled_step_consistent_n320_incref(void);
+void coupled_step_consistent_n320_decref(void);
+casadi_int coupled_step_consistent_n320_n_in(void);
+casadi_int coupled_step_consistent_n320_n_out(void);
+casadi_real coupled_step_consistent_n320_default_in(casadi_int i);
+const char* coupled_step_consistent_n320_name_in(casadi_int i);
+const char* coupled_step_consistent_n320_name_out(casadi_int i);
+const casadi_int* coupled_step_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_step_consistent_n320_sparsity_out(casadi_int i);
+int coupled_step_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_step_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_step_consistent_n320_SZ_ARG 4
+#define coupled_step_consistent_n320_SZ_RES 3
+#define coupled_step_consistent_n320_SZ_IW 0
+#define coupled_step_consistent_n320_SZ_W 34928
+int coupled_residual_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_residual_consistent_n320_checkout(void);
+void coupled_residual_consistent_n320_release(int mem);
+void coupled_residual_consistent_n320_incref(void);
+void coupled_residual_consistent_n320_decref(void);
+casadi_int coupled_residual_consistent_n320_n_in(void);
+casadi_int coupled_residual_consistent_n320_n_out(void);
+casadi_real coupled_residual_consistent_n320_default_in(casadi_int i);
+const char* coupled_residual_consistent_n320_name_in(casadi_int i);
+const char* coupled_residual_consistent_n320_name_out(casadi_int i);
+const casadi_int* coupled_residual_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_residual_consistent_n320_sparsity_out(casadi_int i);
+int coupled_residual_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_residual_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_residual_consistent_n320_SZ_ARG 2
+#define coupled_residual_consistent_n320_SZ_RES 1
+#define coupled_residual_consistent_n320_SZ_IW 0
+#define coupled_residual_consistent_n320_SZ_W 0
+int coupled_ring_outputs_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_ring_outputs_consistent_n320_checkout(void);
+void coupled_ring_outputs_consistent_n320_release(int mem);
+void coupled_ring_outputs_consistent_n320_incref(void);
+void coupled_ring_outputs_consistent_n320_decref(void);
+casadi_int coupled_ring_outputs_consistent_n320_n_in(void);
+casadi_int coupled_ring_outputs_consistent_n320_n_out(void);
+casadi_real coupled_ring_outputs_consistent_n320_default_in(casadi_int i);
+const char* coupled_ring_outputs_consistent_n320_name_in(casadi_int i);
+const char* coupled_ring_outputs_consistent_n320_name_out(casadi_int i);
+const casadi_int* coupled_ring_outputs_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_ring_outputs_consistent_n320_sparsity_out(casadi_int i);
+int coupled_ring_outputs_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_ring_outputs_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_ring_outputs_consistent_n320_SZ_ARG 2
+#define coupled_ring_outputs_consistent_n320_SZ_RES 1
+#define coupled_ring_outputs_consistent_n320_SZ_IW 0
+#define coupled_ring_outputs_consistent_n320_SZ_W 0
+int coupled_step_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_step_paper_n320_checkout(void);
+void coupled_step_paper_n320_release(int mem);
+void coupled_step_paper_n320_incref(void);
+void coupled_step_paper_n320_decref(void);
+casadi_int coupled_step_paper_n320_n_in(void);
+casadi_int coupled_step_paper_n320_n_out(void);
+casadi_real coupled_step_paper_n320_default_in(casadi_int i);
+const char* coupled_step_paper_n320_name_in(casadi_int i);
+const char* coupled_step_paper_n320_name_out(casadi_int i);
+const casadi_int* coupled_step_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_step_paper_n320_sparsity_out(casadi_int i);
+int coupled_step_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_step_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_step_paper_n320_SZ_ARG 4
+#define coupled_step_paper_n320_SZ_RES 3
+#define coupled_step_paper_n320_SZ_IW 0
+#define coupled_step_paper_n320_SZ_W 347284
+int coupled_residual_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_residual_paper_n320_checkout(void);
+void coupled_residual_paper_n320_release(int mem);
+void coupled_residual_paper_n320_incref(void);
+void coupled_residual_paper_n320_decref(void);
+casadi_int coupled_residual_paper_n320_n_in(void);
+casadi_int coupled_residual_paper_n320_n_out(void);
+casadi_real coupled_residual_paper_n320_default_in(casadi_int i);
+const char* coupled_residual_paper_n320_name_in(casadi_int i);
+const char* coupled_residual_paper_n320_name_out(casadi_int i);
+const casadi_int* coupled_residual_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_residual_paper_n320_sparsity_out(casadi_int i);
+int coupled_residual_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_residual_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_residual_paper_n320_SZ_ARG 2
+#define coupled_residual_paper_n320_SZ_RES 1
+#define coupled_residual_paper_n320_SZ_IW 0
+#define coupled_residual_paper_n320_SZ_W 0
+int coupled_ring_outputs_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_ring_outputs_paper_n320_checkout(void);
+void coupled_ring_outputs_paper_n320_release(int mem);
+void coupled_ring_outputs_paper_n320_incref(void);
+void coupled_ring_outputs_paper_n320_decref(void);
+casadi_int coupled_ring_outputs_paper_n320_n_in(void);
+casadi_int coupled_ring_outputs_paper_n320_n_out(void);
+casadi_real coupled_ring_outputs_paper_n320_default_in(casadi_int i);
+const char* coupled_ring_outputs_paper_n320_name_in(casadi_int i);
+const char* coupled_ring_outputs_paper_n320_name_out(casadi_int i);
+const casadi_int* coupled_ring_outputs_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_ring_outputs_paper_n320_sparsity_out(casadi_int i);
+int coupled_ring_outputs_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_ring_outputs_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_ring_outputs_paper_n320_SZ_ARG 2
+#define coupled_ring_outputs_paper_n320_SZ_RES 1
+#define coupled_ring_outputs_paper_n320_SZ_IW 0
+#define coupled_ring_outputs_paper_n320_SZ_W 0
 void tirecasadi_coupled_casadi_version(int* major, int* minor, int* patch);
 int tirecasadi_coupled_casadi_int_size(void);
 int tirecasadi_coupled_casadi_real_size(void);

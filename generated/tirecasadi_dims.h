@@ -1,7 +1,19 @@
 /* GENERATED FILE - DO NOT EDIT. Written by derive/generate.py (derive/casadi_c.py): sizes of the generated solvers for the hand-written driver tirecasadi/csrc/tirecasadi.c. */
 #ifndef TIRECASADI_DIMS_H
 #define TIRECASADI_DIMS_H
-#define TC_GEN_NODES 240
+#define TC_GEN_NODES 320
 #define TC_GEN_N_TIRE 27
 #define TC_GEN_N_CONTACT 9
+#define TC_GEN_STEP_CONSISTENT coupled_step_consistent_n320
+#define TC_GEN_STEP_CONSISTENT_WORK coupled_step_consistent_n320_work
+#define TC_GEN_STEP_PAPER coupled_step_paper_n320
+#define TC_GEN_STEP_PAPER_WORK coupled_step_paper_n320_work
+#define TC_GEN_RESIDUAL_CONSISTENT coupled_residual_consistent_n320
+#define TC_GEN_RESIDUAL_CONSISTENT_WORK coupled_residual_consistent_n320_work
+#define TC_GEN_RESIDUAL_PAPER coupled_residual_paper_n320
+#define TC_GEN_RESIDUAL_PAPER_WORK coupled_residual_paper_n320_work
+#define TC_GEN_RING_OUTPUTS_CONSISTENT coupled_ring_outputs_consistent_n320
+#define TC_GEN_RING_OUTPUTS_CONSISTENT_WORK coupled_ring_outputs_consistent_n320_work
+#define TC_GEN_RING_OUTPUTS_PAPER coupled_ring_outputs_paper_n320
+#define TC_GEN_RING_OUTPUTS_PAPER_WORK coupled_ring_outputs_paper_n320_work
 #endif

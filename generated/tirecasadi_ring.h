@@ -18,114 +18,114 @@ extern "C" {
 #define casadi_int long long int
 #endif
 
-int ring_solve_consistent_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int ring_solve_consistent_n240_checkout(void);
-void ring_solve_consistent_n240_release(int mem);
-void ring_solve_consistent_n240_incref(void);
-void ring_solve_consistent_n240_decref(void);
-casadi_int ring_solve_consistent_n240_n_in(void);
-casadi_int ring_solve_consistent_n240_n_out(void);
-casadi_real ring_solve_consistent_n240_default_in(casadi_int i);
-const char* ring_solve_consistent_n240_name_in(casadi_int i);
-const char* ring_solve_consistent_n240_name_out(casadi_int i);
-const casadi_int* ring_solve_consistent_n240_sparsity_in(casadi_int i);
-const casadi_int* ring_solve_consistent_n240_sparsity_out(casadi_int i);
-int ring_solve_consistent_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int ring_solve_consistent_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define ring_solve_consistent_n240_SZ_ARG 6
-#define ring_solve_consistent_n240_SZ_RES 6
-#define ring_solve_consistent_n240_SZ_IW 0
-#define ring_solve_consistent_n240_SZ_W 32267
-int ring_residual_consistent_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int ring_residual_consistent_n240_checkout(void);
-void ring_residual_consistent_n240_release(int mem);
-void ring_residual_consistent_n240_incref(void);
-void ring_residual_consistent_n240_decref(void);
-casadi_int ring_residual_consistent_n240_n_in(void);
-casadi_int ring_residual_consistent_n240_n_out(void);
-casadi_real ring_residual_consistent_n240_default_in(casadi_int i);
-const char* ring_residual_consistent_n240_name_in(casadi_int i);
-const char* ring_residual_consistent_n240_name_out(casadi_int i);
-const casadi_int* ring_residual_consistent_n240_sparsity_in(casadi_int i);
-const casadi_int* ring_residual_consistent_n240_sparsity_out(casadi_int i);
-int ring_residual_consistent_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int ring_residual_consistent_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define ring_residual_consistent_n240_SZ_ARG 2
-#define ring_residual_consistent_n240_SZ_RES 1
-#define ring_residual_consistent_n240_SZ_IW 0
-#define ring_residual_consistent_n240_SZ_W 0
-int ring_outputs_consistent_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int ring_outputs_consistent_n240_checkout(void);
-void ring_outputs_consistent_n240_release(int mem);
-void ring_outputs_consistent_n240_incref(void);
-void ring_outputs_consistent_n240_decref(void);
-casadi_int ring_outputs_consistent_n240_n_in(void);
-casadi_int ring_outputs_consistent_n240_n_out(void);
-casadi_real ring_outputs_consistent_n240_default_in(casadi_int i);
-const char* ring_outputs_consistent_n240_name_in(casadi_int i);
-const char* ring_outputs_consistent_n240_name_out(casadi_int i);
-const casadi_int* ring_outputs_consistent_n240_sparsity_in(casadi_int i);
-const casadi_int* ring_outputs_consistent_n240_sparsity_out(casadi_int i);
-int ring_outputs_consistent_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int ring_outputs_consistent_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define ring_outputs_consistent_n240_SZ_ARG 2
-#define ring_outputs_consistent_n240_SZ_RES 1
-#define ring_outputs_consistent_n240_SZ_IW 0
-#define ring_outputs_consistent_n240_SZ_W 0
-int ring_solve_paper_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int ring_solve_paper_n240_checkout(void);
-void ring_solve_paper_n240_release(int mem);
-void ring_solve_paper_n240_incref(void);
-void ring_solve_paper_n240_decref(void);
-casadi_int ring_solve_paper_n240_n_in(void);
-casadi_int ring_solve_paper_n240_n_out(void);
-casadi_real ring_solve_paper_n240_default_in(casadi_int i);
-const char* ring_solve_paper_n240_name_in(casadi_int i);
-const char* ring_solve_paper_n240_name_out(casadi_int i);
-const casadi_int* ring_solve_paper_n240_sparsity_in(casadi_int i);
-const casadi_int* ring_solve_paper_n240_sparsity_out(casadi_int i);
-int ring_solve_paper_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int ring_solve_paper_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define ring_solve_paper_n240_SZ_ARG 6
-#define ring_solve_paper_n240_SZ_RES 6
-#define ring_solve_paper_n240_SZ_IW 0
-#define ring_solve_paper_n240_SZ_W 90802
-int ring_residual_paper_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int ring_residual_paper_n240_checkout(void);
-void ring_residual_paper_n240_release(int mem);
-void ring_residual_paper_n240_incref(void);
-void ring_residual_paper_n240_decref(void);
-casadi_int ring_residual_paper_n240_n_in(void);
-casadi_int ring_residual_paper_n240_n_out(void);
-casadi_real ring_residual_paper_n240_default_in(casadi_int i);
-const char* ring_residual_paper_n240_name_in(casadi_int i);
-const char* ring_residual_paper_n240_name_out(casadi_int i);
-const casadi_int* ring_residual_paper_n240_sparsity_in(casadi_int i);
-const casadi_int* ring_residual_paper_n240_sparsity_out(casadi_int i);
-int ring_residual_paper_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int ring_residual_paper_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define ring_residual_paper_n240_SZ_ARG 2
-#define ring_residual_paper_n240_SZ_RES 1
-#define ring_residual_paper_n240_SZ_IW 0
-#define ring_residual_paper_n240_SZ_W 0
-int ring_outputs_paper_n240(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int ring_outputs_paper_n240_checkout(void);
-void ring_outputs_paper_n240_release(int mem);
-void ring_outputs_paper_n240_incref(void);
-void ring_outputs_paper_n240_decref(void);
-casadi_int ring_outputs_paper_n240_n_in(void);
-casadi_int ring_outputs_paper_n240_n_out(void);
-casadi_real ring_outputs_paper_n240_default_in(casadi_int i);
-const char* ring_outputs_paper_n240_name_in(casadi_int i);
-const char* ring_outputs_paper_n240_name_out(casadi_int i);
-const casadi_int* ring_outputs_paper_n240_sparsity_in(casadi_int i);
-const casadi_int* ring_outputs_paper_n240_sparsity_out(casadi_int i);
-int ring_outputs_paper_n240_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int ring_outputs_paper_n240_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define ring_outputs_paper_n240_SZ_ARG 2
-#define ring_outputs_paper_n240_SZ_RES 1
-#define ring_outputs_paper_n240_SZ_IW 0
-#define ring_outputs_paper_n240_SZ_W 0
+int ring_solve_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int ring_solve_consistent_n320_checkout(void);
+void ring_solve_consistent_n320_release(int mem);
+void ring_solve_consistent_n320_incref(void);
+void ring_solve_consistent_n320_decref(void);
+casadi_int ring_solve_consistent_n320_n_in(void);
+casadi_int ring_solve_consistent_n320_n_out(void);
+casadi_real ring_solve_consistent_n320_default_in(casadi_int i);
+const char* ring_solve_consistent_n320_name_in(casadi_int i);
+const char* ring_solve_consistent_n320_name_out(casadi_int i);
+const casadi_int* ring_solve_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* ring_solve_consistent_n320_sparsity_out(casadi_int i);
+int ring_solve_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int ring_solve_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define ring_solve_consistent_n320_SZ_ARG 6
+#define ring_solve_consistent_n320_SZ_RES 6
+#define ring_solve_consistent_n320_SZ_IW 0
+#define ring_solve_consistent_n320_SZ_W 42987
+int ring_residual_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int ring_residual_consistent_n320_checkout(void);
+void ring_residual_consistent_n320_release(int mem);
+void ring_residual_consistent_n320_incref(void);
+void ring_residual_consistent_n320_decref(void);
+casadi_int ring_residual_consistent_n320_n_in(void);
+casadi_int ring_residual_consistent_n320_n_out(void);
+casadi_real ring_residual_consistent_n320_default_in(casadi_int i);
+const char* ring_residual_consistent_n320_name_in(casadi_int i);
+const char* ring_residual_consistent_n320_name_out(casadi_int i);
+const casadi_int* ring_residual_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* ring_residual_consistent_n320_sparsity_out(casadi_int i);
+int ring_residual_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int ring_residual_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define ring_residual_consistent_n320_SZ_ARG 2
+#define ring_residual_consistent_n320_SZ_RES 1
+#define ring_residual_consistent_n320_SZ_IW 0
+#define ring_residual_consistent_n320_SZ_W 0
+int ring_outputs_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int ring_outputs_consistent_n320_checkout(void);
+void ring_outputs_consistent_n320_release(int mem);
+void ring_outputs_consistent_n320_incref(void);
+void ring_outputs_consistent_n320_decref(void);
+casadi_int ring_outputs_consistent_n320_n_in(void);
+casadi_int ring_outputs_consistent_n320_n_out(void);
+casadi_real ring_outputs_consistent_n320_default_in(casadi_int i);
+const char* ring_outputs_consistent_n320_name_in(casadi_int i);
+const char* ring_outputs_consistent_n320_name_out(casadi_int i);
+const casadi_int* ring_outputs_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* ring_outputs_consistent_n320_sparsity_out(casadi_int i);
+int ring_outputs_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int ring_outputs_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define ring_outputs_consistent_n320_SZ_ARG 2
+#define ring_outputs_consistent_n320_SZ_RES 1
+#define ring_outputs_consistent_n320_SZ_IW 0
+#define ring_outputs_consistent_n320_SZ_W 0
+int ring_solve_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int ring_solve_paper_n320_checkout(void);
+void ring_solve_paper_n320_release(int mem);
+void ring_solve_paper_n320_incref(void);
+void ring_solve_paper_n320_decref(void);
+casadi_int ring_solve_paper_n320_n_in(void);
+casadi_int ring_solve_paper_n320_n_out(void);
+casadi_real ring_solve_paper_n320_default_in(casadi_int i);
+const char* ring_solve_paper_n320_name_in(casadi_int i);
+const char* ring_solve_paper_n320_name_out(casadi_int i);
+const casadi_int* ring_solve_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* ring_solve_paper_n320_sparsity_out(casadi_int i);
+int ring_solve_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int ring_solve_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define ring_solve_paper_n320_SZ_ARG 6
+#define ring_solve_paper_n320_SZ_RES 6
+#define ring_solve_paper_n320_SZ_IW 0
+#define ring_solve_paper_n320_SZ_W 351778
+int ring_residual_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int ring_residual_paper_n320_checkout(void);
+void ring_residual_paper_n320_release(int mem);
+void ring_residual_paper_n320_incref(void);
+void ring_residual_paper_n320_decref(void);
+casadi_int ring_residual_paper_n320_n_in(void);
+casadi_int ring_residual_paper_n320_n_out(void);
+casadi_real ring_residual_paper_n320_default_in(casadi_int i);
+const char* ring_residual_paper_n320_name_in(casadi_int i);
+const char* ring_residual_paper_n320_name_out(casadi_int i);
+const casadi_int* ring_residual_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* ring_residual_paper_n320_sparsity_out(casadi_int i);
+int ring_residual_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int ring_residual_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define ring_residual_paper_n320_SZ_ARG 2
+#define ring_residual_paper_n320_SZ_RES 1
+#define ring_residual_paper_n320_SZ_IW 0
+#define ring_residual_paper_n320_SZ_W 0
+int ring_outputs_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int ring_outputs_paper_n320_checkout(void);
+void ring_outputs_paper_n320_release(int mem);
+void ring_outputs_paper_n320_incref(void);
+void ring_outputs_paper_n320_decref(void);
+casadi_int ring_outputs_paper_n320_n_in(void);
+casadi_int ring_outputs_paper_n320_n_out(void);
+casadi_real ring_outputs_paper_n320_default_in(casadi_int i);
+const char* ring_outputs_paper_n320_name_in(casadi_int i);
+const char* ring_outputs_paper_n320_name_out(casadi_int i);
+const casadi_int* ring_outputs_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* ring_outputs_paper_n320_sparsity_out(casadi_int i);
+int ring_outputs_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int ring_outputs_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define ring_outputs_paper_n320_SZ_ARG 2
+#define ring_outputs_paper_n320_SZ_RES 1
+#define ring_outputs_paper_n320_SZ_IW 0
+#define ring_outputs_paper_n320_SZ_W 0
 void tirecasadi_ring_casadi_version(int* major, int* minor, int* patch);
 int tirecasadi_ring_casadi_int_size(void);
 int tirecasadi_ring_casadi_real_size(void);

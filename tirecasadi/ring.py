@@ -24,7 +24,7 @@ import numpy as np
 from .errors import InputError, SolveError, SpeedError
 from .tire import PARAM_NAMES, Tire
 
-DEFAULT_NODES = 240          # chosen by tests/test_ring.py::test_resolution (< 0.5 % on doubling)
+DEFAULT_NODES = 320          # chosen by tests/test_ring.py::test_resolution (F: 0.28 % on doubling; 240 gave 0.49-0.51 %)
 THETA0_MAX = 0.5             # rad; c = a theta0 up to ~150 mm, beyond any passenger-tire patch
 CAMBER_MAX = math.radians(6.0)
 FORMULATIONS = ("consistent", "paper")

@@ -14,13 +14,12 @@
 typedef int (*cfun)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
 typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
-static const cfun STEP[2] = {coupled_step_consistent_n240, coupled_step_paper_n240};
-static const cwork STEP_W[2] = {coupled_step_consistent_n240_work, coupled_step_paper_n240_work};
-static const cfun RES[2] = {coupled_residual_consistent_n240, coupled_residual_paper_n240};
-static const cwork RES_W[2] = {coupled_residual_consistent_n240_work, coupled_residual_paper_n240_work};
-static const cfun OUT[2] = {coupled_ring_outputs_consistent_n240, coupled_ring_outputs_paper_n240};
-static const cwork OUT_W[2] = {coupled_ring_outputs_consistent_n240_work,
-                               coupled_ring_outputs_paper_n240_work};
+static const cfun STEP[2] = {TC_GEN_STEP_CONSISTENT, TC_GEN_STEP_PAPER};
+static const cwork STEP_W[2] = {TC_GEN_STEP_CONSISTENT_WORK, TC_GEN_STEP_PAPER_WORK};
+static const cfun RES[2] = {TC_GEN_RESIDUAL_CONSISTENT, TC_GEN_RESIDUAL_PAPER};
+static const cwork RES_W[2] = {TC_GEN_RESIDUAL_CONSISTENT_WORK, TC_GEN_RESIDUAL_PAPER_WORK};
+static const cfun OUT[2] = {TC_GEN_RING_OUTPUTS_CONSISTENT, TC_GEN_RING_OUTPUTS_PAPER};
+static const cwork OUT_W[2] = {TC_GEN_RING_OUTPUTS_CONSISTENT_WORK, TC_GEN_RING_OUTPUTS_PAPER_WORK};
 
 int tc_nodes(void) { return NODES; }
 int tc_n_tire_params(void) { return N_TIRE; }

@@ -1,0 +1,107 @@
+"""The paper's six conclusions (section 10) on the default (calibrated) tire.
+
+Where the model does not reproduce a claim, the test is a strict xfail with the
+reason (docs/model.md, "Conclusions"): it fails loudly if the model starts to
+reproduce it, and is never loosened to pass.
+"""
+import math
+
+import numpy as np
+import pytest
+
+import tirecasadi as tc
+
+TIRE = tc.load_tire()
+DEG = math.radians(1.0)
+XG, WG = np.polynomial.legendre.leggauss(24)
+
+
+def sol(W=4000.0, camber=0.0, kmh=0.0):
+    return tc.solve(TIRE, W, camber * DEG, kmh / 3.6)
+
+
+def centroid_y(s):
+    """int int y q dA / int int q dA of the model's q (Gauss-Legendre, exact for polynomial q)."""
+    b = s.patch.width
+    x = b / 2 * XG
+    yb = s.patch.ybar(x)
+    X = np.repeat(x[:, None], XG.size, 1)
+    Y = yb[:, None] * XG[None, :]
+    w = (b / 2 * WG)[:, None] * yb[:, None] * WG[None, :]
+    q = s.pressure(X, Y, clip=False)
+    return float(np.sum(w * Y * q) / np.sum(w * q))
+
+
+# 1. vertical spring effect: slightly up with speed, down with camber
+def test_1_vertical_stiffness_speed_and_camber():
+    d = {(al, V): sol(4000.0, al, V).deflection for al in (0, 1, 2) for V in (0, 60)}
+    for al in (0, 1, 2):
+        assert d[(al, 60)] < d[(al, 0)]                              # stiffer with speed
+        assert (d[(al, 0)] - d[(al, 60)]) / d[(al, 0)] < 0.05        # ... slightly
+    for V in (0, 60):
+        assert d[(0, V)] < d[(1, V)] < d[(2, V)]                     # softer with camber
+
+
+# 2. camber thrust: steeply with load, linearly with camber, slightly with speed
+def test_2_camber_thrust_load_and_speed():
+    q = [sol(W, 2).camber_thrust for W in (2000.0, 3000.0, 4000.0, 5000.0, 6000.0)]
+    assert all(b > a for a, b in zip(q, q[1:]))
+    assert q[-1] / q[1] > 2.0                                        # "steeply": faster than W
+    q0, q60 = sol(4000.0, 2, 0).camber_thrust, sol(4000.0, 2, 60).camber_thrust
+    assert q60 > q0 and (q60 - q0) / q0 < 0.05                       # slightly with speed
+    qa = [sol(4000.0, al).camber_thrust for al in (0.5, 1.0, 1.5, 2.0)]
+    assert all(b > a for a, b in zip(qa, qa[1:])) and sol(4000.0, 0).camber_thrust == 0.0
+
+
+@pytest.mark.xfail(strict=True, reason="eq (29) takes sin^4 of the front-side angle theta1, whose half "
+                   "length ybar1 = c + (b/2) tan(alpha)/theta0 grows with camber: Q_x grows faster than "
+                   "linearly (docs/model.md, Conclusions)")
+def test_2_camber_thrust_linear_in_camber():
+    q1, q2 = sol(4000.0, 1).camber_thrust, sol(4000.0, 2).camber_thrust
+    assert abs(q2 / q1 - 2.0) < 0.1
+
+
+# 3. deep concave along the crown centre, shallow convex along both sides
+def test_3_pressure_shape():
+    s = sol(4000.0, 0, 0)
+    yb = s.patch.c
+    centre = s.pressure(0.0, np.array([0.0, 0.7 * yb, -0.7 * yb]))
+    assert centre[0] < centre[1] and centre[0] < centre[2]          # concave: dip at y = 0
+    depth = 1 - centre[0] / max(centre[1:])
+    for x in (-0.9 * TIRE.b / 2, 0.9 * TIRE.b / 2):
+        side = s.pressure(x, np.array([0.0, 0.7 * yb, -0.7 * yb]))
+        assert side[0] > side[1] and side[0] > side[2]              # convex: bulge at y = 0
+        bulge = side[0] / min(side[1:]) - 1
+        assert bulge < depth                                        # shallow vs deep
+
+
+# 4. pressure rises more along the trailing edge (viscosity)
+def test_4_trailing_edge_rises_with_speed():
+    assert abs(centroid_y(sol(4000.0, 2, 0))) < 1e-9 * TIRE.b         # V = 0: symmetric in y
+    yc = [centroid_y(sol(4000.0, 2, V)) for V in (10, 30, 60)]
+    assert all(y < 0 for y in yc)                                    # towards the trailing edge -ybar
+    assert yc[0] > yc[1] > yc[2]                                     # more with speed
+
+
+# 5. N_y compressive along the front side at camber 1 deg (W = 4 kN, V = 0)
+def test_5_membrane_force_compressive_front_side():
+    s = sol(4000.0, 1, 0)
+    b2 = TIRE.b / 2
+    assert s.membrane_force_y(-0.999 * b2, 0.0) < 0                 # side 1 (front): compressive
+    assert s.membrane_force_y(0.999 * b2, 0.0) > 0                  # side 2: tension
+    assert sol(4000.0, 0, 0).membrane_force_y(-0.999 * b2, 0.0) > 0  # not without camber
+
+
+# 6. partial floating-up when the camber grows
+def test_6_floating_up_with_camber():
+    area = [sol(4000.0, al, 0).lifted.area for al in (0, 1, 2)]
+    assert area[0] == 0.0 and area[2] > 0 and area[0] <= area[1] < area[2]
+    assert sol(4000.0, 2, 60).lifted.area < area[2]                  # "without the velocity": less at speed
+
+
+@pytest.mark.xfail(strict=True, reason="the model lifts the corners of the short side 2 (x > 0), not the "
+                   "crown centre towards the front side as the paper reports (docs/model.md, Conclusions)")
+def test_6_floating_up_location_crown_front():
+    lf = sol(4000.0, 2, 0).lifted
+    xc = float(np.sum(lf.x * lf.mask) / lf.mask.sum())
+    assert xc < 0 and abs(xc) < TIRE.b / 4

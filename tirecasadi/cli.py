@@ -1,0 +1,310 @@
+"""The `tirecasadi` command line: solve, sweep, figures, tire show.
+
+Quantities with units are parsed by pint at this edge only ("4 kN", "2 deg",
+"60 km/h"); a bare number is SI.  Every error is one line on stderr and a
+non-zero exit (2: bad input, 3: unconverged solve, 4: I/O), never a traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import itertools
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+EXIT_INPUT, EXIT_SOLVE, EXIT_IO = 2, 3, 4
+
+
+class CLIError(Exception):
+    def __init__(self, message: str, code: int = EXIT_INPUT):
+        super().__init__(message)
+        self.code = code
+
+
+# ------------------------------------------------------------------ units
+_UREG = None
+DIMS = {"load": ("[force]", "N"), "camber": ("", "rad"), "speed": ("[length] / [time]", "m/s")}
+
+
+def _ureg():
+    global _UREG
+    if _UREG is None:
+        import pint
+        _UREG = pint.UnitRegistry()
+    return _UREG
+
+
+def quantity(text: str, what: str) -> float:
+    """Parse "4 kN" / "2 deg" / "60 km/h" (or a bare SI number) into SI."""
+    text = str(text).strip()
+    try:
+        return float(text)
+    except ValueError:
+        pass
+    import pint
+    ureg = _ureg()
+    try:
+        q = ureg.Quantity(text)
+    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, ValueError, TypeError,
+            AttributeError, SyntaxError) as e:
+        raise CLIError(f"--{what}: cannot read {text!r} as a quantity ({e})") from None
+    dim, si = DIMS[what]
+    if not hasattr(q, "to"):
+        return float(q)
+    try:
+        return float(q.to(si).magnitude)
+    except pint.errors.DimensionalityError:
+        raise CLIError(f"--{what}: {text!r} is not a {'angle' if what == 'camber' else dim.strip('[]')} "
+                       f"(expected units like {si})") from None
+
+
+def value_range(text: str, what: str) -> list[float]:
+    """"start:stop:step" (inclusive of stop) or a single value, each part with units."""
+    parts = str(text).split(":")
+    if len(parts) == 1:
+        return [quantity(parts[0], what)]
+    if len(parts) != 3:
+        raise CLIError(f"--{what}: a range is start:stop:step, got {text!r}")
+    a, b, s = (quantity(p, what) for p in parts)
+    if not s > 0:
+        raise CLIError(f"--{what}: step must be > 0 in {text!r}")
+    if b < a:
+        raise CLIError(f"--{what}: stop < start in {text!r}")
+    n = int(math.floor((b - a) / s + 1e-9)) + 1
+    return [a + k * s for k in range(n)]
+
+
+# ------------------------------------------------------------------ commands
+def _tire(path):
+    import tirecasadi as tc
+    return tc.load_tire(path)
+
+
+def pressure_grid(sol, nx: int = 41, ns: int = 41):
+    """Pressure on a grid over the patch: x uniform across, y = ybar(x) s, s uniform."""
+    xs = np.linspace(-sol.patch.width / 2, sol.patch.width / 2, nx)
+    ss = np.linspace(-1, 1, ns)
+    X, S = np.meshgrid(xs, ss, indexing="ij")
+    Y = sol.patch.ybar(X) * S
+    return X, Y, sol.pressure(X, Y), sol.pressure(X, Y, clip=False) < 0
+
+
+def scalars(sol) -> dict:
+    return {
+        "load_N": sol.load, "camber_rad": sol.camber, "speed_m_s": sol.speed,
+        "formulation": sol.formulation, "backend": sol.backend,
+        "converged": sol.converged, "residual_norm": sol.residual_norm, "iterations": sol.iterations,
+        "theta0_rad": sol.theta0, "omega1_m": sol.omega1, "omega2_rad": sol.omega2,
+        "a0..a5_SI": [float(v) for v in sol.coefficients],
+        "deflection_m": sol.deflection, "camber_thrust_N": sol.camber_thrust,
+        "ybar1_m": sol.patch.ybar1, "ybar2_m": sol.patch.ybar2, "width_m": sol.patch.width,
+        "beta_rad": sol.patch.beta, "patch_area_m2": sol.patch.area,
+        "peak_pressure_Pa": sol.peak_pressure, "lifted_area_m2": sol.lifted.area,
+        "ring_zeta_m": sol.ring.zeta, "ring_shear_N": sol.ring.shear, "ring_torque_Nm": sol.ring.torque,
+    }
+
+
+SUMMARY = [("theta0", "theta0_rad", "rad", 1.0, ".5f"), ("deflection delta", "deflection_m", "mm", 1e3, ".3f"),
+           ("half length ybar1 (side 1)", "ybar1_m", "mm", 1e3, ".2f"),
+           ("half length ybar2 (side 2)", "ybar2_m", "mm", 1e3, ".2f"),
+           ("taper beta", "beta_rad", "deg", 180 / math.pi, ".3f"),
+           ("omega1", "omega1_m", "mm", 1e3, ".4f"), ("omega2", "omega2_rad", "mrad", 1e3, ".3f"),
+           ("camber thrust Q_x", "camber_thrust_N", "N", 1.0, ".3f"),
+           ("peak pressure", "peak_pressure_Pa", "kPa", 1e-3, ".1f"),
+           ("lifted area", "lifted_area_m2", "cm^2", 1e4, ".2f"),
+           ("Newton iterations", "iterations", "", 1, "d"), ("residual norm", "residual_norm", "", 1.0, ".2e")]
+
+
+def cmd_solve(args) -> int:
+    import tirecasadi as tc
+    tire = _tire(args.tire)
+    load, camber, speed = (quantity(getattr(args, k), k) for k in ("load", "camber", "speed"))
+    sol = tc.solve(tire, load, camber, speed, formulation=args.formulation, backend=args.backend)
+    sc = scalars(sol)
+    print(f"tirecasadi solve: {tire.name}, W = {load:.6g} N, camber = {math.degrees(camber):.4g} deg, "
+          f"V = {speed * 3.6:.4g} km/h ({args.formulation}, {args.backend})")
+    for label, key, unit, f, fmt in SUMMARY:
+        val = sc[key] * f if fmt != "d" else int(sc[key])
+        print(f"  {label:<28} {val:{fmt}} {unit}")
+    X, Y, Q, L = pressure_grid(sol)
+    try:
+        if args.json:
+            doc = dict(sc, pressure_grid={"x_m": X.tolist(), "y_m": Y.tolist(), "pressure_Pa": Q.tolist(),
+                                          "lifted": L.tolist()})
+            Path(args.json).write_text(json.dumps(doc, indent=1))
+        if args.csv:
+            with open(args.csv, "w", newline="") as fh:
+                for k, v in sc.items():
+                    fh.write(f"# {k} = {v}\n")
+                w = csv.writer(fh)
+                w.writerow(["x_m", "y_m", "pressure_Pa", "lifted"])
+                for row in zip(X.ravel(), Y.ravel(), Q.ravel(), L.ravel()):
+                    w.writerow([f"{row[0]:.6e}", f"{row[1]:.6e}", f"{row[2]:.6e}", int(row[3])])
+    except OSError as e:
+        raise CLIError(f"cannot write output: {e}", EXIT_IO) from None
+    return 0
+
+
+SWEEP_FIELDS = ["load_N", "camber_rad", "speed_m_s", "converged", "theta0_rad", "omega1_m", "omega2_rad",
+                "deflection_m", "camber_thrust_N", "ybar1_m", "ybar2_m", "peak_pressure_Pa",
+                "lifted_area_m2", "iterations", "residual_norm", "error"]
+
+
+def _progress(k, n, stream=sys.stderr):
+    width = 30
+    done = int(width * k / n)
+    stream.write(f"\r[{'#' * done}{'.' * (width - done)}] {k}/{n}")
+    if k == n:
+        stream.write("\n")
+    stream.flush()
+
+
+def cmd_sweep(args) -> int:
+    import tirecasadi as tc
+    tire = _tire(args.tire)
+    loads = value_range(args.load, "load")
+    cambers = value_range(args.camber, "camber")
+    speeds = value_range(args.speed, "speed")
+    points = list(itertools.product(cambers, speeds, loads))
+    n_ok = 0
+    try:
+        fh = open(args.out, "w", newline="")
+    except OSError as e:
+        raise CLIError(f"--out: cannot write {args.out!r}: {e}", EXIT_IO) from None
+    with fh:
+        w = csv.DictWriter(fh, fieldnames=SWEEP_FIELDS)
+        w.writeheader()
+        z_prev, key_prev = None, None
+        for k, (al, V, W) in enumerate(points):
+            row = {"load_N": W, "camber_rad": al, "speed_m_s": V}
+            z0 = z_prev if key_prev == (al, V) else None   # warm start along the load sweep
+            try:
+                sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z0)
+                sc = scalars(sol)
+                row.update({f: sc[f] for f in SWEEP_FIELDS if f in sc})
+                row["error"] = ""
+                n_ok += 1
+                z_prev, key_prev = (sol.z if sol.z.size else None), (al, V)
+            except (tc.InputError, tc.SolveError) as e:
+                row.update({"converged": False, "error": str(e)})
+                z_prev, key_prev = None, None
+            w.writerow(row)
+            if not args.quiet:
+                _progress(k + 1, len(points))
+    print(f"tirecasadi sweep: {n_ok}/{len(points)} points converged, written to {args.out}")
+    return 0
+
+
+def cmd_figures(args) -> int:
+    from . import figures
+    try:
+        paths = figures.write_all(Path(args.out), _tire(args.tire))
+    except OSError as e:
+        raise CLIError(f"--out: cannot write figures to {args.out!r}: {e}", EXIT_IO) from None
+    for p in paths:
+        print(p)
+    return 0
+
+
+def cmd_tire_show(args) -> int:
+    from .tire import SPEC
+    tire = _tire(args.file)
+    print(f"tire: {tire.name}" + (f" ({args.file})" if args.file else " (default, tirecasadi/data/175SR14.toml)"))
+    section = None
+    for key, (sec, unit, _, _, meaning) in SPEC.items():
+        if sec != section:
+            print(f"[{sec}]")
+            section = sec
+        print(f"  {key:<8} = {getattr(tire, key):<12.6g} {unit:<8} {meaning}")
+        note = tire.notes.get(key)
+        if note:
+            print(f"  {'':<8}   source: {note}")
+    print(f"derived: N_x = {tire.N_x:.6g} N/m, N_y = {tire.N_y:.6g} N/m (eqs 36, 37)")
+    return 0
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (no usage block): the CLI's error promise."""
+
+    def error(self, message):
+        raise CLIError(f"{self.prog}: {message} (see {self.prog} --help)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = _Parser(prog="tirecasadi", description="Contact pressure of a rolling radial "
+                                 "tire with camber (quantities with units, e.g. '4 kN', '2 deg', '60 km/h'; "
+                                 "a bare number is SI).")
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    def common(p):
+        p.add_argument("--tire", default=None, help="tire TOML file (default: 175SR14)")
+        p.add_argument("--formulation", default="consistent", choices=["consistent", "paper"])
+        p.add_argument("--backend", default="compiled", choices=["compiled", "casadi", "reference"])
+
+    p = sub.add_parser("solve", help="solve one operating point")
+    p.add_argument("--load", required=True)
+    p.add_argument("--camber", default="0")
+    p.add_argument("--speed", default="0")
+    p.add_argument("--json", default=None, help="write scalars and the pressure grid as JSON")
+    p.add_argument("--csv", default=None, help="write the pressure grid (scalars as # comments) as CSV")
+    common(p)
+    p.set_defaults(func=cmd_solve)
+
+    p = sub.add_parser("sweep", help="solve every combination of ranges start:stop:step")
+    p.add_argument("--load", required=True)
+    p.add_argument("--camber", default="0")
+    p.add_argument("--speed", default="0")
+    p.add_argument("--out", required=True)
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    common(p)
+    p.set_defaults(func=cmd_sweep)
+
+    p = sub.add_parser("figures", help="write the paper's figures as PNG")
+    p.add_argument("--out", required=True)
+    p.add_argument("--tire", default=None)
+    p.set_defaults(func=cmd_figures)
+
+    p = sub.add_parser("tire", help="tire parameters")
+    tsub = p.add_subparsers(dest="tire_command", required=True)
+    q = tsub.add_parser("show", help="show the parameters with units and sources")
+    q.add_argument("file", nargs="?", default=None)
+    q.set_defaults(func=cmd_tire_show)
+    return ap
+
+
+def main(argv=None) -> int:
+    ap = build_parser()
+    try:
+        args = ap.parse_args(argv)
+    except CLIError as e:
+        print(f"tirecasadi: error: {e}", file=sys.stderr)
+        return e.code
+    import tirecasadi as tc
+    try:
+        return args.func(args)
+    except CLIError as e:
+        print(f"tirecasadi: error: {e}", file=sys.stderr)
+        return e.code
+    except tc.SolveError as e:
+        print(f"tirecasadi: error: {e}", file=sys.stderr)
+        return EXIT_SOLVE
+    except ValueError as e:   # InputError, SpeedError, TireFileError and friends name the argument
+        print(f"tirecasadi: error: {e}", file=sys.stderr)
+        return EXIT_INPUT
+    except OSError as e:
+        print(f"tirecasadi: error: {e}", file=sys.stderr)
+        return EXIT_IO
+    except KeyboardInterrupt:
+        print("tirecasadi: interrupted", file=sys.stderr)
+        return 130
+    except Exception as e:  # noqa: BLE001 - the CLI promises one line, never a traceback
+        print(f"tirecasadi: internal error: {type(e).__name__}: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
