@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 LIB := tirecasadi/_lib/libtirecasadi.so
 GEN_C := generated/tirecasadi_ring.c generated/tirecasadi_coupled.c generated/tirecasadi_dims.h tirecasadi/csrc/tirecasadi.c tirecasadi/csrc/tirecasadi.h
 
-.PHONY: setup test demo regenerate figures calibrate clean
+.PHONY: setup test demo regenerate figures calibrate bench embed-example clean
 
 setup: $(VENV)/.installed $(LIB)
 
@@ -28,6 +28,17 @@ demo: setup
 
 figures: setup
 	$(VENV)/bin/tirecasadi figures --out docs/figures
+
+# A C program using only tirecasadi.h and the generated C (linked as the library that
+# make setup compiled from them): no Python, no CasADi runtime.
+embed-example: setup
+	mkdir -p build
+	cc -O2 -Igenerated -Itirecasadi/csrc examples/embed_c/main.c -Ltirecasadi/_lib -ltirecasadi \
+	  -Wl,-rpath,$(CURDIR)/tirecasadi/_lib -lm -o build/embed_example
+	./build/embed_example
+
+bench: setup
+	$(PY) bench/run.py
 
 calibrate: setup
 	$(PY) -m tirecasadi.calibration

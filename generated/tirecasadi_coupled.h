@@ -72,6 +72,60 @@ int coupled_ring_outputs_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_i
 #define coupled_ring_outputs_consistent_n320_SZ_RES 1
 #define coupled_ring_outputs_consistent_n320_SZ_IW 0
 #define coupled_ring_outputs_consistent_n320_SZ_W 0
+int coupled_report_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_report_consistent_n320_checkout(void);
+void coupled_report_consistent_n320_release(int mem);
+void coupled_report_consistent_n320_incref(void);
+void coupled_report_consistent_n320_decref(void);
+casadi_int coupled_report_consistent_n320_n_in(void);
+casadi_int coupled_report_consistent_n320_n_out(void);
+casadi_real coupled_report_consistent_n320_default_in(casadi_int i);
+const char* coupled_report_consistent_n320_name_in(casadi_int i);
+const char* coupled_report_consistent_n320_name_out(casadi_int i);
+const casadi_int* coupled_report_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_report_consistent_n320_sparsity_out(casadi_int i);
+int coupled_report_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_report_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_report_consistent_n320_SZ_ARG 2
+#define coupled_report_consistent_n320_SZ_RES 1
+#define coupled_report_consistent_n320_SZ_IW 0
+#define coupled_report_consistent_n320_SZ_W 0
+int coupled_pressure_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_pressure_consistent_n320_checkout(void);
+void coupled_pressure_consistent_n320_release(int mem);
+void coupled_pressure_consistent_n320_incref(void);
+void coupled_pressure_consistent_n320_decref(void);
+casadi_int coupled_pressure_consistent_n320_n_in(void);
+casadi_int coupled_pressure_consistent_n320_n_out(void);
+casadi_real coupled_pressure_consistent_n320_default_in(casadi_int i);
+const char* coupled_pressure_consistent_n320_name_in(casadi_int i);
+const char* coupled_pressure_consistent_n320_name_out(casadi_int i);
+const casadi_int* coupled_pressure_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_pressure_consistent_n320_sparsity_out(casadi_int i);
+int coupled_pressure_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_pressure_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_pressure_consistent_n320_SZ_ARG 4
+#define coupled_pressure_consistent_n320_SZ_RES 2
+#define coupled_pressure_consistent_n320_SZ_IW 0
+#define coupled_pressure_consistent_n320_SZ_W 0
+int coupled_jacobian_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_jacobian_consistent_n320_checkout(void);
+void coupled_jacobian_consistent_n320_release(int mem);
+void coupled_jacobian_consistent_n320_incref(void);
+void coupled_jacobian_consistent_n320_decref(void);
+casadi_int coupled_jacobian_consistent_n320_n_in(void);
+casadi_int coupled_jacobian_consistent_n320_n_out(void);
+casadi_real coupled_jacobian_consistent_n320_default_in(casadi_int i);
+const char* coupled_jacobian_consistent_n320_name_in(casadi_int i);
+const char* coupled_jacobian_consistent_n320_name_out(casadi_int i);
+const casadi_int* coupled_jacobian_consistent_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_jacobian_consistent_n320_sparsity_out(casadi_int i);
+int coupled_jacobian_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_jacobian_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_jacobian_consistent_n320_SZ_ARG 2
+#define coupled_jacobian_consistent_n320_SZ_RES 1
+#define coupled_jacobian_consistent_n320_SZ_IW 0
+#define coupled_jacobian_consistent_n320_SZ_W 0
 int coupled_step_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int coupled_step_paper_n320_checkout(void);
 void coupled_step_paper_n320_release(int mem);
@@ -126,6 +180,60 @@ int coupled_ring_outputs_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* s
 #define coupled_ring_outputs_paper_n320_SZ_RES 1
 #define coupled_ring_outputs_paper_n320_SZ_IW 0
 #define coupled_ring_outputs_paper_n320_SZ_W 0
+int coupled_report_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_report_paper_n320_checkout(void);
+void coupled_report_paper_n320_release(int mem);
+void coupled_report_paper_n320_incref(void);
+void coupled_report_paper_n320_decref(void);
+casadi_int coupled_report_paper_n320_n_in(void);
+casadi_int coupled_report_paper_n320_n_out(void);
+casadi_real coupled_report_paper_n320_default_in(casadi_int i);
+const char* coupled_report_paper_n320_name_in(casadi_int i);
+const char* coupled_report_paper_n320_name_out(casadi_int i);
+const casadi_int* coupled_report_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_report_paper_n320_sparsity_out(casadi_int i);
+int coupled_report_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_report_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_report_paper_n320_SZ_ARG 2
+#define coupled_report_paper_n320_SZ_RES 1
+#define coupled_report_paper_n320_SZ_IW 0
+#define coupled_report_paper_n320_SZ_W 0
+int coupled_pressure_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_pressure_paper_n320_checkout(void);
+void coupled_pressure_paper_n320_release(int mem);
+void coupled_pressure_paper_n320_incref(void);
+void coupled_pressure_paper_n320_decref(void);
+casadi_int coupled_pressure_paper_n320_n_in(void);
+casadi_int coupled_pressure_paper_n320_n_out(void);
+casadi_real coupled_pressure_paper_n320_default_in(casadi_int i);
+const char* coupled_pressure_paper_n320_name_in(casadi_int i);
+const char* coupled_pressure_paper_n320_name_out(casadi_int i);
+const casadi_int* coupled_pressure_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_pressure_paper_n320_sparsity_out(casadi_int i);
+int coupled_pressure_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_pressure_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_pressure_paper_n320_SZ_ARG 4
+#define coupled_pressure_paper_n320_SZ_RES 2
+#define coupled_pressure_paper_n320_SZ_IW 0
+#define coupled_pressure_paper_n320_SZ_W 0
+int coupled_jacobian_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int coupled_jacobian_paper_n320_checkout(void);
+void coupled_jacobian_paper_n320_release(int mem);
+void coupled_jacobian_paper_n320_incref(void);
+void coupled_jacobian_paper_n320_decref(void);
+casadi_int coupled_jacobian_paper_n320_n_in(void);
+casadi_int coupled_jacobian_paper_n320_n_out(void);
+casadi_real coupled_jacobian_paper_n320_default_in(casadi_int i);
+const char* coupled_jacobian_paper_n320_name_in(casadi_int i);
+const char* coupled_jacobian_paper_n320_name_out(casadi_int i);
+const casadi_int* coupled_jacobian_paper_n320_sparsity_in(casadi_int i);
+const casadi_int* coupled_jacobian_paper_n320_sparsity_out(casadi_int i);
+int coupled_jacobian_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int coupled_jacobian_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define coupled_jacobian_paper_n320_SZ_ARG 2
+#define coupled_jacobian_paper_n320_SZ_RES 1
+#define coupled_jacobian_paper_n320_SZ_IW 0
+#define coupled_jacobian_paper_n320_SZ_W 0
 void tirecasadi_coupled_casadi_version(int* major, int* minor, int* patch);
 int tirecasadi_coupled_casadi_int_size(void);
 int tirecasadi_coupled_casadi_real_size(void);

@@ -5,10 +5,10 @@ Model: Hiraoka-type spring-bedded belt ring with a trapezoidal contact belt
 """
 from .errors import InputError, SolveError, SpeedError, TireFileError
 from .ring import RingSolution, critical_speed, solve_ring
-from .solve import Lifted, Patch, Solution, min_load_both_shoulders, solve
+from .solve import Batch, Lifted, Patch, Solution, min_load_both_shoulders, solve, solve_many
 from .tire import Tire, load_tire
 
 __all__ = ["InputError", "SolveError", "SpeedError", "TireFileError", "RingSolution",
            "critical_speed", "solve_ring", "Tire", "load_tire", "solve", "Solution", "Patch",
-           "Lifted", "min_load_both_shoulders"]
+           "Lifted", "min_load_both_shoulders", "solve_many", "Batch"]
 __version__ = "0.1.0"

@@ -39,7 +39,8 @@ def sources() -> list[Path]:
 
 def _digest() -> str:
     h = hashlib.sha256()
-    for path in sources() + [DRIVER_C.with_suffix(".h"), generated_dir() / "tirecasadi_dims.h"]:
+    for path in sources() + [DRIVER_C.with_suffix(".h"), generated_dir() / "tirecasadi_dims.h",
+                             generated_dir() / "tirecasadi_default_tire.h"]:
         h.update(path.read_bytes())
     return h.hexdigest()
 
@@ -70,7 +71,7 @@ def build(dest: Path | None = None, cc: str | None = None, verbose: bool = False
             if proc.wait() != 0:
                 raise RuntimeError(f"compilation failed: {' '.join(cmd)}")
         out = Path(tmp) / dest.name
-        subprocess.run([cc, "-shared", *map(str, objs), "-o", str(out), "-lm"], check=True)
+        subprocess.run([cc, "-shared", *map(str, objs), "-o", str(out), "-lm", "-lpthread"], check=True)
         os.replace(out, dest)
     dest.with_suffix(".sha256").write_text(_digest() + "\n")
     return dest
@@ -106,6 +107,11 @@ def clib() -> ctypes.CDLL:
     lib.tc_solve.argtypes = [ctypes.c_int, _D, _D, ctypes.c_double, ctypes.c_int, _D,
                              ctypes.POINTER(ctypes.c_int), _D, _D]
     lib.tc_residual.argtypes = [ctypes.c_int, _D, _D, _D, _D]
+    lib.tc_pressure.argtypes = [ctypes.c_int, _D, _D, ctypes.c_int, _D, _D, ctypes.c_int, _D, _D]
+    lib.tc_report.argtypes = [ctypes.c_int, _D, _D, _D, _D]
+    _I = ctypes.POINTER(ctypes.c_int)
+    lib.tc_solve_many.argtypes = [ctypes.c_int, ctypes.c_int, _D, ctypes.c_double, ctypes.c_int,
+                                  ctypes.c_int, ctypes.c_int, _D, _D, _D, _I, _I, _D]
     return lib
 
 
@@ -129,6 +135,45 @@ def coupled_solve(formulation: str, params, z0, tol: float, max_iter: int):
     status = lib.tc_solve(FORMULATION_CODE[formulation], ptr(p), ptr(z), tol, max_iter,
                           ctypes.byref(rn), ctypes.byref(it), ptr(out), ptr(work))
     return status, z, rn.value, it.value, out
+
+
+def _ptr(a):
+    return a.ctypes.data_as(_D)
+
+
+def solve_many(formulation: str, params, tol: float, max_iter: int, block: int, threads: int):
+    """tc_solve_many over the rows of params: (status, z, report, residual_norm, iterations, status[])."""
+    lib = clib()
+    P = np.ascontiguousarray(params, dtype=float)
+    n = P.shape[0]
+    if P.ndim != 2 or P.shape[1] != lib.tc_n_params():
+        raise ValueError(f"params must be n x {lib.tc_n_params()}")
+    z = np.zeros((n, lib.tc_n_unknowns()))
+    rep = np.zeros((n, lib.tc_n_report()))
+    rn = np.zeros(n)
+    it = np.zeros(n, dtype=np.intc)
+    st = np.zeros(n, dtype=np.intc)
+    work = np.empty(max(1, threads) * lib.tc_work_size())
+    ip = lambda a: a.ctypes.data_as(ctypes.POINTER(ctypes.c_int))  # noqa: E731
+    status = lib.tc_solve_many(FORMULATION_CODE[formulation], n, _ptr(P), tol, max_iter, block, threads,
+                               _ptr(z), _ptr(rep), _ptr(rn), ip(it), ip(st), _ptr(work))
+    return status, z, rep, rn, it, st
+
+
+def pressure(formulation: str, params, z, x, y, clip: bool):
+    """tc_pressure at the points (x, y) (flattened arrays)."""
+    lib = clib()
+    p = np.ascontiguousarray(params, dtype=float)
+    zz = np.ascontiguousarray(z, dtype=float)
+    xs = np.ascontiguousarray(x, dtype=float).ravel()
+    ys = np.ascontiguousarray(y, dtype=float).ravel()
+    q = np.zeros(xs.size)
+    work = np.empty(lib.tc_work_size())
+    st = lib.tc_pressure(FORMULATION_CODE[formulation], _ptr(p), _ptr(zz), xs.size, _ptr(xs), _ptr(ys),
+                         int(clip), _ptr(q), _ptr(work))
+    if st != 0:
+        raise ValueError("tc_pressure rejected its input")
+    return q
 
 
 def main(argv=None) -> int:

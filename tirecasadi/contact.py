@@ -104,6 +104,35 @@ def contact_rows(zc, ring_out, prm, formulation, cx=None, rx=None):
             e56 / W, e57 / W, e60 / (W * b)]
 
 
+REPORT_NAMES = ("theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection",
+                "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment")
+
+
+def report_rows(zc, ring_out, prm, cx=None):
+    """Outputs of a solution: theta0, omega1, omega2, a0..a5 (SI), delta (28), Q_x (35),
+    ybar1, ybar2, beta, and the ring's zeta, F, T, M."""
+    cx = cx or _cx()
+    a, b, al = prm["a"], prm["b"], prm["camber"]
+    coeffs, omega1, omega2, theta0 = unscale(zc, a, b)
+    beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
+    y_front = ca.fmax(y1, y2)
+    (A,) = cx.relative_movement(a, y_front, al)
+    (Qx,) = cx.camber_thrust(b, c, tanb, prm["G"] * A / prm["H"])
+    (delta,) = cx.deflection(a, y_front, ring_out[0], al)
+    return [theta0, omega1, omega2, *coeffs, delta, Qx, y1, y2, beta, *[ring_out[i] for i in range(4)]]
+
+
+def pressure_expr(zc, prm, x, y, cx=None):
+    """Eq (48): the model's q(x, y) (unclipped; the caller zeroes it outside the patch)."""
+    cx = cx or _cx()
+    a, b = prm["a"], prm["b"]
+    coeffs, omega1, omega2, theta0 = unscale(zc, a, b)
+    _, c, _, _, tanb = cx.patch_geometry(a, b, theta0, prm["camber"])
+    w, wy = cx.wbar_value(*coeffs, c, tanb, x, y)
+    inside = ca.logic_and(ca.fabs(x) <= b / 2, ca.fabs(y) <= c - tanb * x)
+    return prm["K_m"] * (omega1 + omega2 * x - w) + prm["C_m"] * prm["speed"] * wy, inside
+
+
 def assemble(n: int, formulation: str = "consistent"):
     """Coupled residual R(z, P) as SX; P = tire vector + (load, camber, speed)."""
     if formulation not in ring.FORMULATIONS:
@@ -122,13 +151,20 @@ def assemble(n: int, formulation: str = "consistent"):
     ro = ring_out(xr, pr)
     rows = contact_rows(zc, ro, prm, formulation)
     R = ca.vertcat(RING_ROW_WEIGHT * rr, *rows)
-    return z, P, R, ro
+    return z, P, R, ro, prm
 
 
 def functions(n: int, formulation: str = "consistent") -> dict:
     """casadi.Functions of the coupled problem: residual, Newton step, ring outputs."""
-    z, P, R, ro = assemble(n, formulation)
+    z, P, R, ro, prm = assemble(n, formulation)
     tag = f"{formulation}_n{n}"
+    nr = ring.n_unknowns(n)
+    report = ca.Function(f"coupled_report_{tag}", [z, P], [ca.vertcat(*report_rows(z[nr:], ro, prm))],
+                         ["z", "p"], ["report"])
+    xs, ys = ca.SX.sym("x"), ca.SX.sym("y")
+    q, inside = pressure_expr(z[nr:], prm, xs, ys)
+    pressure = ca.Function(f"coupled_pressure_{tag}", [z, P, xs, ys], [q, inside],
+                           ["z", "p", "x", "y"], ["q", "inside"])
     residual = ca.Function(f"coupled_residual_{tag}", [z, P], [R], ["z", "p"], ["r"])
     jac = ca.Function(f"coupled_jacobian_{tag}", [z, P], [ca.jacobian(R, z)], ["z", "p"], ["J"])
     outputs = ca.Function(f"coupled_ring_outputs_{tag}", [z, P], [ro], ["z", "p"], ["zeta_F_T_M"])
@@ -138,7 +174,8 @@ def functions(n: int, formulation: str = "consistent") -> dict:
     dz = ca.solve(jac(zm, pm), Rm, "qr")
     step = ca.Function(f"coupled_step_{tag}", [zm, pm], [zm - dz, ca.norm_inf(Rm)],
                        ["z", "p"], ["z_next", "residual_norm"])
-    return {"residual": residual, "jacobian": jac, "outputs": outputs, "step": step}
+    return {"residual": residual, "jacobian": jac, "outputs": outputs, "step": step,
+            "report": report, "pressure": pressure}
 
 
 @lru_cache(maxsize=8)

@@ -307,3 +307,90 @@ def _solve_reference(tire, load, camber, speed, formulation, n):
                     coefficients=np.asarray(r["coefficients"], float), deflection=float(r["deflection"]),
                     camber_thrust=float(r["camber_thrust"]), patch=patch, ring=rs, tire=tire, z=np.array([]),
                     q_model=r["pressure"])
+
+
+# ------------------------------------------------------------------ batched
+@dataclass(frozen=True)
+class Batch:
+    """Results of tc.solve_many, arrays of the broadcast shape (NaN where not converged)."""
+
+    load: np.ndarray
+    camber: np.ndarray
+    speed: np.ndarray
+    theta0: np.ndarray
+    omega1: np.ndarray
+    omega2: np.ndarray
+    coefficients: np.ndarray   # shape + (6,)
+    deflection: np.ndarray
+    camber_thrust: np.ndarray
+    ybar1: np.ndarray
+    ybar2: np.ndarray
+    converged: np.ndarray      # bool
+    residual_norm: np.ndarray
+    iterations: np.ndarray
+    reason: np.ndarray         # "" where converged, else why not
+    z: np.ndarray = field(repr=False)   # shape + (n_unknowns,): warm starts / pressure
+
+
+def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",
+               threads: int = 2, block: int = 16) -> Batch:
+    """Batched compiled solves over broadcast arrays of load, camber, speed (C, both cores).
+
+    Points are solved in the flattened (C) order in blocks of ``block``: each block starts
+    from the default guess and warm-starts along the sweep, so the results do not depend
+    on ``threads`` (bit for bit).  A point that does not converge, or whose short side has
+    no contact (load too small), is marked (converged False, reason) and its values NaN.
+    """
+    if not isinstance(tire, Tire):
+        raise InputError("tire", f"must be a tirecasadi.Tire (tc.load_tire()), got {type(tire).__name__}")
+    if formulation not in ring.FORMULATIONS:
+        raise InputError("formulation", f"must be one of {ring.FORMULATIONS}, got {formulation!r}")
+    for name, val in (("threads", threads), ("block", block)):
+        if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 1:
+            raise InputError(name, f"must be an integer >= 1, got {val!r}")
+    try:
+        W, al, V = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (load, camber, speed)))
+    except ValueError as e:
+        raise InputError("load", f"load, camber and speed do not broadcast together: {e}") from None
+    except TypeError as e:
+        raise InputError("load", f"load, camber and speed must be numbers or arrays of numbers: {e}") from None
+    shape = W.shape
+    W, al, V = W.ravel(), al.ravel(), V.ravel()
+    for name, arr in (("load", W), ("camber", al), ("speed", V)):
+        if not np.all(np.isfinite(arr)):
+            raise InputError(name, f"must be finite (index {int(np.argmin(np.isfinite(arr)))})")
+    if np.any(W <= 0):
+        raise InputError("load", f"must be > 0 N (got {W[W <= 0][0]!r})")
+    if np.any(np.abs(al) > ring.CAMBER_MAX):
+        raise InputError("camber", f"|camber| must be <= {ring.CAMBER_MAX:.6g} rad (6 deg)")
+    if np.any(V < 0):
+        raise InputError("speed", "must be >= 0 m/s")
+    vc = ring.critical_speed(tire, formulation)
+    if np.any(V >= vc):
+        from .errors import SpeedError
+        raise SpeedError(float(V[V >= vc][0]), vc)
+    from .compiled import solve_many as c_solve_many
+    P = np.column_stack([np.tile(tire.vector(), (W.size, 1)), W, al, V])
+    _, z, rep, rn, it, st = c_solve_many(formulation, P, contact.RESIDUAL_TOL, contact.MAX_ITER,
+                                         int(block), int(threads))
+    col = {k: rep[:, i] for i, k in enumerate(contact.REPORT_NAMES)}
+    ok = (st == 0) & (rn <= contact.RESIDUAL_TOL)
+    reason = np.where(ok, "", np.where(st == 2, "bad input", "Newton did not converge")).astype(object)
+    shoulder = ok & ((col["ybar1"] <= 0) | (col["ybar2"] <= 0))
+    reason[shoulder] = "load too small for both shoulders to touch"
+    badth = ok & ~((col["theta0"] > 0) & (col["theta0"] <= ring.THETA0_MAX))
+    reason[badth] = "theta0 outside its range"
+    ok = ok & ~shoulder & ~badth
+
+    def out(a):
+        a = np.where(ok, a, np.nan)
+        return a.reshape(shape)
+
+    coeffs = np.where(ok[:, None], rep[:, 3:9], np.nan).reshape(shape + (6,))
+    return Batch(load=W.reshape(shape), camber=al.reshape(shape), speed=V.reshape(shape),
+                 theta0=out(col["theta0"]), omega1=out(col["omega1"]), omega2=out(col["omega2"]),
+                 coefficients=coeffs, deflection=out(col["deflection"]),
+                 camber_thrust=out(col["camber_thrust"]), ybar1=out(col["ybar1"]), ybar2=out(col["ybar2"]),
+                 converged=ok.reshape(shape), residual_norm=rn.reshape(shape),
+                 iterations=it.reshape(shape).astype(int), reason=reason.reshape(shape),
+                 z=z.reshape(shape + (z.shape[1],)))

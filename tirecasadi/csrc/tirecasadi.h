@@ -41,6 +41,33 @@ int tc_solve(int formulation, const double *params, double *z, double tol, int m
 /* Residual vector R(z) (length tc_n_unknowns()) of the coupled problem. */
 int tc_residual(int formulation, const double *params, const double *z, double *r, double *work);
 
+/* The default initial guess for params (theta0 from the load, uniform tread compression). */
+int tc_initial_guess(const double *params, double *z);
+
+/* Outputs of a solution z: tc_n_report() values, in this order:
+ * theta0 [rad], omega1 [m], omega2 [rad], a0..a5 [SI], deflection delta (28) [m],
+ * camber thrust Q_x (35) [N], ybar1, ybar2 [m], beta [rad], zeta [m], F [N], T [N m], M [N m]. */
+int tc_n_report(void);
+int tc_report(int formulation, const double *params, const double *z, double *report, double *work);
+
+/* Contact pressure q (48) [Pa] at n points (x[i], y[i]) [m] of the paper's frame for the
+ * solution z; 0 outside the patch; clip != 0 also reports 0 where the model's q < 0. */
+int tc_pressure(int formulation, const double *params, const double *z, int n, const double *x,
+                const double *y, int clip, double *q, double *work);
+
+/* Batched solves of n_points operating points (params row-major, n_points x tc_n_params()).
+ * Points are taken in blocks of `block`: the first point of a block starts from
+ * tc_initial_guess, each next one from the previous point's solution (a failed point
+ * restarts from the guess).  Blocks are shared over n_threads threads; as the blocks do
+ * not depend on each other, the results are bit-identical for any n_threads.
+ * Outputs (row-major): z (n_points x tc_n_unknowns()), report (n_points x tc_n_report()),
+ * residual_norm, iterations, status (n_points each).  work: n_threads * tc_work_size()
+ * doubles.  Returns TC_CONVERGED if every point converged, TC_NOT_CONVERGED if some did
+ * not (see status[]), TC_BAD_INPUT for bad arguments. */
+int tc_solve_many(int formulation, int n_points, const double *params, double tol, int max_iter,
+                  int block, int n_threads, double *z, double *report, double *residual_norm,
+                  int *iterations, int *status, double *work);
+
 #ifdef __cplusplus
 }
 #endif

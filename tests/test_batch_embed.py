@@ -1,0 +1,92 @@
+"""Batched solves, thread safety, and the C embedding example."""
+import math
+import subprocess
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tirecasadi as tc
+
+ROOT = Path(__file__).resolve().parent.parent
+TIRE = tc.load_tire()
+DEG = math.radians(1.0)
+
+
+def grid():
+    W, al, V = np.meshgrid(np.array([2000.0, 3000.0, 4000.0, 5000.0]), np.array([0.0, 1.0, 2.0]) * DEG,
+                           np.array([0.0, 60 / 3.6]), indexing="ij")
+    return W, al, V
+
+
+def test_solve_many_shape_and_values():
+    W, al, V = grid()
+    b = tc.solve_many(TIRE, W, al, V, block=4)
+    assert b.theta0.shape == W.shape and b.coefficients.shape == W.shape + (6,)
+    assert np.all(b.converged)
+    for idx in [(0, 0, 0), (2, 2, 1), (3, 1, 0)]:
+        s = tc.solve(TIRE, W[idx], al[idx], V[idx])
+        # warm-started points converge to the same root within the ring's round-off
+        # floor (~5e-8 relative, ring.RESIDUAL_TOL), not bit for bit
+        assert b.theta0[idx] == pytest.approx(s.theta0, rel=1e-7)
+        assert b.deflection[idx] == pytest.approx(s.deflection, rel=1e-7)
+        assert b.camber_thrust[idx] == pytest.approx(s.camber_thrust, rel=1e-6, abs=1e-12)
+    first = tc.solve_many(TIRE, W.ravel()[:1], al.ravel()[:1], V.ravel()[:1])
+    s = tc.solve(TIRE, W.ravel()[0], al.ravel()[0], V.ravel()[0])
+    assert first.theta0[0] == s.theta0 and first.iterations[0] == s.iterations   # cold start = tc.solve
+
+
+def test_solve_many_threads_bit_identical():
+    W, al, V = grid()
+    one = tc.solve_many(TIRE, W, al, V, threads=1, block=3)
+    two = tc.solve_many(TIRE, W, al, V, threads=2, block=3)
+    assert np.array_equal(one.z, two.z) and np.array_equal(one.residual_norm, two.residual_norm)
+    assert np.array_equal(one.iterations, two.iterations)
+
+
+def test_solve_many_marks_failures():
+    b = tc.solve_many(TIRE, [500.0, 4000.0], 2 * DEG, 0.0)
+    assert list(b.converged) == [False, True]
+    assert "both shoulders" in b.reason[0] and np.isnan(b.theta0[0]) and np.isfinite(b.theta0[1])
+    with pytest.raises(tc.InputError, match="^load"):
+        tc.solve_many(TIRE, [4000.0, -1.0])
+    with pytest.raises(tc.InputError, match="^camber"):
+        tc.solve_many(TIRE, 4000.0, [0.0, 1.0])
+
+
+def test_concurrent_python_threads_equal_serial():
+    """The compiled solver keeps all state in caller-owned work arrays: solves in
+    parallel threads (ctypes releases the GIL) give the serial results bit for bit."""
+    pts = [(W, a * DEG, v / 3.6) for W in (2500.0, 4000.0, 5500.0) for a in (0.0, 2.0) for v in (0.0, 60.0)]
+    serial = [tc.solve(TIRE, *p).z for p in pts]
+    with ThreadPoolExecutor(max_workers=4) as ex:
+        par = list(ex.map(lambda p: tc.solve(TIRE, *p).z, pts))
+    assert all(np.array_equal(a, b) for a, b in zip(serial, par))
+
+
+def test_embed_example_matches_python(tmp_path):
+    exe = tmp_path / "embed_example"
+    lib = ROOT / "tirecasadi" / "_lib"
+    subprocess.run(["cc", "-O2", f"-I{ROOT / 'generated'}", f"-I{ROOT / 'tirecasadi' / 'csrc'}",
+                    str(ROOT / "examples" / "embed_c" / "main.c"), f"-L{lib}", "-ltirecasadi",
+                    f"-Wl,-rpath,{lib}", "-lm", "-o", str(exe)], check=True)
+    out = subprocess.run([str(exe), "4000", "2", "60"], capture_output=True, text=True, check=True).stdout
+    vals, pres = {}, []
+    for ln in out.splitlines():
+        parts = ln.split()
+        if parts[0] == "pressure":
+            pres.append([float(v) for v in parts[1:]])
+        else:
+            vals[parts[0]] = float(parts[1])
+    assert vals["status"] == 0
+    s = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6)
+    for key, ref in (("theta0", s.theta0), ("omega1", s.omega1), ("omega2", s.omega2),
+                     ("deflection", s.deflection), ("camber_thrust", s.camber_thrust),
+                     ("ybar1", s.patch.ybar1), ("ybar2", s.patch.ybar2), ("zeta", s.ring.zeta),
+                     ("shear", s.ring.shear), ("torque", s.ring.torque)):
+        assert vals[key] == pytest.approx(ref, rel=1e-12), key
+    for k in range(6):
+        assert vals[f"a{k}"] == pytest.approx(s.coefficients[k], rel=1e-12)
+    for x, y, q in pres:
+        assert q == pytest.approx(float(s.pressure(x, y, clip=False)), rel=1e-12, abs=1e-9)
