@@ -22,6 +22,12 @@ def _plt():
     return plt
 
 
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    _plt().close(fig)
+
+
 def fig8_load_deflection(tire, path):
     """Fig 8: load W against front-side deflection delta_1, V = 0 and 60 km/h, camber 0, 1, 2 deg."""
     plt = _plt()
@@ -47,9 +53,7 @@ def fig8_load_deflection(tire, path):
     ax.set_title(f"Fig 8: load-deflection, p = {tire.p / 1e6:.2f} MPa")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
     return data
 
 
@@ -69,9 +73,7 @@ def fig9_membrane_force(tire, path, load=4000.0, camber=1 * DEG, speed=0.0):
     ax.set_xlabel("circumferential y [mm] (leading edge at +ybar)")
     ax.set_ylabel("widthwise x [mm] (side 1 at -b/2)")
     ax.set_title(f"Fig 9: $N_y$, W = {load / 1e3:.0f} kN, camber {camber / DEG:.0f} deg, V = {speed * 3.6:.0f} km/h")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
     return {"x": X, "y": Y, "N_y": N}
 
 
@@ -92,9 +94,7 @@ def fig_pressure_lines(tire, path, speed_kmh, load=4000.0, camber=2 * DEG, numbe
     ax.set_title(f"Fig {number}: W = {load / 1e3:.0f} kN, camber {camber / DEG:.0f} deg, V = {speed_kmh:.0f} km/h")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
     return data
 
 
@@ -120,9 +120,7 @@ def fig_camber_thrust(tire, path):
     for ax in axs:
         ax.grid(alpha=0.3)
     fig.suptitle("Camber thrust (eq 35)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
     return {"loads": loads, "q_load": q_load, "cambers": cambers, "q_camber": q_cam,
             "speeds": speeds, "q_speed": q_spd}
 
@@ -146,9 +144,7 @@ def fig_pressure_map(tire, path, load=4000.0, camber=2 * DEG, speed=10 / 3.6):
     ax.set_ylabel("widthwise x [mm] (side 1 at -b/2)")
     ax.set_title(f"pressure map, W = {load / 1e3:.0f} kN, camber {camber / DEG:.0f} deg, "
                  f"V = {speed * 3.6:.0f} km/h; lifted (hatched) {lf.area * 1e4:.1f} cm$^2$", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path)
     return {"x": lf.x, "y": lf.y, "q": Q, "lifted": lf.mask}
 
 

@@ -446,7 +446,7 @@ class _ContactProblem:
     def equations(self, theta0: float, coeffs, omega1: float, omega2: float) -> np.ndarray:
         """Residuals of (67), (68), (69) x2, (70) x2, (56), (57), (60), unscaled (SI)."""
         tire, V, alpha = self.tire, self.V, self.alpha
-        a, b, p = tire.a, tire.b, tire.p
+        b, p = tire.b, tire.p
         ring = self.ring(theta0)
         geo = contact_geometry(tire, theta0, alpha)
         c, tb, y1, y2 = geo["c"], geo["tan_beta"], geo["ybar1"], geo["ybar2"]

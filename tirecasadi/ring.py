@@ -234,15 +234,39 @@ class RingSolution:
     x: np.ndarray       # raw unknown vector (for warm starts)
 
 
-def check_operating_point(theta0, camber, speed, tire, formulation):
-    """Validate (theta0, camber, speed); raise InputError naming the argument."""
-    for name, val in (("theta0", theta0), ("camber", camber), ("speed", speed)):
-        if isinstance(val, bool) or not isinstance(val, (int, float, np.floating, np.integer)):
-            raise InputError(name, f"must be a real number, got {val!r}")
-        if not math.isfinite(val):
-            raise InputError(name, f"must be finite, got {val!r}")
-    if not 0 < theta0 <= THETA0_MAX:
-        raise InputError("theta0", f"must be in (0, {THETA0_MAX}] rad, got {theta0!r}")
+def check_real(name, val):
+    """A finite real number, else InputError naming it."""
+    if isinstance(val, bool) or not isinstance(val, (int, float, np.floating, np.integer)):
+        raise InputError(name, f"must be a real number, got {val!r}")
+    if not math.isfinite(val):
+        raise InputError(name, f"must be finite, got {val!r}")
+
+
+def check_tire(tire):
+    if not isinstance(tire, Tire):
+        raise InputError("tire", f"must be a tirecasadi.Tire (tc.load_tire()), got {type(tire).__name__}")
+
+
+def check_formulation(formulation):
+    if formulation not in FORMULATIONS:
+        raise InputError("formulation", f"must be one of {FORMULATIONS}, got {formulation!r}")
+
+
+def check_nodes(nodes, backend):
+    """The ring resolution; the compiled library exists at DEFAULT_NODES only."""
+    n = DEFAULT_NODES if nodes is None else nodes
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 16:
+        raise InputError("nodes", f"must be an integer >= 16, got {nodes!r}")
+    if backend == "compiled" and n != DEFAULT_NODES:
+        raise InputError("nodes", f"the compiled library is generated for nodes={DEFAULT_NODES}; "
+                         f"use backend='casadi' for nodes={n}")
+    return int(n)
+
+
+def check_camber_speed(camber, speed, tire, formulation):
+    """Camber within the documented range; 0 <= speed < the critical speed."""
+    check_real("camber", camber)
+    check_real("speed", speed)
     if abs(camber) > CAMBER_MAX:
         raise InputError("camber", f"|camber| must be <= {CAMBER_MAX:.6g} rad (6 deg), got {camber!r}")
     if speed < 0:
@@ -250,6 +274,14 @@ def check_operating_point(theta0, camber, speed, tire, formulation):
     vc = critical_speed(tire, formulation)
     if speed >= vc:
         raise SpeedError(float(speed), vc)
+
+
+def check_operating_point(theta0, camber, speed, tire, formulation):
+    """Validate (theta0, camber, speed); raise InputError naming the argument."""
+    check_real("theta0", theta0)
+    if not 0 < theta0 <= THETA0_MAX:
+        raise InputError("theta0", f"must be in (0, {THETA0_MAX}] rad, got {theta0!r}")
+    check_camber_speed(camber, speed, tire, formulation)
 
 
 def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.0, *,
@@ -261,29 +293,21 @@ def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.
     backend="casadi" evaluates the same Functions in process at any ``nodes``.
     Raises SolveError when Newton stops above RESIDUAL_TOL.
     """
-    if not isinstance(tire, Tire):
-        raise InputError("tire", f"must be a tirecasadi.Tire (tc.load_tire()), got {type(tire).__name__}")
-    if formulation not in FORMULATIONS:
-        raise InputError("formulation", f"must be one of {FORMULATIONS}, got {formulation!r}")
-    n = DEFAULT_NODES if nodes is None else nodes
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 16:
-        raise InputError("nodes", f"must be an integer >= 16, got {nodes!r}")
-    n = int(n)
+    check_tire(tire)
+    check_formulation(formulation)
+    if backend not in ("compiled", "casadi"):
+        raise InputError("backend", f"must be 'compiled' or 'casadi', got {backend!r}")
+    n = check_nodes(nodes, backend)
     check_operating_point(theta0, camber, speed, tire, formulation)
     pvec = np.array(tire.vector() + [float(theta0), float(camber), float(speed)])
     x0 = np.zeros(n_unknowns(n)) if x0 is None else np.asarray(x0, float)
     if x0.shape != (n_unknowns(n),):
         raise InputError("x0", f"must have {n_unknowns(n)} entries for nodes={n}")
     if backend == "compiled":
-        if n != DEFAULT_NODES:
-            raise InputError("nodes", f"the compiled library is generated for nodes={DEFAULT_NODES}; "
-                             f"use backend='casadi' for nodes={n}")
         from .compiled import ring_solve
         fn = ring_solve(formulation)
-    elif backend == "casadi":
-        fn = _casadi_functions(n, formulation)["solve"]
     else:
-        raise InputError("backend", f"must be 'compiled' or 'casadi', got {backend!r}")
+        fn = _casadi_functions(n, formulation)["solve"]
     x, rn, out = fn(x0, pvec)
     x = np.asarray(x, float).ravel()
     rn = float(rn)

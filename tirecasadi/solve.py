@@ -132,34 +132,17 @@ class Solution:
 
 # ------------------------------------------------------------------ inputs
 def check_inputs(tire, load, camber, speed, formulation, backend, nodes):
-    if not isinstance(tire, Tire):
-        raise InputError("tire", f"must be a tirecasadi.Tire (tc.load_tire()), got {type(tire).__name__}")
-    for name, val in (("load", load), ("camber", camber), ("speed", speed)):
-        if isinstance(val, bool) or not isinstance(val, (int, float, np.floating, np.integer)):
-            raise InputError(name, f"must be a real number, got {val!r}")
-        if not math.isfinite(val):
-            raise InputError(name, f"must be finite, got {val!r}")
+    """Validate a solve's arguments (InputError naming the argument); returns the node count."""
+    ring.check_tire(tire)
+    ring.check_real("load", load)
     if load <= 0:
         raise InputError("load", f"must be > 0 N, got {load!r}")
-    if abs(camber) > ring.CAMBER_MAX:
-        raise InputError("camber", f"|camber| must be <= {ring.CAMBER_MAX:.6g} rad (6 deg), got {camber!r}")
-    if speed < 0:
-        raise InputError("speed", f"must be >= 0 m/s, got {speed!r}")
-    if formulation not in ring.FORMULATIONS:
-        raise InputError("formulation", f"must be one of {ring.FORMULATIONS}, got {formulation!r}")
+    ring.check_formulation(formulation)
     if backend not in BACKENDS:
         raise InputError("backend", f"must be one of {BACKENDS}, got {backend!r}")
-    n = ring.DEFAULT_NODES if nodes is None else nodes
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 16:
-        raise InputError("nodes", f"must be an integer >= 16, got {nodes!r}")
-    if backend == "compiled" and n != ring.DEFAULT_NODES:
-        raise InputError("nodes", f"the compiled library is generated for nodes={ring.DEFAULT_NODES}; "
-                         f"use backend='casadi' for nodes={n}")
-    vc = ring.critical_speed(tire, formulation)
-    if speed >= vc:
-        from .errors import SpeedError
-        raise SpeedError(float(speed), vc)
-    return int(n)
+    n = ring.check_nodes(nodes, backend)
+    ring.check_camber_speed(camber, speed, tire, formulation)
+    return n
 
 
 # ------------------------------------------------------------------ Newton
@@ -341,10 +324,8 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     on ``threads`` (bit for bit).  A point that does not converge, or whose short side has
     no contact (load too small), is marked (converged False, reason) and its values NaN.
     """
-    if not isinstance(tire, Tire):
-        raise InputError("tire", f"must be a tirecasadi.Tire (tc.load_tire()), got {type(tire).__name__}")
-    if formulation not in ring.FORMULATIONS:
-        raise InputError("formulation", f"must be one of {ring.FORMULATIONS}, got {formulation!r}")
+    ring.check_tire(tire)
+    ring.check_formulation(formulation)
     for name, val in (("threads", threads), ("block", block)):
         if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 1:
             raise InputError(name, f"must be an integer >= 1, got {val!r}")
