@@ -209,6 +209,16 @@ def test_unconverged_is_never_returned(monkeypatch):
         assert "residual norm" in msg and "load=4000" in msg and "iterations" in msg
 
 
+def test_fallback_continuation_recovers_from_a_bad_start(sols):
+    """A start Newton cannot converge from triggers the continuation fallback, which
+    reaches the same root (within the ring's round-off floor)."""
+    ref = sols[(2, 60 / 3.6)]
+    bad = np.full_like(ref.z, 5.0)
+    s = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, z0=bad)
+    assert s.converged and s.iterations > ref.iterations
+    assert s.theta0 == pytest.approx(ref.theta0, rel=1e-7)
+
+
 def test_lifted_region_consistent(sols):
     s = sols[(2, 0.0)]
     lf = s.lifted

@@ -228,16 +228,23 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     status, z, rn, it = _run(backend, formulation, n, P, z)
     total = it
     if status != 0:
-        # fallback: continuation in camber from the symmetric solution, then in load
-        zc = _initial_guess(tire, load, n)
-        path = [(load, camber * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
-        for W_k, al_k in path:
-            Pk = np.array(tire.vector() + [W_k, al_k, speed])
-            status, zc, rn, it = _run(backend, formulation, n, Pk, zc)
-            total += it
-            if status != 0:
+        # fallbacks: continuation in camber from the symmetric solution; then in load,
+        # from half the load (kept above the load at which both shoulders touch)
+        paths = [[(load, camber * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]]
+        w_lo = max(0.5 * load, 1.2 * min_load_both_shoulders(tire, camber, speed, formulation))
+        if w_lo < load:
+            paths.append([(w_lo + f * (load - w_lo), camber) for f in (0.0, 0.25, 0.5, 0.75, 1.0)])
+        for path in paths:
+            zc = _initial_guess(tire, path[0][0], n)
+            for W_k, al_k in path:
+                Pk = np.array(tire.vector() + [W_k, al_k, speed])
+                status, zc, rn, it = _run(backend, formulation, n, Pk, zc)
+                total += it
+                if status != 0:
+                    break
+            if status == 0:
+                z = zc
                 break
-        z = zc
     if status != 0:
         raise SolveError("coupled Newton solve", rn, contact.RESIDUAL_TOL,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
