@@ -72,7 +72,7 @@ def scaling_with_nodes(tire):
         t = timeit(lambda: f["step"](z, P), 0.3)
         nnz = f["jacobian"].sparsity_out(0).nnz()
         rows.append({"nodes": n, "unknowns": contact.n_unknowns(n), "step_casadi_us": t * 1e6,
-                     "jacobian_nnz": nnz, "step_instructions": f["step"].n_instructions()})
+                     "jacobian_nnz": nnz})
     return rows
 
 
@@ -104,6 +104,7 @@ def main() -> int:
         "reference_over_compiled": res["reference_solve_us"] / c_cold,
         "casadi_over_compiled": res["casadi_solve_us"] / c_cold,
         "python_batch_over_c_driver": res["python_solve_many_threads1_us_per_point"] / c_cold,
+        "python_batch_over_c_driver_warm": res["python_solve_many_threads1_us_per_point"] / res["c_driver"]["warm_us"],
         "python_batch_2threads_over_c_driver": res["python_solve_many_threads2_us_per_point"] / c_cold,
     }
 
@@ -122,8 +123,8 @@ def main() -> int:
     res["library_bytes"] = compiled.library_path().stat().st_size
     res["generated_c_bytes"] = sum(p.stat().st_size for p in (ROOT / "generated").glob("*.c"))
     f = contact.casadi_functions(ring.DEFAULT_NODES, "consistent")
-    res["step_instructions"] = f["step"].n_instructions()
-    res["residual_instructions"] = f["residual"].n_instructions()
+    res["residual_operations"] = f["residual"].n_instructions()     # SX elementary operations
+    res["jacobian_operations"] = f["jacobian"].n_instructions()
     res["jacobian_nnz"] = f["jacobian"].sparsity_out(0).nnz()
     cd = res["c_driver"]
     res["profile_per_iteration_us"] = {
@@ -144,7 +145,8 @@ def main() -> int:
          f"{cd['warm_iterations_mean']:.1f} iterations"),
         ("Python tc.solve, one call", f"{res['python_solve_us']:.0f} us", "", ""),
         ("Python tc.solve_many, 1 thread", f"{res['python_solve_many_threads1_us_per_point']:.0f} us/pt",
-         "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x C cold"),
+         "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x C cold, "
+         f"{res['ratios']['python_batch_over_c_driver_warm']:.2f}x C warm"),
         ("Python tc.solve_many, 2 threads", f"{res['python_solve_many_threads2_us_per_point']:.0f} us/pt", "",
          f"{res['ratios']['python_batch_2threads_over_c_driver']:.2f}x C cold"),
         ("in-process CasADi", f"{res['casadi_solve_us']:.0f} us", "goal >= 3x slower",
@@ -159,7 +161,8 @@ def main() -> int:
         ("compile (2 cores)", f"{res['compile_s']:.1f} s", "", ""),
         ("import tirecasadi", f"{res['import_tirecasadi_s'] * 1e3:.0f} ms", "", ""),
         ("library size", f"{res['library_bytes'] / 1e6:.1f} MB", "", f"generated C {res['generated_c_bytes'] / 1e6:.1f} MB"),
-        ("step instructions (CasADi)", f"{res['step_instructions']}", "", ""),
+        ("operations per Newton iteration", f"{res['residual_operations'] + res['jacobian_operations']}", "",
+         f"residual {res['residual_operations']} + Jacobian {res['jacobian_operations']} (SX), + sparse QR"),
     ]
     for r in rows:
         print(f"  {r[0]:<38} {r[1]:>12}  {r[2]:<20} {r[3]}")

@@ -73,3 +73,34 @@ def test_checker_catches_printed_delta1():
     """The printed delta_1 = -N_y a^2/D_z - Gamma/D_z + ... mixes 1/m with 1."""
     with pytest.raises(DimensionError):
         dim(r.deltas_printed()[0])
+
+
+def test_contact_belt_eq25_73():
+    """Contact-belt expressions (derive/contact.py): every sum homogeneous, units as stated."""
+    from sympy.physics.units import mass, time
+
+    from derive import contact as C
+    L, Pa = length, force / length**2
+    extra = {"x": L, "y": L, "s": ONE, "c": L, "tan_beta": ONE, "ybar_i": L, "ybar1": L,
+             "omega1": L, "omega2": ONE, "D_xx": force * L, "D_yy": force * L, "D_xy": force * L,
+             "D_ss": force * L, "K_m": force / L**3, "C_m": force * time / L**3, "N_B": force / L**2,
+             "GA_H": force / L**2, "G": Pa, "H": L, "h": L, "E_m": Pa, "alpha0": ONE, "p": Pa,
+             "rho": mass / L**2}
+    extra.update({f"a{k}": L ** (-3 - k) for k in range(6)})
+    d = lambda e: dimension(e, {**COEFS, **extra})  # noqa: E731
+    e, q = C.field_residual()
+    assert same(d(e), Pa) and same(d(q), Pa)                                  # (71), (48)
+    r67, r68 = C.galerkin_field()
+    assert same(d(r67), Pa * L**6) and same(d(r68), Pa * L**7)                # (67), (68)
+    for side in (1, 2):
+        r69, r70 = C.edge_polynomial(side)
+        assert same(d(r69), force * L**4) and same(d(r70), force * L**5)      # (69), (70)
+    Wq, Mq, area, mx = C.load_integrals()
+    assert same(d(Wq), force) and same(d(Mq), force * L) and same(d(area), L**2)   # (56), (60)
+    NB, Ey = C.membrane_bending()
+    assert same(d(NB), force / L**2) and same(d(Ey), Pa)                      # (40)-(42)
+    assert same(d(C.camber_thrust()), force)                                  # (35)
+    assert same(d(C.deflection()[0]), L) and same(d(C.relative_movement()[0]), L)  # (28), (29)
+    beta, cc, y1, y2, tb = C.patch()
+    assert same(d(y1), L) and same(d(y2), L) and same(d(beta), ONE)           # (27), (53)
+    assert same(d(C.N_xy()), force / L)                                       # (44)

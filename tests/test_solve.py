@@ -47,8 +47,8 @@ def test_equilibrium_consistent(sols, al, V):
 
 
 def test_equilibrium_paper_formulation():
-    """The paper's (58) drops int int wbar dA from (56), so its q integrates to
-    W + K_m int int wbar dA; we check it is off by exactly that (and say how much)."""
+    """The paper's (58) drops int int wbar dA from (56), so its q = K_m (omega1 + omega2 x
+    - wbar) integrates to W - K_m int int wbar dA; we check it is off by exactly that."""
     s = tc.solve(TIRE, 4000.0, 2 * DEG, 10 / 3.6, formulation="paper")
     Wq = integrate_patch(s, lambda x, y: s.pressure(x, y, clip=False))
     wbar_int = integrate_patch(s, lambda x, y: s.wbar(x, y))
