@@ -58,7 +58,7 @@ def c_driver(points):
                     str(ROOT / "bench" / "bench.c"), f"-L{lib}", "-ltirecasadi", f"-Wl,-rpath,{lib}",
                     "-lm", "-o", str(exe)], check=True)
     inp = "".join(f"{W} {a} {V}\n" for W, a, V in points)
-    out = subprocess.run([str(exe), "5"], input=inp, capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([str(exe), "20"], input=inp, capture_output=True, text=True, check=True).stdout
     return json.loads(out)
 
 
