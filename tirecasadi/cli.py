@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import itertools
 import json
 import math
 import sys
@@ -163,39 +162,67 @@ def _progress(k, n, stream=sys.stderr):
     stream.flush()
 
 
-def cmd_sweep(args) -> int:
+def _sweep_rows_batched(tire, args, cambers, speeds, loads):
+    """The compiled batched path (tc.solve_many): one call per (camber, speed) load sweep."""
     import tirecasadi as tc
+    for al in cambers:
+        for V in speeds:
+            b = tc.solve_many(tire, np.array(loads), al, V, formulation=args.formulation)
+            for i, W in enumerate(loads):
+                row = {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": bool(b.converged[i]),
+                       "residual_norm": float(b.residual_norm[i]), "iterations": int(b.iterations[i]),
+                       "error": b.reason[i]}
+                if b.converged[i]:
+                    for f, arr in (("theta0_rad", b.theta0), ("omega1_m", b.omega1), ("omega2_rad", b.omega2),
+                                   ("deflection_m", b.deflection), ("camber_thrust_N", b.camber_thrust),
+                                   ("ybar1_m", b.ybar1), ("ybar2_m", b.ybar2)):
+                        row[f] = float(arr[i])
+                yield row, len(loads) if i == len(loads) - 1 else 0
+
+
+def _sweep_rows_serial(tire, args, cambers, speeds, loads):
+    """Other backends: one tc.solve per point, warm-started along each load sweep."""
+    import tirecasadi as tc
+    for al in cambers:
+        for V in speeds:
+            z_prev = None
+            for W in loads:
+                row = {"load_N": W, "camber_rad": al, "speed_m_s": V}
+                try:
+                    sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z_prev)
+                    sc = scalars(sol)
+                    row.update({f: sc[f] for f in SWEEP_FIELDS if f in sc})
+                    row["error"] = ""
+                    z_prev = sol.z if sol.z.size else None
+                except (tc.InputError, tc.SolveError) as e:
+                    row.update({"converged": False, "error": str(e)})
+                    z_prev = None
+                yield row, 1
+
+
+def cmd_sweep(args) -> int:
     tire = _tire(args.tire)
     loads = value_range(args.load, "load")
     cambers = value_range(args.camber, "camber")
     speeds = value_range(args.speed, "speed")
-    points = list(itertools.product(cambers, speeds, loads))
-    n_ok = 0
+    total = len(loads) * len(cambers) * len(speeds)
+    rows = (_sweep_rows_batched if args.backend == "compiled" else _sweep_rows_serial)(
+        tire, args, cambers, speeds, loads)
     try:
         fh = open(args.out, "w", newline="")
     except OSError as e:
         raise CLIError(f"--out: cannot write {args.out!r}: {e}", EXIT_IO) from None
+    n_ok = done = 0
     with fh:
         w = csv.DictWriter(fh, fieldnames=SWEEP_FIELDS)
         w.writeheader()
-        z_prev, key_prev = None, None
-        for k, (al, V, W) in enumerate(points):
-            row = {"load_N": W, "camber_rad": al, "speed_m_s": V}
-            z0 = z_prev if key_prev == (al, V) else None   # warm start along the load sweep
-            try:
-                sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z0)
-                sc = scalars(sol)
-                row.update({f: sc[f] for f in SWEEP_FIELDS if f in sc})
-                row["error"] = ""
-                n_ok += 1
-                z_prev, key_prev = (sol.z if sol.z.size else None), (al, V)
-            except (tc.InputError, tc.SolveError) as e:
-                row.update({"converged": False, "error": str(e)})
-                z_prev, key_prev = None, None
+        for row, advance in rows:
             w.writerow(row)
-            if not args.quiet:
-                _progress(k + 1, len(points))
-    print(f"tirecasadi sweep: {n_ok}/{len(points)} points converged, written to {args.out}")
+            n_ok += bool(row.get("converged"))
+            done += advance
+            if advance and not args.quiet:
+                _progress(done, total)
+    print(f"tirecasadi sweep: {n_ok}/{total} points converged, written to {args.out}")
     return 0
 
 
@@ -254,7 +281,11 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.set_defaults(func=cmd_solve)
 
-    p = sub.add_parser("sweep", help="solve every combination of ranges start:stop:step")
+    p = sub.add_parser("sweep", help="solve every combination of ranges start:stop:step",
+                       description="Every combination of the ranges start:stop:step (stop included). "
+                       "The compiled backend uses the batched C path (tc.solve_many), which leaves the "
+                       "peak_pressure_Pa and lifted_area_m2 columns empty; the other backends solve point "
+                       "by point and fill them.  A point that fails is a row with the reason.")
     p.add_argument("--load", required=True)
     p.add_argument("--camber", default="0")
     p.add_argument("--speed", default="0")
