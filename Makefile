@@ -43,9 +43,10 @@ bench: setup
 calibrate: setup
 	$(PY) -m tirecasadi.calibration
 
+# Rewrites generated/ (about 25 s); the library is rebuilt from it by the next
+# target that needs it (its rule depends on the generated C).
 regenerate: setup
 	$(PY) -m derive.generate
-	$(PY) -m tirecasadi.compiled build
 
 clean:
 	rm -rf $(VENV) tirecasadi/_lib build *.egg-info
