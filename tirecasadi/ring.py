@@ -174,6 +174,16 @@ def _casadi_functions(n, formulation):
 
 # ------------------------------------------------------------------ speed limit
 def critical_speed(tire: Tire, formulation: str = "consistent") -> float:
+    """Standing-wave onset of (1) [m/s] (cached per tire and formulation; see _critical_speed)."""
+    return _critical_speed_cached(tire, formulation)
+
+
+@lru_cache(maxsize=64)
+def _critical_speed_cached(tire: Tire, formulation: str) -> float:
+    return _critical_speed(tire, formulation)
+
+
+def _critical_speed(tire: Tire, formulation: str = "consistent") -> float:
     """Standing-wave onset of (1): the lowest V at which v = exp(i m theta) solves it.
 
     With lambda = s^2 = -mu (mu = m^2 >= 0) the symbol of (1) is

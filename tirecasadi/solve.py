@@ -178,13 +178,16 @@ def _newton_casadi(formulation, n, P, z0, tol, max_iter):
 
 
 def _run(backend, formulation, n, P, z0):
+    """(status, z, residual norm, iterations, ring outputs zeta, F, T, M at z)."""
     if backend == "compiled":
         from .compiled import coupled_solve
-        status, z, rn, it, _ = coupled_solve(formulation, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
+        status, z, rn, it, out = coupled_solve(formulation, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
         if status == 2:
             raise InputError("load", "the compiled solver rejected the input (non-finite or non-positive)")
-        return status, z, rn, it
-    return _newton_casadi(formulation, n, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
+        return status, z, rn, it, out
+    status, z, rn, it = _newton_casadi(formulation, n, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
+    out = np.asarray(contact.casadi_functions(n, formulation)["outputs"](z, P), float).ravel()
+    return status, z, rn, it, out
 
 
 def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
@@ -225,7 +228,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     z = _initial_guess(tire, load, n) if z0 is None else np.asarray(z0, float)
     if z.shape != (contact.n_unknowns(n),):
         raise InputError("z0", f"must have {contact.n_unknowns(n)} entries for nodes={n}")
-    status, z, rn, it = _run(backend, formulation, n, P, z)
+    status, z, rn, it, ring_out = _run(backend, formulation, n, P, z)
     total = it
     if status != 0:
         # fallbacks: continuation in camber from the symmetric solution; then in load,
@@ -238,7 +241,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
             zc = _initial_guess(tire, path[0][0], n)
             for W_k, al_k in path:
                 Pk = np.array(tire.vector() + [W_k, al_k, speed])
-                status, zc, rn, it = _run(backend, formulation, n, Pk, zc)
+                status, zc, rn, it, ring_out = _run(backend, formulation, n, Pk, zc)
                 total += it
                 if status != 0:
                     break
@@ -248,10 +251,10 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     if status != 0:
         raise SolveError("coupled Newton solve", rn, contact.RESIDUAL_TOL,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
-    return _package(tire, load, camber, speed, formulation, backend, n, z, rn, total)
+    return _package(tire, load, camber, speed, formulation, backend, n, z, rn, total, ring_out)
 
 
-def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iterations):
+def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iterations, ring_out):
     cx = _cx()
     nr = ring.n_unknowns(n)
     coeffs, omega1, omega2, theta0 = contact.unscale(z[nr:], tire.a, tire.b)
@@ -264,7 +267,7 @@ def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iteratio
     if not (0 < theta0 <= ring.THETA0_MAX):
         raise SolveError(f"coupled solve gave theta0 = {theta0:.4g} outside (0, {ring.THETA0_MAX}]", rn,
                          contact.RESIDUAL_TOL, {"load": load, "camber": camber, "speed": speed})
-    rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn)
+    rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn, ring_out)
     y_front = max(y1, y2)   # the longer ("front") side: side 1 for camber >= 0
     (A,) = cx.relative_movement(tire.a, y_front, camber)
     (Qx,) = cx.camber_thrust(tire.b, c, tanb, tire.G * A / tire.H)
