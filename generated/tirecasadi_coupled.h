@@ -32,10 +32,10 @@ const casadi_int* coupled_step_consistent_n320_sparsity_in(casadi_int i);
 const casadi_int* coupled_step_consistent_n320_sparsity_out(casadi_int i);
 int coupled_step_consistent_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int coupled_step_consistent_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_step_consistent_n320_SZ_ARG 4
+#define coupled_step_consistent_n320_SZ_ARG 5
 #define coupled_step_consistent_n320_SZ_RES 3
 #define coupled_step_consistent_n320_SZ_IW 0
-#define coupled_step_consistent_n320_SZ_W 34928
+#define coupled_step_consistent_n320_SZ_W 35329
 int coupled_residual_consistent_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int coupled_residual_consistent_n320_checkout(void);
 void coupled_residual_consistent_n320_release(int mem);
@@ -140,10 +140,10 @@ const casadi_int* coupled_step_paper_n320_sparsity_in(casadi_int i);
 const casadi_int* coupled_step_paper_n320_sparsity_out(casadi_int i);
 int coupled_step_paper_n320_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int coupled_step_paper_n320_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define coupled_step_paper_n320_SZ_ARG 4
+#define coupled_step_paper_n320_SZ_ARG 5
 #define coupled_step_paper_n320_SZ_RES 3
 #define coupled_step_paper_n320_SZ_IW 0
-#define coupled_step_paper_n320_SZ_W 347284
+#define coupled_step_paper_n320_SZ_W 239465
 int coupled_residual_paper_n320(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int coupled_residual_paper_n320_checkout(void);
 void coupled_residual_paper_n320_release(int mem);

@@ -16,6 +16,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import casadi as ca
+import numpy as np
 
 from . import ring
 from .errors import InputError
@@ -171,11 +172,40 @@ def functions(n: int, formulation: str = "consistent") -> dict:
     zm = ca.MX.sym("z", z.shape[0])
     pm = ca.MX.sym("p", P.shape[0])
     Rm = residual(zm, pm)
-    dz = ca.solve(jac(zm, pm), Rm, "qr")
+    dz = _newton_direction(jac, Rm, zm, pm, n)
     step = ca.Function(f"coupled_step_{tag}", [zm, pm], [zm - dz, ca.norm_inf(Rm)],
                        ["z", "p"], ["z_next", "residual_norm"])
     return {"residual": residual, "jacobian": jac, "outputs": outputs, "step": step,
             "report": report, "pressure": pressure}
+
+
+def _newton_direction(jac, R, z, p, n):
+    """J^-1 R by block elimination along the problem's structure (sparse QR per block).
+
+    Unknowns [v | u, phi | contact], rows [in-plane (1) | out-of-plane (4), (6) | (56)-(70)]:
+    J = [[A, 0, a], [B_v, B, b], [C_v, C_w, D]], where the ring rows depend on the contact
+    unknowns only through theta0 (the last column: a, b have one non-zero column) and the
+    in-plane rows not on u, phi.  Solving A, then B, then the 9 x 9 Schur complement is
+    the same direction as one QR of J (to round-off) at about 30 % less time (make bench).
+    """
+    Jsp = jac.sparsity_out(0)
+    N = Jsp.size1()
+    iv, iw, ic = (list(range(0, n + 3)), list(range(n + 3, 3 * n + 8)), list(range(3 * n + 8, N)))
+    rows, cols = (np.asarray(v) for v in Jsp.get_triplet())
+    ring_rows = rows < ic[0]
+    if np.any((rows < iw[0]) & (cols >= iw[0]) & (cols < ic[0])) or np.any(ring_rows & (cols >= ic[0])
+                                                                            & (cols < ic[-1])):
+        raise AssertionError("coupled Jacobian lost its block structure; use one QR of J")
+    J = jac(z, p)
+    Rv, Rw, Rc = R[iv], R[iw], R[ic]
+    Xv = ca.solve(J[iv, iv], ca.horzcat(Rv, J[iv, ic[-1]]), "qr")
+    Xw = ca.solve(J[iw, iw], ca.horzcat(Rw - ca.mtimes(J[iw, iv], Xv[:, 0]),
+                                        J[iw, ic[-1]] - ca.mtimes(J[iw, iv], Xv[:, 1])), "qr")
+    Cv, Cw, D = J[ic, iv], J[ic, iw], J[ic, ic]
+    S = ca.horzcat(D[:, :-1], D[:, -1] - ca.mtimes(Cv, Xv[:, 1]) - ca.mtimes(Cw, Xw[:, 1]))
+    dc = ca.solve(S, Rc - ca.mtimes(Cv, Xv[:, 0]) - ca.mtimes(Cw, Xw[:, 0]), "qr")
+    dth = dc[-1]
+    return ca.vertcat(Xv[:, 0] - Xv[:, 1] * dth, Xw[:, 0] - Xw[:, 1] * dth, dc)
 
 
 @lru_cache(maxsize=8)
