@@ -28,6 +28,16 @@ def _save(fig, path):
     _plt().close(fig)
 
 
+def _finish_line_plot(fig, ax, path, xlabel, ylabel, title, legend_size):
+    """Labels, grid, legend, save: the common end of the line figures."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=legend_size)
+    _save(fig, path)
+
+
 def fig8_load_deflection(tire, path):
     """Fig 8: load W against front-side deflection delta_1, V = 0 and 60 km/h, camber 0, 1, 2 deg."""
     plt = _plt()
@@ -48,12 +58,8 @@ def fig8_load_deflection(tire, path):
             ax.plot([d0 * 1e3], [wmin / 1e3], "x", color=colors[al], ms=9)
             ax.annotate(f"side 2 leaves the road\nbelow {wmin / 1e3:.2f} kN", (d0 * 1e3, wmin / 1e3),
                         textcoords="offset points", xytext=(8, -18), fontsize=7, color=colors[al])
-    ax.set_xlabel("front-side deflection $\\delta_1$ [mm]")
-    ax.set_ylabel("vertical load W [kN]")
-    ax.set_title(f"Fig 8: load-deflection, p = {tire.p / 1e6:.2f} MPa")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    _save(fig, path)
+    _finish_line_plot(fig, ax, path, "front-side deflection $\\delta_1$ [mm]", "vertical load W [kN]",
+                      f"Fig 8: load-deflection, p = {tire.p / 1e6:.2f} MPa", 7)
     return data
 
 
@@ -89,12 +95,9 @@ def fig_pressure_lines(tire, path, speed_kmh, load=4000.0, camber=2 * DEG, numbe
         q = s.pressure(x, y)
         data[x] = (y, q)
         ax.plot(y * 1e3, q / 1e3, st, label=f"x = {x * 1e3:+.1f} mm")
-    ax.set_xlabel("circumferential y [mm] (trailing -ybar ... leading +ybar)")
-    ax.set_ylabel("contact pressure q [kPa]")
-    ax.set_title(f"Fig {number}: W = {load / 1e3:.0f} kN, camber {camber / DEG:.0f} deg, V = {speed_kmh:.0f} km/h")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    _save(fig, path)
+    _finish_line_plot(fig, ax, path, "circumferential y [mm] (trailing -ybar ... leading +ybar)",
+                      "contact pressure q [kPa]",
+                      f"Fig {number}: W = {load / 1e3:.0f} kN, camber {camber / DEG:.0f} deg, V = {speed_kmh:.0f} km/h", 8)
     return data
 
 
