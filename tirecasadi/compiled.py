@@ -160,22 +160,6 @@ def solve_many(formulation: str, params, tol: float, max_iter: int, block: int, 
     return status, z, rep, rn, it, st
 
 
-def pressure(formulation: str, params, z, x, y, clip: bool):
-    """tc_pressure at the points (x, y) (flattened arrays)."""
-    lib = clib()
-    p = np.ascontiguousarray(params, dtype=float)
-    zz = np.ascontiguousarray(z, dtype=float)
-    xs = np.ascontiguousarray(x, dtype=float).ravel()
-    ys = np.ascontiguousarray(y, dtype=float).ravel()
-    q = np.zeros(xs.size)
-    work = np.empty(lib.tc_work_size())
-    st = lib.tc_pressure(FORMULATION_CODE[formulation], _ptr(p), _ptr(zz), xs.size, _ptr(xs), _ptr(ys),
-                         int(clip), _ptr(q), _ptr(work))
-    if st != 0:
-        raise ValueError("tc_pressure rejected its input")
-    return q
-
-
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["build"]:

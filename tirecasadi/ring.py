@@ -321,20 +321,16 @@ def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.
     x, rn, out = fn(x0, pvec)
     x = np.asarray(x, float).ravel()
     rn = float(rn)
-    zeta, F, T, M = (float(q) for q in np.asarray(out).ravel())
     converged = bool(np.isfinite(rn) and rn <= RESIDUAL_TOL and np.all(np.isfinite(x)))
     if not converged:
         raise SolveError("ring Newton solve", rn, RESIDUAL_TOL,
                          {"theta0": theta0, "camber": camber, "speed": speed, "nodes": n})
-    return solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn, (zeta, F, T, M))
+    return solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn, np.asarray(out).ravel())
 
 
-def solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn, outputs=None):
-    """RingSolution from the unknown vector (nodes 0..n; v, u in metres)."""
+def solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn, outputs):
+    """RingSolution from the unknown vector (nodes 0..n; v, u in metres) and (zeta, F, T, M)."""
     x = np.asarray(x, float)
-    if outputs is None:
-        outputs = np.asarray(_outputs_function(n, formulation)(
-            x, np.array(tire.vector() + [theta0, camber, speed]))).ravel()
     zeta, F, T, M = (float(q) for q in outputs)
     a = tire.a
     h = (math.pi - theta0) / n
@@ -348,7 +344,3 @@ def solution_from_x(tire, x, theta0, camber, speed, n, formulation, backend, rn,
                         converged=True, theta0=float(theta0), camber=float(camber),
                         speed=float(speed), nodes=n, formulation=formulation, backend=backend, x=x)
 
-
-@lru_cache(maxsize=16)
-def _outputs_function(n, formulation):
-    return _casadi_functions(n, formulation)["outputs"]
