@@ -116,11 +116,14 @@ def clib() -> ctypes.CDLL:
 
 
 FORMULATION_CODE = {"consistent": 0, "paper": 1}
-STATUS = {0: "converged", 1: "not converged", 2: "bad input"}
+
+
+def _ptr(a):
+    return a.ctypes.data_as(_D)
 
 
 def coupled_solve(formulation: str, params, z0, tol: float, max_iter: int):
-    """tc_solve: (status, z, residual_norm, iterations, ring_out[4]); caller-owned buffers."""
+    """tc_solve then tc_report: (status, z, residual_norm, iterations, report); caller-owned buffers."""
     lib = clib()
     p = np.ascontiguousarray(params, dtype=float)
     z = np.array(z0, dtype=float, copy=True)
@@ -128,17 +131,15 @@ def coupled_solve(formulation: str, params, z0, tol: float, max_iter: int):
         raise ValueError(f"compiled library expects {lib.tc_n_params()} parameters and "
                          f"{lib.tc_n_unknowns()} unknowns; rebuild it (make setup)")
     work = np.empty(lib.tc_work_size())
-    out = np.zeros(4)
+    report = np.zeros(lib.tc_n_report())
     rn = ctypes.c_double(np.inf)
     it = ctypes.c_int(0)
-    ptr = lambda a: a.ctypes.data_as(_D)  # noqa: E731
-    status = lib.tc_solve(FORMULATION_CODE[formulation], ptr(p), ptr(z), tol, max_iter,
-                          ctypes.byref(rn), ctypes.byref(it), ptr(out), ptr(work))
-    return status, z, rn.value, it.value, out
-
-
-def _ptr(a):
-    return a.ctypes.data_as(_D)
+    f = FORMULATION_CODE[formulation]
+    status = lib.tc_solve(f, _ptr(p), _ptr(z), tol, max_iter, ctypes.byref(rn), ctypes.byref(it), None,
+                          _ptr(work))
+    if status != 2:
+        lib.tc_report(f, _ptr(p), _ptr(z), _ptr(report), _ptr(work))
+    return status, z, rn.value, it.value, report
 
 
 def solve_many(formulation: str, params, tol: float, max_iter: int, block: int, threads: int):

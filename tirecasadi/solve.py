@@ -82,11 +82,14 @@ class Solution:
     z: np.ndarray = field(repr=False)
     q_model: object = field(default=None, repr=False, compare=False)  # reference backend's own q(x, y)
 
+    def _wbar(self, x, y):
+        """Eq (61) and its y-derivative at (x, y) (no patch mask)."""
+        return _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
+
     def wbar(self, x, y):
         """Eq (61): additional deflection w_bar(x, y) [m] (0 outside the patch)."""
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        w, _ = _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
-        return np.where(self.patch.contains(x, y), w, 0.0)
+        return np.where(self.patch.contains(x, y), self._wbar(x, y)[0], 0.0)
 
     def pressure(self, x, y, clip: bool = True):
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
@@ -95,7 +98,7 @@ class Solution:
         if self.q_model is not None:
             q = self.q_model(x, y)
         else:
-            w, wy = _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
+            w, wy = self._wbar(x, y)
             q = t.K_m * (self.omega1 + self.omega2 * x - w) + t.C_m * self.speed * wy
         q = np.where(self.patch.contains(x, y), q, 0.0)
         return np.maximum(q, 0.0) if clip else q
@@ -178,16 +181,16 @@ def _newton_casadi(formulation, n, P, z0, tol, max_iter):
 
 
 def _run(backend, formulation, n, P, z0):
-    """(status, z, residual norm, iterations, ring outputs zeta, F, T, M at z)."""
+    """(status, z, residual norm, iterations, report at z: contact.REPORT_NAMES)."""
     if backend == "compiled":
         from .compiled import coupled_solve
-        status, z, rn, it, out = coupled_solve(formulation, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
+        status, z, rn, it, report = coupled_solve(formulation, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
         if status == 2:
             raise InputError("load", "the compiled solver rejected the input (non-finite or non-positive)")
-        return status, z, rn, it, out
+        return status, z, rn, it, report
     status, z, rn, it = _newton_casadi(formulation, n, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
-    out = np.asarray(contact.casadi_functions(n, formulation)["outputs"](z, P), float).ravel()
-    return status, z, rn, it, out
+    report = np.asarray(contact.casadi_functions(n, formulation)["report"](z, P), float).ravel()
+    return status, z, rn, it, report
 
 
 def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
@@ -228,7 +231,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     z = _initial_guess(tire, load, n) if z0 is None else np.asarray(z0, float)
     if z.shape != (contact.n_unknowns(n),):
         raise InputError("z0", f"must have {contact.n_unknowns(n)} entries for nodes={n}")
-    status, z, rn, it, ring_out = _run(backend, formulation, n, P, z)
+    status, z, rn, it, report = _run(backend, formulation, n, P, z)
     total = it
     if status != 0:
         # fallbacks: continuation in camber from the symmetric solution; then in load,
@@ -241,7 +244,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
             zc = _initial_guess(tire, path[0][0], n)
             for W_k, al_k in path:
                 Pk = np.array(tire.vector() + [W_k, al_k, speed])
-                status, zc, rn, it, ring_out = _run(backend, formulation, n, Pk, zc)
+                status, zc, rn, it, report = _run(backend, formulation, n, Pk, zc)
                 total += it
                 if status != 0:
                     break
@@ -251,14 +254,13 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     if status != 0:
         raise SolveError("coupled Newton solve", rn, contact.RESIDUAL_TOL,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
-    return _package(tire, load, camber, speed, formulation, backend, n, z, rn, total, ring_out)
+    return _package(tire, load, camber, speed, formulation, backend, n, z, rn, total, report)
 
 
-def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iterations, ring_out):
-    cx = _cx()
-    nr = ring.n_unknowns(n)
-    coeffs, omega1, omega2, theta0 = contact.unscale(z[nr:], tire.a, tire.b)
-    beta, c, y1, y2, tanb = cx.patch_geometry(tire.a, tire.b, theta0, camber)
+def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iterations, report):
+    """Solution from z and its report (contact.report_rows, the one definition of the outputs)."""
+    r = dict(zip(contact.REPORT_NAMES, (float(v) for v in report)))
+    y1, y2, theta0 = r["ybar1"], r["ybar2"], r["theta0"]
     if y2 <= 0 or y1 <= 0:
         wmin = min_load_both_shoulders(tire, camber, speed, formulation)
         raise InputError("load", f"{load:.6g} N is too small for both shoulders to touch the road at camber "
@@ -267,17 +269,15 @@ def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iteratio
     if not (0 < theta0 <= ring.THETA0_MAX):
         raise SolveError(f"coupled solve gave theta0 = {theta0:.4g} outside (0, {ring.THETA0_MAX}]", rn,
                          contact.RESIDUAL_TOL, {"load": load, "camber": camber, "speed": speed})
-    rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn, ring_out)
-    y_front = max(y1, y2)   # the longer ("front") side: side 1 for camber >= 0
-    (A,) = cx.relative_movement(tire.a, y_front, camber)
-    (Qx,) = cx.camber_thrust(tire.b, c, tanb, tire.G * A / tire.H)
-    (delta,) = cx.deflection(tire.a, y_front, rs.zeta, camber)
-    patch = Patch(ybar1=float(y1), ybar2=float(y2), width=tire.b, beta=float(beta), c=float(c))
+    nr = ring.n_unknowns(n)
+    rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn,
+                              [r["zeta"], r["shear"], r["torque"], r["moment"]])
+    patch = Patch(ybar1=y1, ybar2=y2, width=tire.b, beta=r["beta"], c=tire.a * theta0)
     return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
                     converged=True, residual_norm=float(rn), iterations=int(iterations),
-                    theta0=float(theta0), omega1=float(omega1), omega2=float(omega2),
-                    coefficients=np.array(coeffs, float), deflection=float(delta),
-                    camber_thrust=float(Qx), patch=patch, ring=rs, tire=tire, z=np.asarray(z, float))
+                    theta0=theta0, omega1=r["omega1"], omega2=r["omega2"],
+                    coefficients=np.array([r[f"a{k}"] for k in range(6)]), deflection=r["deflection"],
+                    camber_thrust=r["camber_thrust"], patch=patch, ring=rs, tire=tire, z=np.asarray(z, float))
 
 
 def _solve_reference(tire, load, camber, speed, formulation, n):
