@@ -4,7 +4,7 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 LIB := tirecasadi/_lib/libtirecasadi.so
-GEN_C := generated/tirecasadi_ring.c generated/tirecasadi_coupled.c generated/tirecasadi_dims.h tirecasadi/csrc/tirecasadi.c tirecasadi/csrc/tirecasadi.h
+GEN_C := $(wildcard generated/*.c generated/*.h tirecasadi/csrc/*.c tirecasadi/csrc/*.h)
 
 .PHONY: setup test demo regenerate figures calibrate bench embed-example clean
 
@@ -33,7 +33,7 @@ figures: setup
 # make setup compiled from them): no Python, no CasADi runtime.
 embed-example: setup
 	mkdir -p build
-	cc -O2 -Igenerated -Itirecasadi/csrc examples/embed_c/main.c -Ltirecasadi/_lib -ltirecasadi \
+	cc -O2 -Wall -Igenerated -Itirecasadi/csrc examples/embed_c/main.c -Ltirecasadi/_lib -ltirecasadi \
 	  -Wl,-rpath,$(CURDIR)/tirecasadi/_lib -lm -o build/embed_example
 	./build/embed_example
 
@@ -43,8 +43,9 @@ bench: setup
 calibrate: setup
 	$(PY) -m tirecasadi.calibration
 
-# Rewrites generated/ (about 25 s); the library is rebuilt from it by the next
-# target that needs it (its rule depends on the generated C).
+# Rewrites generated/ (about 35 s, including the default tire's ring tables, built by a
+# temporary library compiled from the freshly generated C); the library is rebuilt from
+# it by the next target that needs it (its rule depends on the generated C).
 regenerate: setup
 	$(PY) -m derive.generate
 

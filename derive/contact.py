@@ -134,14 +134,23 @@ UNKNOWNS = list(A) + [omega1, omega2]
 
 
 def galerkin_field():
-    """Eqs (67), (68): int int e rho_i dy dx as linear forms in (a0..a5, omega1, omega2) + constant."""
+    """Eqs (67), (68): int int e rho_i dy dx as linear forms in (a0..a5, omega1, omega2) + constant.
+
+    The 18 integrals are independent: they run on a process pool (results in a fixed order,
+    so the output does not depend on the number of workers)."""
+    import concurrent.futures as cf
+    import os
     e, _ = field_residual()
     parts, rest = _linear_parts(e, UNKNOWNS)
-    rows = []
-    for w in (rho1, rho2):
-        row = sum(u * trapezoid_integral(parts[u] * w) for u in UNKNOWNS) + trapezoid_integral(rest * w)
-        rows.append(row)
-    return rows
+    integrands = [parts[u] * w for w in (rho1, rho2) for u in UNKNOWNS] + [rest * rho1, rest * rho2]
+    workers = max(1, min(len(integrands), os.cpu_count() or 1))
+    if workers > 1:
+        with cf.ProcessPoolExecutor(max_workers=workers) as ex:
+            ints = list(ex.map(trapezoid_integral, integrands))
+    else:
+        ints = [trapezoid_integral(f) for f in integrands]
+    nu = len(UNKNOWNS)
+    return [sum(u * ints[k * nu + i] for i, u in enumerate(UNKNOWNS)) + ints[2 * nu + k] for k in range(2)]
 
 
 def edge_polynomial(side):

@@ -7,19 +7,49 @@ are pinned exactly in pyproject.toml; both versions are stamped in the files).
 """
 from __future__ import annotations
 
-import contextlib
-import importlib.util
+import gzip
+import json
 import sys
+import tomllib
 from pathlib import Path
 
+import casadi as ca
 import jinja2
 import sympy as sp
 
-from . import contact, ring
+from . import contact, layout, ring, ring_kernels
 from .codeprint import render_function
+from .kernelprint import render_kernel
 
 ROOT = Path(__file__).resolve().parent.parent
+STAMP = "GENERATED FILE - DO NOT EDIT. Written by derive/generate.py."
 TEMPLATES = Path(__file__).resolve().parent / "templates"
+
+
+def _env():
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), trim_blocks=True,
+                              lstrip_blocks=True, keep_trailing_newline=True)
+
+
+def write_ring_kernels(outdir: Path) -> None:
+    """generated/ring_kernels.py and tirecasadi_ring_kernels.{c,h}: the ring's node kernels."""
+    ks = [render_kernel(k) for k in ring_kernels.kernels(layout.TIRE_NAMES)]
+    ctx = dict(kernels=ks, sympy_version=sp.__version__, n_coef=len(ring_kernels.RING_COEF),
+               coef_index=[(str(s), i) for i, s in enumerate(ring_kernels.RING_COEF)])
+    for tpl, name in (("ring_kernels.py.j2", "ring_kernels.py"), ("ring_kernels.c.j2", "tirecasadi_ring_kernels.c"),
+                      ("ring_kernels.h.j2", "tirecasadi_ring_kernels.h")):
+        (outdir / name).write_text(_env().get_template(tpl).render(**ctx))
+
+
+def write_layout(outdir: Path) -> None:
+    """generated/layout.py and tirecasadi_layout.h from derive/layout.py."""
+    ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP], z=layout.Z,
+               ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT],
+               domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS,
+               sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),
+               constants=layout.constants())
+    (outdir / "layout.py").write_text(_env().get_template("layout.py.j2").render(**ctx).replace("inf,", "math.inf,"))
+    (outdir / "tirecasadi_layout.h").write_text(_env().get_template("tirecasadi_layout.h.j2").render(**ctx))
 
 
 def write_expr_module(outdir: Path, filename: str, source: str, title: str, gens) -> Path:
@@ -33,32 +63,47 @@ def write_expr_module(outdir: Path, filename: str, source: str, title: str, gens
     return path
 
 
-@contextlib.contextmanager
-def _expressions_from(outdir: Path):
-    """Make tirecasadi.generated.{ring,contact}_expr the freshly written modules."""
-    saved = {}
-    try:
-        for name in ("ring_expr", "contact_expr"):
-            full = f"tirecasadi.generated.{name}"
-            saved[full] = sys.modules.get(full)
-            spec = importlib.util.spec_from_file_location(full, outdir / f"{name}.py")
-            mod = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(mod)
-            sys.modules[full] = mod
-            import tirecasadi.generated as pkg
-            setattr(pkg, name, mod)
-        yield
-    finally:
-        import tirecasadi.generated as pkg
-        for full, mod in saved.items():
-            name = full.rsplit(".", 1)[1]
-            if mod is None:
-                sys.modules.pop(full, None)
-                if hasattr(pkg, name):
-                    delattr(pkg, name)
-            else:
-                sys.modules[full] = mod
-                setattr(pkg, name, mod)
+def write_functions(outdir: Path) -> None:
+    """generated/functions.json.gz (serialized, for the runtime; gzip without a time stamp, so
+    byte-identical run to run) and tirecasadi_functions.{c,h}."""
+    from . import functions
+    model = functions.Model(outdir)
+    fns = model.functions()
+    doc = json.dumps({"generated": STAMP, "casadi": ca.__version__,
+                      "functions": {k: f.serialize() for k, f in sorted(fns.items())}}, sort_keys=True, indent=0) + "\n"
+    (outdir / "functions.json.gz").write_bytes(gzip.compress(doc.encode(), compresslevel=9, mtime=0))
+    cg = ca.CodeGenerator("tirecasadi_functions.c", {"with_header": True, "with_export": False})
+    for k in model.kernels(fns):
+        cg.add(k)
+    cg.generate(str(outdir) + "/")
+    for ext in ("c", "h"):
+        path = outdir / f"tirecasadi_functions.{ext}"
+        path.write_text(f"/* GENERATED FILE - DO NOT EDIT. Written by derive/generate.py (derive/functions.py) "
+                        f"with CasADi {ca.__version__}: the contact rows, ring table, report, pressure and "
+                        f"initial guess for tirecasadi/csrc/tirecasadi.c. */\n" + path.read_text())
+
+
+def default_tire_values() -> list:
+    """The default tire's parameters from tirecasadi/data/175SR14.toml (SI values), layout order."""
+    doc = tomllib.loads((ROOT / "tirecasadi" / "data" / "175SR14.toml").read_text())
+    flat = {k: (v["value"] if isinstance(v, dict) else v) for sec, d in doc.items() if sec != "tire"
+            for k, v in d.items()}
+    return [float(flat[k]) for k in layout.TIRE_NAMES]
+
+
+def write_default_tire(outdir: Path) -> None:
+    """The default tire's parameters and its ring tables (both formulations), built by the C
+    library compiled from the files just generated (derive/table.py)."""
+    from . import table
+    tire = default_tire_values()
+    tables = table.default_tables(outdir, tire)
+    (outdir / "default_tire.json").write_text(json.dumps(
+        {"generated": STAMP, "tire": dict(zip(layout.TIRE_NAMES, tire)), "tables": tables["tables"]},
+        indent=0) + "\n")
+    # the C header carries the default formulation's table (C users prepare others with tc_prepare)
+    ctx = dict(tire=list(zip(layout.TIRE_NAMES, map(repr, tire))),
+               tables=[(f.upper(), [repr(v) for v in tables["tables"][f]]) for f in layout.FORMULATIONS[:1]])
+    (outdir / "tirecasadi_default_tire.h").write_text(_env().get_template("default_tire.h.j2").render(**ctx))
 
 
 def main(argv=None) -> int:
@@ -67,18 +112,16 @@ def main(argv=None) -> int:
     outdir.mkdir(parents=True, exist_ok=True)
     init = outdir / "__init__.py"
     init.write_text("# GENERATED FILE - DO NOT EDIT. Written by derive/generate.py.\n"
-                    '"""Output of derive/: SymPy-derived expressions and CasADi-generated C."""\n')
+                    '"""Output of derive/: the schema, SymPy-derived expressions and kernels, CasADi Functions."""\n')
     write_expr_module(outdir, "ring_expr.py", "ring.py",
                       "Contact-free belt (paper eqs 1-24, 36-37): derived expressions.", ring.functions())
     write_expr_module(outdir, "contact_expr.py", "contact.py",
                       "Contact belt (paper eqs 25-73): closed-form Galerkin integrals over the trapezoid.",
                       contact.functions())
-    # CasADi stage: the Functions are assembled by tirecasadi from the expression
-    # modules just written (when outdir is not generated/, those are loaded in place
-    # of the installed ones) and CasADi generates the C.
-    from . import casadi_c
-    with _expressions_from(outdir):
-        casadi_c.write_c(outdir)
+    write_layout(outdir)
+    write_ring_kernels(outdir)
+    write_functions(outdir)
+    write_default_tire(outdir)
     return 0
 
 

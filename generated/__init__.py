@@ -1,2 +1,2 @@
 # GENERATED FILE - DO NOT EDIT. Written by derive/generate.py.
-"""Output of derive/: SymPy-derived expressions and CasADi-generated C."""
+"""Output of derive/: the schema, SymPy-derived expressions and kernels, CasADi Functions."""

@@ -27,11 +27,11 @@ def test_solve_many_shape_and_values():
     assert np.all(b.converged)
     for idx in [(0, 0, 0), (2, 2, 1), (3, 1, 0)]:
         s = tc.solve(TIRE, W[idx], al[idx], V[idx])
-        # warm-started points converge to the same root within the ring's round-off
-        # floor (~5e-8 relative, ring.RESIDUAL_TOL), not bit for bit
-        assert b.theta0[idx] == pytest.approx(s.theta0, rel=1e-7)
-        assert b.deflection[idx] == pytest.approx(s.deflection, rel=1e-7)
-        assert b.camber_thrust[idx] == pytest.approx(s.camber_thrust, rel=1e-6, abs=1e-12)
+        # warm-started points stop at a different last iterate of the same root: rows <= 1e-10
+        # scaled, so the outputs agree to ~1e-10 times the 9 x 9 Jacobian's conditioning
+        assert b.theta0[idx] == pytest.approx(s.theta0, rel=1e-9)
+        assert b.deflection[idx] == pytest.approx(s.deflection, rel=1e-9)
+        assert b.camber_thrust[idx] == pytest.approx(s.camber_thrust, rel=1e-9, abs=1e-12)
     first = tc.solve_many(TIRE, W.ravel()[:1], al.ravel()[:1], V.ravel()[:1])
     s = tc.solve(TIRE, W.ravel()[0], al.ravel()[0], V.ravel()[0])
     assert first.theta0[0] == s.theta0 and first.iterations[0] == s.iterations   # cold start = tc.solve
@@ -65,13 +65,14 @@ def test_concurrent_python_threads_equal_serial():
     assert all(np.array_equal(a, b) for a, b in zip(serial, par))
 
 
-def test_embed_example_matches_python(tmp_path):
+def _embed(tmp_path, *args):
     exe = tmp_path / "embed_example"
     lib = ROOT / "tirecasadi" / "_lib"
-    subprocess.run(["cc", "-O2", f"-I{ROOT / 'generated'}", f"-I{ROOT / 'tirecasadi' / 'csrc'}",
-                    str(ROOT / "examples" / "embed_c" / "main.c"), f"-L{lib}", "-ltirecasadi",
-                    f"-Wl,-rpath,{lib}", "-lm", "-o", str(exe)], check=True)
-    out = subprocess.run([str(exe), "4000", "2", "60"], capture_output=True, text=True, check=True).stdout
+    if not exe.exists():
+        subprocess.run(["cc", "-O2", "-Wall", "-Werror", f"-I{ROOT / 'generated'}", f"-I{ROOT / 'tirecasadi' / 'csrc'}",
+                        str(ROOT / "examples" / "embed_c" / "main.c"), f"-L{lib}", "-ltirecasadi",
+                        f"-Wl,-rpath,{lib}", "-lm", "-o", str(exe)], check=True)
+    out = subprocess.run([str(exe), *args], capture_output=True, text=True, check=True).stdout
     vals, pres = {}, []
     for ln in out.splitlines():
         parts = ln.split()
@@ -79,14 +80,33 @@ def test_embed_example_matches_python(tmp_path):
             pres.append([float(v) for v in parts[1:]])
         else:
             vals[parts[0]] = float(parts[1])
+    return vals, pres
+
+
+def _compare(vals, pres, s):
+    """The C program and tc.solve run the same C on the same table: equal to 1e-12."""
     assert vals["status"] == 0
-    s = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6)
     for key, ref in (("theta0", s.theta0), ("omega1", s.omega1), ("omega2", s.omega2),
                      ("deflection", s.deflection), ("camber_thrust", s.camber_thrust),
-                     ("ybar1", s.patch.ybar1), ("ybar2", s.patch.ybar2), ("zeta", s.ring.zeta),
-                     ("shear", s.ring.shear), ("torque", s.ring.torque)):
+                     ("ybar1", s.patch.ybar1), ("ybar2", s.patch.ybar2), ("zeta", s.ring_end.zeta),
+                     ("shear", s.ring_end.shear), ("torque", s.ring_end.torque)):
         assert vals[key] == pytest.approx(ref, rel=1e-12), key
     for k in range(6):
         assert vals[f"a{k}"] == pytest.approx(s.coefficients[k], rel=1e-12)
     for x, y, q in pres:
         assert q == pytest.approx(float(s.pressure(x, y, clip=False)), rel=1e-12, abs=1e-9)
+
+
+def test_embed_example_matches_python(tmp_path):
+    """The default tire from its generated table, in C alone."""
+    vals, pres = _embed(tmp_path, "4000", "2", "60")
+    _compare(vals, pres, tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6))
+
+
+def test_embed_example_prepares_a_tire_in_c(tmp_path, monkeypatch):
+    """A tire prepared from its parameters in C (tc_prepare builds its ring table): the same
+    answer as Python, which builds (and caches) the same table by the same C."""
+    monkeypatch.setenv("TIRECASADI_CACHE", str(tmp_path / "cache"))
+    vals, pres = _embed(tmp_path, "--prepare", "4000", "2", "60")
+    assert vals["prepare"] == 0
+    _compare(vals, pres, tc.solve(TIRE.replace(K_r0=TIRE.K_r0 * 1.1), 4000.0, 2 * DEG, 60 / 3.6))

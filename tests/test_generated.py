@@ -1,18 +1,22 @@
-"""generated/ is exactly what derive/ makes, stamped, and the runtime needs no sympy."""
+"""generated/ is exactly what derive/ makes, stamped, small, and the runtime needs no sympy."""
 import filecmp
+import gzip
+import json
 import subprocess
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated"
+KINDS = (".py", ".c", ".h", ".json", ".gz")
 
 
 def test_regenerate_is_identical(tmp_path):
-    """Compare-or-update: `make regenerate` would leave generated/ unchanged."""
+    """Compare-or-update: `make regenerate` would leave generated/ unchanged, byte for byte
+    (SymPy and CasADi pinned; the default tire's tables built by the same C, deterministic)."""
     out = tmp_path / "generated"
     subprocess.run([sys.executable, "-m", "derive.generate", str(out)], cwd=ROOT, check=True)
-    committed = sorted(p.name for p in GEN.iterdir() if p.is_file() and p.suffix in (".py", ".c", ".h"))
+    committed = sorted(p.name for p in GEN.iterdir() if p.is_file() and p.suffix in KINDS)
     fresh = sorted(p.name for p in out.iterdir() if p.is_file())
     assert committed == fresh
     match, mismatch, errors = filecmp.cmpfiles(GEN, out, fresh, shallow=False)
@@ -24,19 +28,38 @@ def test_every_generated_file_is_stamped():
         if p.suffix in (".py", ".c", ".h"):
             head = p.read_text()[:400]
             assert "GENERATED FILE - DO NOT EDIT" in head and "derive/generate.py" in head, p.name
-    assert "CasADi 3.8.2" in (GEN / "tirecasadi_ring.c").read_text()[:400]
+    for name in ("default_tire.json", "functions.json.gz"):
+        raw = (GEN / name).read_bytes()
+        doc = json.loads(gzip.decompress(raw) if name.endswith(".gz") else raw)
+        assert doc["generated"].startswith("GENERATED FILE - DO NOT EDIT"), name
+    assert "CasADi 3.8.2" in (GEN / "tirecasadi_functions.c").read_text()[:400]
     assert "sympy 1.14.0" in (GEN / "ring_expr.py").read_text()[:400]
 
 
+def test_generated_c_is_small():
+    """The issue's budget: at most 1 MB of generated C (kernels, not unrolled problems)."""
+    total = sum(p.stat().st_size for p in GEN.iterdir() if p.suffix in (".c", ".h"))
+    assert total <= 1_000_000, total
+
+
 def test_runtime_does_not_import_sympy():
-    code = ("import tirecasadi as tc, sys; t = tc.load_tire(); tc.solve_ring(t, 0.2);"
+    code = ("import tirecasadi as tc, sys; t = tc.load_tire(); tc.solve_ring(t, 0.2); tc.solve(t, 4000.0);"
             "assert 'sympy' not in sys.modules and 'jinja2' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], cwd="/", check=True)
 
 
+def test_derive_imports_no_runtime_module():
+    """derive/ reads generated files by path and compiles C sources; it imports no runtime module."""
+    code = ("import sys; sys.path.insert(0, %r); import derive.generate, derive.functions, derive.table;"
+            "bad = [m for m in sys.modules if m == 'tirecasadi' or m.startswith('tirecasadi.')];"
+            "assert not bad, bad") % str(ROOT)
+    subprocess.run([sys.executable, "-c", code], cwd="/", check=True)
+
+
 def test_generated_c_needs_only_a_c_compiler():
-    """The generated C includes only the C standard library (make setup compiles it)."""
+    """The generated C includes only the C standard library and its own headers."""
     std = {"<math.h>", "<stdio.h>", "<string.h>", "<stdlib.h>", "<stddef.h>", "<stdint.h>", "<float.h>"}
-    for name in ("tirecasadi_ring.c", "tirecasadi_ring.h"):
-        incs = {ln.split()[1] for ln in (GEN / name).read_text().splitlines() if ln.startswith("#include")}
-        assert incs <= std, (name, incs - std)
+    own = {f'"{p.name}"' for p in GEN.glob("*.h")}
+    for p in list(GEN.glob("*.c")) + list(GEN.glob("*.h")):
+        incs = {ln.split()[1] for ln in p.read_text().splitlines() if ln.startswith("#include")}
+        assert incs <= std | own, (p.name, incs - std - own)

@@ -5,45 +5,51 @@ import numpy as np
 import pytest
 
 import tirecasadi as tc
-from tirecasadi import ring
+from tirecasadi import compiled, inputs, ring
 
 TIRE = tc.load_tire()
 POINT = dict(theta0=0.25, camber=math.radians(1.0), speed=10 / 3.6)
 QUANTITIES = ("zeta", "shear", "torque", "moment")
 
 
-@pytest.mark.parametrize("formulation", ring.FORMULATIONS)
+@pytest.mark.parametrize("formulation", inputs.FORMULATIONS)
 def test_resolution(formulation):
     """At the default resolution zeta, F, T change by < 0.5 % when the node count doubles."""
     s1 = tc.solve_ring(TIRE, **POINT, formulation=formulation)
-    s2 = tc.solve_ring(TIRE, **POINT, nodes=2 * ring.DEFAULT_NODES, backend="casadi",
-                       formulation=formulation)
+    s2 = tc.solve_ring(TIRE, **POINT, nodes=2 * inputs.DEFAULT_NODES, formulation=formulation)
     for q in QUANTITIES:
         a, b = getattr(s1, q), getattr(s2, q)
         assert abs(a - b) <= 5e-3 * abs(b), (q, a, b)
 
 
-@pytest.mark.parametrize("formulation", ring.FORMULATIONS)
+@pytest.mark.parametrize("formulation", inputs.FORMULATIONS)
 @pytest.mark.parametrize("point", [POINT, dict(theta0=0.12, camber=-0.03, speed=0.0),
                                    dict(theta0=0.4, camber=0.05, speed=25.0)])
 def test_compiled_equals_casadi(formulation, point):
-    """Same Functions, generated C vs in-process: equal to 1e-10 relative."""
+    """The same node kernels: compiled (long-double rows, banded LU, tc_ring.c) against in
+    process (CasADi map + Newton in double).  They agree to the double solve's round-off floor:
+    the 7-point stencil (9) has cond(J) ~ 5e10 at 320 intervals and rows that cancel to
+    O(h^6) of their terms, so a double solve of the same rows is good to ~5e-8 relative on v
+    (measured 0.6-5.5e-8), and the out-of-plane solve on top of it amplifies that by up to ~10
+    in u, phi, T, M (measured <= 4.2e-7).  1e-6 is that floor with a margin, far below the
+    discretisation error (~1e-3 at 320 intervals)."""
     c = tc.solve_ring(TIRE, **point, formulation=formulation)
     p = tc.solve_ring(TIRE, **point, formulation=formulation, backend="casadi")
     assert c.backend == "compiled" and p.backend == "casadi"
-    scale = np.max(np.abs(p.x))
-    assert np.max(np.abs(c.x - p.x)) <= 1e-10 * scale
+    for f in ("v", "u", "phi"):
+        a, b = getattr(c, f), getattr(p, f)
+        assert np.max(np.abs(a - b)) <= 1e-6 * np.max(np.abs(b)), f
     for q in QUANTITIES:
-        assert abs(getattr(c, q) - getattr(p, q)) <= 1e-10 * max(abs(getattr(p, q)), 1e-300) + 1e-300
+        assert getattr(c, q) == pytest.approx(getattr(p, q), rel=1e-6, abs=1e-12), q
 
 
 def test_camber_mirror():
     """camber -> -camber flips u, phi, T, M; the in-plane ring does not see camber."""
     s = tc.solve_ring(TIRE, **POINT)
     m = tc.solve_ring(TIRE, **{**POINT, "camber": -POINT["camber"]})
-    # Tolerance: the 6th-order stencil (9) leaves a round-off floor of ~5e-8 relative
-    # between two solves (cond(J) ~ 5e10, see ring.RESIDUAL_TOL); 1e-6 is 20x that.
-    tol = 1e-6
+    # Tolerance: the compiled rows are solved to the long-double floor; T, M of two solves
+    # agree to ~1e-11 relative (measured by finite differences in theta0); 1e-9 keeps a margin.
+    tol = 1e-9
     for f, sign in (("v", 1), ("u", -1), ("phi", -1), ("w", 1)):
         ref = getattr(s, f)
         np.testing.assert_allclose(getattr(m, f), sign * ref, rtol=0, atol=tol * np.max(np.abs(ref)))
@@ -98,13 +104,15 @@ def test_critical_speed_is_standing_wave_onset():
     assert _has_standing_wave(_roots(TIRE, 1.001 * vc))
 
 
-def test_speed_past_critical_raises():
-    vc = tc.critical_speed(TIRE)
-    tc.solve_ring(TIRE, 0.25, 0.0, 0.95 * vc)
+def test_speed_past_the_limit_raises():
+    """V_max = 0.8 V_c: solved at V_max, SpeedError (naming both speeds) just above it."""
+    vc, vmax = tc.critical_speed(TIRE), tc.speed_max(TIRE)
+    assert vmax == pytest.approx(0.8 * vc, rel=1e-15)
+    tc.solve_ring(TIRE, 0.25, 0.0, vmax)
     with pytest.raises(tc.SpeedError) as e:
-        tc.solve_ring(TIRE, 0.25, 0.0, 1.01 * vc)
+        tc.solve_ring(TIRE, 0.25, 0.0, 1.001 * vmax)
     assert isinstance(e.value, ValueError) and "speed" in str(e.value)
-    assert f"{vc:.6g}" in str(e.value) and e.value.critical_speed == vc
+    assert f"{vc:.6g}" in str(e.value) and e.value.critical_speed == vc and e.value.speed_max == vmax
 
 
 # ---------------------------------------------------------------- bad input
@@ -113,7 +121,7 @@ def test_speed_past_critical_raises():
     (dict(theta0=float("nan")), "theta0"), (dict(theta0="0.2"), "theta0"),
     (dict(camber=float("nan")), "camber"), (dict(camber=0.2), "camber"),
     (dict(speed=-1.0), "speed"), (dict(speed=float("inf")), "speed"),
-    (dict(nodes=5), "nodes"), (dict(nodes=2.5), "nodes"), (dict(nodes=100), "nodes"),
+    (dict(nodes=5), "nodes"), (dict(nodes=2.5), "nodes"), (dict(nodes=100000), "nodes"),
     (dict(backend="gpu"), "backend"), (dict(formulation="exact"), "formulation"),
 ])
 def test_bad_input_names_argument(kw, name):
@@ -130,6 +138,19 @@ def test_bad_tire_argument():
 
 
 def test_unconverged_is_never_returned(monkeypatch):
+    """In process: a tolerance no solve can meet raises; compiled: a C status 1 raises."""
     monkeypatch.setattr(ring, "RESIDUAL_TOL", 0.0)
     with pytest.raises(tc.SolveError, match="residual norm"):
+        tc.solve_ring(TIRE, **POINT, backend="casadi")
+    real = compiled.ring_solve
+    monkeypatch.setattr(compiled, "ring_solve", lambda *a, **k: (1,) + real(*a, **k)[1:])
+    with pytest.raises(tc.SolveError, match="residual norm"):
         tc.solve_ring(TIRE, **POINT)
+
+
+def test_compiled_ring_at_any_node_count():
+    """The compiled ring runs at any n (not one generated size): second order in h."""
+    tire = TIRE.replace(kappa_r=0.0)
+    vals = [tc.solve_ring(tire, **POINT, nodes=n).shear for n in (100, 200, 400)]
+    order = math.log2((vals[1] - vals[0]) / (vals[2] - vals[1]))
+    assert 1.9 < order < 2.1, vals

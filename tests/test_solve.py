@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 import tirecasadi as tc
-from tirecasadi import contact, ring
+from tirecasadi import inputs
+from tirecasadi.solve import RESIDUAL_TOL
 
 TIRE = tc.load_tire()
 DEG = math.radians(1.0)
@@ -57,12 +58,11 @@ def test_equilibrium_paper_formulation():
 
 
 def test_load_balance_two_ways(sols):
-    """(57): the upward load from the free belt, springs and inflation equals W too."""
-    from tirecasadi.solve import load_from_theta0
+    """(57): the upward load from the free belt, springs and inflation equals W too, with the
+    ring's F and zeta from the full ring (extrapolated as the table is built), not the table."""
     for (al, V), s in sols.items():
-        W57 = load_from_theta0(TIRE, s.theta0, al * DEG, V)
-        # the ring inside the coupled solve and the separate ring solve agree to the
-        # ring's round-off floor (~1e-7 relative on F, see ring.RESIDUAL_TOL)
+        W57 = tc.load_from_theta0(TIRE, s.theta0, al * DEG, V, ring="full")
+        # table and full ring agree to the table's interpolation error (~3e-8 of F's scale)
         assert W57 == pytest.approx(4000.0, rel=1e-6)
 
 
@@ -120,24 +120,40 @@ def test_deflection_increases_with_load():
 
 
 # ---------------------------------------------------------------- backends
-@pytest.mark.parametrize("formulation", ring.FORMULATIONS)
+@pytest.mark.parametrize("formulation", inputs.FORMULATIONS)
 def test_compiled_equals_casadi(formulation):
+    """The same Functions, C Newton vs CasADi's Newton in process: both stop at rows <= 1e-10
+    (scaled) from the same start, so they agree to ~1e-10 times the conditioning of the 9 x 9
+    Jacobian (measured 1e-13 on z); 1e-9 relative keeps a margin."""
     c = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, formulation=formulation)
     p = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, formulation=formulation, backend="casadi")
-    assert c.iterations == p.iterations
     scale = np.max(np.abs(p.z))
-    assert np.max(np.abs(c.z - p.z)) <= 1e-10 * scale
+    assert np.max(np.abs(c.z - p.z)) <= 1e-9 * scale
     for q in ("theta0", "omega1", "omega2", "deflection", "camber_thrust"):
-        assert getattr(c, q) == pytest.approx(getattr(p, q), rel=1e-10, abs=1e-300)
+        assert getattr(c, q) == pytest.approx(getattr(p, q), rel=1e-9, abs=1e-300)
+
+
+@pytest.mark.parametrize("formulation", inputs.FORMULATIONS)
+def test_full_ring_compiled_equals_casadi(formulation):
+    """ring='full' at 160 intervals: the C ring (long double) against the in-process ring
+    (double): the ring's double floor (~5e-8 on v, amplified to ~4e-7 on T; test_ring.py)
+    carries into theta0 and the outputs; 1e-6 relative."""
+    c = tc.solve(TIRE, 4000.0, 2 * DEG, 30 / 3.6, formulation=formulation, ring="full", nodes=160)
+    p = tc.solve(TIRE, 4000.0, 2 * DEG, 30 / 3.6, formulation=formulation, ring="full", nodes=160,
+                 backend="casadi")
+    for q in ("theta0", "omega1", "omega2", "deflection", "camber_thrust"):
+        assert getattr(c, q) == pytest.approx(getattr(p, q), rel=1e-6), q
 
 
 @pytest.mark.parametrize("al, V", [(0, 0.0), (1, 10 / 3.6), (2, 60 / 3.6), (-2, 0.0)])
-def test_compiled_equals_reference(sols, al, V):
-    """The independent NumPy/SciPy oracle (tirecasadi/reference.py): 1e-6 relative on
-    theta0, omega1, omega2, a, delta, Q_x and the pressure at sample points.  (Both
-    solve the same discrete ring; what differs is the ring's round-off floor, ~5e-8.)"""
-    c = sols[(al, V)] if (al, V) in sols else tc.solve(TIRE, 4000.0, al * DEG, V)
-    r = tc.solve(TIRE, 4000.0, al * DEG, V, backend="reference")
+def test_compiled_equals_reference(al, V):
+    """The independent NumPy/SciPy oracle (tirecasadi/reference.py) against ring='full' at the
+    oracle's own node count: 1e-6 relative on theta0, omega1, omega2, a, delta, Q_x and the
+    pressure at sample points.  (Both solve the same discrete ring; what differs is the
+    ring's round-off floor, ~5e-8 in the oracle's long double sparse solve vs ours.)"""
+    n = 240
+    c = tc.solve(TIRE, 4000.0, al * DEG, V, ring="full", nodes=n)
+    r = tc.solve(TIRE, 4000.0, al * DEG, V, backend="reference", ring="full", nodes=n)
     for q in ("theta0", "omega1", "deflection"):
         assert getattr(c, q) == pytest.approx(getattr(r, q), rel=1e-6), q
     if al:
@@ -165,7 +181,7 @@ def test_sweep_converges_everywhere_it_is_defined():
             for V in (0.0, 30 / 3.6, 60 / 3.6):
                 try:
                     s = tc.solve(TIRE, W, al * DEG, V)
-                    assert s.converged and s.residual_norm <= contact.RESIDUAL_TOL
+                    assert s.converged and s.residual_norm <= RESIDUAL_TOL
                     assert W > wmin * 0.98
                 except tc.InputError as e:
                     assert e.argument == "load" and W < wmin * 1.02, (W, al, V, str(e))
@@ -180,7 +196,7 @@ def test_sweep_converges_everywhere_it_is_defined():
     (dict(camber=float("nan")), "camber"), (dict(camber=0.2), "camber"),
     (dict(speed=-1.0), "speed"), (dict(speed=1e3), "speed"),
     (dict(backend="gpu"), "backend"), (dict(formulation="x"), "formulation"),
-    (dict(nodes=100), "nodes"), (dict(load="4 kN"), "load"),
+    (dict(nodes=100), "nodes"), (dict(load="4 kN"), "load"), (dict(ring="fd"), "ring"),
 ])
 def test_bad_input_names_argument(kw, name):
     args = dict(load=4000.0, camber=DEG, speed=10.0, **{k: v for k, v in kw.items() if k not in ("load", "camber", "speed")})
@@ -201,10 +217,12 @@ def test_too_small_load_is_a_clear_error():
 
 
 def test_unconverged_is_never_returned(monkeypatch):
-    monkeypatch.setattr(contact, "RESIDUAL_TOL", 1e-30)
-    for backend in ("compiled", "casadi"):
+    import sys
+    monkeypatch.setattr(sys.modules["tirecasadi.solve"], "RESIDUAL_TOL", 1e-30)
+    monkeypatch.setattr(sys.modules["tirecasadi.solve"], "RESIDUAL_TOL_FULL", 1e-30)
+    for backend, ring in (("compiled", "table"), ("casadi", "table"), ("compiled", "full")):
         with pytest.raises(tc.SolveError) as e:
-            tc.solve(TIRE, 4000.0, DEG, 10.0, backend=backend)
+            tc.solve(TIRE, 4000.0, DEG, 10.0, backend=backend, ring=ring)
         msg = str(e.value)
         assert "residual norm" in msg and "load=4000" in msg and "iterations" in msg
 

@@ -4,11 +4,12 @@ Model: Hiraoka-type spring-bedded belt ring with a trapezoidal contact belt
 (see docs/model.md for the paper, notation and equation map).  SI units.
 """
 from .errors import InputError, SolveError, SpeedError, TireFileError
-from .ring import RingSolution, critical_speed, solve_ring
-from .solve import Batch, Lifted, Patch, Solution, min_load_both_shoulders, solve, solve_many
+from .ring import RingSolution, critical_speed, solve_ring, speed_max
+from .solve import (Batch, Lifted, Patch, RingEnd, Solution, load_from_theta0, min_load_both_shoulders, solve,
+                    solve_many)
 from .tire import Tire, load_tire
 
 __all__ = ["InputError", "SolveError", "SpeedError", "TireFileError", "RingSolution",
-           "critical_speed", "solve_ring", "Tire", "load_tire", "solve", "Solution", "Patch",
+           "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_from_theta0", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load_both_shoulders", "solve_many", "Batch"]
 __version__ = "0.1.0"

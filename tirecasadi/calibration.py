@@ -15,6 +15,7 @@ import math
 import numpy as np
 from scipy.optimize import least_squares
 
+from .layout import TABLE_NODES
 from .solve import solve as _solve_fn
 from .tire import Tire, load_tire
 
@@ -24,8 +25,11 @@ LOAD = 4000.0
 
 
 def metrics(tire: Tire) -> tuple[float, float]:
-    """(secant vertical stiffness W/delta [N/m], patch length 2c [m]) at 4 kN, 0 deg, 0 km/h."""
-    s = _solve_fn(tire, LOAD, 0.0, 0.0)
+    """(secant vertical stiffness W/delta [N/m], patch length 2c [m]) at 4 kN, 0 deg, 0 km/h.
+
+    With the full ring extrapolated as the table is built (each trial tire would otherwise
+    build and cache a table of its own)."""
+    s = _solve_fn(tire, LOAD, 0.0, 0.0, ring="full", nodes=TABLE_NODES, extrapolate=True)
     return LOAD / s.deflection, 2 * s.patch.c
 
 

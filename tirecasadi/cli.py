@@ -103,7 +103,7 @@ def scalars(sol) -> dict:
         "ybar1_m": sol.patch.ybar1, "ybar2_m": sol.patch.ybar2, "width_m": sol.patch.width,
         "beta_rad": sol.patch.beta, "patch_area_m2": sol.patch.area,
         "peak_pressure_Pa": sol.peak_pressure, "lifted_area_m2": sol.lifted.area,
-        "ring_zeta_m": sol.ring.zeta, "ring_shear_N": sol.ring.shear, "ring_torque_Nm": sol.ring.torque,
+        "ring_zeta_m": sol.ring_end.zeta, "ring_shear_N": sol.ring_end.shear, "ring_torque_Nm": sol.ring_end.torque,
     }
 
 

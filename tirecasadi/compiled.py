@@ -1,9 +1,11 @@
-"""Loading (and, if needed, building) the compiled ring solver.
+"""The compiled library: building it from the generated C and calling its C API (ctypes).
 
-The C comes from generated/tirecasadi_ring.c (CasADi's code generator); it
-needs only a C compiler.  ``make setup`` builds it into tirecasadi/_lib/;
-``python -m tirecasadi.compiled build`` does the same.  A library whose recorded
-source hash differs from the current generated C is rebuilt on first use.
+The C comes from generated/ (CasADi's and SymPy's code generators) and tirecasadi/csrc/
+(the hand-written driver); it needs only a C compiler.  ``make setup`` builds it into
+tirecasadi/_lib/ (``python -m tirecasadi.compiled build``).  A library whose recorded
+source hash differs from the current sources is rebuilt on first use.
+Every function here is a thin wrapper of one entry point of csrc/tirecasadi.h or tc_ring.h:
+argument marshalling only, caller-owned buffers, the int status passed back.
 """
 from __future__ import annotations
 
@@ -18,14 +20,21 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-import casadi as ca
 import numpy as np
 
+from . import layout
+
 LIB_NAME = "libtirecasadi.so"
-GENERATED_C = ("tirecasadi_ring.c", "tirecasadi_coupled.c")
-DRIVER_C = Path(__file__).resolve().parent / "csrc" / "tirecasadi.c"
+GENERATED_C = ("tirecasadi_functions.c", "tirecasadi_ring_kernels.c")
+GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasadi_layout.h",
+               "tirecasadi_default_tire.h")
+CSRC = Path(__file__).resolve().parent / "csrc"
+DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c")
+DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h")
 LIB_DIR = Path(__file__).resolve().parent / "_lib"
-CFLAGS = ["-O2", "-fPIC"]   # -O2: as fast as -O3 here (shared/reference/anchors.md)
+CFLAGS = ["-O2", "-fPIC"]   # -O2: as fast as -O3 here (docs/model.md)
+
+CONVERGED, NOT_CONVERGED, BAD_INPUT, OUT_OF_RANGE = 0, 1, 2, 3
 
 
 def generated_dir() -> Path:
@@ -34,13 +43,12 @@ def generated_dir() -> Path:
 
 def sources() -> list[Path]:
     gen = generated_dir()
-    return [gen / name for name in GENERATED_C] + [DRIVER_C]
+    return [gen / name for name in GENERATED_C] + [CSRC / name for name in DRIVER_C]
 
 
 def _digest() -> str:
     h = hashlib.sha256()
-    for path in sources() + [DRIVER_C.with_suffix(".h"), generated_dir() / "tirecasadi_dims.h",
-                             generated_dir() / "tirecasadi_default_tire.h"]:
+    for path in sources() + [generated_dir() / n for n in GENERATED_H] + [CSRC / n for n in DRIVER_H]:
         h.update(path.read_bytes())
     return h.hexdigest()
 
@@ -57,7 +65,7 @@ def build(dest: Path | None = None, cc: str | None = None, verbose: bool = False
         raise RuntimeError("no C compiler found (set CC); the compiled backend needs one, "
                            "or use backend='casadi'")
     dest.parent.mkdir(parents=True, exist_ok=True)
-    inc = ["-I", str(generated_dir()), "-I", str(DRIVER_C.parent)]
+    inc = ["-I", str(generated_dir()), "-I", str(CSRC)]
     with tempfile.TemporaryDirectory(dir=dest.parent) as tmp:
         objs, procs = [], []
         for src in sources():
@@ -89,76 +97,193 @@ def ensure_library() -> Path:
     return lib
 
 
-@lru_cache(maxsize=None)
-def ring_solve(formulation: str) -> ca.Function:
-    """The compiled ring_solve_<formulation>_n<N> Function (x0, p) -> (x, |r|_inf, outputs)."""
-    from .ring import DEFAULT_NODES
-    return ca.external(f"ring_solve_{formulation}_n{DEFAULT_NODES}", str(ensure_library()))
+_D = ctypes.c_void_p    # double * (numpy arrays passed by address: .ctypes.data)
+_I = ctypes.c_void_p    # int *
+_V = ctypes.c_void_p
+_d, _i = ctypes.c_double, ctypes.c_int
 
 
-_D = ctypes.POINTER(ctypes.c_double)
+class Stats(ctypes.Structure):
+    _fields_ = [("iterations", ctypes.c_int), ("residual_norm", ctypes.c_double)]
+
+
+class RingInfo(ctypes.Structure):
+    _fields_ = [("iterations", ctypes.c_int), ("residual_norm", ctypes.c_double),
+                ("oop_residual", ctypes.c_double)]
 
 
 @lru_cache(maxsize=None)
 def clib() -> ctypes.CDLL:
-    """The library with the hand-written C API of csrc/tirecasadi.h."""
+    """The library with the C API of csrc/tirecasadi.h and csrc/tc_ring.h."""
     lib = ctypes.CDLL(str(ensure_library()))
-    lib.tc_work_size.restype = ctypes.c_longlong
-    lib.tc_solve.argtypes = [ctypes.c_int, _D, _D, ctypes.c_double, ctypes.c_int, _D,
-                             ctypes.POINTER(ctypes.c_int), _D, _D]
-    lib.tc_residual.argtypes = [ctypes.c_int, _D, _D, _D, _D]
-    lib.tc_pressure.argtypes = [ctypes.c_int, _D, _D, ctypes.c_int, _D, _D, ctypes.c_int, _D, _D]
-    lib.tc_report.argtypes = [ctypes.c_int, _D, _D, _D, _D]
-    _I = ctypes.POINTER(ctypes.c_int)
-    lib.tc_solve_many.argtypes = [ctypes.c_int, ctypes.c_int, _D, ctypes.c_double, ctypes.c_int,
-                                  ctypes.c_int, ctypes.c_int, _D, _D, _D, _I, _I, _D]
+    sig = {
+        "tc_work_size": (ctypes.c_longlong, []),
+        "tc_prepare_work_bytes": (ctypes.c_longlong, [_i]),
+        "tc_prepare": (_i, [_i, _D, _D, _i, _D, _V]),
+        "tc_prepare_from_table": (_i, [_i, _D, _D, _D]),
+        "tc_ring_response": (_i, [_D, _d, _d, _D, _D, _D]),
+        "tc_initial_guess": (_i, [_D, _D, _D, _D]),
+        "tc_solve": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
+        "tc_report": (_i, [_D, _D, _D, _D, _D]),
+        "tc_report_q": (_i, [_D, _D, _D, _D, _D, _D]),
+        "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
+        "tc_solve_many": (_i, [_D, _i, _D, _d, _i, _i, _i, _D, _D, _D, _I, _I, _D]),
+        "tc_full_work_bytes": (ctypes.c_longlong, [_i, _i]),
+        "tc_solve_full": (_i, [_i, _D, _D, _i, _i, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _V]),
+        "tc_ring_response_full": (_i, [_i, _D, _d, _d, _i, _i, _D, _D, _V]),
+        "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
+        "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
+        "tc_critical_speed": (_d, [_i, _D]),
+    }
+    for name, (res, args) in sig.items():
+        fn = getattr(lib, name)
+        fn.restype, fn.argtypes = res, args
     return lib
 
 
-FORMULATION_CODE = {"consistent": 0, "paper": 1}
+def _p(a):
+    return None if a is None else a.ctypes.data
 
 
-def _ptr(a):
-    return a.ctypes.data_as(_D)
+def _vec(x, n=None):
+    a = np.ascontiguousarray(x, dtype=float)
+    if n is not None and a.size != n:
+        raise ValueError(f"expected {n} values, got {a.size}")
+    return a
 
 
-def coupled_solve(formulation: str, params, z0, tol: float, max_iter: int):
-    """tc_solve then tc_report: (status, z, residual_norm, iterations, report); caller-owned buffers."""
+@lru_cache(maxsize=None)
+def work_size() -> int:
+    return int(clib().tc_work_size())
+
+
+def _work():
+    return np.empty(work_size())
+
+
+# The wrappers below pass numpy arrays by address: every array is bound to a local name
+# for the duration of the C call, so none is freed while C reads or writes it.
+
+def critical_speed(formulation: int, tire) -> float:
+    t = _vec(tire, layout.N_TIRE)
+    return float(clib().tc_critical_speed(formulation, _p(t)))
+
+
+def prepare(formulation: int, tire, domain, threads: int = 2):
+    """(status, prepared): the ring table built by the full ring (tc_prepare)."""
     lib = clib()
-    p = np.ascontiguousarray(params, dtype=float)
-    z = np.array(z0, dtype=float, copy=True)
-    if p.size != lib.tc_n_params() or z.size != lib.tc_n_unknowns():
-        raise ValueError(f"compiled library expects {lib.tc_n_params()} parameters and "
-                         f"{lib.tc_n_unknowns()} unknowns; rebuild it (make setup)")
-    work = np.empty(lib.tc_work_size())
-    report = np.zeros(lib.tc_n_report())
-    rn = ctypes.c_double(np.inf)
-    it = ctypes.c_int(0)
-    f = FORMULATION_CODE[formulation]
-    status = lib.tc_solve(f, _ptr(p), _ptr(z), tol, max_iter, ctypes.byref(rn), ctypes.byref(it), None,
-                          _ptr(work))
-    if status != 2:
-        lib.tc_report(f, _ptr(p), _ptr(z), _ptr(report), _ptr(work))
-    return status, z, rn.value, it.value, report
+    t, d = _vec(tire, layout.N_TIRE), _vec(domain)
+    prep = np.zeros(layout.N_PREPARED)
+    work = ctypes.create_string_buffer(lib.tc_prepare_work_bytes(threads))
+    st = lib.tc_prepare(formulation, _p(t), _p(d), threads, _p(prep), work)
+    return st, prep
 
 
-def solve_many(formulation: str, params, tol: float, max_iter: int, block: int, threads: int):
-    """tc_solve_many over the rows of params: (status, z, report, residual_norm, iterations, status[])."""
-    lib = clib()
-    P = np.ascontiguousarray(params, dtype=float)
-    n = P.shape[0]
-    if P.ndim != 2 or P.shape[1] != lib.tc_n_params():
-        raise ValueError(f"params must be n x {lib.tc_n_params()}")
-    z = np.zeros((n, lib.tc_n_unknowns()))
-    rep = np.zeros((n, lib.tc_n_report()))
+def prepare_from_table(formulation: int, tire, table):
+    t, tab = _vec(tire, layout.N_TIRE), _vec(table, layout.N_TABLE)
+    prep = np.zeros(layout.N_PREPARED)
+    st = clib().tc_prepare_from_table(formulation, _p(t), _p(tab), _p(prep))
+    return st, prep
+
+
+def ring_response(prepared, theta0: float, speed: float):
+    prep = _vec(prepared, layout.N_PREPARED)
+    Q, dQ, w = np.zeros(layout.N_Q), np.zeros(layout.N_Q), _work()
+    st = clib().tc_ring_response(_p(prep), theta0, speed, _p(Q), _p(dQ), _p(w))
+    return st, Q, dQ
+
+
+def solve(prepared, op, z0=None, tol=1e-10, max_iter=30):
+    """(status, z, residual_norm, iterations, report) of tc_solve; z0 None: the initial guess."""
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    z = np.zeros(layout.N_Z) if z0 is None else np.array(z0, dtype=float)
+    rep, w = np.full(layout.N_REPORT, np.nan), _work()
+    st = Stats()
+    status = clib().tc_solve(_p(prep), _p(o), _p(z), int(z0 is not None), tol, max_iter, ctypes.byref(st),
+                             _p(rep), _p(w))
+    return status, z, st.residual_norm, st.iterations, rep
+
+
+def initial_guess(prepared, op):
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    z, w = np.zeros(layout.N_Z), _work()
+    st = clib().tc_initial_guess(_p(prep), _p(o), _p(z), _p(w))
+    return st, z
+
+
+def report(prepared, op, z):
+    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
+    rep, w = np.zeros(layout.N_REPORT), _work()
+    st = clib().tc_report(_p(prep), _p(o), _p(zz), _p(rep), _p(w))
+    return st, rep
+
+
+def report_q(tire, op, z, Q):
+    t, o, zz, q = _vec(tire, layout.N_TIRE), _vec(op, layout.N_OP), _vec(z, layout.N_Z), _vec(Q, layout.N_Q)
+    rep, w = np.zeros(layout.N_REPORT), _work()
+    st = clib().tc_report_q(_p(t), _p(o), _p(zz), _p(q), _p(rep), _p(w))
+    return st, rep
+
+
+def pressure(prepared, op, z, x, y):
+    """(status, q, inside) at the points (x, y) (flat arrays of equal length)."""
+    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
+    x, y = _vec(x), _vec(y)
+    q, w = np.zeros(x.size), _work()
+    inside = np.zeros(x.size, dtype=np.intc)
+    st = clib().tc_pressure(_p(prep), _p(o), _p(zz), x.size, _p(x), _p(y), _p(q), _p(inside), _p(w))
+    return st, q, inside.astype(bool)
+
+
+def solve_many(prepared, ops, tol: float, max_iter: int, block: int, threads: int):
+    """tc_solve_many over the rows of ops: (status, z, report, residual_norm, iterations, status[])."""
+    prep = _vec(prepared, layout.N_PREPARED)
+    ops = np.ascontiguousarray(ops, dtype=float).reshape(-1, layout.N_OP)
+    n = ops.shape[0]
+    z = np.zeros((n, layout.N_Z))
+    rep = np.zeros((n, layout.N_REPORT))
     rn = np.zeros(n)
     it = np.zeros(n, dtype=np.intc)
     st = np.zeros(n, dtype=np.intc)
-    work = np.empty(max(1, threads) * lib.tc_work_size())
-    ip = lambda a: a.ctypes.data_as(ctypes.POINTER(ctypes.c_int))  # noqa: E731
-    status = lib.tc_solve_many(FORMULATION_CODE[formulation], n, _ptr(P), tol, max_iter, block, threads,
-                               _ptr(z), _ptr(rep), _ptr(rn), ip(it), ip(st), _ptr(work))
+    work = np.empty(max(1, threads) * work_size())
+    status = clib().tc_solve_many(_p(prep), n, _p(ops), tol, max_iter, block, threads, _p(z), _p(rep), _p(rn),
+                                  _p(it), _p(st), _p(work))
     return status, z, rep, rn, it, st
+
+
+def ring_response_full(formulation: int, tire, theta0: float, speed: float, n: int, levels: int):
+    lib = clib()
+    t = _vec(tire, layout.N_TIRE)
+    Q, dQ = np.zeros(layout.N_Q), np.zeros(layout.N_Q)
+    work = ctypes.create_string_buffer(max(lib.tc_full_work_bytes(n, levels), 16))
+    st = lib.tc_ring_response_full(formulation, _p(t), theta0, speed, n, levels, _p(Q), _p(dQ), work)
+    return st, Q, dQ
+
+
+def solve_full(formulation: int, tire, op, n: int, levels: int, z0=None, tol=1e-10, max_iter=30):
+    """(status, z, residual_norm, iterations, Q) of tc_solve_full."""
+    lib = clib()
+    t, o = _vec(tire, layout.N_TIRE), _vec(op, layout.N_OP)
+    z = np.zeros(layout.N_Z) if z0 is None else np.array(z0, dtype=float)
+    Q = np.zeros(layout.N_Q)
+    st = Stats()
+    work = ctypes.create_string_buffer(max(lib.tc_full_work_bytes(n, levels), 16))
+    status = lib.tc_solve_full(formulation, _p(t), _p(o), n, levels, _p(z), int(z0 is not None), tol, max_iter,
+                               ctypes.byref(st), _p(Q), work)
+    return status, z, st.residual_norm, st.iterations, Q
+
+
+def ring_solve(formulation: int, tire, theta0: float, speed: float, n: int, camber: float, v0=None):
+    """(status, x, Q, dQ, info) of tc_ring_solve; x: v_-3..v_(n-1), u_-2..u_n, phi_-1..phi_n (SI)."""
+    lib = clib()
+    t = _vec(tire, layout.N_TIRE)
+    v = np.zeros(n + 3) if v0 is None else np.array(v0, dtype=float)
+    Q, dQ, x = np.zeros(layout.N_Q), np.zeros(layout.N_Q), np.zeros(3 * n + 8)
+    info = RingInfo()
+    work = ctypes.create_string_buffer(max(lib.tc_ring_work_bytes(n), 16))
+    st = lib.tc_ring_solve(formulation, _p(t), theta0, speed, n, _p(v), _p(Q), _p(dQ), camber, _p(x),
+                           ctypes.byref(info), work)
+    return st, x, Q, dQ, info
 
 
 def main(argv=None) -> int:

@@ -6,6 +6,7 @@ import math
 import numpy as np
 
 import tirecasadi as tc
+from tirecasadi.inputs import DEFAULT_NODES
 
 
 def worked_example(tire) -> None:
@@ -26,7 +27,7 @@ def worked_example(tire) -> None:
 
 
 def free_belt(tire) -> None:
-    print(f"\nContact-free belt ring alone (eqs 1-24), camber 1 deg, 10 km/h, {tc.ring.DEFAULT_NODES} intervals")
+    print(f"\nContact-free belt ring alone (eqs 1-24), camber 1 deg, 10 km/h, {DEFAULT_NODES} intervals")
     print(f"{'theta0':>8} {'c=a*theta0':>10} {'zeta':>9} {'F':>9} {'T':>9} {'M':>9} {'|r|':>9}")
     print(f"{'[rad]':>8} {'[mm]':>10} {'[mm]':>9} {'[N]':>9} {'[N m]':>9} {'[N m]':>9} {'':>9}")
     for theta0 in np.arange(0.10, 0.351, 0.05):

@@ -11,15 +11,17 @@ class InputError(ValueError):
 
 
 class SpeedError(InputError):
-    """Speed at or past the standing-wave onset of the free belt."""
+    """Speed above the model's limit V_max = 0.8 V_c, below the standing-wave onset V_c."""
 
-    def __init__(self, speed: float, critical: float):
+    def __init__(self, speed: float, critical: float, limit: float | None = None):
         self.speed = speed
         self.critical_speed = critical
+        self.speed_max = critical if limit is None else limit
         super().__init__(
-            "speed", f"{speed:.6g} m/s is at or above the critical (standing-wave) speed "
-            f"{critical:.6g} m/s ({critical * 3.6:.1f} km/h) of this tire; the free-belt "
-            "equation (1) has no decaying solution there")
+            "speed", f"{speed:.6g} m/s is above this tire's speed limit {self.speed_max:.6g} m/s "
+            f"({self.speed_max * 3.6:.1f} km/h), 0.8 x the critical (standing-wave) speed "
+            f"{critical:.6g} m/s ({critical * 3.6:.1f} km/h) of the free-belt equation (1); nearer to it "
+            "the solution is not unique (docs/model.md, speed limit)")
 
 
 class TireFileError(InputError):

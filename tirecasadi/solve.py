@@ -1,4 +1,11 @@
-"""The coupled solve from the load: tc.solve(tire, load, camber, speed) (paper eqs 1-73)."""
+"""The coupled solve from the load: tc.solve(tire, load, camber, speed) (paper eqs 1-73).
+
+Newton on the nine contact unknowns z (layout Z); the ring enters through its response Q
+at the contact end only: from the condensed ring (ring="table", default) or from the full
+finite-difference ring (ring="full", any node count).  backend="compiled" runs the C
+driver, backend="casadi" the same Functions in process, backend="reference" an
+independent NumPy/SciPy oracle.  Every output comes from the report Function.
+"""
 from __future__ import annotations
 
 import math
@@ -7,17 +14,18 @@ from functools import cached_property
 
 import numpy as np
 
-from . import contact, ring
+from . import compiled, condensed, inputs, layout
 from .errors import InputError, SolveError
-from .ring import RingSolution
+from .ring import RingSolution, solve_ring
 from .tire import Tire
 
-BACKENDS = ("compiled", "casadi", "reference")
-
-
-def _cx():
-    from .generated import contact_expr
-    return contact_expr
+RESIDUAL_TOL = 1e-10   # on the scaled contact rows; their round-off floor is ~1e-15 with the table
+# With the full FD ring the rows inherit its round-off: Q's noise grows as n^6 (measured
+# ~1e-10 relative at 480 intervals, ~1e-8 at 960, long double), through F/W and zeta into the
+# load and moment rows: up to ~2e-10 with the finest level at 640 intervals.  5e-9 is 25x that.
+RESIDUAL_TOL_FULL = 5e-9
+FULL_FINEST = 640      # the finest full-ring level the coupled solve accepts (nodes x 4 if extrapolated)
+MAX_ITER = 30
 
 
 @dataclass(frozen=True)
@@ -36,12 +44,23 @@ class Patch:
         return 2 * self.width * self.c
 
     def ybar(self, x):
-        """Eq (32): half length at x [m]."""
-        return self.c - np.asarray(x, float) * math.tan(self.beta)
+        """Eq (32): the half length at x, linear between the sides [m]."""
+        x = np.asarray(x, float)
+        return 0.5 * (self.ybar1 + self.ybar2) + (self.ybar2 - self.ybar1) / self.width * x
 
     def contains(self, x, y):
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         return (np.abs(x) <= self.width / 2) & (np.abs(y) <= self.ybar(x))
+
+
+@dataclass(frozen=True)
+class RingEnd:
+    """The ring at the contact end, as the contact part saw it (SI)."""
+
+    zeta: float     # elastic displacement towards the hub (28) [m]
+    shear: float    # transverse shear F [N]
+    torque: float   # torsional moment T (24) [N m]
+    moment: float   # in-plane bending moment M (23) [N m]
 
 
 @dataclass(frozen=True)
@@ -67,6 +86,8 @@ class Solution:
     speed: float
     formulation: str
     backend: str
+    ring_model: str          # "table" or "full"
+    nodes: int | None        # the full ring's intervals (ring_model "full")
     converged: bool
     residual_norm: float
     iterations: int
@@ -77,38 +98,49 @@ class Solution:
     deflection: float        # delta (28) of the longer (front) side [m]
     camber_thrust: float     # Q_x (35) [N]
     patch: Patch
-    ring: RingSolution
+    ring_end: RingEnd
     tire: Tire = field(repr=False)
-    z: np.ndarray = field(repr=False)
+    z: np.ndarray = field(repr=False)            # the nine unknowns (layout Z; warm starts)
     q_model: object = field(default=None, repr=False, compare=False)  # reference backend's own q(x, y)
 
-    def _wbar(self, x, y):
-        """Eq (61) and its y-derivative at (x, y) (no patch mask)."""
-        return _cx().wbar_value(*self.coefficients, self.patch.c, math.tan(self.patch.beta), x, y)
+    @property
+    def params(self) -> np.ndarray:
+        return np.array(self.tire.vector() + [self.load, self.camber, self.speed])
 
-    def wbar(self, x, y):
-        """Eq (61): additional deflection w_bar(x, y) [m] (0 outside the patch)."""
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        return np.where(self.patch.contains(x, y), self._wbar(x, y)[0], 0.0)
+    @cached_property
+    def ring(self) -> RingSolution:
+        """The free belt at this theta0 (full FD ring, default resolution; computed on demand)."""
+        return solve_ring(self.tire, self.theta0, self.camber, self.speed, formulation=self.formulation,
+                          nodes=self.nodes)
+
+    def _pressure(self, x, y):
+        """Eq (48) by the pressure Function: (q, inside) at flat arrays x, y."""
+        from . import functions
+        x, y = np.asarray(x, float).ravel(), np.asarray(y, float).ravel()
+        if x.size == 0:
+            return np.zeros(0), np.zeros(0, bool)
+        f = functions.get("pressure").map(x.size)
+        q, inside = f(self.z, self.params, x[None, :], y[None, :])
+        return np.asarray(q, float).ravel(), np.asarray(inside, float).ravel() != 0
 
     def pressure(self, x, y, clip: bool = True):
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        t = self.tire
         if self.q_model is not None:
-            q = self.q_model(x, y)
+            q = np.where(self.patch.contains(x, y), self.q_model(x, y), 0.0)
         else:
-            w, wy = self._wbar(x, y)
-            q = t.K_m * (self.omega1 + self.omega2 * x - w) + t.C_m * self.speed * wy
-        q = np.where(self.patch.contains(x, y), q, 0.0)
+            qf, inside = self._pressure(x, y)
+            q = np.where(inside, qf, 0.0).reshape(x.shape)
         return np.maximum(q, 0.0) if clip else q
 
     def membrane_force_y(self, x, y):
         """Eqs (39)-(42): N_y = N_y_bar + N_B x over the contact belt [N/m] (nan outside the patch)."""
+        from . import functions
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        t = self.tire
-        N_B = _cx().membrane_bending(t.h, t.E_m, t.alpha0, self.camber, t.a)[0]
-        return np.where(self.patch.contains(x, y), t.N_y + N_B * x, np.nan)
+        f = functions.get("membrane_force").map(max(x.size, 1))
+        Ny = np.asarray(f(self.params, x.ravel()[None, :] if x.size else np.zeros((1, 1)))[1], float).ravel()
+        Ny = Ny[: x.size].reshape(x.shape)
+        return np.where(self.patch.contains(x, y), Ny, np.nan)
 
     @cached_property
     def lifted(self) -> Lifted:
@@ -132,108 +164,127 @@ class Solution:
         lf = self.lifted
         return float(np.max(self.pressure(lf.x, lf.y)))
 
+    def wbar(self, x, y):
+        """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""
+        from . import functions
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        if x.size == 0:
+            return np.zeros(x.shape)
+        w, inside = functions.get("wbar").map(x.size)(self.z, self.params, x.ravel()[None, :], y.ravel()[None, :])
+        w, inside = np.asarray(w, float).ravel(), np.asarray(inside, float).ravel() != 0
+        return np.where(inside, w, 0.0).reshape(x.shape)
 
-# ------------------------------------------------------------------ inputs
-def check_inputs(tire, load, camber, speed, formulation, backend, nodes):
-    """Validate a solve's arguments (InputError naming the argument); returns the node count."""
-    ring.check_tire(tire)
-    ring.check_real("load", load)
-    if load <= 0:
-        raise InputError("load", f"must be > 0 N, got {load!r}")
-    ring.check_formulation(formulation)
-    if backend not in BACKENDS:
-        raise InputError("backend", f"must be one of {BACKENDS}, got {backend!r}")
-    n = ring.check_nodes(nodes, backend)
-    ring.check_camber_speed(camber, speed, tire, formulation)
+
+# ------------------------------------------------------------------ runners
+def _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate):
+    inputs.check_tire(tire)
+    inputs.check_load(load)
+    inputs.check_formulation(formulation)
+    inputs.check_choice("backend", backend, inputs.BACKENDS)
+    inputs.check_choice("ring", ring, inputs.RINGS)
+    inputs.check_camber_speed(camber, speed, tire, formulation)
+    if not isinstance(extrapolate, bool):
+        raise InputError("extrapolate", f"must be True or False, got {extrapolate!r}")
+    if ring == "table":
+        if nodes is not None or extrapolate:
+            raise InputError("nodes", "nodes and extrapolate belong to ring='full' (the table is built "
+                             f"at {layout.TABLE_NODES} x 1, 2, 4 intervals with Richardson extrapolation)")
+        return None
+    if backend == "casadi" and extrapolate:
+        raise InputError("extrapolate", "the in-process full ring solves one resolution; use backend='compiled'")
+    n = inputs.check_nodes(nodes)
+    finest = n * (2 ** (layout.TABLE_LEVELS - 1) if extrapolate else 1)
+    if finest > FULL_FINEST:
+        raise InputError("nodes", f"{n} gives a finest ring of {finest} intervals; the coupled solve takes at "
+                         f"most {FULL_FINEST} (beyond it the ring's round-off floor exceeds the contact tolerance)")
     return n
 
 
-# ------------------------------------------------------------------ Newton
-def _initial_guess(tire, load, n):
-    """Cheap start: theta0 from the default tire's load-theta0 trend, uniform compression."""
-    th = float(np.clip(0.19 * (load / 4000.0) ** 0.9, 0.03, 0.45))
-    z = np.zeros(contact.n_unknowns(n))
-    nr = ring.n_unknowns(n)
-    z[nr + 6] = load / (tire.K_m * 2 * tire.b * tire.a * th) / tire.a
-    z[nr + 8] = th
-    return z
+class _Runner:
+    """One Newton solve of z at an operating point for a (backend, ring) choice:
+    __call__(op, z0) -> (status, z, residual norm, iterations, Q)."""
+
+    def __init__(self, tire, formulation, backend, ring, n, extrapolate):
+        self.tire, self.formulation, self.backend, self.ring = tire, formulation, backend, ring
+        self.n, self.levels = n, (layout.TABLE_LEVELS if extrapolate else 1)
+        self.f = layout.FORMULATION_CODE[formulation]
+        self.prep = condensed.prepared(tire, formulation) if ring == "table" else None
+        self.tv = np.array(tire.vector())
+        self.tol = RESIDUAL_TOL if ring == "table" else RESIDUAL_TOL_FULL
+
+    def initial_guess(self, op):
+        from . import inprocess
+        return inprocess.evaluate("initial_guess", np.concatenate([self.tv, op]))[0].ravel()
+
+    def __call__(self, op, z0):
+        op = np.asarray(op, float)
+        if self.backend == "compiled":
+            if self.ring == "table":
+                st, z, rn, it, rep = compiled.solve(self.prep, op, z0, self.tol, MAX_ITER)
+                return st, z, rn, it, rep        # the report stands for Q: report() takes it as is
+            st, z, rn, it, Q = compiled.solve_full(self.f, self.tv, op, self.n, self.levels, z0,
+                                                   self.tol, MAX_ITER)
+            if st == compiled.BAD_INPUT:
+                raise InputError("z0" if z0 is not None else "load",
+                                 "the compiled solver rejected the input (non-finite start or parameters)")
+            return st, z, rn, it, Q
+        from . import inprocess
+        z0 = self.initial_guess(op) if z0 is None else np.asarray(z0, float)
+        P = np.concatenate([self.tv, op])
+        data = self.prep[1 + layout.N_TIRE:] if self.ring == "table" else np.zeros(0)
+        z, rn, it, Q = inprocess.solve(self.formulation, self.ring, P, data, z0, self.n or 0)
+        st = compiled.CONVERGED if (math.isfinite(rn) and rn <= self.tol) else compiled.NOT_CONVERGED
+        return st, z, rn, it, Q
+
+    def report(self, op, z, Q):
+        if self.backend == "compiled" and self.ring == "table":
+            return Q                     # tc_solve returned the report of z
+        if self.backend == "compiled":
+            st, rep = compiled.report_q(self.tv, op, z, Q)
+            if st != compiled.CONVERGED:
+                raise SolveError("report of a converged point", math.nan, 0.0, {"status": st})
+            return rep
+        from . import inprocess
+        P = np.concatenate([self.tv, np.asarray(op, float)])
+        return inprocess.evaluate("report", z, P, Q)[0].ravel()
 
 
-def _newton_casadi(formulation, n, P, z0, tol, max_iter):
-    """The same iteration as csrc/tirecasadi.c, evaluating the Functions in process."""
-    step = contact.casadi_functions(n, formulation)["step"]
-    z = np.array(z0, float)
-    k = 0
-    while True:
-        zn, rn = step(z, P)
-        rn = float(rn)
-        if not math.isfinite(rn):
-            return 1, z, rn, k
-        if rn <= tol:
-            return 0, z, rn, k
-        if k >= max_iter:
-            return 1, z, rn, k
-        zn = np.asarray(zn, float).ravel()
-        if not np.all(np.isfinite(zn)):
-            return 1, z, rn, k
-        z = zn
-        k += 1
-
-
-def _run(backend, formulation, n, P, z0):
-    """(status, z, residual norm, iterations, report at z: contact.REPORT_NAMES)."""
-    if backend == "compiled":
-        from .compiled import coupled_solve
-        status, z, rn, it, report = coupled_solve(formulation, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
-        if status == 2:
-            raise InputError("load", "the compiled solver rejected the input (non-finite or non-positive)")
-        return status, z, rn, it, report
-    status, z, rn, it = _newton_casadi(formulation, n, P, z0, contact.RESIDUAL_TOL, contact.MAX_ITER)
-    report = np.asarray(contact.casadi_functions(n, formulation)["report"](z, P), float).ravel()
-    return status, z, rn, it, report
-
-
-def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
-    """Load at which ybar2 = 0 (side 2 just touches): theta0^2 = b tan|alpha| / (2a), eq (53)."""
-    if camber == 0:
-        return 0.0
-    th = math.sqrt(tire.b * math.tan(abs(camber)) / (2 * tire.a))
-    return load_from_theta0(tire, th, abs(camber), speed, formulation)
-
-
-def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent"):
-    """Eq (57)/(59): the upward load W carried at a contact half angle theta0 [N]."""
-    cx = _cx()
-    r = ring.solve_ring(tire, theta0, camber, speed, formulation=formulation)
-    _, c, y1, y2, _ = cx.patch_geometry(tire.a, tire.b, theta0, camber)
-    law = (tire.a, tire.K_r0, tire.kappa_r, tire.xi_s)
-    base = 2 * tire.p * tire.b * c + 2 * r.shear
-    if formulation == "consistent":
-        side = sum(0.5 * math.cos(camber) * cx.sidewall_integrals(y, r.zeta, *law)[0] for y in (y1, max(y2, 0.0)))
-    else:
-        side = sum(cx.sidewall_paper59(y, r.zeta, *law)[0] for y in (y1, max(y2, 0.0)))
-    return float(base + side)
+def _range_error(tire, load, camber, speed, formulation, report, prep):
+    """The InputError for a converged point outside the model's range (named after the load)."""
+    r = dict(zip(layout.REPORT_NAMES, report))
+    if not (r["ybar1"] > 0 and r["ybar2"] > 0):
+        wmin = min_load_both_shoulders(tire, camber, speed, formulation)
+        return InputError("load", f"{load:.6g} N is too small for both shoulders to touch the road at camber "
+                          f"{math.degrees(camber):.3g} deg (the patch's short side has zero length); "
+                          f"the model needs a load above about {wmin:.0f} N here (paper, Fig 8 remark)")
+    lo, hi = condensed.theta0_range(prep) if prep is not None else (0.0, layout.THETA0_MAX)
+    return InputError("load", f"{load:.6g} N gives theta0 = {r['theta0']:.4g} rad, outside the model's range "
+                      f"[{lo:g}, {hi:g}] (the ring table's domain)")
 
 
 def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
-          backend: str = "compiled", formulation: str = "consistent", nodes: int | None = None,
-          z0=None) -> Solution:
+          backend: str = "compiled", formulation: str = "consistent", ring: str = "table",
+          nodes: int | None = None, extrapolate: bool = False, z0=None) -> Solution:
     """Contact pressure of the tire at load W [N], camber [rad], speed [m/s] (eqs 1-73).
 
-    Newton on the coupled ring + contact-belt system; raises SolveError (never an
-    unconverged result), InputError naming a bad argument.
+    ring="table" (default) takes the ring's response from the tire's condensed ring;
+    ring="full" solves the full FD ring at ``nodes`` intervals at every iterate (with
+    ``extrapolate=True``: Richardson over nodes x 1, 2, 4, as the table is built).
+    Raises SolveError (never an unconverged result), InputError naming a bad argument.
     """
-    n = check_inputs(tire, load, camber, speed, formulation, backend, nodes)
+    n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
     load, camber, speed = float(load), float(camber), float(speed)
     if backend == "reference":
         return _solve_reference(tire, load, camber, speed, formulation, n)
-    P = np.array(tire.vector() + [load, camber, speed])
-    z = _initial_guess(tire, load, n) if z0 is None else np.asarray(z0, float)
-    if z.shape != (contact.n_unknowns(n),):
-        raise InputError("z0", f"must have {contact.n_unknowns(n)} entries for nodes={n}")
-    status, z, rn, it, report = _run(backend, formulation, n, P, z)
+    run = _Runner(tire, formulation, backend, ring, n, extrapolate)
+    op = np.array([load, camber, speed])
+    if z0 is not None:
+        z0 = np.asarray(z0, float)
+        if z0.shape != (layout.N_Z,) or not np.all(np.isfinite(z0)):
+            raise InputError("z0", f"must have {layout.N_Z} finite entries (layout Z), got shape {z0.shape}")
+    status, z, rn, it, Q = run(op, z0)
     total = it
-    if status != 0:
+    if status == compiled.NOT_CONVERGED:
         # fallbacks: continuation in camber from the symmetric solution; then in load,
         # from half the load (kept above the load at which both shoulders touch)
         paths = [[(load, camber * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]]
@@ -241,65 +292,82 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         if w_lo < load:
             paths.append([(w_lo + f * (load - w_lo), camber) for f in (0.0, 0.25, 0.5, 0.75, 1.0)])
         for path in paths:
-            zc = _initial_guess(tire, path[0][0], n)
+            zc = None
             for W_k, al_k in path:
-                Pk = np.array(tire.vector() + [W_k, al_k, speed])
-                status, zc, rn, it, report = _run(backend, formulation, n, Pk, zc)
+                status, zc, rn, it, Q = run(np.array([W_k, al_k, speed]), zc)
                 total += it
-                if status != 0:
+                if status not in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
                     break
-            if status == 0:
+            if status in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
                 z = zc
                 break
-    if status != 0:
-        raise SolveError("coupled Newton solve", rn, contact.RESIDUAL_TOL,
+    if status not in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
+        raise SolveError("coupled Newton solve", rn, run.tol,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
-    return _package(tire, load, camber, speed, formulation, backend, n, z, rn, total, report)
-
-
-def _package(tire, load, camber, speed, formulation, backend, n, z, rn, iterations, report):
-    """Solution from z and its report (contact.report_rows, the one definition of the outputs)."""
-    r = dict(zip(contact.REPORT_NAMES, (float(v) for v in report)))
-    y1, y2, theta0 = r["ybar1"], r["ybar2"], r["theta0"]
-    if y2 <= 0 or y1 <= 0:
-        wmin = min_load_both_shoulders(tire, camber, speed, formulation)
-        raise InputError("load", f"{load:.6g} N is too small for both shoulders to touch the road at camber "
-                         f"{math.degrees(camber):.3g} deg (the patch's short side has zero length); "
-                         f"the model needs a load above about {wmin:.0f} N here (paper, Fig 8 remark)")
-    if not (0 < theta0 <= ring.THETA0_MAX):
-        raise SolveError(f"coupled solve gave theta0 = {theta0:.4g} outside (0, {ring.THETA0_MAX}]", rn,
-                         contact.RESIDUAL_TOL, {"load": load, "camber": camber, "speed": speed})
-    nr = ring.n_unknowns(n)
-    rs = ring.solution_from_x(tire, z[:nr], theta0, camber, speed, n, formulation, backend, rn,
-                              [r["zeta"], r["shear"], r["torque"], r["moment"]])
-    patch = Patch(ybar1=y1, ybar2=y2, width=tire.b, beta=r["beta"], c=tire.a * theta0)
+    report = run.report(op, z, Q)
+    r = dict(zip(layout.REPORT_NAMES, (float(v) for v in report)))
+    lo, hi = condensed.theta0_range(run.prep) if run.prep is not None else (0.0, layout.THETA0_MAX)
+    if status == compiled.OUT_OF_RANGE or not (r["ybar1"] > 0 and r["ybar2"] > 0 and lo <= r["theta0"] <= hi):
+        raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
+    patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
     return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
-                    converged=True, residual_norm=float(rn), iterations=int(iterations),
-                    theta0=theta0, omega1=r["omega1"], omega2=r["omega2"],
+                    ring_model=ring, nodes=n, converged=True, residual_norm=float(rn), iterations=int(total),
+                    theta0=r["theta0"], omega1=r["omega1"], omega2=r["omega2"],
                     coefficients=np.array([r[f"a{k}"] for k in range(6)]), deflection=r["deflection"],
-                    camber_thrust=r["camber_thrust"], patch=patch, ring=rs, tire=tire, z=np.asarray(z, float))
+                    camber_thrust=r["camber_thrust"], patch=patch,
+                    ring_end=RingEnd(r["zeta"], r["shear"], r["torque"], r["moment"]), tire=tire,
+                    z=np.asarray(z, float))
+
+
+def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent", ring="table", nodes=None):
+    """Eq (57)/(59): the upward load W carried at a contact half angle theta0 [N] (the
+    upward_load Function with the ring's Q from the table or the full ring)."""
+    from . import inprocess
+    f = layout.FORMULATION_CODE[formulation]
+    if ring == "table":
+        prep = condensed.prepared(tire, formulation)
+        lo, _ = condensed.theta0_range(prep)
+        if theta0 >= lo:
+            st, Q, _ = compiled.ring_response(prep, float(theta0), float(speed))
+        else:
+            ring = "full"
+    if ring == "full":
+        n = layout.TABLE_NODES if nodes is None else nodes
+        st, Q, _ = compiled.ring_response_full(f, tire.vector(), float(theta0), float(speed), n,
+                                               layout.TABLE_LEVELS if nodes is None else 1)
+    if st != compiled.CONVERGED:
+        raise SolveError("ring response", math.inf, 0.0, {"theta0": theta0, "speed": speed})
+    P = np.array(tire.vector() + [1.0, camber, speed])
+    return float(inprocess.evaluate(f"upward_load_{formulation}", theta0, P, Q)[0].ravel()[0])
+
+
+def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
+    """Load at which ybar2 = 0 (side 2 just touches): theta0^2 = b tan|alpha| / (2a), eq (53)."""
+    from . import inprocess
+    if camber == 0:
+        return 0.0
+    P = np.array(tire.vector() + [1.0, float(camber), float(speed)])
+    th = float(inprocess.evaluate("short_side_theta0", P)[0].ravel()[0])
+    return load_from_theta0(tire, th, abs(camber), speed, formulation)
 
 
 def _solve_reference(tire, load, camber, speed, formulation, n):
     if formulation != "consistent":
         raise InputError("formulation", "the reference backend implements formulation='consistent' only")
     from . import reference
+    n = inputs.DEFAULT_NODES if n is None else n
     r = reference.solve_reference(tire, load, camber, speed, nodes=n)
-    rg = reference.solve_ring_reference(tire, r["theta0"], camber, speed, nodes=n)
-    rs = RingSolution(theta=rg["theta"], v=rg["v"], w=rg["w"], u=rg["u"], phi=rg["phi"], zeta=rg["zeta"],
-                      shear=rg["shear"], torque=rg["torque"], moment=rg["moment"],
-                      residual_norm=rg["residual_norm"], converged=True, theta0=r["theta0"],
-                      camber=camber, speed=speed, nodes=n, formulation=formulation, backend="reference",
-                      x=np.array([]))
     patch = Patch(ybar1=float(r["ybar1"]), ybar2=float(r["ybar2"]), width=tire.b, beta=float(r["beta"]),
                   c=float(r["c"]))
+    rg = reference.solve_ring_reference(tire, r["theta0"], camber, speed, nodes=n)
     return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend="reference",
-                    converged=True, residual_norm=float(r["residual_norm"]),
+                    ring_model="full", nodes=n, converged=True, residual_norm=float(r["residual_norm"]),
                     iterations=int(r.get("iterations", -1)),
                     theta0=float(r["theta0"]), omega1=float(r["omega1"]), omega2=float(r["omega2"]),
                     coefficients=np.asarray(r["coefficients"], float), deflection=float(r["deflection"]),
-                    camber_thrust=float(r["camber_thrust"]), patch=patch, ring=rs, tire=tire, z=np.array([]),
-                    q_model=r["pressure"])
+                    camber_thrust=float(r["camber_thrust"]), patch=patch,
+                    ring_end=RingEnd(rg["zeta"], rg["shear"], rg["torque"], rg["moment"]), tire=tire,
+                    z=np.array([]), q_model=r["pressure"])
 
 
 # ------------------------------------------------------------------ batched
@@ -322,7 +390,7 @@ class Batch:
     residual_norm: np.ndarray
     iterations: np.ndarray
     reason: np.ndarray         # "" where converged, else why not
-    z: np.ndarray = field(repr=False)   # shape + (n_unknowns,): warm starts / pressure
+    z: np.ndarray = field(repr=False)   # shape + (9,): the unknowns (layout Z), warm starts
 
 
 def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",
@@ -333,12 +401,13 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     from the default guess and warm-starts along the sweep, so the results do not depend
     on ``threads`` (bit for bit).  A point that does not converge, or whose short side has
     no contact (load too small), is marked (converged False, reason) and its values NaN.
+    Memory: 9 unknowns and the outputs per point.
     """
-    ring.check_tire(tire)
-    ring.check_formulation(formulation)
+    inputs.check_tire(tire)
+    inputs.check_formulation(formulation)
     for name, val in (("threads", threads), ("block", block)):
-        if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 1:
-            raise InputError(name, f"must be an integer >= 1, got {val!r}")
+        if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or not 1 <= val <= 2**20:
+            raise InputError(name, f"must be an integer in [1, 2**20], got {val!r}")
     try:
         W, al, V = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (load, camber, speed)))
     except ValueError as e:
@@ -352,36 +421,33 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
             raise InputError(name, f"must be finite (index {int(np.argmin(np.isfinite(arr)))})")
     if np.any(W <= 0):
         raise InputError("load", f"must be > 0 N (got {W[W <= 0][0]!r})")
-    if np.any(np.abs(al) > ring.CAMBER_MAX):
-        raise InputError("camber", f"|camber| must be <= {ring.CAMBER_MAX:.6g} rad (6 deg)")
+    if np.any(np.abs(al) > layout.CAMBER_MAX):
+        raise InputError("camber", f"|camber| must be <= {layout.CAMBER_MAX:.6g} rad (6 deg)")
     if np.any(V < 0):
         raise InputError("speed", "must be >= 0 m/s")
-    vc = ring.critical_speed(tire, formulation)
-    if np.any(V >= vc):
-        from .errors import SpeedError
-        raise SpeedError(float(V[V >= vc][0]), vc)
-    from .compiled import solve_many as c_solve_many
-    P = np.column_stack([np.tile(tire.vector(), (W.size, 1)), W, al, V])
-    _, z, rep, rn, it, st = c_solve_many(formulation, P, contact.RESIDUAL_TOL, contact.MAX_ITER,
-                                         int(block), int(threads))
-    col = {k: rep[:, i] for i, k in enumerate(contact.REPORT_NAMES)}
-    ok = (st == 0) & (rn <= contact.RESIDUAL_TOL)
-    reason = np.where(ok, "", np.where(st == 2, "bad input", "Newton did not converge")).astype(object)
-    shoulder = ok & ((col["ybar1"] <= 0) | (col["ybar2"] <= 0))
+    if V.size:
+        inputs.check_camber_speed(0.0, float(np.max(V)), tire, formulation)
+    prep = condensed.prepared(tire, formulation)
+    ops = np.column_stack([W, al, V])
+    _, z, rep, rn, it, st = compiled.solve_many(prep, ops, RESIDUAL_TOL, MAX_ITER, int(block), int(threads))
+    col = {k: rep[:, i] for i, k in enumerate(layout.REPORT_NAMES)}
+    ok = st == compiled.CONVERGED
+    reason = np.where(ok, "", "Newton did not converge").astype(object)
+    reason[st == compiled.BAD_INPUT] = "bad input"
+    out_of_range = st == compiled.OUT_OF_RANGE
+    shoulder = out_of_range & ~((col["ybar1"] > 0) & (col["ybar2"] > 0))
+    reason[out_of_range] = "theta0 outside the ring table's range"
     reason[shoulder] = "load too small for both shoulders to touch"
-    badth = ok & ~((col["theta0"] > 0) & (col["theta0"] <= ring.THETA0_MAX))
-    reason[badth] = "theta0 outside its range"
-    ok = ok & ~shoulder & ~badth
 
     def out(a):
-        a = np.where(ok, a, np.nan)
-        return a.reshape(shape)
+        return np.where(ok, a, np.nan).reshape(shape)
 
-    coeffs = np.where(ok[:, None], rep[:, 3:9], np.nan).reshape(shape + (6,))
+    ia = layout.REPORT_INDEX["a0"]
+    coeffs = np.where(ok[:, None], rep[:, ia: ia + 6], np.nan).reshape(shape + (6,))
     return Batch(load=W.reshape(shape), camber=al.reshape(shape), speed=V.reshape(shape),
                  theta0=out(col["theta0"]), omega1=out(col["omega1"]), omega2=out(col["omega2"]),
                  coefficients=coeffs, deflection=out(col["deflection"]),
                  camber_thrust=out(col["camber_thrust"]), ybar1=out(col["ybar1"]), ybar2=out(col["ybar2"]),
                  converged=ok.reshape(shape), residual_norm=rn.reshape(shape),
                  iterations=it.reshape(shape).astype(int), reason=reason.reshape(shape),
-                 z=z.reshape(shape + (z.shape[1],)))
+                 z=z.reshape(shape + (layout.N_Z,)))

@@ -8,48 +8,29 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from . import layout
 from .errors import TireFileError
 
 
-def _pos(x):
-    return x > 0
+def _bounds_check(lo, hi, lo_incl, hi_incl):
+    """The range check of one parameter and its text, from the schema's bounds."""
+    def check(x):
+        return (x >= lo if lo_incl else x > lo) and (x <= hi if hi_incl else x < hi)
+    if math.isinf(hi):
+        text = f"{'>=' if lo_incl else '>'} {lo:g}"
+    else:
+        text = f"in {'[' if lo_incl else '('}{lo:g}, {hi:g}{']' if hi_incl else ')'}"
+        if hi == math.pi:
+            text = text.replace(f"{hi:g}", "pi")
+        elif hi == math.pi / 2:
+            text = text.replace(f"{hi:g}", "pi/2")
+    return check, text
 
 
-def _nonneg(x):
-    return x >= 0
-
-
-# name: (section, unit, check, check text, meaning).  Order = parameter-vector order
-# of the compiled solver (tirecasadi.ring.PARAM_NAMES).
-SPEC = {
-    "a": ("geometry", "m", _pos, "> 0", "belt radius"),
-    "b": ("geometry", "m", _pos, "> 0", "belt (contact) width"),
-    "p": ("inflation", "Pa", _pos, "> 0", "inflation pressure"),
-    "r_C": ("inflation", "m", _pos, "> 0", "radius of the carcass turning point C"),
-    "r_D": ("inflation", "m", _pos, "> 0", "radius of the sidewall end D at the belt"),
-    "phi_D": ("inflation", "rad", lambda x: 0 < x < math.pi, "in (0, pi)", "carcass tangent angle at D"),
-    "D_x": ("belt", "N m^2", _pos, "> 0", "out-of-plane bending stiffness of the belt ring"),
-    "D_z": ("belt", "N m^2", _pos, "> 0", "in-plane (lateral) bending stiffness of the belt ring"),
-    "Gamma": ("belt", "N m^2", _pos, "> 0", "torsional stiffness of the belt ring"),
-    "I": ("belt", "kg m", _nonneg, ">= 0", "rotary inertia of the belt per unit length about y"),
-    "rho": ("belt", "kg/m^2", _nonneg, ">= 0", "belt and tread mass per unit area"),
-    "K_r0": ("sidewall", "N/m^2", _pos, "> 0", "radial sidewall spring at zero deflection"),
-    "kappa_r": ("sidewall", "1", lambda x: 0 <= x < 0.8, "in [0, 0.8)", "softening of the radial spring"),
-    "xi_s": ("sidewall", "m", _pos, "> 0", "deflection scale of the softening"),
-    "K_t": ("sidewall", "N/m^2", _nonneg, ">= 0", "tangential sidewall spring"),
-    "K_s": ("sidewall", "N/m^2", _pos, "> 0", "lateral sidewall spring"),
-    "D_xx": ("contact_belt", "N m", _pos, "> 0", "widthwise plate bending stiffness of the contact belt"),
-    "D_yy": ("contact_belt", "N m", _pos, "> 0", "circumferential plate bending stiffness"),
-    "D_xy": ("contact_belt", "N m", _nonneg, ">= 0", "coupling (Poisson) plate bending stiffness"),
-    "D_ss": ("contact_belt", "N m", _nonneg, ">= 0", "twisting plate stiffness"),
-    "h": ("contact_belt", "m", _pos, "> 0", "belt thickness (eq 40)"),
-    "E_m": ("contact_belt", "Pa", _pos, "> 0", "modulus in eq (41)"),
-    "alpha0": ("contact_belt", "rad", lambda x: 0 < x < math.pi / 2, "in (0, pi/2)", "belt cord bias angle (eq 41)"),
-    "K_m": ("tread", "N/m^3", _pos, "> 0", "tread rubber foundation stiffness (eq 48)"),
-    "C_m": ("tread", "N s/m^3", _nonneg, ">= 0", "tread rubber viscous coefficient (eq 48)"),
-    "G": ("tread", "Pa", _pos, "> 0", "tread rubber shear modulus (eq 33)"),
-    "H": ("tread", "m", _pos, "> 0", "tread rubber thickness (eq 33)"),
-}
+# name: (section, unit, check, check text, meaning), in the parameter-vector order of the
+# compiled solver (the schema: tirecasadi.layout.TIRE, from derive/layout.py).
+SPEC = {name: (section, unit, *_bounds_check(lo, hi, li, hi_i), meaning)
+        for name, section, unit, lo, hi, li, hi_i, meaning in layout.TIRE}
 PARAM_NAMES = tuple(SPEC)
 
 
@@ -89,10 +70,11 @@ class Tire:
 
     def __post_init__(self):
         validate(self)
+        object.__setattr__(self, "_vector", tuple(float(getattr(self, k)) for k in PARAM_NAMES))
 
     def vector(self):
         """Parameter vector in PARAM_NAMES order (input of the compiled solver)."""
-        return [float(getattr(self, k)) for k in PARAM_NAMES]
+        return list(self._vector)
 
     def replace(self, **changes) -> "Tire":
         """A copy with some parameters changed (validated)."""
@@ -100,14 +82,17 @@ class Tire:
 
     @property
     def N_x(self) -> float:
-        """Eq (36): widthwise inflation membrane force [N/m]."""
-        return self.p * (self.r_D**2 - self.r_C**2) / (2 * self.r_D)
+        """Eq (36): widthwise inflation membrane force [N/m] (generated ring_expr)."""
+        return float(self._prestress()[0])
 
     @property
     def N_y(self) -> float:
-        """Eq (37): circumferential inflation membrane force [N/m]."""
-        return self.p * self.r_D * (1 - (self.r_D**2 - self.r_C**2) / (self.r_D * self.b)
-                                    / math.tan(self.phi_D))
+        """Eq (37): circumferential inflation membrane force [N/m] (generated ring_expr)."""
+        return float(self._prestress()[1])
+
+    def _prestress(self):
+        from .generated import ring_expr
+        return ring_expr.membrane_prestress(self.p, self.r_C, self.r_D, self.phi_D, self.b)
 
 
 def validate(t: Tire) -> None:

@@ -1,9 +1,15 @@
 /* examples/embed_c/main.c - tirecasadi from C, with no Python and no CasADi runtime.
  *
- * Uses only the hand-written API tirecasadi.h (caller-owned memory, int status) over the
- * CasADi-generated C, and the default tire's parameters (generated from the TOML file).
- * Solves the paper's worked example W = 4 kN, camber 2 deg, V = 60 km/h and prints the
- * outputs and the contact pressure at a few points, with 17 significant digits.
+ * Uses only the C API tirecasadi.h (caller-owned memory, int status), the generated layout
+ * (tirecasadi_layout.h: sizes, indices and names) and the default tire
+ * (tirecasadi_default_tire.h: its parameters and its generated ring table).
+ *
+ *   embed_example [load_N camber_deg speed_kmh]      the default tire, no build step
+ *   embed_example --prepare [load_N camber_deg speed_kmh]
+ *                                                     a tire prepared from its parameters in C
+ *                                                     (here the default's with a 10 % stiffer
+ * radial sidewall spring): its ring table built by tc_prepare
+ * Prints the outputs (TC_REPORT_*) and the contact pressure at a few points, 17 digits.
  *
  * Build and run: make embed-example
  */
@@ -12,52 +18,57 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tc_ring.h"
 #include "tirecasadi.h"
 #include "tirecasadi_default_tire.h"
 
-static const char *REPORT[] = {"theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5",
-                               "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta",
-                               "shear", "torque", "moment"};
-
 int main(int argc, char **argv) {
-  double load = 4000.0, camber_deg = 2.0, speed_kmh = 60.0;
-  if (argc == 4) {
-    load = atof(argv[1]);
-    camber_deg = atof(argv[2]);
-    speed_kmh = atof(argv[3]);
+  int prepare = argc > 1 && strcmp(argv[1], "--prepare") == 0;
+  double op[TC_N_OP] = {4000.0, 2.0 * M_PI / 180.0, 60.0 / 3.6};
+  if (argc == 4 + prepare) {
+    op[TC_OP_load] = atof(argv[1 + prepare]);
+    op[TC_OP_camber] = atof(argv[2 + prepare]) * M_PI / 180.0;
+    op[TC_OP_speed] = atof(argv[3 + prepare]) / 3.6;
   }
-  const int np = tc_n_params(), nt = tc_n_tire_params(), nu = tc_n_unknowns(), nr = tc_n_report();
-  double *params = malloc(sizeof(double) * np);
-  double *z = malloc(sizeof(double) * nu);
-  double *report = malloc(sizeof(double) * nr);
-  double *work = malloc(sizeof(double) * tc_work_size());
-  if (!params || !z || !report || !work) return 3;
-  memcpy(params, TC_DEFAULT_TIRE, sizeof(double) * nt);
-  params[nt] = load;
-  params[nt + 1] = camber_deg * M_PI / 180.0;
-  params[nt + 2] = speed_kmh / 3.6;
+  static double prepared[TC_N_PREPARED];
+  double *work = malloc(sizeof(double) * (size_t)tc_work_size());
+  if (!work) return 3;
+  if (prepare) {
+    double tire[TC_N_TIRE];
+    memcpy(tire, TC_DEFAULT_TIRE, sizeof tire);
+    tire[TC_TIRE_K_r0] *= 1.1;
+    /* the table's domain: theta0 range and V_max = 0.8 x the standing-wave onset */
+    const double domain[TC_N_TABLE_DOMAIN] = {TC_THETA0_MIN, TC_THETA0_MAX,
+                                              TC_SPEED_MAX_FRACTION * tc_critical_speed(TC_CONSISTENT, tire)};
+    void *pwork = malloc((size_t)tc_prepare_work_bytes(2));
+    if (!pwork) return 3;
+    int st = tc_prepare(TC_CONSISTENT, tire, domain, 2, prepared, pwork);
+    free(pwork);
+    printf("prepare %d\n", st);
+    if (st != TC_CONVERGED) return 2;
+  } else if (tc_prepare_from_table(TC_CONSISTENT, TC_DEFAULT_TIRE, TC_DEFAULT_TABLE_CONSISTENT, prepared) !=
+             TC_CONVERGED) {
+    return 2;
+  }
 
-  double rn;
-  int iters;
-  if (tc_initial_guess(params, z) != TC_CONVERGED) return 2;
-  int status = tc_solve(TC_CONSISTENT, params, z, 1e-10, 30, &rn, &iters, NULL, work);
-  printf("status %d\niterations %d\nresidual_norm %.17g\n", status, iters, rn);
+  double z[TC_N_Z], report[TC_N_REPORT];
+  tc_stats stats;
+  int status = tc_solve(prepared, op, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &stats, report, work);
+  printf("status %d\niterations %d\nresidual_norm %.17g\n", status, stats.iterations, stats.residual_norm);
   if (status != TC_CONVERGED) return 1;
-  if (tc_report(TC_CONSISTENT, params, z, report, work) != TC_CONVERGED) return 2;
-  for (int i = 0; i < nr; ++i) printf("%s %.17g\n", REPORT[i], report[i]);
+  static const char *const names[TC_N_REPORT] = TC_REPORT_NAMES;
+  for (int i = 0; i < TC_N_REPORT; ++i) printf("%s %.17g\n", names[i], report[i]);
 
   const double xs[4] = {-0.0415, -0.015, 0.015, 0.0415};
   double x[12], y[12], q[12];
+  int inside[12];
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 3; ++j) {
       x[3 * i + j] = xs[i];
       y[3 * i + j] = (j - 1) * 0.03;
     }
-  if (tc_pressure(TC_CONSISTENT, params, z, 12, x, y, 0, q, work) != TC_CONVERGED) return 2;
+  if (tc_pressure(prepared, op, z, 12, x, y, q, inside, work) != TC_CONVERGED) return 2;
   for (int i = 0; i < 12; ++i) printf("pressure %.17g %.17g %.17g\n", x[i], y[i], q[i]);
-  free(params);
-  free(z);
-  free(report);
   free(work);
   return 0;
 }

@@ -1,209 +1,525 @@
-/* tirecasadi.c - hand-written Newton driver over the CasADi-generated step (see tirecasadi.h). */
+/* tirecasadi.c - the hand-written driver over the generated Functions (see tirecasadi.h).
+ *
+ * The physics is all in generated code: the contact rows with their Jacobian, the ring
+ * table, the report, the pressure and the initial guess (generated/tirecasadi_functions.c,
+ * from derive/functions.py) and the ring's node kernels (tc_ring.c).  Here: the Newton
+ * loops, the table build, argument checks and the batch. */
+#include "tirecasadi.h"
+
 #include <math.h>
 #include <pthread.h>
 #include <stddef.h>
+#include <string.h>
 
-#include "tirecasadi.h"
-#include "tirecasadi_coupled.h"
-#include "tirecasadi_dims.h"
-
-#define NODES TC_GEN_NODES
-#define N_TIRE TC_GEN_N_TIRE
-#define N_PARAMS (N_TIRE + 3)
-#define N_UNK (3 * NODES + 8 + TC_GEN_N_CONTACT)
+#include "tc_linalg.h"
+#include "tc_ring.h"
+#include "tirecasadi_functions.h"
 
 typedef int (*cfun)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
 typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
-static const cfun STEP[2] = {TC_GEN_STEP_CONSISTENT, TC_GEN_STEP_PAPER};
-static const cwork STEP_W[2] = {TC_GEN_STEP_CONSISTENT_WORK, TC_GEN_STEP_PAPER_WORK};
-static const cfun RES[2] = {TC_GEN_RESIDUAL_CONSISTENT, TC_GEN_RESIDUAL_PAPER};
-static const cwork RES_W[2] = {TC_GEN_RESIDUAL_CONSISTENT_WORK, TC_GEN_RESIDUAL_PAPER_WORK};
-static const cfun OUT[2] = {TC_GEN_RING_OUTPUTS_CONSISTENT, TC_GEN_RING_OUTPUTS_PAPER};
-static const cwork OUT_W[2] = {TC_GEN_RING_OUTPUTS_CONSISTENT_WORK, TC_GEN_RING_OUTPUTS_PAPER_WORK};
-static const cfun REP[2] = {TC_GEN_REPORT_CONSISTENT, TC_GEN_REPORT_PAPER};
-static const cwork REP_W[2] = {TC_GEN_REPORT_CONSISTENT_WORK, TC_GEN_REPORT_PAPER_WORK};
-static const cfun PRS[2] = {TC_GEN_PRESSURE_CONSISTENT, TC_GEN_PRESSURE_PAPER};
-static const cwork PRS_W[2] = {TC_GEN_PRESSURE_CONSISTENT_WORK, TC_GEN_PRESSURE_PAPER_WORK};
+#define MAX_ARG 64
+#define NF 10
+static const cwork WORKS[NF] = {
+    tcg_contact_full_consistent_work, tcg_contact_full_paper_work, tcg_contact_table_consistent_work,
+    tcg_contact_table_paper_work, tcg_report_work, tcg_pressure_work, tcg_initial_guess_work,
+    tcg_ring_table_work, tcg_upward_load_consistent_work, tcg_upward_load_paper_work};
+static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
+static const cfun CONTACT_TABLE[2] = {tcg_contact_table_consistent, tcg_contact_table_paper};
+static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
 
-int tc_nodes(void) { return NODES; }
-int tc_n_tire_params(void) { return N_TIRE; }
-int tc_n_params(void) { return N_PARAMS; }
-int tc_n_unknowns(void) { return N_UNK; }
-
-static long long wsize(cwork f) {
-  casadi_int a, r, iw, w;
-  f(&a, &r, &iw, &w);
-  return (long long)w + (long long)iw; /* iw is 0 for these functions; kept for safety */
-}
+/* work = [slice cache | the generated Functions' work]; the cache holds the table at the last
+ * speed, tagged by that speed, the table's domain and 8 of its coefficients (the slice depends
+ * on the table alone, and two tables do not share those bit for bit) */
+#define CACHE_TAG 12
+#define CACHE_SIZE (CACHE_TAG + TC_N_TABLE_SLICE)
 
 long long tc_work_size(void) {
   long long m = 0;
-  for (int k = 0; k < 2; ++k) {
-    long long s[5] = {wsize(STEP_W[k]), wsize(RES_W[k]), wsize(OUT_W[k]), wsize(REP_W[k]),
-                      wsize(PRS_W[k])};
-    for (int j = 0; j < 5; ++j)
-      if (s[j] > m) m = s[j];
+  for (int k = 0; k < NF; ++k) {
+    casadi_int na, nr, niw, nw;
+    WORKS[k](&na, &nr, &niw, &nw);
+    if (na > MAX_ARG || nr > MAX_ARG || niw > 0) return -1; /* not expected of these Functions */
+    if (nw > m) m = nw;
   }
-  return m + N_UNK; /* + the next iterate */
+  return m + CACHE_SIZE;
 }
 
-static int check(int formulation, const double *params, const double *z) {
-  if (formulation != TC_CONSISTENT && formulation != TC_PAPER) return TC_BAD_INPUT;
-  if (!params || !z) return TC_BAD_INPUT;
-  for (int i = 0; i < N_PARAMS; ++i)
-    if (!isfinite(params[i])) return TC_BAD_INPUT;
-  if (params[N_TIRE] <= 0.0 || params[N_TIRE + 2] < 0.0) return TC_BAD_INPUT; /* load, speed */
-  for (int i = 0; i < N_UNK; ++i)
-    if (!isfinite(z[i])) return TC_BAD_INPUT;
-  return TC_CONVERGED;
+/* call a generated Function with inputs in[0..] and outputs out[0..]; w = the caller's work */
+static int call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work) {
+  double *w = work + CACHE_SIZE;
+  const casadi_real *arg[MAX_ARG] = {0};
+  casadi_real *res[MAX_ARG] = {0};
+  for (int i = 0; i < n_in; ++i) arg[i] = in[i];
+  for (int i = 0; i < n_out; ++i) res[i] = out[i];
+  return f(arg, res, NULL, w, 0);
 }
 
-int tc_residual(int formulation, const double *params, const double *z, double *r, double *work) {
-  if (check(formulation, params, z) != TC_CONVERGED || !r || !work) return TC_BAD_INPUT;
-  const casadi_real *arg[4] = {z, params, NULL, NULL};
-  casadi_real *res[3] = {r, NULL, NULL};
-  return RES[formulation](arg, res, NULL, work, 0) ? TC_BAD_INPUT : TC_CONVERGED;
+static int all_finite(const double *x, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!isfinite(x[i])) return 0;
+  return 1;
 }
 
-int tc_solve(int formulation, const double *params, double *z, double tol, int max_iter,
-             double *residual_norm, int *iterations, double *ring_out, double *work) {
-  if (check(formulation, params, z) != TC_CONVERGED || !work || !residual_norm || !iterations ||
-      !(tol > 0.0) || max_iter < 0)
-    return TC_BAD_INPUT;
-  double *znext = work;
-  double *w = work + N_UNK;
-  double rn = INFINITY;
-  int k = 0, status = TC_NOT_CONVERGED;
-  for (;;) {
-    const casadi_real *arg[4] = {z, params, NULL, NULL};
-    casadi_real *res[3] = {znext, &rn, NULL};
-    if (STEP[formulation](arg, res, NULL, w, 0)) break;
-    if (!isfinite(rn)) break;
-    if (rn <= tol) { status = TC_CONVERGED; break; }   /* z itself meets the tolerance */
-    if (k >= max_iter) break;
-    int finite = 1;
-    for (int i = 0; i < N_UNK; ++i) {
-      if (!isfinite(znext[i])) finite = 0;
+/* ------------------------------------------------------------------ prepared tires */
+static int formulation_ok(int f) { return f == TC_CONSISTENT || f == TC_PAPER; }
+
+/* the cheap checks of a prepared tire on every call (formulation code, table domain); the
+ * full check (every value finite) is done once, when it is prepared */
+static int prepared_ok(const double *prep) {
+  if (!prep) return 0;
+  const double f = prep[TC_PREP_FORMULATION];
+  const double *d = prep + TC_PREP_TABLE;
+  return (f == TC_CONSISTENT || f == TC_PAPER) && d[TC_TD_theta_min] > 0.0 &&
+         d[TC_TD_theta_max] > d[TC_TD_theta_min] && d[TC_TD_speed_max] > 0.0;
+}
+
+static int prepared_valid(const double *prep) {
+  return prepared_ok(prep) && all_finite(prep + TC_PREP_TIRE, TC_N_TIRE) &&
+         all_finite(prep + TC_PREP_TABLE, TC_N_TABLE);
+}
+
+/* p = [tire, op] */
+static void params(const double *tire, const double *op, double *p) {
+  memcpy(p, tire, sizeof(double) * TC_N_TIRE);
+  memcpy(p + TC_N_TIRE, op, sizeof(double) * TC_N_OP);
+}
+
+static int op_ok(const double *op) {
+  return op && all_finite(op, TC_N_OP) && op[TC_OP_load] > 0.0 && op[TC_OP_speed] >= 0.0 &&
+         fabs(op[TC_OP_camber]) <= TC_CAMBER_MAX;
+}
+
+int tc_prepare_from_table(int formulation, const double *tire, const double *table, double *prepared) {
+  if (!formulation_ok(formulation) || !tire || !table || !prepared) return TC_BAD_INPUT;
+  prepared[TC_PREP_FORMULATION] = formulation;
+  memcpy(prepared + TC_PREP_TIRE, tire, sizeof(double) * TC_N_TIRE);
+  memcpy(prepared + TC_PREP_TABLE, table, sizeof(double) * TC_N_TABLE);
+  return prepared_valid(prepared) ? TC_CONVERGED : TC_BAD_INPUT;
+}
+
+/* Richardson extrapolation over levels of n, 2n, 4n intervals (error c2 h^2 + c4 h^4 + ...) */
+static void richardson(int levels, const double q[3][TC_N_RING_Q], double *out) {
+  for (int i = 0; i < TC_N_RING_Q; ++i) {
+    if (levels == 1) out[i] = q[0][i];
+    else if (levels == 2) out[i] = (4.0 * q[1][i] - q[0][i]) / 3.0;
+    else out[i] = (64.0 * q[2][i] - 20.0 * q[1][i] + q[0][i]) / 45.0;
+  }
+}
+
+/* the full ring at n, 2n, .. with one warm-started v per level: v[L] has (n 2^L + 3) entries */
+typedef struct {
+  int n, levels;
+  double *v[3];
+  void *ring;
+} full_ws;
+
+static size_t a16(size_t b) { return (b + 15) & ~(size_t)15; }
+
+static size_t full_layout(int n, int levels, full_ws *f, char *base) {
+  size_t off = 0;
+  for (int L = 0; L < levels; ++L) {
+    if (f) f->v[L] = (double *)(void *)(base + off);
+    off = a16(off + sizeof(double) * (size_t)((n << L) + 3));
+  }
+  if (f) { f->ring = base + off; f->n = n; f->levels = levels; }
+  long long rb = tc_ring_work_bytes(n << (levels - 1));
+  return rb < 0 ? 0 : off + (size_t)rb;
+}
+
+/* work of the full-ring calls: the generated Functions' doubles, then full_ws */
+static size_t full_offset(void) { return a16(sizeof(double) * (size_t)tc_work_size()); }
+
+long long tc_full_work_bytes(int n, int levels) {
+  if (n < 8 || n > 100000 || levels < 1 || levels > 3 || tc_work_size() < 0) return -1;
+  return (long long)(full_offset() + full_layout(n, levels, NULL, NULL) + 16);
+}
+
+static int ring_full(int formulation, const double *tire, double theta0, double speed, full_ws *f,
+                     double *Q, double *dQ) {
+  double q[3][TC_N_RING_Q], dq[3][TC_N_RING_Q];
+  for (int L = 0; L < f->levels; ++L) {
+    int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, f->v[L], q[L], dQ ? dq[L] : NULL,
+                           0.0, NULL, NULL, f->ring);
+    if (st) {
+      /* a warm start that fails (e.g. after a large Newton step in theta0): retry cold */
+      memset(f->v[L], 0, sizeof(double) * (size_t)((f->n << L) + 3));
+      st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, f->v[L], q[L], dQ ? dq[L] : NULL,
+                         0.0, NULL, NULL, f->ring);
+      if (st) return st;
     }
-    if (!finite) break;
-    for (int i = 0; i < N_UNK; ++i) z[i] = znext[i];
+  }
+  richardson(f->levels, (const double(*)[TC_N_RING_Q])q, Q);
+  if (dQ) richardson(f->levels, (const double(*)[TC_N_RING_Q])dq, dQ);
+  return 0;
+}
+
+int tc_ring_response_full(int formulation, const double *tire, double theta0, double speed, int n,
+                          int levels, double *Q, double *dQ, void *work) {
+  if (!formulation_ok(formulation) || !tire || !Q || !work || tc_full_work_bytes(n, levels) < 0 ||
+      !all_finite(tire, TC_N_TIRE) || !(theta0 > 0.0) || !(speed >= 0.0) || !isfinite(speed))
+    return TC_BAD_INPUT;
+  full_ws f;
+  full_layout(n, levels, &f, (char *)work + full_offset());
+  for (int L = 0; L < levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((n << L) + 3));
+  int st = ring_full(formulation, tire, theta0, speed, &f, Q, dQ);
+  return st == 0 ? TC_CONVERGED : st == 2 ? TC_BAD_INPUT : TC_NOT_CONVERGED;
+}
+
+/* ---- the table: Chebyshev nodes of the first kind in sqrt(theta0) and in s = 2 V^2/V_max^2 - 1
+ * (the same maps as the evaluation, derive/functions.py ring_table_rows) */
+typedef struct {
+  int formulation, thread, n_threads, failed;
+  const double *tire, *domain;
+  double *values; /* [q][i][j] */
+  char *work;
+} build_t;
+
+static double node(int k, int n) { return cos(M_PI * (k + 0.5) / n); }
+
+static size_t prepare_thread_bytes(void) {
+  return a16((size_t)tc_full_work_bytes(TC_TABLE_NODES, TC_TABLE_LEVELS));
+}
+
+long long tc_prepare_work_bytes(int n_threads) {
+  if (n_threads < 1 || n_threads > 64) return -1;
+  return (long long)(a16(sizeof(double) * TC_N_RING_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED) +
+                     (size_t)n_threads * prepare_thread_bytes() + 16);
+}
+
+static void *build_worker(void *arg) {
+  build_t *B = (build_t *)arg;
+  const double lo = sqrt(B->domain[TC_TD_theta_min]), hi = sqrt(B->domain[TC_TD_theta_max]);
+  const double vmax = B->domain[TC_TD_speed_max];
+  full_ws f;
+  full_layout(TC_TABLE_NODES, TC_TABLE_LEVELS, &f, B->work + full_offset());
+  for (int j = B->thread; j < TC_N_TABLE_SPEED; j += B->n_threads) {
+    const double V = vmax * sqrt(0.5 * (1.0 + node(j, TC_N_TABLE_SPEED)));
+    for (int L = 0; L < f.levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((f.n << L) + 3));
+    /* theta0 from theta_max down: each node warm-starts from the previous one */
+    for (int i = 0; i < TC_N_TABLE_THETA; ++i) {
+      const double sq = 0.5 * (lo + hi) + 0.5 * (hi - lo) * node(i, TC_N_TABLE_THETA);
+      const double th = sq * sq;
+      double Q[TC_N_RING_Q];
+      if (ring_full(B->formulation, B->tire, th, V, &f, Q, NULL)) { B->failed = 1; return NULL; }
+      for (int q = 0; q < TC_N_RING_Q; ++q)
+        B->values[(q * TC_N_TABLE_THETA + i) * TC_N_TABLE_SPEED + j] = Q[q];
+    }
+  }
+  return NULL;
+}
+
+int tc_prepare(int formulation, const double *tire, const double *domain, int n_threads,
+               double *prepared, void *work) {
+  if (!formulation_ok(formulation) || !tire || !domain || !prepared || !work || n_threads < 1 ||
+      n_threads > 64 || !all_finite(tire, TC_N_TIRE) || !all_finite(domain, TC_N_TABLE_DOMAIN) ||
+      !(domain[TC_TD_theta_min] > 0.0) || !(domain[TC_TD_theta_max] > domain[TC_TD_theta_min]) ||
+      !(domain[TC_TD_theta_max] <= 1.0) || !(domain[TC_TD_speed_max] > 0.0))
+    return TC_BAD_INPUT;
+  char *base = (char *)work;
+  double *vals = (double *)(void *)base;
+  base += a16(sizeof(double) * TC_N_RING_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED);
+  build_t B[64];
+  pthread_t th[64];
+  for (int t = 0; t < n_threads; ++t)
+    B[t] = (build_t){formulation, t, n_threads, 0, tire, domain, vals, base + (size_t)t * prepare_thread_bytes()};
+  int started = 0;
+  for (int t = 1; t < n_threads; ++t) {
+    if (pthread_create(&th[t], NULL, build_worker, &B[t]) != 0) break;
+    started = t;
+  }
+  build_worker(&B[0]);
+  for (int t = started + 1; t < n_threads; ++t) build_worker(&B[t]);
+  for (int t = 1; t <= started; ++t) pthread_join(th[t], NULL);
+  for (int t = 0; t < n_threads; ++t)
+    if (B[t].failed) return TC_NOT_CONVERGED;
+  /* coefficients by the discrete cosine transform of the node values */
+  prepared[TC_PREP_FORMULATION] = formulation;
+  memcpy(prepared + TC_PREP_TIRE, tire, sizeof(double) * TC_N_TIRE);
+  double *table = prepared + TC_PREP_TABLE;
+  memcpy(table, domain, sizeof(double) * TC_N_TABLE_DOMAIN);
+  const int NT = TC_N_TABLE_THETA, NV = TC_N_TABLE_SPEED;
+  for (int q = 0; q < TC_N_RING_Q; ++q)
+    for (int k = 0; k < NT; ++k)
+      for (int l = 0; l < NV; ++l) {
+        double s = 0.0;
+        for (int i = 0; i < NT; ++i) {
+          double si = 0.0;
+          for (int j = 0; j < NV; ++j)
+            si += vals[(q * NT + i) * NV + j] * cos(M_PI * l * (j + 0.5) / NV);
+          s += si * cos(M_PI * k * (i + 0.5) / NT);
+        }
+        s *= (2.0 / NT) * (2.0 / NV);
+        if (k == 0) s *= 0.5;
+        if (l == 0) s *= 0.5;
+        table[TC_TABLE_COEF(q, k, l)] = s;
+      }
+  return prepared_valid(prepared) ? TC_CONVERGED : TC_BAD_INPUT;
+}
+
+/* the table at one speed (the contraction in V): cached in work for the next call at the
+ * same speed with the same prepared tire, as in a load sweep */
+static int table_slice(const double *prepared, double speed, double *slice, double *work) {
+  const double *d = prepared + TC_PREP_TABLE;
+  double tag[CACHE_TAG];
+  tag[0] = speed;
+  for (int k = 0; k < TC_N_TABLE_DOMAIN; ++k) tag[1 + k] = d[k];
+  for (int k = 0; k < CACHE_TAG - 1 - TC_N_TABLE_DOMAIN; ++k)
+    tag[1 + TC_N_TABLE_DOMAIN + k] = d[TC_N_TABLE_DOMAIN + (k * 577) % TC_N_TABLE_COEF];
+  if (memcmp(tag, work, sizeof(tag)) == 0) {
+    memcpy(slice, work + CACHE_TAG, sizeof(double) * TC_N_TABLE_SLICE);
+    return 0;
+  }
+  const double *in[2] = {&speed, d};
+  double *out[1] = {slice};
+  if (call(tcg_ring_table_speed, in, 2, out, 1, work)) return 1;
+  memcpy(work, tag, sizeof(tag));
+  memcpy(work + CACHE_TAG, slice, sizeof(double) * TC_N_TABLE_SLICE);
+  return 0;
+}
+
+static int slice_response(const double *slice, double theta0, double *Q, double *dQ, double *work) {
+  double dq[TC_N_RING_Q];
+  const double *in[2] = {&theta0, slice};
+  double *out[2] = {Q, dQ ? dQ : dq};
+  return call(tcg_ring_table_theta, in, 2, out, 2, work);
+}
+
+int tc_ring_response(const double *prepared, double theta0, double speed, double *Q, double *dQ,
+                     double *work) {
+  if (!prepared_ok(prepared) || !Q || !work || !isfinite(theta0) || !isfinite(speed)) return TC_BAD_INPUT;
+  double slice[TC_N_TABLE_SLICE];
+  if (table_slice(prepared, speed, slice, work)) return TC_BAD_INPUT;
+  return slice_response(slice, theta0, Q, dQ, work) ? TC_BAD_INPUT : TC_CONVERGED;
+}
+
+/* ------------------------------------------------------------------ Newton on z */
+int tc_initial_guess(const double *prepared, const double *op, double *z, double *work) {
+  if (!prepared_ok(prepared) || !op_ok(op) || !z || !work) return TC_BAD_INPUT;
+  double p[TC_N_PARAMS];
+  params(prepared + TC_PREP_TIRE, op, p);
+  const double *in[1] = {p};
+  double *out[1] = {z};
+  return call(tcg_initial_guess, in, 1, out, 1, work) || !all_finite(z, TC_N_Z) ? TC_BAD_INPUT
+                                                                                : TC_CONVERGED;
+}
+
+/* one Newton direction dz = -J^-1 R (J column-major 9 x 9); 0 ok, 1 singular */
+static int newton_step(const double *R, const double *Jcm, double *z) {
+  double A[TC_N_Z * TC_N_Z], b[TC_N_Z];
+  int perm[TC_N_Z];
+  for (int i = 0; i < TC_N_Z; ++i) {
+    b[i] = -R[i];
+    for (int j = 0; j < TC_N_Z; ++j) A[i * TC_N_Z + j] = Jcm[j * TC_N_Z + i];
+  }
+  if (tc_dense_solve(TC_N_Z, A, b, perm)) return 1;
+  for (int i = 0; i < TC_N_Z; ++i) {
+    if (!isfinite(b[i])) return 1;
+    z[i] += b[i];
+  }
+  return 0;
+}
+
+static double inf_norm(const double *x, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (!(fabs(x[i]) <= m)) m = fabs(x[i]); /* NaN propagates */
+  }
+  return m;
+}
+
+/* the range checks of a converged point: theta0 in the table, both patch sides of length > 0 */
+static int in_range(const double *report, double lo, double hi) {
+  const double th = report[TC_REPORT_theta0];
+  return th >= lo && th <= hi && report[TC_REPORT_ybar1] > 0.0 && report[TC_REPORT_ybar2] > 0.0;
+}
+
+int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
+             tc_stats *stats, double *report, double *work) {
+  if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
+  if (!prepared_ok(prepared) || !op_ok(op) || !z || !work || !(tol > 0.0) || max_iter < 0)
+    return TC_BAD_INPUT;
+  const double *table = prepared + TC_PREP_TABLE;
+  if (op[TC_OP_speed] > table[TC_TD_speed_max]) return TC_OUT_OF_RANGE;
+  const int form = (int)prepared[TC_PREP_FORMULATION];
+  double p[TC_N_PARAMS], R[TC_N_Z], J[TC_N_Z * TC_N_Z], slice[TC_N_TABLE_SLICE];
+  params(prepared + TC_PREP_TIRE, op, p);
+  if (!warm && tc_initial_guess(prepared, op, z, work)) return TC_BAD_INPUT;
+  if (!all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
+  if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
+  int k = 0, status = TC_NOT_CONVERGED;
+  double rn = INFINITY, rn_prev = INFINITY;
+  for (;;) {
+    const double *in[3] = {z, p, slice};
+    double *out[2] = {R, J};
+    /* after a step from a residual below sqrt(tol), quadratic convergence predicts the tolerance:
+     * check the rows alone first, the Jacobian only if they are not there */
+    int have_j = 0;
+    if (rn_prev * rn_prev <= tol) {
+      if (call(CONTACT_TABLE_R[form], in, 3, out, 1, work)) break;
+    } else {
+      if (call(CONTACT_TABLE[form], in, 3, out, 2, work)) break;
+      have_j = 1;
+    }
+    rn = inf_norm(R, TC_N_Z);
+    if (!isfinite(rn)) break;
+    if (rn <= tol) { status = TC_CONVERGED; break; }
+    if (k >= max_iter) break;
+    if (!have_j && call(CONTACT_TABLE[form], in, 3, out, 2, work)) break;
+    if (newton_step(R, J, z)) break;
+    rn_prev = rn;
     ++k;
   }
-  *residual_norm = rn;
-  *iterations = k;
-  if (ring_out) {
-    const casadi_real *arg[4] = {z, params, NULL, NULL};
-    casadi_real *res[3] = {ring_out, NULL, NULL};
-    if (OUT[formulation](arg, res, NULL, w, 0)) return TC_NOT_CONVERGED;
-  }
-  return status;
+  if (stats) { stats->iterations = k; stats->residual_norm = rn; }
+  if (status != TC_CONVERGED) return status;
+  double own[TC_N_REPORT], Q[TC_N_RING_Q];
+  double *rep = report ? report : own;
+  if (slice_response(slice, z[TC_Z_theta0], Q, NULL, work) ||
+      tc_report_q(prepared + TC_PREP_TIRE, op, z, Q, rep, work))
+    return TC_NOT_CONVERGED;
+  return in_range(rep, table[TC_TD_theta_min], table[TC_TD_theta_max]) ? TC_CONVERGED : TC_OUT_OF_RANGE;
 }
 
-int tc_n_report(void) { return TC_GEN_N_REPORT; }
-
-int tc_initial_guess(const double *params, double *z) {
-  if (!params || !z) return TC_BAD_INPUT;
-  /* mirrors tirecasadi.solve._initial_guess; parameter positions from PARAM_NAMES */
-  const double a = params[TC_GEN_IDX_A], b = params[TC_GEN_IDX_B], K_m = params[TC_GEN_IDX_K_M];
-  const double W = params[N_TIRE];
-  if (!(W > 0.0) || !(a > 0.0) || !(b > 0.0) || !(K_m > 0.0)) return TC_BAD_INPUT;
-  double th = 0.19 * pow(W / 4000.0, 0.9);
-  if (th < 0.03) th = 0.03;
-  if (th > 0.45) th = 0.45;
-  for (int i = 0; i < N_UNK; ++i) z[i] = 0.0;
-  const int nr = N_UNK - TC_GEN_N_CONTACT;
-  z[nr + 6] = W / (K_m * 2.0 * b * a * th) / a;
-  z[nr + 8] = th;
-  return TC_CONVERGED;
+int tc_report_q(const double *tire, const double *op, const double *z, const double *Q, double *report,
+                double *work) {
+  if (!tire || !op || !z || !Q || !report || !work) return TC_BAD_INPUT;
+  double p[TC_N_PARAMS];
+  params(tire, op, p);
+  const double *in[3] = {z, p, Q};
+  double *out[1] = {report};
+  return call(tcg_report, in, 3, out, 1, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
-int tc_report(int formulation, const double *params, const double *z, double *report, double *work) {
-  if (check(formulation, params, z) != TC_CONVERGED || !report || !work) return TC_BAD_INPUT;
-  const casadi_real *arg[4] = {z, params, NULL, NULL};
-  casadi_real *res[3] = {report, NULL, NULL};
-  return REP[formulation](arg, res, NULL, work, 0) ? TC_BAD_INPUT : TC_CONVERGED;
-}
-
-int tc_pressure(int formulation, const double *params, const double *z, int n, const double *x,
-                const double *y, int clip, double *q, double *work) {
-  if (check(formulation, params, z) != TC_CONVERGED || !x || !y || !q || !work || n < 0)
+int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work) {
+  if (!prepared_ok(prepared) || !op_ok(op) || !z || !report || !work || !all_finite(z, TC_N_Z))
     return TC_BAD_INPUT;
+  double Q[TC_N_RING_Q];
+  if (tc_ring_response(prepared, z[TC_Z_theta0], op[TC_OP_speed], Q, NULL, work)) return TC_BAD_INPUT;
+  return tc_report_q(prepared + TC_PREP_TIRE, op, z, Q, report, work);
+}
+
+int tc_pressure(const double *prepared, const double *op, const double *z, int n, const double *x,
+                const double *y, double *q, int *inside, double *work) {
+  if (!prepared_ok(prepared) || !op_ok(op) || !z || n < 0 || (n > 0 && (!x || !y || !q)) || !work ||
+      !all_finite(z, TC_N_Z))
+    return TC_BAD_INPUT;
+  double p[TC_N_PARAMS];
+  params(prepared + TC_PREP_TIRE, op, p);
   for (int i = 0; i < n; ++i) {
-    double qi = 0.0, inside = 0.0;
-    const casadi_real *arg[5] = {z, params, &x[i], &y[i], NULL};
-    casadi_real *res[3] = {&qi, &inside, NULL};
-    if (PRS[formulation](arg, res, NULL, work, 0)) return TC_BAD_INPUT;
-    q[i] = (inside != 0.0) ? ((clip && qi < 0.0) ? 0.0 : qi) : 0.0;
+    double qi = 0.0, in_i = 0.0;
+    const double *in[4] = {z, p, &x[i], &y[i]};
+    double *out[2] = {&qi, &in_i};
+    if (!isfinite(x[i]) || !isfinite(y[i]) || call(tcg_pressure, in, 4, out, 2, work)) return TC_BAD_INPUT;
+    q[i] = in_i != 0.0 ? qi : 0.0;
+    if (inside) inside[i] = in_i != 0.0;
   }
   return TC_CONVERGED;
 }
 
+/* ------------------------------------------------------------------ batch */
 typedef struct {
-  int formulation, n_points, block, max_iter, thread, n_threads;
-  const double *params;
+  int n_points, block, max_iter, thread, n_threads;
+  const double *prep, *op;
   double tol, *z, *report, *rn, *work;
   int *iters, *status;
 } batch_t;
 
 static void *batch_worker(void *arg) {
   batch_t *B = (batch_t *)arg;
-  const int NP = N_PARAMS, NR = TC_GEN_N_REPORT;
-  int n_blocks = (B->n_points + B->block - 1) / B->block;
-  for (int blk = B->thread; blk < n_blocks; blk += B->n_threads) {
-    int first = blk * B->block, last = first + B->block;
+  const long long n_blocks = ((long long)B->n_points + B->block - 1) / B->block;
+  for (long long blk = B->thread; blk < n_blocks; blk += B->n_threads) {
+    const long long first = blk * B->block;
+    long long last = first + B->block;
     if (last > B->n_points) last = B->n_points;
-    for (int i = first; i < last; ++i) {
-      const double *p = B->params + (long long)i * NP;
-      double *zi = B->z + (long long)i * N_UNK;
-      int warm = (i > first) && B->status[i - 1] == TC_CONVERGED;
-      int st;
-      if (warm) {
-        for (int j = 0; j < N_UNK; ++j) zi[j] = zi[j - N_UNK];
-      } else if (tc_initial_guess(p, zi) != TC_CONVERGED) {
-        B->status[i] = TC_BAD_INPUT; B->rn[i] = INFINITY; B->iters[i] = 0;
-        continue;
+    for (long long i = first; i < last; ++i) {
+      const double *op = B->op + i * TC_N_OP;
+      double *zi = B->z + i * TC_N_Z;
+      const int warm = i > first && B->status[i - 1] == TC_CONVERGED;
+      tc_stats st;
+      if (warm) memcpy(zi, zi - TC_N_Z, sizeof(double) * TC_N_Z);
+      double *rep = B->report + i * TC_N_REPORT;
+      int s = tc_solve(B->prep, op, zi, warm, B->tol, B->max_iter, &st, rep, B->work);
+      if (s == TC_NOT_CONVERGED && warm) { /* retry cold */
+        const int it0 = st.iterations;
+        s = tc_solve(B->prep, op, zi, 0, B->tol, B->max_iter, &st, rep, B->work);
+        st.iterations += it0;
       }
-      st = tc_solve(B->formulation, p, zi, B->tol, B->max_iter, &B->rn[i], &B->iters[i], NULL, B->work);
-      if (st == TC_NOT_CONVERGED && warm) {   /* retry cold */
-        int it0 = B->iters[i];
-        tc_initial_guess(p, zi);
-        st = tc_solve(B->formulation, p, zi, B->tol, B->max_iter, &B->rn[i], &B->iters[i], NULL, B->work);
-        B->iters[i] += it0;
-      }
-      B->status[i] = st;
-      if (st != TC_BAD_INPUT) tc_report(B->formulation, p, zi, B->report + (long long)i * NR, B->work);
+      B->status[i] = s;
+      B->rn[i] = st.residual_norm;
+      B->iters[i] = st.iterations;
+      if (s != TC_CONVERGED && s != TC_OUT_OF_RANGE)
+        for (int k = 0; k < TC_N_REPORT; ++k) rep[k] = NAN;
     }
   }
   return NULL;
 }
 
-int tc_solve_many(int formulation, int n_points, const double *params, double tol, int max_iter,
+int tc_solve_many(const double *prepared, int n_points, const double *op, double tol, int max_iter,
                   int block, int n_threads, double *z, double *report, double *residual_norm,
                   int *iterations, int *status, double *work) {
-  if ((formulation != TC_CONSISTENT && formulation != TC_PAPER) || n_points < 0 || !params || !z ||
-      !report || !residual_norm || !iterations || !status || !work || block < 1 || n_threads < 1 ||
-      !(tol > 0.0) || max_iter < 0)
+  if (!prepared_ok(prepared) || n_points < 0 || (n_points > 0 && (!op || !z || !report || !residual_norm ||
+      !iterations || !status)) || !work || block < 1 || n_threads < 1 || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
   if (n_threads > 64) n_threads = 64;
   batch_t B[64];
   pthread_t th[64];
-  long long ws = tc_work_size();
-  for (int t = 0; t < n_threads; ++t) {
-    B[t] = (batch_t){formulation, n_points, block, max_iter, t, n_threads, params, tol, z, report,
-                     residual_norm, work + (long long)t * ws, iterations, status};
-  }
+  const long long ws = tc_work_size();
+  for (int t = 0; t < n_threads; ++t)
+    B[t] = (batch_t){n_points, block, max_iter, t, n_threads, prepared, op, tol, z, report, residual_norm,
+                     work + (long long)t * ws, iterations, status};
   int started = 0;
   for (int t = 1; t < n_threads; ++t) {
     if (pthread_create(&th[t], NULL, batch_worker, &B[t]) != 0) break;
     started = t;
   }
-  /* threads that could not be started: run their blocks here, after our own */
   batch_worker(&B[0]);
   for (int t = started + 1; t < n_threads; ++t) batch_worker(&B[t]);
   for (int t = 1; t <= started; ++t) pthread_join(th[t], NULL);
-  int all = TC_CONVERGED;
   for (int i = 0; i < n_points; ++i)
-    if (status[i] != TC_CONVERGED) all = TC_NOT_CONVERGED;
-  return all;
+    if (status[i] != TC_CONVERGED) return TC_NOT_CONVERGED;
+  return TC_CONVERGED;
+}
+
+/* ------------------------------------------------------------------ the full ring */
+int tc_solve_full(int formulation, const double *tire, const double *op, int n, int levels, double *z,
+                  int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work) {
+  if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
+  const long long fb = tc_full_work_bytes(n, levels);
+  if (!formulation_ok(formulation) || !tire || !all_finite(tire, TC_N_TIRE) || !op_ok(op) || !z || !Q ||
+      !work || fb < 0 || !(tol > 0.0) || max_iter < 0)
+    return TC_BAD_INPUT;
+  double *w = (double *)work;                       /* generated Functions' work */
+  full_ws f;
+  full_layout(n, levels, &f, (char *)work + full_offset());
+  for (int L = 0; L < levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((n << L) + 3));
+  double p[TC_N_PARAMS], R[TC_N_Z], Jz[TC_N_Z * TC_N_Z], JQ[TC_N_Z * TC_N_RING_Q], dQ[TC_N_RING_Q];
+  params(tire, op, p);
+  if (!warm) {
+    const double *in[1] = {p};
+    double *out[1] = {z};
+    if (call(tcg_initial_guess, in, 1, out, 1, w)) return TC_BAD_INPUT;
+  }
+  if (!all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
+  int k = 0, status = TC_NOT_CONVERGED;
+  double rn = INFINITY;
+  for (;;) {
+    if (!(z[TC_Z_theta0] > 0.0 && z[TC_Z_theta0] < 1.0)) break;   /* the ring needs 0 < theta0 < pi */
+    if (ring_full(formulation, tire, z[TC_Z_theta0], op[TC_OP_speed], &f, Q, dQ)) break;
+    const double *in[3] = {z, p, Q};
+    double *out[3] = {R, Jz, JQ};
+    if (call(CONTACT_FULL[formulation], in, 3, out, 3, w)) break;
+    rn = inf_norm(R, TC_N_Z);
+    if (!isfinite(rn)) break;
+    if (rn <= tol) { status = TC_CONVERGED; break; }
+    if (k >= max_iter) break;
+    for (int i = 0; i < TC_N_Z; ++i) /* the ring's chain through theta0 (column-major) */
+      for (int q = 0; q < TC_N_RING_Q; ++q) Jz[TC_Z_theta0 * TC_N_Z + i] += JQ[q * TC_N_Z + i] * dQ[q];
+    if (newton_step(R, Jz, z)) break;
+    ++k;
+  }
+  if (stats) { stats->iterations = k; stats->residual_norm = rn; }
+  if (status != TC_CONVERGED) return status;
+  double rep[TC_N_REPORT];
+  if (tc_report_q(tire, op, z, Q, rep, w)) return TC_NOT_CONVERGED;
+  return in_range(rep, 0.0, TC_THETA0_MAX) ? TC_CONVERGED : TC_OUT_OF_RANGE;
 }

@@ -1,72 +1,108 @@
-/* tirecasadi.h - the stable C API of tirecasadi (hand-written, not generated).
+/* tirecasadi.h - the C API of tirecasadi (hand-written, stable).
  *
- * A Newton solver for the coupled tire contact problem of the paper (free-belt
- * ring + Galerkin contact belt), over the CasADi-generated step function in
- * generated/tirecasadi_coupled.c.  acados-style: every call takes caller-owned
- * memory and returns an int status; nothing is allocated, nothing is global, so
- * one work array per thread makes concurrent solves safe.
+ * Contact pressure of a rolling radial tire with camber (the paper's eqs 1-73).  The
+ * coupled problem has nine unknowns z (layout TC_Z_*): the Galerkin coefficients, the
+ * standard plane and theta0.  The free-belt ring reaches it through one seam, its
+ * response Q(theta0, speed) at the contact end (layout TC_RQ_*), from either
+ *   - the condensed ring: a Chebyshev table per tire (built once by tc_prepare), or
+ *   - the full finite-difference ring at any node count (tc_solve_full; tc_ring.h).
  *
- * Units: SI.  params = the tire parameters in the order of tirecasadi.tire.PARAM_NAMES
- * (tc_n_tire_params() of them) followed by load W [N], camber [rad], speed [m/s].
- * z = the unknowns: the ring's 3n+8 scaled nodal values, then ahat_0..5, omega1/a,
- * omega2, theta0 (see tirecasadi/contact.py for the scaling).
+ * acados-style: every call takes caller-owned memory and returns an int status; nothing
+ * is allocated and nothing is global, so one work array per thread makes concurrent
+ * calls safe.  Sizes and indices: tirecasadi_layout.h (generated from the one schema).
+ *
+ * Units: SI.  A parameter vector p = tire parameters (TC_N_TIRE, order TC_TIRE_*), then the
+ * operating point op = (load W [N], camber [rad], speed [m/s]) (TC_OP_*).
  */
 #ifndef TIRECASADI_H
 #define TIRECASADI_H
+
+#include "tirecasadi_layout.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define TC_CONVERGED 0      /* residual norm <= tol */
-#define TC_NOT_CONVERGED 1  /* max_iter reached, or the iterate became non-finite */
-#define TC_BAD_INPUT 2      /* NULL pointer, unknown formulation, non-finite or non-positive input */
+#define TC_CONVERGED 0      /* converged, and the answer is inside the model's range */
+#define TC_NOT_CONVERGED 1  /* Newton stopped above the tolerance, or a singular/non-finite step */
+#define TC_BAD_INPUT 2      /* NULL pointer, unknown formulation, non-finite or non-physical input */
+#define TC_OUT_OF_RANGE 3   /* converged, but outside the model's range: theta0 or speed outside
+                               the table, or a patch side of zero length (load too small) */
 
-#define TC_CONSISTENT 0     /* formulation="consistent" (default of the Python API) */
-#define TC_PAPER 1          /* formulation="paper" */
+typedef struct {
+  int iterations;        /* Newton steps taken */
+  double residual_norm;  /* infinity norm of the scaled contact rows at the returned z */
+} tc_stats;
 
-int tc_nodes(void);            /* ring intervals n of the generated code */
-int tc_n_tire_params(void);    /* number of tire parameters */
-int tc_n_params(void);         /* tire parameters + 3 operating-point values */
-int tc_n_unknowns(void);       /* length of z */
-long long tc_work_size(void);  /* doubles of work needed by tc_solve */
+/* doubles of work for tc_solve, tc_report, tc_pressure, tc_ring_response (per thread) */
+long long tc_work_size(void);
 
-/* Newton iterations z <- z - J(z)^-1 R(z) from the guess in z until
- * ||R(z)||_inf <= tol or max_iter steps.  On return z holds the last iterate,
- * *residual_norm its residual, *iterations the number of Newton steps taken,
- * ring_out[0..3] = (zeta [m], F [N], T [N m], M [N m]) at the contact end. */
-int tc_solve(int formulation, const double *params, double *z, double tol, int max_iter,
-             double *residual_norm, int *iterations, double *ring_out, double *work);
+/* ------------------------------------------------------------------ a prepared tire
+ * prepared: TC_N_PREPARED doubles = [formulation, tire parameters, ring table], made by
+ * tc_prepare or tc_prepare_from_table (which check every value; the solves check only the
+ * formulation code and the table's domain, so do not edit a prepared tire by hand).
+ * tc_prepare builds the table from the full ring (TC_TABLE_NODES x 1, 2, 4 intervals,
+ * Richardson-extrapolated) on the Chebyshev nodes of domain = (theta_min, theta_max,
+ * speed_max), on n_threads threads; work: tc_prepare_work_bytes(n_threads) bytes. */
+long long tc_prepare_work_bytes(int n_threads);
+int tc_prepare(int formulation, const double *tire, const double *domain, int n_threads,
+               double *prepared, void *work);
+/* a prepared tire from a table built before (e.g. TC_DEFAULT_TABLE of
+ * tirecasadi_default_tire.h): copies formulation, tire and table into prepared */
+int tc_prepare_from_table(int formulation, const double *tire, const double *table, double *prepared);
 
-/* Residual vector R(z) (length tc_n_unknowns()) of the coupled problem. */
-int tc_residual(int formulation, const double *params, const double *z, double *r, double *work);
+/* The seam from the table: Q[TC_N_RING_Q] and dQ/dtheta0 (may be NULL) at (theta0, speed). */
+int tc_ring_response(const double *prepared, double theta0, double speed, double *Q, double *dQ,
+                     double *work);
 
-/* The default initial guess for params (theta0 from the load, uniform tread compression). */
-int tc_initial_guess(const double *params, double *z);
+/* ------------------------------------------------------------------ solves
+ * Newton on the nine contact rows.  z[TC_N_Z]: on entry the start if warm != 0 (e.g. the
+ * previous point of a sweep), else ignored (tc_initial_guess is used); on return the last
+ * iterate.  tol: on the scaled rows, TC_RESIDUAL_TOL is the library's default. */
+#define TC_RESIDUAL_TOL 1e-10
+#define TC_MAX_ITER 30
+int tc_initial_guess(const double *prepared, const double *op, double *z, double *work);
+int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
+             tc_stats *stats, double *report, double *work);
+/* report (may be NULL): on TC_CONVERGED or TC_OUT_OF_RANGE, the outputs of the returned z
+ * (as tc_report). */
 
-/* Outputs of a solution z: tc_n_report() values, in this order:
- * theta0 [rad], omega1 [m], omega2 [rad], a0..a5 [SI], deflection delta (28) [m],
- * camber thrust Q_x (35) [N], ybar1, ybar2 [m], beta [rad], zeta [m], F [N], T [N m], M [N m]. */
-int tc_n_report(void);
-int tc_report(int formulation, const double *params, const double *z, double *report, double *work);
+/* Outputs of a solution z: TC_N_REPORT values in the order TC_REPORT_* (SI). */
+int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work);
 
-/* Contact pressure q (48) [Pa] at n points (x[i], y[i]) [m] of the paper's frame for the
- * solution z; 0 outside the patch; clip != 0 also reports 0 where the model's q < 0. */
-int tc_pressure(int formulation, const double *params, const double *z, int n, const double *x,
-                const double *y, int clip, double *q, double *work);
+/* The same with the ring's Q given (e.g. from tc_solve_full) instead of the table. */
+int tc_report_q(const double *tire, const double *op, const double *z, const double *Q, double *report,
+                double *work);
 
-/* Batched solves of n_points operating points (params row-major, n_points x tc_n_params()).
- * Points are taken in blocks of `block`: the first point of a block starts from
- * tc_initial_guess, each next one from the previous point's solution (a failed point
- * restarts from the guess).  Blocks are shared over n_threads threads; as the blocks do
- * not depend on each other, the results are bit-identical for any n_threads.
- * Outputs (row-major): z (n_points x tc_n_unknowns()), report (n_points x tc_n_report()),
- * residual_norm, iterations, status (n_points each).  work: n_threads * tc_work_size()
- * doubles.  Returns TC_CONVERGED if every point converged, TC_NOT_CONVERGED if some did
- * not (see status[]), TC_BAD_INPUT for bad arguments. */
-int tc_solve_many(int formulation, int n_points, const double *params, double tol, int max_iter,
+/* The model's contact pressure q (48) [Pa] at n points (x[i], y[i]) [m] (paper's frame) and
+ * inside[i] = 1 where the point is in the patch (q is 0 outside).  q is not clipped: where
+ * it is negative the belt floats up (the caller decides how to show it). */
+int tc_pressure(const double *prepared, const double *op, const double *z, int n, const double *x,
+                const double *y, double *q, int *inside, double *work);
+
+/* Batched solves of n_points operating points (op row-major n_points x TC_N_OP).  Points
+ * are taken in blocks of `block`: the first of a block starts cold, each next one from the
+ * previous point's solution (a failed warm start is retried cold); blocks are shared over
+ * n_threads threads, so the results are bit-identical for any n_threads.  Outputs
+ * (row-major, n_points rows): z (TC_N_Z), report (TC_N_REPORT), residual_norm, iterations,
+ * status.  work: n_threads * tc_work_size() doubles.  Returns TC_CONVERGED if every point
+ * did, TC_NOT_CONVERGED if some did not (see status[]), TC_BAD_INPUT for bad arguments. */
+int tc_solve_many(const double *prepared, int n_points, const double *op, double tol, int max_iter,
                   int block, int n_threads, double *z, double *report, double *residual_norm,
                   int *iterations, int *status, double *work);
+
+/* ------------------------------------------------------------------ the full ring
+ * The same Newton with Q from the full finite-difference ring at n intervals (levels = 1),
+ * or Richardson-extrapolated over n, 2n, 4n (levels = 3), as the table is built.  The ring
+ * is re-solved at every iterate's theta0 (warm-started).  work: tc_full_work_bytes(n, levels).
+ * The ring's round-off (noise in Q growing as n^6: ~1e-10 relative at 480 intervals, ~1e-8 at
+ * 960) reaches the contact rows: with the finest level at 640 they meet tol = 5e-9. */
+long long tc_full_work_bytes(int n, int levels);
+int tc_solve_full(int formulation, const double *tire, const double *op, int n, int levels, double *z,
+                  int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work);
+/* The full ring's response Q, dQ/dtheta0 at (theta0, speed), extrapolated as above. */
+int tc_ring_response_full(int formulation, const double *tire, double theta0, double speed, int n,
+                          int levels, double *Q, double *dQ, void *work);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,277 @@
+"""CasADi stage of derive/: the model's Functions, built from the generated expressions.
+
+Build time only.  Every Function here is defined once and written twice by
+derive/generate.py: serialized into ``generated/functions.casadi`` (evaluated in process by
+the runtime) and code-generated into ``generated/tirecasadi_functions.c`` (called by the
+hand-written C driver).  Both carry the same operations.
+
+* ``contact_<form>(z, p, Q) -> R``: the nine contact rows (56)-(70) at the scaled
+  unknowns z (layout Z), parameters p (layout TIRE + OP) and the ring's side of the seam
+  Q (layout RING_Q, at z's theta0).  The ring enters only through Q.
+* ``ring_table(theta0, speed, table) -> Q``: the condensed ring, a Chebyshev table in
+  sqrt(theta0) and V^2 (layout TABLE_*; docs/model.md, "The condensed ring"), composed of
+  ``ring_table_speed`` (the table at one speed, once per solve) and ``ring_table_theta``.
+* ``ring_end(Q, camber) -> (zeta, F, T, M)``: the camber decomposition T = alpha T_alpha +
+  tan(alpha) T_tan (M likewise), exact because the out-of-plane ring is linear given v.
+* ``report(z, p, Q)``, ``pressure(z, p, x, y)``, ``initial_guess(p)``, ``upward_load``.
+"""
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import casadi as ca
+
+from . import layout
+
+IDX = {n: i for i, n in enumerate(layout.TIRE_NAMES + tuple(o[0] for o in layout.OP))}
+N_P = layout.sizes()["PARAMS"]
+N_Z = layout.sizes()["Z"]
+N_Q = layout.sizes()["RING_Q"]
+N_TABLE = layout.sizes()["TABLE"]
+N_SLICE = layout.sizes()["TABLE_SLICE"]
+
+
+def load_module(path: Path, name: str):
+    """A generated expression module, by file (derive/ never imports the runtime package)."""
+    spec = importlib.util.spec_from_file_location(f"_tirecasadi_generated_{name}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def unscale(z, a, b):
+    """(a0..a5 [SI], omega1 [m], omega2 [rad], theta0) from the scaled unknowns (layout Z)."""
+    L = b / 2
+    return [z[k] / (L**k * a**3) for k in range(6)], z[6] * a, z[7], z[8]
+
+
+def ring_end(Q, camber):
+    """(zeta, F, T, M) at the contact end from the seam's Q: T = alpha T_alpha + tan(alpha) T_tan."""
+    iq = {n: i for i, n in enumerate(q[0] for q in layout.RING_Q)}
+    return (Q[iq["zeta"]], Q[iq["F"]], camber * Q[iq["T_alpha"]] + ca.tan(camber) * Q[iq["T_tan"]],
+            camber * Q[iq["M_alpha"]] + ca.tan(camber) * Q[iq["M_tan"]])
+
+
+class Model:
+    """The Functions of both formulations over the generated expression modules."""
+
+    def __init__(self, gendir: Path):
+        self.cx = load_module(gendir / "contact_expr.py", "contact_expr")
+        self.rx = load_module(gendir / "ring_expr.py", "ring_expr")
+
+    # ---------------------------------------------------------------- physics
+    def _prm(self, P):
+        return {k: P[i] for k, i in IDX.items()}
+
+    def upward_load(self, theta0, prm, zeta, F, formulation):
+        """Eq (57) (consistent, Gauss-Legendre springs) or (59) (paper): the upward load [N]."""
+        cx = self.cx
+        a, b, p, al = prm["a"], prm["b"], prm["p"], prm["camber"]
+        _, c, y1, y2, _ = cx.patch_geometry(a, b, theta0, al)
+        law = (a, prm["K_r0"], prm["kappa_r"], prm["xi_s"])
+        area = 2 * b * c
+        if formulation == "consistent":
+            side = [0.5 * ca.cos(al) * cx.sidewall_integrals(y, zeta, *law)[0] for y in (y1, y2)]
+        else:
+            side = [cx.sidewall_paper59(y, zeta, *law)[0] for y in (y1, y2)]
+        return p * area + 2 * F + side[0] + side[1]
+
+    def contact_rows(self, z, P, Q, formulation):
+        """Equations (67)-(70), (56), (57), (60), scaled (docs/model.md, coupled solve)."""
+        cx, rx = self.cx, self.rx
+        prm = self._prm(P)
+        a, b, p = prm["a"], prm["b"], prm["p"]
+        W, al, V = prm["load"], prm["camber"], prm["speed"]
+        coeffs, omega1, omega2, theta0 = unscale(z, a, b)
+        zeta, F, T, _ = ring_end(Q, al)
+        N_x, N_y = rx.membrane_prestress(p, prm["r_C"], prm["r_D"], prm["phi_D"], b)
+        beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
+        # (29) on the longer ("front") side: side 1 for camber > 0, side 2 for camber < 0, so
+        # that camber -> -camber mirrors the model in x (A is odd in camber through sin(alpha)).
+        (A,) = cx.relative_movement(a, ca.fmax(y1, y2), al)
+        GA_H = prm["G"] * A / prm["H"]
+        N_B = cx.membrane_bending(prm["h"], prm["E_m"], prm["alpha0"], al, a)[0]
+        D = (prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"])
+        r67, r68 = cx.galerkin_field(*coeffs, omega1, omega2, b, c, tanb, *D, p, prm["rho"], V,
+                                     prm["K_m"], prm["C_m"], N_x, N_y, N_B, GA_H)
+        Dedge = (prm["D_xx"], prm["D_xy"], prm["D_ss"])
+        r69_1, r70_1 = cx.galerkin_edge1(*coeffs, b, y1, tanb, *Dedge)
+        r69_2, r70_2 = cx.galerkin_edge2(*coeffs, b, y2, tanb, *Dedge)
+        law = (a, prm["K_r0"], prm["kappa_r"], prm["xi_s"])
+        S0_1, S1_1 = cx.sidewall_integrals(y1, zeta, *law)
+        S0_2, S1_2 = cx.sidewall_integrals(y2, zeta, *law)
+        cosal = ca.cos(al)
+        # (49), (50) -> (69): edge shear balances half the radial spring force, (72)'s cos(alpha)
+        e69_1 = r69_1 + 0.5 * cosal * S1_1
+        e69_2 = r69_2 - 0.5 * cosal * S1_2
+        W_q, M_q, area, x_area = cx.load_integrals(*coeffs, omega1, omega2, b, c, tanb, prm["K_m"],
+                                                   prm["C_m"], V)
+        side1, side2 = 0.5 * cosal * S0_1, 0.5 * cosal * S0_2   # S_i of docs/model.md
+        e57 = self.upward_load(theta0, prm, zeta, F, formulation) - W
+        if formulation == "consistent":
+            e56 = W_q - W
+            e60 = M_q - p * x_area + b / 2 * (side1 - side2) - 2 * T
+        else:
+            zero = [0] * 6
+            W_0, M_0, _, _ = cx.load_integrals(*zero, omega1, omega2, b, c, tanb, prm["K_m"], prm["C_m"], V)
+            e56 = W_0 - W                                                # (58): wbar dropped
+            e60 = M_0 - p * x_area + b / 2 * (side1 - side2) - T         # (60): w0 only, one T
+        L = b / 2
+        s6, s7 = p * L**6, p * L**7
+        return ca.vertcat(r67 / s6, r68 / s7, e69_1 / s6, e69_2 / s6, r70_1 / s7, r70_2 / s7,
+                          e56 / W, e57 / W, e60 / (W * b))
+
+    def report_rows(self, z, P, Q):
+        """layout REPORT: theta0, omega1, omega2, a0..a5, delta (28), Q_x (35), ybar1, ybar2,
+        beta and the ring's zeta, F, T, M."""
+        cx = self.cx
+        prm = self._prm(P)
+        a, b, al = prm["a"], prm["b"], prm["camber"]
+        coeffs, omega1, omega2, theta0 = unscale(z, a, b)
+        beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
+        y_front = ca.fmax(y1, y2)
+        (A,) = cx.relative_movement(a, y_front, al)
+        (Qx,) = cx.camber_thrust(b, c, tanb, prm["G"] * A / prm["H"])
+        re = ring_end(Q, al)
+        (delta,) = cx.deflection(a, y_front, re[0], al)
+        return ca.vertcat(theta0, omega1, omega2, *coeffs, delta, Qx, y1, y2, beta, *re)
+
+    def wbar_rows(self, z, P, x, y, with_slope=False):
+        """Eq (61): w_bar(x, y) (and w_bar_y) and whether (x, y) is inside the patch (32), (53)."""
+        prm = self._prm(P)
+        a, b = prm["a"], prm["b"]
+        coeffs, _, _, theta0 = unscale(z, a, b)
+        _, c, _, _, tanb = self.cx.patch_geometry(a, b, theta0, prm["camber"])
+        w, wy = self.cx.wbar_value(*coeffs, c, tanb, x, y)
+        inside = ca.logic_and(ca.fabs(x) <= b / 2, ca.fabs(y) <= c - tanb * x)
+        return (w, wy, inside) if with_slope else (w, inside)
+
+    def pressure_rows(self, z, P, x, y):
+        """Eq (48): the model's q(x, y) (unclipped) and whether (x, y) is inside the patch."""
+        prm = self._prm(P)
+        _, omega1, omega2, _ = unscale(z, prm["a"], prm["b"])
+        w, wy, inside = self.wbar_rows(z, P, x, y, with_slope=True)
+        return prm["K_m"] * (omega1 + omega2 * x - w) + prm["C_m"] * prm["speed"] * wy, inside
+
+    def membrane_rows(self, P, x):
+        """Eqs (36)-(42): N_x = N_x_bar, N_y = N_y_bar + N_B x across the contact belt [N/m]."""
+        prm = self._prm(P)
+        N_x, N_y = self.rx.membrane_prestress(prm["p"], prm["r_C"], prm["r_D"], prm["phi_D"], prm["b"])
+        N_B = self.cx.membrane_bending(prm["h"], prm["E_m"], prm["alpha0"], prm["camber"], prm["a"])[0]
+        return N_x, N_y + N_B * x
+
+    def short_side_theta0(self, P):
+        """theta0 at which the short side's half length is zero: ybar2 = a theta0 - (b/2) tan|alpha|/theta0
+        = 0 by (27), (53), i.e. theta0^2 = b tan|alpha| / (2a)."""
+        prm = self._prm(P)
+        return ca.sqrt(prm["b"] * ca.tan(ca.fabs(prm["camber"])) / (2 * prm["a"]))
+
+    def initial_guess_rows(self, P):
+        """The Newton start: theta0 from the default tire's load trend, uniform compression."""
+        prm = self._prm(P)
+        th = ca.fmin(ca.fmax(0.19 * (prm["load"] / 4000.0) ** 0.9, 0.03), 0.45)
+        w1 = prm["load"] / (prm["K_m"] * 2 * prm["b"] * prm["a"] * th)
+        return ca.vertcat(0, 0, 0, 0, 0, 0, w1 / prm["a"], 0, th)
+
+    # ---------------------------------------------------------------- the table
+    @staticmethod
+    def chebyshev(s, n):
+        """T_0..T_(n-1) at s (first kind)."""
+        T = [1, s]
+        while len(T) < n:
+            T.append(2 * s * T[-1] - T[-2])
+        return ca.vertcat(*T[:n])
+
+    def ring_table_speed_rows(self, speed, table):
+        """The table at one speed: (sqrt(theta_min), sqrt(theta_max), u_qi) with
+        u_qi = sum_j c_qij T_j(s_V), s_V = 2 V^2/V_max^2 - 1 (layout TABLE_SLICE).  A Newton
+        solve keeps V fixed, so this contraction is done once per solve."""
+        nt, nv = layout.TABLE_N_THETA, layout.TABLE_N_SPEED
+        vmax = table[2]
+        Tv = self.chebyshev(2 * speed**2 / vmax**2 - 1, nv)
+        off = len(layout.TABLE_DOMAIN)
+        # speed-major storage: c_qij at off + (q nv + j) nt + i, an nt x nv block per quantity
+        # (a matrix product in the generated C: compact; the driver caches the slice per speed)
+        u = [ca.mtimes(ca.reshape(table[off + q * nt * nv: off + (q + 1) * nt * nv], nt, nv), Tv)
+             for q in range(len(layout.RING_Q))]
+        return ca.vertcat(ca.sqrt(table[0]), ca.sqrt(table[1]), *u)
+
+    def ring_table_theta_rows(self, theta0, sl):
+        """Q(theta0) = sum_i u_qi T_i(s_theta), s_theta affine in sqrt(theta0) over
+        [sqrt(theta_min), sqrt(theta_max)] (T and M have a branch point at theta0 = 0)."""
+        nt = layout.TABLE_N_THETA
+        lo, hi = sl[0], sl[1]
+        Tt = self.chebyshev((2 * ca.sqrt(theta0) - lo - hi) / (hi - lo), nt)
+        return ca.vertcat(*[ca.dot(Tt, sl[2 + q * nt: 2 + (q + 1) * nt]) for q in range(len(layout.RING_Q))])
+
+    # ---------------------------------------------------------------- Functions
+    def functions(self) -> dict:
+        """name -> casadi.Function (the in-process set; kernels() adds the C entry points)."""
+        z = ca.SX.sym("z", N_Z)
+        P = ca.SX.sym("p", N_P)
+        Q = ca.SX.sym("Q", N_Q)
+        x, y = ca.SX.sym("x"), ca.SX.sym("y")
+        out = {}
+        for form in layout.FORMULATIONS:
+            out[f"contact_{form}"] = ca.Function(f"contact_{form}", [z, P, Q], [self.contact_rows(z, P, Q, form)],
+                                                 ["z", "p", "Q"], ["r"])
+        out["report"] = ca.Function("report", [z, P, Q], [self.report_rows(z, P, Q)], ["z", "p", "Q"], ["report"])
+        q, inside = self.pressure_rows(z, P, x, y)
+        out["pressure"] = ca.Function("pressure", [z, P, x, y], [q, inside], ["z", "p", "x", "y"], ["q", "inside"])
+        wb, inside_w = self.wbar_rows(z, P, x, y)
+        out["wbar"] = ca.Function("wbar", [z, P, x, y], [wb, inside_w], ["z", "p", "x", "y"], ["wbar", "inside"])
+        out["initial_guess"] = ca.Function("initial_guess", [P], [self.initial_guess_rows(P)], ["p"], ["z0"])
+        out["membrane_force"] = ca.Function("membrane_force", [P, x], list(self.membrane_rows(P, x)), ["p", "x"],
+                                            ["N_x", "N_y"])
+        out["short_side_theta0"] = ca.Function("short_side_theta0", [P], [self.short_side_theta0(P)], ["p"],
+                                               ["theta0"])
+        th, al = ca.SX.sym("theta0"), ca.SX.sym("camber")
+        tab = ca.MX.sym("table", N_TABLE)
+        thm, Vm = ca.MX.sym("theta0"), ca.MX.sym("speed")
+        sl = ca.SX.sym("slice", N_SLICE)
+        Qs = self.ring_table_theta_rows(th, sl)
+        theta = ca.Function("ring_table_theta", [th, sl], [Qs, ca.jacobian(Qs, th)], ["theta0", "slice"],
+                            ["Q", "dQ_dtheta0"])
+        speed_fn = ca.Function("ring_table_speed", [Vm, tab], [self.ring_table_speed_rows(Vm, tab)],
+                               ["speed", "table"], ["slice"])
+        out["ring_table_theta"], out["ring_table_speed"] = theta, speed_fn
+        Qt, dQt = theta(thm, speed_fn(Vm, tab))
+        out["ring_table"] = ca.Function("ring_table", [thm, Vm, tab], [Qt, dQt],
+                                        ["theta0", "speed", "table"], ["Q", "dQ_dtheta0"])
+        out["ring_end"] = ca.Function("ring_end", [Q, al], [ca.vertcat(*ring_end(Q, al))], ["Q", "camber"],
+                                      ["zeta_F_T_M"])
+        for form in layout.FORMULATIONS:
+            W = self.upward_load(th, self._prm(P), Q[0], Q[1], form)
+            out[f"upward_load_{form}"] = ca.Function(f"upward_load_{form}", [th, P, Q], [W],
+                                                     ["theta0", "p", "Q"], ["W"])
+        return out
+
+    def kernels(self, fns: dict) -> list:
+        """The C entry points, each with the linearisation the C Newton needs.
+
+        tc_contact_full_<form>(z, p, Q) -> (R, dR/dz, dR/dQ): the rows with the ring's Q as an
+        input (the full ring supplies Q and dQ/dtheta0); tc_contact_table_<form>(z, p, table)
+        -> (R, dR/dz): the same rows with Q from the table, the chain through theta0 taken here.
+        """
+        z, P, Q = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P), ca.SX.sym("Q", N_Q)
+        sl = ca.SX.sym("slice", N_SLICE)
+        ks = []
+        for form in layout.FORMULATIONS:
+            R = self.contact_rows(z, P, Q, form)
+            ks.append(ca.Function(f"tcg_contact_full_{form}", [z, P, Q],
+                                  [R, ca.densify(ca.jacobian(R, z)), ca.densify(ca.jacobian(R, Q))],
+                                  ["z", "p", "Q"], ["r", "dr_dz", "dr_dQ"], {"cse": True}))
+            # the same rows with Q = ring_table_theta(theta0, slice): one SX function, so the
+            # chain through theta0 is in its Jacobian; and the rows alone (a Newton step's check)
+            Rt = self.contact_rows(z, P, self.ring_table_theta_rows(z[N_Z - 1], sl), form)
+            ks.append(ca.Function(f"tcg_contact_table_{form}", [z, P, sl], [Rt, ca.densify(ca.jacobian(Rt, z))],
+                                  ["z", "p", "slice"], ["r", "dr_dz"], {"cse": True}))
+            ks.append(ca.Function(f"tcg_contact_table_r_{form}", [z, P, sl], [Rt], ["z", "p", "slice"], ["r"],
+                                  {"cse": True}))
+        for name in ("report", "pressure", "initial_guess", "ring_table", "ring_table_speed", "ring_table_theta",
+                     "upward_load_consistent", "upward_load_paper"):
+            f = fns[name]
+            args = f.mx_in()
+            ks.append(ca.Function(f"tcg_{name}", args, f.call(args), f.name_in(), f.name_out()))
+        return ks

@@ -1,0 +1,109 @@
+"""The one schema: every order of the solver's vectors, written once (build time).
+
+``derive/generate.py`` renders it into ``generated/layout.py`` (Python) and
+``generated/tirecasadi_layout.h`` (C: named sizes and indices, like acados'
+``{NAME}_NX``).  The runtime (tirecasadi/layout.py), the C driver and the C example use
+those names only; derive/ uses the lists below directly.
+"""
+from __future__ import annotations
+
+import math
+
+INF = math.inf
+
+# Tire parameters: name, TOML section, SI unit, lower, upper bound, lower/upper inclusive,
+# meaning.  Order = the parameter vector of the compiled solver.
+TIRE = [
+    ("a", "geometry", "m", 0, INF, False, False, "belt radius"),
+    ("b", "geometry", "m", 0, INF, False, False, "belt (contact) width"),
+    ("p", "inflation", "Pa", 0, INF, False, False, "inflation pressure"),
+    ("r_C", "inflation", "m", 0, INF, False, False, "radius of the carcass turning point C"),
+    ("r_D", "inflation", "m", 0, INF, False, False, "radius of the sidewall end D at the belt"),
+    ("phi_D", "inflation", "rad", 0, math.pi, False, False, "carcass tangent angle at D"),
+    ("D_x", "belt", "N m^2", 0, INF, False, False, "out-of-plane bending stiffness of the belt ring"),
+    ("D_z", "belt", "N m^2", 0, INF, False, False, "in-plane (lateral) bending stiffness of the belt ring"),
+    ("Gamma", "belt", "N m^2", 0, INF, False, False, "torsional stiffness of the belt ring"),
+    ("I", "belt", "kg m", 0, INF, True, False, "rotary inertia of the belt per unit length about y"),
+    ("rho", "belt", "kg/m^2", 0, INF, True, False, "belt and tread mass per unit area"),
+    ("K_r0", "sidewall", "N/m^2", 0, INF, False, False, "radial sidewall spring at zero deflection"),
+    ("kappa_r", "sidewall", "1", 0, 0.8, True, False, "softening of the radial spring"),
+    ("xi_s", "sidewall", "m", 0, INF, False, False, "deflection scale of the softening"),
+    ("K_t", "sidewall", "N/m^2", 0, INF, True, False, "tangential sidewall spring"),
+    ("K_s", "sidewall", "N/m^2", 0, INF, False, False, "lateral sidewall spring"),
+    ("D_xx", "contact_belt", "N m", 0, INF, False, False, "widthwise plate bending stiffness of the contact belt"),
+    ("D_yy", "contact_belt", "N m", 0, INF, False, False, "circumferential plate bending stiffness"),
+    ("D_xy", "contact_belt", "N m", 0, INF, True, False, "coupling (Poisson) plate bending stiffness"),
+    ("D_ss", "contact_belt", "N m", 0, INF, True, False, "twisting plate stiffness"),
+    ("h", "contact_belt", "m", 0, INF, False, False, "belt thickness (eq 40)"),
+    ("E_m", "contact_belt", "Pa", 0, INF, False, False, "modulus in eq (41)"),
+    ("alpha0", "contact_belt", "rad", 0, math.pi / 2, False, False, "belt cord bias angle (eq 41)"),
+    ("K_m", "tread", "N/m^3", 0, INF, False, False, "tread rubber foundation stiffness (eq 48)"),
+    ("C_m", "tread", "N s/m^3", 0, INF, True, False, "tread rubber viscous coefficient (eq 48)"),
+    ("G", "tread", "Pa", 0, INF, False, False, "tread rubber shear modulus (eq 33)"),
+    ("H", "tread", "m", 0, INF, False, False, "tread rubber thickness (eq 33)"),
+]
+TIRE_NAMES = tuple(t[0] for t in TIRE)
+
+# Operating point, after the tire parameters in every parameter vector.
+OP = [("load", "N", "vertical load W"), ("camber", "rad", "camber angle alpha (paper's sign)"),
+      ("speed", "m/s", "running speed V")]
+
+# The coupled problem's nine unknowns (scaled: ahat_k = a_k (b/2)^k a^3, omega1hat = omega1/a).
+Z = [("ahat0", "1"), ("ahat1", "1"), ("ahat2", "1"), ("ahat3", "1"), ("ahat4", "1"), ("ahat5", "1"),
+     ("omega1hat", "1"), ("omega2", "rad"), ("theta0", "rad")]
+
+# The seam: what the contact part sees of the ring at (theta0, speed).  T and M are
+# linear in the out-of-plane forcing: T = alpha T_alpha + tan(alpha) T_tan (same for M).
+RING_Q = [("zeta", "m"), ("F", "N"), ("T_alpha", "N m"), ("T_tan", "N m"), ("M_alpha", "N m"),
+          ("M_tan", "N m")]
+RING_END = [("zeta", "m"), ("F", "N"), ("T", "N m"), ("M", "N m")]
+
+# Outputs of a solution (the report Function), SI.
+REPORT = [("theta0", "rad"), ("omega1", "m"), ("omega2", "rad"),
+          ("a0", "1/m^3"), ("a1", "1/m^4"), ("a2", "1/m^5"), ("a3", "1/m^6"), ("a4", "1/m^7"),
+          ("a5", "1/m^8"), ("deflection", "m"), ("camber_thrust", "N"), ("ybar1", "m"), ("ybar2", "m"),
+          ("beta", "rad"), ("zeta", "m"), ("shear", "N"), ("torque", "N m"), ("moment", "N m")]
+
+# The condensed ring: Chebyshev in sqrt(theta0) over [theta_min, theta_max] and in V^2 over
+# [0, speed_max^2] (docs/model.md, "The condensed ring": T and M have a branch point at
+# theta0 = 0, which sqrt removes; V_c^2 is the nearest singularity in V^2).
+TABLE_N_THETA = 24
+TABLE_N_SPEED = 32
+TABLE_DOMAIN = [("theta_min", "rad"), ("theta_max", "rad"), ("speed_max", "m/s")]
+
+FORMULATIONS = ("consistent", "paper")
+
+# Model range and numerics shared by Python and C (TC_<NAME>).  Reasons: docs/model.md.
+CONSTANTS = {
+    "TABLE_NODES": 120,          # intervals of the coarsest ring level of the table (x1, x2, x4)
+    "TABLE_LEVELS": 3,           # Richardson levels: h^2 and h^4 eliminated
+    "THETA0_MIN": 0.02,          # table domain in theta0 [rad]
+    "THETA0_MAX": 0.5,           # c = a theta0 up to ~150 mm, beyond any passenger-tire patch
+    "CAMBER_MAX": 0.10471975511965977,   # 6 deg
+    "SPEED_MAX_FRACTION": 0.8,   # V_max = this x the standing-wave onset V_c (unique solutions)
+}
+
+
+def sizes() -> dict:
+    """Named sizes (also the C macros TC_N_<NAME>)."""
+    n_coef = len(RING_Q) * TABLE_N_THETA * TABLE_N_SPEED
+    table = len(TABLE_DOMAIN) + n_coef
+    return {"TIRE": len(TIRE), "OP": len(OP), "PARAMS": len(TIRE) + len(OP), "Z": len(Z),
+            "RING_Q": len(RING_Q), "RING_END": len(RING_END), "REPORT": len(REPORT),
+            "TABLE_THETA": TABLE_N_THETA, "TABLE_SPEED": TABLE_N_SPEED,
+            "TABLE_COEF": n_coef, "TABLE_DOMAIN": len(TABLE_DOMAIN), "TABLE": table,
+            # the table at one speed: sqrt(theta_min), sqrt(theta_max), then Q's coefficients in theta
+            "TABLE_SLICE": 2 + len(RING_Q) * TABLE_N_THETA,
+            # a prepared tire: formulation code, tire parameters, table
+            "PREPARED": 1 + len(TIRE) + table}
+
+
+def groups() -> dict:
+    """Named index groups: prefix -> names (C macros TC_<PREFIX>_<NAME>)."""
+    return {"TIRE": list(TIRE_NAMES), "OP": [o[0] for o in OP], "Z": [z[0] for z in Z],
+            "RQ": [q[0] for q in RING_Q], "RE": [q[0] for q in RING_END],
+            "REPORT": [r[0] for r in REPORT], "TD": [d[0] for d in TABLE_DOMAIN]}
+
+
+def constants() -> list:
+    return list(CONSTANTS.items())

@@ -1,0 +1,139 @@
+"""The condensed ring: the ring's response table of a tire, built once and cached.
+
+A prepared tire (layout PREPARED) is [formulation, tire parameters, table]; the table is a
+Chebyshev fit of the full FD ring's Richardson-extrapolated response Q(theta0, V) (C:
+tc_prepare; docs/model.md, "The condensed ring").  The default tire's tables are generated
+into generated/default_tire.json by ``make regenerate``; any other tire's table is built
+on first use (about 1 s on two cores) and cached in memory and on disk, in a user cache
+folder ($TIRECASADI_CACHE, else $XDG_CACHE_HOME/tirecasadi, else ~/.cache/tirecasadi),
+keyed by a hash of the tire's parameters, the formulation and the library.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import sys
+import threading
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from . import compiled, layout
+from .errors import SolveError, SpeedError
+
+_MEMORY: dict = {}
+_LOCK = threading.Lock()
+PROGRESS_AFTER = 1.0   # s: a build that takes longer says so on stderr
+
+
+@lru_cache(maxsize=None)
+def _default() -> dict:
+    return json.loads(resources.files("tirecasadi.generated").joinpath("default_tire.json").read_text())
+
+
+@lru_cache(maxsize=None)
+def library_key() -> str:
+    """What a cached table depends on besides the tire: the generated and driver C, the layout."""
+    from . import __version__
+    return f"{__version__}-{compiled._digest()[:16]}"
+
+
+def critical_speed(tire_vector, formulation: str) -> float:
+    """The standing-wave onset of (1) [m/s] (C: tc_critical_speed; cached per tire)."""
+    return _critical_speed(tuple(tire_vector), formulation)
+
+
+@lru_cache(maxsize=256)
+def _critical_speed(tire_vector: tuple, formulation: str) -> float:
+    return compiled.critical_speed(layout.FORMULATION_CODE[formulation], tire_vector)
+
+
+def domain(tire_vector, formulation: str) -> list:
+    """(theta_min, theta_max, speed_max) of the table: speed_max = SPEED_MAX_FRACTION V_c."""
+    c = layout.CONSTANTS
+    return [c["THETA0_MIN"], c["THETA0_MAX"], c["SPEED_MAX_FRACTION"] * critical_speed(tire_vector, formulation)]
+
+
+def cache_dir() -> Path:
+    env = os.environ.get("TIRECASADI_CACHE")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "tirecasadi"
+
+
+def _key(tire_vector, formulation: str) -> str:
+    h = hashlib.sha256()
+    h.update(np.asarray(tire_vector, dtype="<f8").tobytes())
+    h.update(f"{formulation}|{library_key()}".encode())
+    return h.hexdigest()[:32]
+
+
+def build(tire_vector, formulation: str, threads: int = 2) -> np.ndarray:
+    """A prepared tire from the full ring (C: tc_prepare), with a message if it takes > 1 s."""
+    dom = domain(tire_vector, formulation)
+    if not math.isfinite(dom[2]) or dom[2] <= 0:
+        raise SpeedError(0.0, dom[2] / layout.CONSTANTS["SPEED_MAX_FRACTION"])
+    timer = threading.Timer(PROGRESS_AFTER, lambda: print("tirecasadi: building the ring table of this tire "
+                                               "(once; cached) ...", file=sys.stderr, flush=True))
+    timer.start()
+    try:
+        st, prep = compiled.prepare(layout.FORMULATION_CODE[formulation], tire_vector, dom, threads)
+    finally:
+        timer.cancel()
+        timer.join()
+    if st != compiled.CONVERGED:
+        raise SolveError("ring table build (the full ring at a table node)", math.inf, 0.0,
+                         {"formulation": formulation, "status": st})
+    return prep
+
+
+def prepared(tire, formulation: str = "consistent") -> np.ndarray:
+    """The prepared tire (layout PREPARED) of a tirecasadi.Tire: from memory, disk, the
+    generated default tables, or built."""
+    vec = np.array(tire.vector(), dtype=float)
+    key = _key(vec, formulation)
+    with _LOCK:
+        if key in _MEMORY:
+            return _MEMORY[key]
+        d = _default()
+        if np.array_equal(vec, np.array([d["tire"][k] for k in layout.TIRE_NAMES])):
+            st, prep = compiled.prepare_from_table(layout.FORMULATION_CODE[formulation], vec,
+                                                   d["tables"][formulation])
+            if st != compiled.CONVERGED:
+                raise RuntimeError("generated/default_tire.json holds an invalid table; run make regenerate")
+        else:
+            path = cache_dir() / f"{key}.npy"
+            prep = None
+            if path.is_file():
+                try:
+                    prep = np.load(path)
+                    if prep.shape != (layout.N_PREPARED,) or not np.array_equal(prep[1:1 + layout.N_TIRE], vec):
+                        prep = None
+                except (OSError, ValueError):
+                    prep = None
+            if prep is None:
+                prep = build(vec, formulation)
+                try:
+                    path.parent.mkdir(parents=True, exist_ok=True)
+                    tmp = path.with_suffix(f".{os.getpid()}.tmp.npy")
+                    np.save(tmp, prep)
+                    os.replace(tmp, path)
+                except OSError:
+                    pass   # a read-only home: the table stays in memory only
+        prep.setflags(write=False)
+        _MEMORY[key] = prep
+        return prep
+
+
+def speed_max(prep) -> float:
+    return float(prep[1 + layout.N_TIRE + layout.TABLE_DOMAIN_NAMES.index("speed_max")])
+
+
+def theta0_range(prep) -> tuple:
+    t = prep[1 + layout.N_TIRE:]
+    return float(t[0]), float(t[1])

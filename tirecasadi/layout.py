@@ -1,0 +1,38 @@
+"""The one schema of the solver's vectors (generated from derive/layout.py).
+
+Every order the runtime uses comes from here: the tire parameters, the operating point,
+the nine contact unknowns, the ring's side of the seam, the report and the table.  The C
+side reads the same schema from generated/tirecasadi_layout.h.
+"""
+from __future__ import annotations
+
+from .generated import layout as _g
+
+TIRE = _g.TIRE
+TIRE_NAMES = _g.TIRE_NAMES
+OP_NAMES = _g.OP_NAMES
+Z_NAMES = _g.Z_NAMES
+RING_Q_NAMES = _g.RING_Q_NAMES
+RING_END_NAMES = _g.RING_END_NAMES
+REPORT = _g.REPORT
+REPORT_NAMES = _g.REPORT_NAMES
+TABLE_DOMAIN_NAMES = _g.TABLE_DOMAIN_NAMES
+FORMULATIONS = _g.FORMULATIONS
+SIZES = _g.SIZES
+CONSTANTS = _g.CONSTANTS
+
+N_TIRE, N_OP, N_Z, N_Q = SIZES["TIRE"], SIZES["OP"], SIZES["Z"], SIZES["RING_Q"]
+N_REPORT, N_TABLE, N_PREPARED = SIZES["REPORT"], SIZES["TABLE"], SIZES["PREPARED"]
+THETA0_MIN, THETA0_MAX = CONSTANTS["THETA0_MIN"], CONSTANTS["THETA0_MAX"]
+CAMBER_MAX = CONSTANTS["CAMBER_MAX"]
+TABLE_NODES, TABLE_LEVELS = CONSTANTS["TABLE_NODES"], CONSTANTS["TABLE_LEVELS"]
+
+
+def index(names) -> dict:
+    """name -> position."""
+    return {n: i for i, n in enumerate(names)}
+
+
+Z = index(Z_NAMES)
+REPORT_INDEX = index(REPORT_NAMES)
+FORMULATION_CODE = index(FORMULATIONS)
