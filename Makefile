@@ -17,7 +17,7 @@ $(VENV)/.installed: pyproject.toml
 	touch $@
 
 $(LIB): $(GEN_C) $(VENV)/.installed
-	$(PY) -m tirecasadi.compiled build
+	$(PY) -c "import sys, tirecasadi.compiled as c; sys.exit(c.main(['build']))"
 
 test: setup
 	$(PY) -m pytest -q

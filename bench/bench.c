@@ -1,5 +1,6 @@
-/* bench/bench.c - C-only timing of the compiled solver (no Python): cold and warm solves,
- * and the parts of one Newton step.  Prints JSON.  Built and run by bench/run.py. */
+/* bench/bench.c - C-only timing of the compiled solver (no Python): cold and warm solves of
+ * the default tire, and the parts of one Newton step.  Prints JSON.  Built and run by
+ * bench/run.py.  Uses only tirecasadi.h, the generated layout and the default tire. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,9 +8,8 @@
 #include <time.h>
 
 #include "tirecasadi.h"
-#include "tirecasadi_coupled.h"
 #include "tirecasadi_default_tire.h"
-#include "tirecasadi_dims.h"
+#include "tirecasadi_functions.h"
 
 static double now(void) {
   struct timespec t;
@@ -18,77 +18,77 @@ static double now(void) {
 }
 
 int main(int argc, char **argv) {
-  /* operating points: lines "W camber speed" on stdin */
-  int np = tc_n_params(), nt = tc_n_tire_params(), nu = tc_n_unknowns();
-  int cap = 256, n = 0;
-  double *P = malloc(sizeof(double) * cap * np);
+  /* operating points: lines "W camber speed" on stdin, sorted along load sweeps */
+  int cap = 1024, n = 0;
+  double *op = malloc(sizeof(double) * cap * TC_N_OP);
   double W, a, V;
   while (n < cap && scanf("%lf %lf %lf", &W, &a, &V) == 3) {
-    memcpy(P + n * np, TC_DEFAULT_TIRE, sizeof(double) * nt);
-    P[n * np + nt] = W, P[n * np + nt + 1] = a, P[n * np + nt + 2] = V;
+    op[n * TC_N_OP + TC_OP_load] = W, op[n * TC_N_OP + TC_OP_camber] = a, op[n * TC_N_OP + TC_OP_speed] = V;
     ++n;
   }
-  int reps = argc > 1 ? atoi(argv[1]) : 20;
-  double *z = malloc(sizeof(double) * nu), *zs = malloc(sizeof(double) * nu * n);
-  double *work = malloc(sizeof(double) * tc_work_size());
-  double rn;
-  int it, iters_total = 0, fails = 0;
-  /* cold: default guess every time */
+  const int reps = argc > 1 ? atoi(argv[1]) : 50;
+  static double prep[TC_N_PREPARED];
+  if (tc_prepare_from_table(TC_CONSISTENT, TC_DEFAULT_TIRE, TC_DEFAULT_TABLE_CONSISTENT, prep)) return 2;
+  const long long ws = tc_work_size();
+  double *work = calloc((size_t)ws + 64, sizeof(double)); /* + 64: the parts below use an offset */
+  double z[TC_N_Z], rep[TC_N_REPORT];
+  tc_stats st;
+  int fails = 0, it_cold = 0, it_warm = 0;
+  /* cold: the default guess at every point; the table's slice is reused between points at the
+   * same speed (the work cache), as in a sweep */
   double t0 = now();
   for (int r = 0; r < reps; ++r)
     for (int i = 0; i < n; ++i) {
-      tc_initial_guess(P + i * np, z);
-      if (tc_solve(TC_CONSISTENT, P + i * np, z, 1e-10, 30, &rn, &it, NULL, work) != TC_CONVERGED) ++fails;
-      if (r == 0) { iters_total += it; memcpy(zs + i * nu, z, sizeof(double) * nu); }
+      if (tc_solve(prep, op + i * TC_N_OP, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work)) ++fails;
+      if (r == 0) it_cold += st.iterations;
     }
-  double cold = (now() - t0) / (reps * n);
-  /* warm: previous point's solution as the guess (points are given sorted along the sweep) */
-  int warm_iters = 0;
+  const double cold = (now() - t0) / ((double)reps * n);
+  /* cold, without the cache: every solve contracts the table in speed (a fresh work array) */
+  t0 = now();
+  for (int r = 0; r < reps; ++r)
+    for (int i = 0; i < n; ++i) {
+      work[0] = -1.0; /* invalidates the cache tag (its first entry is the speed) */
+      tc_solve(prep, op + i * TC_N_OP, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
+    }
+  const double cold_nocache = (now() - t0) / ((double)reps * n);
+  /* warm: the previous point's solution as the start (cold after a failure) */
   t0 = now();
   for (int r = 0; r < reps; ++r) {
-    tc_initial_guess(P, z);
     for (int i = 0; i < n; ++i) {
-      if (tc_solve(TC_CONSISTENT, P + i * np, z, 1e-10, 30, &rn, &it, NULL, work) != TC_CONVERGED) {
-        tc_initial_guess(P + i * np, z);
-        tc_solve(TC_CONSISTENT, P + i * np, z, 1e-10, 30, &rn, &it, NULL, work);
-      }
-      if (r == 0) warm_iters += it;
+      int s = tc_solve(prep, op + i * TC_N_OP, z, i > 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
+      if (s && i > 0) s = tc_solve(prep, op + i * TC_N_OP, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
+      if (r == 0) it_warm += st.iterations;
     }
   }
-  double warm = (now() - t0) / (reps * n);
+  const double warm = (now() - t0) / ((double)reps * n);
   /* parts of one Newton iteration at the first point's solution */
-  const double *p0 = P;
-  double *zz = zs, *r = malloc(sizeof(double) * nu), *zn = malloc(sizeof(double) * nu);
-  int k = 200;
-  t0 = now();
-  for (int j = 0; j < k; ++j) tc_residual(TC_CONSISTENT, p0, zz, r, work);
-  double t_res = (now() - t0) / k;
-  casadi_int sz_arg, sz_res, sz_iw, sz_w;
-  TC_GEN_JACOBIAN_CONSISTENT_WORK(&sz_arg, &sz_res, &sz_iw, &sz_w);
-  const casadi_int *sp = TC_GEN_JACOBIAN_CONSISTENT_SPARSITY_OUT(0);
-  casadi_int ncol = sp[1], nnz = sp[2 + ncol];
-  double *J = malloc(sizeof(double) * nnz), *wj = malloc(sizeof(double) * (sz_w + 1));
-  t0 = now();
-  for (int j = 0; j < k; ++j) {
-    const casadi_real *arg[2] = {zz, p0};
-    casadi_real *res[1] = {J};
-    TC_GEN_JACOBIAN_CONSISTENT(arg, res, NULL, wj, 0);
+  tc_solve(prep, op, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
+  double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE], R[TC_N_Z], J[TC_N_Z * TC_N_Z];
+  memcpy(p, TC_DEFAULT_TIRE, sizeof(double) * TC_N_TIRE);
+  memcpy(p + TC_N_TIRE, op, sizeof(double) * TC_N_OP);
+  double *w = work + 64 + TC_N_TABLE_SLICE; /* past the cache (tirecasadi.c) */
+  const int k = 2000;
+  {
+    const casadi_real *arg[2] = {&op[TC_OP_speed], prep + TC_PREP_TABLE};
+    casadi_real *res[1] = {slice};
+    t0 = now();
+    for (int j = 0; j < k; ++j) tcg_ring_table_speed(arg, res, NULL, w, 0);
   }
-  double t_jac = (now() - t0) / k;
-  casadi_int s_arg, s_res, s_iw, s_w;
-  TC_GEN_STEP_CONSISTENT_WORK(&s_arg, &s_res, &s_iw, &s_w);
-  double *ws = malloc(sizeof(double) * (s_w + 1)), rr;
+  const double t_slice = (now() - t0) / k;
+  const casadi_real *arg[3] = {z, p, slice};
+  casadi_real *res[2] = {R, J};
   t0 = now();
-  for (int j = 0; j < k; ++j) {
-    const casadi_real *arg[2] = {zz, p0};
-    casadi_real *res[2] = {zn, &rr};
-    TC_GEN_STEP_CONSISTENT(arg, res, NULL, ws, 0);
-  }
-  double t_step = (now() - t0) / k;
-  printf("{\"points\": %d, \"reps\": %d, \"fails\": %d, \"cold_us\": %.3f, \"warm_us\": %.3f, "
-         "\"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, \"step_us\": %.3f, "
-         "\"residual_us\": %.3f, \"jacobian_us\": %.3f, \"jacobian_nnz\": %lld, \"unknowns\": %d}\n",
-         n, reps, fails, cold * 1e6, warm * 1e6, (double)iters_total / n, (double)warm_iters / n,
-         t_step * 1e6, t_res * 1e6, t_jac * 1e6, (long long)nnz, nu);
+  for (int j = 0; j < k; ++j) tcg_contact_table_consistent(arg, res, NULL, w, 0);
+  const double t_rj = (now() - t0) / k;
+  t0 = now();
+  for (int j = 0; j < k; ++j) tcg_contact_table_r_consistent(arg, res, NULL, w, 0);
+  const double t_r = (now() - t0) / k;
+  printf("{\"points\": %d, \"reps\": %d, \"fails\": %d, \"cold_us\": %.3f, \"cold_nocache_us\": %.3f, "
+         "\"warm_us\": %.3f, \"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, "
+         "\"rows_and_jacobian_us\": %.3f, \"rows_us\": %.3f, \"table_slice_us\": %.3f, \"unknowns\": %d}\n",
+         n, reps, fails, cold * 1e6, cold_nocache * 1e6, warm * 1e6, (double)it_cold / n, (double)it_warm / n,
+         t_rj * 1e6, t_r * 1e6, t_slice * 1e6, TC_N_Z);
+  free(op);
+  free(work);
   return 0;
 }

@@ -1,9 +1,10 @@
 """`make bench`: speed and size of the compiled solver, measured in one run on this machine.
 
 Prints a table and writes bench/results.json.  Nothing here is asserted: goals are
-reported next to the measurements (issue: compiled cold <= 25 us, warm <= 10 us,
-Python batch within 1.5x of the C driver per point, >= 300x the reference backend,
->= 3x in-process CasADi).
+reported next to the measurements (C cold <= 25 us, warm <= 10 us; tc.solve <= 100 us;
+solve_many within 1.5x of the C driver per point and >= 3e6 points per minute on 2 cores;
+>= 300x the reference backend; a tire's table <= 2 s; generated C <= 1 MB, compiled <= 15 s;
+make regenerate <= 60 s).
 """
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 import tirecasadi as tc  # noqa: E402
-from tirecasadi import compiled, contact, ring  # noqa: E402
+from tirecasadi import compiled, condensed, layout  # noqa: E402
 
 DEG = math.pi / 180
 
@@ -58,22 +59,8 @@ def c_driver(points):
                     str(ROOT / "bench" / "bench.c"), f"-L{lib}", "-ltirecasadi", f"-Wl,-rpath,{lib}",
                     "-lm", "-o", str(exe)], check=True)
     inp = "".join(f"{W} {a} {V}\n" for W, a, V in points)
-    out = subprocess.run([str(exe), "20"], input=inp, capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([str(exe), "50"], input=inp, capture_output=True, text=True, check=True).stdout
     return json.loads(out)
-
-
-def scaling_with_nodes(tire):
-    """In-process CasADi time of one Newton step and Jacobian size against the ring's node count."""
-    rows = []
-    P = np.array(tire.vector() + [4000.0, 1 * DEG, 10 / 3.6])
-    for n in (80, 160, 320):
-        f = contact.functions(n, "consistent")
-        z = tc.solve(tire, 4000.0, 1 * DEG, 10 / 3.6, nodes=n, backend="casadi").z
-        t = timeit(lambda: f["step"](z, P), 0.3)
-        nnz = f["jacobian"].sparsity_out(0).nnz()
-        rows.append({"nodes": n, "unknowns": contact.n_unknowns(n), "step_casadi_us": t * 1e6,
-                     "jacobian_nnz": nnz})
-    return rows
 
 
 def main() -> int:
@@ -81,9 +68,9 @@ def main() -> int:
     tire = tc.load_tire()
     pts = operating_points(tire)
     res = {"machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0]},
-           "nodes": ring.DEFAULT_NODES, "unknowns": contact.n_unknowns(ring.DEFAULT_NODES),
-           "operating_points": len(pts)}
-
+           "unknowns": layout.N_Z, "operating_points": len(pts),
+           "table": {"theta": layout.SIZES["TABLE_THETA"], "speed": layout.SIZES["TABLE_SPEED"],
+                     "ring_levels": [layout.TABLE_NODES * 2**k for k in range(layout.TABLE_LEVELS)]}}
     res["c_driver"] = c_driver(pts)
 
     # Python, one call
@@ -93,19 +80,34 @@ def main() -> int:
     for th in (1, 2):
         t = timeit(lambda: tc.solve_many(tire, Ws, As, Vs, threads=th, block=6), 1.0)
         res[f"python_solve_many_threads{th}_us_per_point"] = t / len(pts) * 1e6
+    # throughput: a large sweep on both cores (load sweeps of 50 points per camber and speed)
+    Wg, Ag, Vg = np.meshgrid(np.linspace(2000.0, 6000.0, 50), np.radians(np.linspace(-3, 3, 40)),
+                             np.linspace(0, 45.0, 50), indexing="ij")
+    Wg, Ag, Vg = (np.moveaxis(x, 0, -1).ravel() for x in (Wg, Ag, Vg))
+    t0 = time.perf_counter()
+    big = tc.solve_many(tire, Wg, Ag, Vg, threads=2, block=50)
+    dt = time.perf_counter() - t0
+    res["solve_many_points_per_minute"] = Wg.size / dt * 60
+    res["solve_many_sweep"] = {"points": int(Wg.size), "s": dt, "converged": int(big.converged.sum()),
+                               "bytes_per_point": int(big.z.itemsize * big.z.shape[-1])}
     res["casadi_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, backend="casadi"), 1.0) * 1e6
+    res["full_ring_solve_ms"] = timeit(lambda: tc.solve(tire, W, a, V, ring="full"), 1.0) * 1e3
     t0 = time.perf_counter()
     for p in pts[:: max(1, len(pts) // 3)][:3]:
         tc.solve(tire, *p, backend="reference")
     res["reference_solve_us"] = (time.perf_counter() - t0) / 3 * 1e6
+    # another tire's table, built in C (no cache)
+    other = tire.replace(K_t=tire.K_t * 1.01)
+    vec = other.vector()
+    t0 = time.perf_counter()
+    st, _ = compiled.prepare(0, vec, condensed.domain(vec, "consistent"), 2)
+    res["table_build_s"] = time.perf_counter() - t0
 
     c_cold = res["c_driver"]["cold_us"]
     res["ratios"] = {
         "reference_over_compiled": res["reference_solve_us"] / c_cold,
         "casadi_over_compiled": res["casadi_solve_us"] / c_cold,
         "python_batch_over_c_driver": res["python_solve_many_threads1_us_per_point"] / c_cold,
-        "python_batch_over_c_driver_warm": res["python_solve_many_threads1_us_per_point"] / res["c_driver"]["warm_us"],
-        "python_batch_2threads_over_c_driver": res["python_solve_many_threads2_us_per_point"] / c_cold,
     }
 
     # build-side numbers
@@ -121,55 +123,42 @@ def main() -> int:
                          text=True, check=True).stderr.strip().splitlines()[-1]
     res["import_tirecasadi_s"] = int(out.split("|")[1]) * 1e-6
     res["library_bytes"] = compiled.library_path().stat().st_size
-    res["generated_c_bytes"] = sum(p.stat().st_size for p in (ROOT / "generated").glob("*.c"))
-    f = contact.casadi_functions(ring.DEFAULT_NODES, "consistent")
-    res["residual_operations"] = f["residual"].n_instructions()     # SX elementary operations
-    res["jacobian_operations"] = f["jacobian"].n_instructions()
-    res["jacobian_nnz"] = f["jacobian"].sparsity_out(0).nnz()
-    cd = res["c_driver"]
-    res["profile_per_iteration_us"] = {
-        "residual": cd["residual_us"], "jacobian": cd["jacobian_us"],
-        "factorize_and_solve": cd["step_us"] - cd["jacobian_us"] - cd["residual_us"],
-        "step_total": cd["step_us"]}
-    res["scaling_with_nodes"] = scaling_with_nodes(tire)
+    res["generated_c_bytes"] = sum(p.stat().st_size for p in (ROOT / "generated").glob("*.[ch]"))
     res["bench_s"] = time.perf_counter() - t_start
     (ROOT / "bench" / "results.json").write_text(json.dumps(res, indent=1) + "\n")
 
-    goal = {"c cold": 25.0, "c warm": 10.0}
-    print(f"tirecasadi bench: {len(pts)} operating points, ring {ring.DEFAULT_NODES} intervals, "
-          f"{res['unknowns']} unknowns, {os.cpu_count()} cores")
+    cd = res["c_driver"]
+    print(f"tirecasadi bench: {len(pts)} operating points, {layout.N_Z} unknowns, ring table "
+          f"{layout.SIZES['TABLE_THETA']} x {layout.SIZES['TABLE_SPEED']}, {os.cpu_count()} cores")
     rows = [
-        ("C driver, cold solve", f"{cd['cold_us']:.0f} us", f"goal <= {goal['c cold']:.0f} us",
-         f"{cd['cold_iterations_mean']:.1f} iterations"),
-        ("C driver, warm solve", f"{cd['warm_us']:.0f} us", f"goal <= {goal['c warm']:.0f} us",
+        ("C driver, cold solve", f"{cd['cold_us']:.1f} us", "goal <= 25 us",
+         f"{cd['cold_iterations_mean']:.1f} iterations; {cd['cold_nocache_us']:.1f} us with no cached slice"),
+        ("C driver, warm solve", f"{cd['warm_us']:.1f} us", "goal <= 10 us",
          f"{cd['warm_iterations_mean']:.1f} iterations"),
-        ("Python tc.solve, one call", f"{res['python_solve_us']:.0f} us", "", ""),
-        ("Python tc.solve_many, 1 thread", f"{res['python_solve_many_threads1_us_per_point']:.0f} us/pt",
-         "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x C cold, "
-         f"{res['ratios']['python_batch_over_c_driver_warm']:.2f}x C warm"),
-        ("Python tc.solve_many, 2 threads", f"{res['python_solve_many_threads2_us_per_point']:.0f} us/pt", "",
-         f"{res['ratios']['python_batch_2threads_over_c_driver']:.2f}x C cold"),
-        ("in-process CasADi", f"{res['casadi_solve_us']:.0f} us", "goal >= 3x slower",
-         f"{res['ratios']['casadi_over_compiled']:.1f}x compiled"),
+        ("Python tc.solve, one call", f"{res['python_solve_us']:.0f} us", "goal <= 100 us", ""),
+        ("Python tc.solve_many, 1 thread", f"{res['python_solve_many_threads1_us_per_point']:.1f} us/pt",
+         "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x C cold"),
+        ("Python tc.solve_many, 2 threads", f"{res['python_solve_many_threads2_us_per_point']:.1f} us/pt", "", ""),
+        ("solve_many throughput (2 cores)", f"{res['solve_many_points_per_minute'] / 1e6:.1f} M/min",
+         "goal >= 3 M/min", f"{res['solve_many_sweep']['points']} points, "
+         f"{res['solve_many_sweep']['bytes_per_point']} B of unknowns each"),
+        ("in-process CasADi", f"{res['casadi_solve_us'] / 1e3:.1f} ms", "",
+         f"{res['ratios']['casadi_over_compiled']:.0f}x compiled"),
+        ("ring='full' (320 intervals)", f"{res['full_ring_solve_ms']:.1f} ms", "", ""),
         ("reference (NumPy/SciPy)", f"{res['reference_solve_us'] / 1e3:.0f} ms", "goal >= 300x slower",
          f"{res['ratios']['reference_over_compiled']:.0f}x compiled"),
-        ("Newton iteration: residual", f"{cd['residual_us']:.0f} us", "", ""),
-        ("Newton iteration: Jacobian", f"{cd['jacobian_us']:.0f} us", "", f"nnz {cd['jacobian_nnz']}"),
-        ("Newton iteration: sparse QR + solve",
-         f"{res['profile_per_iteration_us']['factorize_and_solve']:.0f} us", "", ""),
-        ("make regenerate", f"{res['regenerate_s']:.1f} s", "goal < 60 s", ""),
-        ("compile (2 cores)", f"{res['compile_s']:.1f} s", "", ""),
+        ("Newton iteration: rows + Jacobian", f"{cd['rows_and_jacobian_us']:.2f} us", "",
+         f"rows alone {cd['rows_us']:.2f} us"),
+        ("table at one speed (once per speed)", f"{cd['table_slice_us']:.2f} us", "", ""),
+        ("ring table of another tire", f"{res['table_build_s']:.2f} s", "goal <= 2 s", "2 threads"),
+        ("make regenerate", f"{res['regenerate_s']:.1f} s", "goal <= 60 s", ""),
+        ("compile (2 cores)", f"{res['compile_s']:.1f} s", "goal <= 15 s", ""),
+        ("generated C", f"{res['generated_c_bytes'] / 1e6:.2f} MB", "goal <= 1 MB",
+         f"library {res['library_bytes'] / 1e6:.2f} MB"),
         ("import tirecasadi", f"{res['import_tirecasadi_s'] * 1e3:.0f} ms", "", ""),
-        ("library size", f"{res['library_bytes'] / 1e6:.1f} MB", "", f"generated C {res['generated_c_bytes'] / 1e6:.1f} MB"),
-        ("operations per Newton iteration", f"{res['residual_operations'] + res['jacobian_operations']}", "",
-         f"residual {res['residual_operations']} + Jacobian {res['jacobian_operations']} (SX), + sparse QR"),
     ]
     for r in rows:
         print(f"  {r[0]:<38} {r[1]:>12}  {r[2]:<20} {r[3]}")
-    print("  scaling with the ring's node count (in-process CasADi step):")
-    for r in res["scaling_with_nodes"]:
-        print(f"    n = {r['nodes']:4d}: {r['unknowns']:5d} unknowns, step {r['step_casadi_us']:8.0f} us, "
-              f"Jacobian nnz {r['jacobian_nnz']}")
     print(f"  (bench took {res['bench_s']:.0f} s; results in bench/results.json)")
     return 0
 

@@ -84,7 +84,7 @@ def render_kernel(k):
     pp = KernelPyPrinter({"fully_qualified_modules": False})
     return {
         "name": k.name, "doc": k.doc, "out_names": k.out_names, "n_out": len(outs),
-        "n_rows": k.n_rows, "n_args": len(k.args), "n_coef": len(k.coef),
+        "n_rows": k.n_rows, "n_wrt": k.n_wrt, "n_args": len(k.args), "n_coef": len(k.coef),
         "args": [(i, str(s), s in used) for i, s in enumerate(k.args)],
         "coef": [(i, str(s), s in used) for i, s in enumerate(k.coef)],
         "args_v": [(i, str(s), s in used_v) for i, s in enumerate(k.args)],

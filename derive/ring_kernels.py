@@ -36,6 +36,8 @@ class Kernel(Gen):
         super().__init__(*a, **k)
         self.coef = list(RING_COEF if coef is None else coef)
         self.n_rows = len(self.outs) if n_rows is None else n_rows   # leading outputs: the values
+        # outputs = values (n_rows), Jacobian (n_rows x n_wrt, row-major), d/dtheta0 (n_rows)
+        self.n_wrt = (len(self.outs) - 2 * self.n_rows) // self.n_rows if n_rows is not None else 0
 
 n_nodes = sp.Symbol("n_nodes", positive=True)
 f_alpha, f_tan = sp.symbols("f_alpha f_tan", real=True)

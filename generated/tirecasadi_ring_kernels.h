@@ -37,30 +37,50 @@ void tc_kv_ring_coef_consistent(const long double *s, const long double *c, long
 #define TC_K_RING_IP_ROW_CONSISTENT_NS 7
 #define TC_K_RING_IP_ROW_CONSISTENT_NOUT 9
 #define TC_K_RING_IP_ROW_CONSISTENT_NROWS 1
+/* out: values [0, 1), Jacobian row-major 1 x 7 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_IP_ROW_CONSISTENT_J 1
+#define TC_K_RING_IP_ROW_CONSISTENT_NJ 7
+#define TC_K_RING_IP_ROW_CONSISTENT_DT 8
 void tc_k_ring_ip_row_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_row_consistent(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_IP_END_CONSISTENT_NS 5
 #define TC_K_RING_IP_END_CONSISTENT_NOUT 21
 #define TC_K_RING_IP_END_CONSISTENT_NROWS 3
+/* out: values [0, 3), Jacobian row-major 3 x 5 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_IP_END_CONSISTENT_J 3
+#define TC_K_RING_IP_END_CONSISTENT_NJ 5
+#define TC_K_RING_IP_END_CONSISTENT_DT 18
 void tc_k_ring_ip_end_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_end_consistent(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_OOP_ROW_CONSISTENT_NS 10
 #define TC_K_RING_OOP_ROW_CONSISTENT_NOUT 24
 #define TC_K_RING_OOP_ROW_CONSISTENT_NROWS 2
+/* out: values [0, 2), Jacobian row-major 2 x 10 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_OOP_ROW_CONSISTENT_J 2
+#define TC_K_RING_OOP_ROW_CONSISTENT_NJ 10
+#define TC_K_RING_OOP_ROW_CONSISTENT_DT 22
 void tc_k_ring_oop_row_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_oop_row_consistent(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_OOP_END_CONSISTENT_NS 14
 #define TC_K_RING_OOP_END_CONSISTENT_NOUT 42
 #define TC_K_RING_OOP_END_CONSISTENT_NROWS 3
+/* out: values [0, 3), Jacobian row-major 3 x 12 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_OOP_END_CONSISTENT_J 3
+#define TC_K_RING_OOP_END_CONSISTENT_NJ 12
+#define TC_K_RING_OOP_END_CONSISTENT_DT 39
 void tc_k_ring_oop_end_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_oop_end_consistent(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_END_CONSISTENT_NS 10
 #define TC_K_RING_END_CONSISTENT_NOUT 48
 #define TC_K_RING_END_CONSISTENT_NROWS 4
+/* out: values [0, 4), Jacobian row-major 4 x 10 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_END_CONSISTENT_J 4
+#define TC_K_RING_END_CONSISTENT_NJ 10
+#define TC_K_RING_END_CONSISTENT_DT 44
 void tc_k_ring_end_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_end_consistent(const long double *s, const long double *c, long double *out);
 
@@ -73,30 +93,50 @@ void tc_kv_ring_coef_paper(const long double *s, const long double *c, long doub
 #define TC_K_RING_IP_ROW_PAPER_NS 7
 #define TC_K_RING_IP_ROW_PAPER_NOUT 9
 #define TC_K_RING_IP_ROW_PAPER_NROWS 1
+/* out: values [0, 1), Jacobian row-major 1 x 7 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_IP_ROW_PAPER_J 1
+#define TC_K_RING_IP_ROW_PAPER_NJ 7
+#define TC_K_RING_IP_ROW_PAPER_DT 8
 void tc_k_ring_ip_row_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_row_paper(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_IP_END_PAPER_NS 5
 #define TC_K_RING_IP_END_PAPER_NOUT 21
 #define TC_K_RING_IP_END_PAPER_NROWS 3
+/* out: values [0, 3), Jacobian row-major 3 x 5 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_IP_END_PAPER_J 3
+#define TC_K_RING_IP_END_PAPER_NJ 5
+#define TC_K_RING_IP_END_PAPER_DT 18
 void tc_k_ring_ip_end_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_end_paper(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_OOP_ROW_PAPER_NS 10
 #define TC_K_RING_OOP_ROW_PAPER_NOUT 24
 #define TC_K_RING_OOP_ROW_PAPER_NROWS 2
+/* out: values [0, 2), Jacobian row-major 2 x 10 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_OOP_ROW_PAPER_J 2
+#define TC_K_RING_OOP_ROW_PAPER_NJ 10
+#define TC_K_RING_OOP_ROW_PAPER_DT 22
 void tc_k_ring_oop_row_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_oop_row_paper(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_OOP_END_PAPER_NS 14
 #define TC_K_RING_OOP_END_PAPER_NOUT 42
 #define TC_K_RING_OOP_END_PAPER_NROWS 3
+/* out: values [0, 3), Jacobian row-major 3 x 12 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_OOP_END_PAPER_J 3
+#define TC_K_RING_OOP_END_PAPER_NJ 12
+#define TC_K_RING_OOP_END_PAPER_DT 39
 void tc_k_ring_oop_end_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_oop_end_paper(const long double *s, const long double *c, long double *out);
 
 #define TC_K_RING_END_PAPER_NS 10
 #define TC_K_RING_END_PAPER_NOUT 48
 #define TC_K_RING_END_PAPER_NROWS 4
+/* out: values [0, 4), Jacobian row-major 4 x 10 from _J, d/dtheta0 from _DT */
+#define TC_K_RING_END_PAPER_J 4
+#define TC_K_RING_END_PAPER_NJ 10
+#define TC_K_RING_END_PAPER_DT 44
 void tc_k_ring_end_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_end_paper(const long double *s, const long double *c, long double *out);
 

@@ -1,6 +1,6 @@
 """One-time calibration of the default tire against the plausibility anchors.
 
-Targets (shared/reference/anchors.md, near 4 kN): secant vertical stiffness
+Targets (docs/sources.md, near 4 kN): secant vertical stiffness
 W/delta = 175 N/mm at W = 4 kN, camber 0, V = 0 (PAC2002 185/80R14), and a contact
 patch length 2c = 130 mm (lower end of the anchors' 0.13-0.18 m; the model's load
 path caps it near there).  Free parameters: the tangential sidewall spring K_t and

@@ -33,6 +33,26 @@ typedef struct {
    tc_kv_ring_oop_row_##f, tc_kv_ring_oop_end_##f, tc_kv_ring_end_##f}
 static const kernels_t KERNELS[2] = {KSET(consistent), KSET(paper)};
 
+/* output layouts of the kernels (generated; the same for both formulations) */
+#define IPE_J TC_K_RING_IP_END_CONSISTENT_J
+#define IPE_NJ TC_K_RING_IP_END_CONSISTENT_NJ
+#define IPE_DT TC_K_RING_IP_END_CONSISTENT_DT
+#define IPR_J TC_K_RING_IP_ROW_CONSISTENT_J
+#define IPR_DT TC_K_RING_IP_ROW_CONSISTENT_DT
+#define OPE_J TC_K_RING_OOP_END_CONSISTENT_J
+#define OPE_NJ TC_K_RING_OOP_END_CONSISTENT_NJ
+#define OPE_DT TC_K_RING_OOP_END_CONSISTENT_DT
+#define OPR_J TC_K_RING_OOP_ROW_CONSISTENT_J
+#define OPR_NJ TC_K_RING_OOP_ROW_CONSISTENT_NJ
+#define OPR_DT TC_K_RING_OOP_ROW_CONSISTENT_DT
+#define END_J TC_K_RING_END_CONSISTENT_J
+#define END_NJ TC_K_RING_END_CONSISTENT_NJ
+#define END_DT TC_K_RING_END_CONSISTENT_DT
+#if TC_K_RING_IP_END_PAPER_DT != IPE_DT || TC_K_RING_IP_ROW_PAPER_DT != IPR_DT || \
+    TC_K_RING_OOP_END_PAPER_DT != OPE_DT || TC_K_RING_OOP_ROW_PAPER_DT != OPR_DT || TC_K_RING_END_PAPER_DT != END_DT
+#error "the two formulations' ring kernels must share their output layout"
+#endif
+
 /* band widths: in-plane rows [(12)-(14), (9) at k = 0..n-1] over v_-3..v_(n-1);
  * out-of-plane rows [(20)-(22), then (15) and (16) at k = 0..n] over
  * u_-2, u_-1, phi_-1, u_0, phi_0, ..., u_n, phi_n (interleaved, so the band is narrow) */
@@ -134,22 +154,22 @@ static ld inplane_rows(const kernels_t *K, ws_t *w, ld *r) {
 /* banded Jacobian (double) into abv; drdt (if not NULL) gets d rows/d theta0 */
 static void inplane_jacobian(const kernels_t *K, ws_t *w, double *drdt) {
   ld sl[7];
-  double s[7], out[24];
+  double s[7], out[TC_K_RING_IP_END_CONSISTENT_NOUT];  /* >= the row kernel's */
   int cols[7], sg[7];
   memset(w->abv, 0, sizeof(double) * (size_t)LD_V * w->nv);
   gather_v(w, -2, 5, sl, s, cols, sg);
   K->ip_end(s, w->cd, out);
   for (int i = 0; i < 3; ++i) {
-    if (drdt) drdt[i] = out[18 + i];
+    if (drdt) drdt[i] = out[IPE_DT + i];
     for (int j = 0; j < 5; ++j)
-      if (cols[j] >= 0) tc_gb_add(w->abv, LD_V, KL_V, KU_V, i, cols[j], sg[j] * out[3 + 5 * i + j]);
+      if (cols[j] >= 0) tc_gb_add(w->abv, LD_V, KL_V, KU_V, i, cols[j], sg[j] * out[IPE_J + IPE_NJ * i + j]);
   }
   for (int k = 0; k < w->n; ++k) {
     gather_v(w, k - 3, 7, sl, s, cols, sg);
     K->ip_row(s, w->cd, out);
-    if (drdt) drdt[k + 3] = out[8];
+    if (drdt) drdt[k + 3] = out[IPR_DT];
     for (int j = 0; j < 7; ++j)
-      if (cols[j] >= 0) tc_gb_add(w->abv, LD_V, KL_V, KU_V, k + 3, cols[j], sg[j] * out[1 + j]);
+      if (cols[j] >= 0) tc_gb_add(w->abv, LD_V, KL_V, KU_V, k + 3, cols[j], sg[j] * out[IPR_J + j]);
   }
 }
 
@@ -212,21 +232,22 @@ static ld oop_rows(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft, ld *r
 static void oop_jacobian(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft, int assemble,
                          double *drdt, double *bord) {
   oop_stencil st;
-  double s[14], out[64];
+  double s[14], out[TC_K_RING_OOP_END_CONSISTENT_NOUT > TC_K_RING_OOP_ROW_CONSISTENT_NOUT ?
+             TC_K_RING_OOP_END_CONSISTENT_NOUT : TC_K_RING_OOP_ROW_CONSISTENT_NOUT];
   const int n = w->n;
   if (assemble) memset(w->abw, 0, sizeof(double) * (size_t)LD_W * w->nw);
   end_stencil(w, x, fa, ft, &st);
   for (int j = 0; j < 14; ++j) s[j] = (double)st.s[j];
   K->oop_end(s, w->cd, out);
-  *bord = out[3 + 12 * 2 + 11];
+  *bord = out[OPE_J + OPE_NJ * 2 + 11];
   for (int i = 0; i < 3; ++i) {
-    const double *J = out + 3 + 12 * i;
+    const double *J = out + OPE_J + OPE_NJ * i;
     if (assemble) {
       for (int j = 0; j < 5; ++j) tc_gb_add(w->abw, LD_W, KL_W, KU_W, i, st.cu[j], J[j]);
       for (int j = 0; j < 3; ++j) tc_gb_add(w->abw, LD_W, KL_W, KU_W, i, st.cp[j], J[5 + j]);
     }
     if (drdt) {
-      drdt[i] = out[39 + i] + J[11] * s[11] * (-1.0 / n) / w->cd[TC_RC_h];   /* dh/dtheta0 = -1/n */
+      drdt[i] = out[OPE_DT + i] + J[11] * s[11] * (-1.0 / n) / w->cd[TC_RC_h];   /* dh/dtheta0 = -1/n */
       for (int j = 0; j < 3; ++j)
         if (st.cv[j] >= 0) drdt[i] += J[8 + j] * st.sv[j] * w->dvdt[st.cv[j]];
     }
@@ -237,13 +258,13 @@ static void oop_jacobian(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft,
     K->oop_row(s, w->cd, out);
     for (int i = 0; i < 2; ++i) {
       const int row = 3 + 2 * k + i;
-      const double *J = out + 2 + 10 * i;
+      const double *J = out + OPR_J + OPR_NJ * i;
       if (assemble) {
         for (int j = 0; j < 5; ++j) tc_gb_add(w->abw, LD_W, KL_W, KU_W, row, st.cu[j], J[j]);
         for (int j = 0; j < 3; ++j) tc_gb_add(w->abw, LD_W, KL_W, KU_W, row, st.cp[j], J[5 + j]);
       }
       if (drdt) {
-        drdt[row] = out[22 + i];
+        drdt[row] = out[OPR_DT + i];
         for (int j = 0; j < 2; ++j)
           if (st.cv[j] >= 0) drdt[row] += J[8 + j] * st.sv[j] * w->dvdt[st.cv[j]];
       }
@@ -299,7 +320,7 @@ static int oop_solve(const kernels_t *K, ws_t *w, ld *x, ld fa, ld ft, double bo
 static void end_values(const kernels_t *K, ws_t *w, const ld *x, const double *dx, ld *q, double *dq) {
   const int n = w->n;
   ld s[10];
-  double sd[10], ds[10], out[48];
+  double sd[10], ds[10], out[TC_K_RING_END_CONSISTENT_NOUT];
   int sg;
   for (int j = 0; j < 5; ++j) {
     int c = col_v(j - 2, n, &sg);
@@ -313,8 +334,8 @@ static void end_values(const kernels_t *K, ws_t *w, const ld *x, const double *d
   for (int j = 0; j < 10; ++j) sd[j] = (double)s[j];
   K->end(sd, w->cd, out);
   for (int i = 0; i < 4; ++i) {
-    dq[i] = out[44 + i];
-    for (int j = 0; j < 10; ++j) dq[i] += out[4 + 10 * i + j] * ds[j];
+    dq[i] = out[END_DT + i];
+    for (int j = 0; j < END_NJ; ++j) dq[i] += out[END_J + END_NJ * i + j] * ds[j];
   }
 }
 
