@@ -1,4 +1,4 @@
-"""Print derive/ring_kernels.py's kernels as C (long double) and as Python (build time).
+"""Print derive/ring_kernels.py's kernels as C (double and long double) and as Python (build time).
 
 Both printings come from one CSE of the same SymPy expressions, so the compiled ring and
 the in-process ring evaluate the same formulas (in extended and in double precision).
@@ -8,7 +8,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.codegen.ast import float80, real
 from sympy.printing.c import C99CodePrinter
-from sympy.printing.pycode import PythonCodePrinter
+
+from .codeprint import ExprPrinter
 
 
 class KernelCPrinter(C99CodePrinter):
@@ -38,26 +39,11 @@ class KernelCPrinter(C99CodePrinter):
         return super()._print_Function(e)
 
 
-class KernelPyPrinter(PythonCodePrinter):
-    """Bare sin/cos/tan/tanh/sqrt (imported from casadi in the generated module)."""
+class KernelPyPrinter(ExprPrinter):
+    """The expression modules' printer (bare casadi functions), with pi from math."""
 
     def _print_Pi(self, e):
         return "pi"
-
-    def _print_sin(self, e):
-        return f"sin({self._print(e.args[0])})"
-
-    def _print_cos(self, e):
-        return f"cos({self._print(e.args[0])})"
-
-    def _print_tan(self, e):
-        return f"tan({self._print(e.args[0])})"
-
-    def _print_tanh(self, e):
-        return f"tanh({self._print(e.args[0])})"
-
-    def _print_cot(self, e):
-        return f"(1/tan({self._print(e.args[0])}))"
 
 
 def _cse(outs):
