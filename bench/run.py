@@ -72,6 +72,10 @@ def main() -> int:
            "table": {"theta": layout.SIZES["TABLE_THETA"], "speed": layout.SIZES["TABLE_SPEED"],
                      "ring_levels": [layout.TABLE_NODES * 2**k for k in range(layout.TABLE_LEVELS)]}}
     res["c_driver"] = c_driver(pts)
+    # a fine load sweep (50 N steps) at each camber and speed: the warm start's use case
+    fine = [(W, al * DEG, V / 3.6) for al in (0.0, 1.0, 2.0) for V in (0.0, 60.0)
+            for W in np.arange(2000.0, 6001.0, 50.0)]
+    res["c_driver_fine_sweep"] = c_driver(fine)
 
     # Python, one call
     W, a, V = pts[len(pts) // 2]
@@ -133,8 +137,11 @@ def main() -> int:
     rows = [
         ("C driver, cold solve", f"{cd['cold_us']:.1f} us", "goal <= 25 us",
          f"{cd['cold_iterations_mean']:.1f} iterations; {cd['cold_nocache_us']:.1f} us with no cached slice"),
-        ("C driver, warm solve", f"{cd['warm_us']:.1f} us", "goal <= 10 us",
+        ("C driver, warm solve (1 kN steps)", f"{cd['warm_us']:.1f} us", "goal <= 10 us",
          f"{cd['warm_iterations_mean']:.1f} iterations"),
+        ("C driver, warm solve (50 N steps)", f"{res['c_driver_fine_sweep']['warm_us']:.1f} us", "goal <= 10 us",
+         f"{res['c_driver_fine_sweep']['warm_iterations_mean']:.1f} iterations; cold "
+         f"{res['c_driver_fine_sweep']['cold_us']:.1f} us"),
         ("Python tc.solve, one call", f"{res['python_solve_us']:.0f} us", "goal <= 100 us", ""),
         ("Python tc.solve_many, 1 thread", f"{res['python_solve_many_threads1_us_per_point']:.1f} us/pt",
          "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x C cold"),

@@ -106,11 +106,12 @@ def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.
     if not converged:
         raise SolveError("ring Newton solve", rn, RESIDUAL_TOL,
                          {"theta0": theta0, "camber": camber, "speed": speed, "nodes": n})
+    from .generated import ring_expr
     zeta, F, T, M = ring_end(Q, camber)
     h = (math.pi - theta0) / n
     v_full = np.concatenate([x[: n + 3], [0.0], -x[n + 2:2:-1][:3]])   # v_-3 .. v_(n+3)
     return RingSolution(theta=theta0 + h * np.arange(n + 1), v=v_full[3: n + 4],
-                        w=(v_full[4: n + 5] - v_full[2: n + 3]) / (2 * h),
+                        w=ring_expr.centered_w(v_full[2: n + 3], v_full[4: n + 5], h)[0],   # (2)
                         u=x[n + 3 + 2: 2 * n + 6], phi=x[2 * n + 6 + 1:], zeta=zeta, shear=F, torque=T,
                         moment=M, response=np.asarray(Q, float), residual_norm=float(rn), converged=True,
                         theta0=theta0, camber=camber, speed=speed, nodes=n, formulation=formulation,
