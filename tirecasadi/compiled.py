@@ -16,6 +16,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -157,8 +158,16 @@ def work_size() -> int:
     return int(clib().tc_work_size())
 
 
+_LOCAL = threading.local()
+
+
 def _work():
-    return np.empty(work_size())
+    """This thread's work array for the solver calls (caller-owned memory of the C API, kept
+    per thread: it also carries the table's slice cache from one solve to the next)."""
+    w = getattr(_LOCAL, "work", None)
+    if w is None:
+        w = _LOCAL.work = np.zeros(work_size())
+    return w
 
 
 # The wrappers below pass numpy arrays by address: every array is bound to a local name
@@ -196,12 +205,16 @@ def ring_response(prepared, theta0: float, speed: float):
 def solve(prepared, op, z0=None, tol=1e-10, max_iter=30):
     """(status, z, residual_norm, iterations, report) of tc_solve; z0 None: the initial guess."""
     prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
-    z = np.zeros(layout.N_Z) if z0 is None else np.array(z0, dtype=float)
-    rep, w = np.full(layout.N_REPORT, np.nan), _work()
+    # one buffer for z and the report (fewer allocations and address lookups per call)
+    buf = np.empty(layout.N_Z + layout.N_REPORT)
+    buf[: layout.N_Z] = 0.0 if z0 is None else z0
+    buf[layout.N_Z:] = np.nan
+    w = _work()
     st = Stats()
-    status = clib().tc_solve(_p(prep), _p(o), _p(z), int(z0 is not None), tol, max_iter, ctypes.byref(st),
-                             _p(rep), _p(w))
-    return status, z, st.residual_norm, st.iterations, rep
+    a = buf.ctypes.data
+    status = clib().tc_solve(prep.ctypes.data, o.ctypes.data, a, int(z0 is not None), tol, max_iter,
+                             ctypes.byref(st), a + 8 * layout.N_Z, w.ctypes.data)
+    return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
 
 
 def initial_guess(prepared, op):

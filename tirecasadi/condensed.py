@@ -95,10 +95,14 @@ def build(tire_vector, formulation: str, threads: int = 2) -> np.ndarray:
 def prepared(tire, formulation: str = "consistent") -> np.ndarray:
     """The prepared tire (layout PREPARED) of a tirecasadi.Tire: from memory, disk, the
     generated default tables, or built."""
+    fast = _MEMORY.get((tire, formulation))
+    if fast is not None:
+        return fast
     vec = np.array(tire.vector(), dtype=float)
     key = _key(vec, formulation)
     with _LOCK:
         if key in _MEMORY:
+            _MEMORY[(tire, formulation)] = _MEMORY[key]
             return _MEMORY[key]
         d = _default()
         if np.array_equal(vec, np.array([d["tire"][k] for k in layout.TIRE_NAMES])):
@@ -126,7 +130,7 @@ def prepared(tire, formulation: str = "consistent") -> np.ndarray:
                 except OSError:
                     pass   # a read-only home: the table stays in memory only
         prep.setflags(write=False)
-        _MEMORY[key] = prep
+        _MEMORY[key] = _MEMORY[(tire, formulation)] = prep
         return prep
 
 

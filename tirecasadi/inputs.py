@@ -46,11 +46,17 @@ def check_nodes(nodes):
     return int(n)
 
 
+_LIMITS: dict = {}
+
+
 def speed_limit(tire, formulation) -> tuple:
-    """(V_max, V_c): the model's speed limit and the standing-wave onset [m/s]."""
-    from . import condensed
-    vc = condensed.critical_speed(tire.vector(), formulation)
-    return layout.CONSTANTS["SPEED_MAX_FRACTION"] * vc, vc
+    """(V_max, V_c): the model's speed limit and the standing-wave onset [m/s] (per tire)."""
+    lim = _LIMITS.get((tire, formulation))
+    if lim is None:
+        from . import condensed
+        vc = condensed.critical_speed(tire.vector(), formulation)
+        lim = _LIMITS[(tire, formulation)] = (layout.CONSTANTS["SPEED_MAX_FRACTION"] * vc, vc)
+    return lim
 
 
 def check_camber_speed(camber, speed, tire, formulation):
