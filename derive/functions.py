@@ -269,8 +269,7 @@ class Model:
                                   ["z", "p", "slice"], ["r", "dr_dz"], {"cse": True}))
             ks.append(ca.Function(f"tcg_contact_table_r_{form}", [z, P, sl], [Rt], ["z", "p", "slice"], ["r"],
                                   {"cse": True}))
-        for name in ("report", "pressure", "initial_guess", "ring_table", "ring_table_speed", "ring_table_theta",
-                     "upward_load_consistent", "upward_load_paper"):
+        for name in ("report", "pressure", "initial_guess", "ring_table_speed", "ring_table_theta"):
             f = fns[name]
             args = f.mx_in()
             ks.append(ca.Function(f"tcg_{name}", args, f.call(args), f.name_in(), f.name_out()))

@@ -39,11 +39,6 @@ extern "C" {
 #define casadi_f12 CASADI_PREFIX(f12)
 #define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f14 CASADI_PREFIX(f14)
-#define casadi_f15 CASADI_PREFIX(f15)
-#define casadi_f16 CASADI_PREFIX(f16)
-#define casadi_f17 CASADI_PREFIX(f17)
-#define casadi_f18 CASADI_PREFIX(f18)
-#define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -31767,8 +31762,392 @@ int tcg_initial_guess_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_
   return 0;
 }
 
+/* tcg_ring_table_speed:(speed,table[4611])->(slice[146]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real *rr, w01, *w02=w+24, w04, w05, w06, w07, w08, w09, w10, w11, w12;
+  casadi_real w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24;
+  casadi_real w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, *w35=w+48;
+  const casadi_real *wr00, *wr03;
+  /* #0: @0 = input[1][0] */
+  wr00 = arg[1] ? arg[1] : casadi_zeros;
+  /* #1: @1 = @0[0] */
+  w01 = wr00[0];
+  /* #2: @1 = sqrt(@1) */
+  w01 = sqrt( w01 );
+  /* #3: output[0][0] = @1 */
+  if (res[0]) res[0][0] = w01;
+  /* #4: @1 = @0[1] */
+  w01 = wr00[1];
+  /* #5: @1 = sqrt(@1) */
+  w01 = sqrt( w01 );
+  /* #6: output[0][1] = @1 */
+  if (res[0]) res[0][1] = w01;
+  /* #7: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #8: @3 = @0[3:771] */
+  wr03 = wr00+3;
+  /* #9: @3 = reshape(@3) */
+  /* #10: @1 = 1 */
+  w01 = 1.;
+  /* #11: @4 = input[0][0] */
+  w04 = arg[0] ? arg[0][0] : 0;
+  /* #12: @4 = sq(@4) */
+  w04 = casadi_sq( w04 );
+  /* #13: @4 = (2.*@4) */
+  w04 = (2.* w04 );
+  /* #14: @5 = @0[2] */
+  w05 = wr00[2];
+  /* #15: @5 = sq(@5) */
+  w05 = casadi_sq( w05 );
+  /* #16: @4 = (@4/@5) */
+  w04 /= w05;
+  /* #17: @5 = 1 */
+  w05 = 1.;
+  /* #18: @4 = (@4-@5) */
+  w04 -= w05;
+  /* #19: @5 = (2.*@4) */
+  w05 = (2.* w04 );
+  /* #20: @5 = (@5*@4) */
+  w05 *= w04;
+  /* #21: @6 = 1 */
+  w06 = 1.;
+  /* #22: @5 = (@5-@6) */
+  w05 -= w06;
+  /* #23: @6 = (2.*@4) */
+  w06 = (2.* w04 );
+  /* #24: @6 = (@6*@5) */
+  w06 *= w05;
+  /* #25: @6 = (@6-@4) */
+  w06 -= w04;
+  /* #26: @7 = (2.*@4) */
+  w07 = (2.* w04 );
+  /* #27: @7 = (@7*@6) */
+  w07 *= w06;
+  /* #28: @7 = (@7-@5) */
+  w07 -= w05;
+  /* #29: @8 = (2.*@4) */
+  w08 = (2.* w04 );
+  /* #30: @8 = (@8*@7) */
+  w08 *= w07;
+  /* #31: @8 = (@8-@6) */
+  w08 -= w06;
+  /* #32: @9 = (2.*@4) */
+  w09 = (2.* w04 );
+  /* #33: @9 = (@9*@8) */
+  w09 *= w08;
+  /* #34: @9 = (@9-@7) */
+  w09 -= w07;
+  /* #35: @10 = (2.*@4) */
+  w10 = (2.* w04 );
+  /* #36: @10 = (@10*@9) */
+  w10 *= w09;
+  /* #37: @10 = (@10-@8) */
+  w10 -= w08;
+  /* #38: @11 = (2.*@4) */
+  w11 = (2.* w04 );
+  /* #39: @11 = (@11*@10) */
+  w11 *= w10;
+  /* #40: @11 = (@11-@9) */
+  w11 -= w09;
+  /* #41: @12 = (2.*@4) */
+  w12 = (2.* w04 );
+  /* #42: @12 = (@12*@11) */
+  w12 *= w11;
+  /* #43: @12 = (@12-@10) */
+  w12 -= w10;
+  /* #44: @13 = (2.*@4) */
+  w13 = (2.* w04 );
+  /* #45: @13 = (@13*@12) */
+  w13 *= w12;
+  /* #46: @13 = (@13-@11) */
+  w13 -= w11;
+  /* #47: @14 = (2.*@4) */
+  w14 = (2.* w04 );
+  /* #48: @14 = (@14*@13) */
+  w14 *= w13;
+  /* #49: @14 = (@14-@12) */
+  w14 -= w12;
+  /* #50: @15 = (2.*@4) */
+  w15 = (2.* w04 );
+  /* #51: @15 = (@15*@14) */
+  w15 *= w14;
+  /* #52: @15 = (@15-@13) */
+  w15 -= w13;
+  /* #53: @16 = (2.*@4) */
+  w16 = (2.* w04 );
+  /* #54: @16 = (@16*@15) */
+  w16 *= w15;
+  /* #55: @16 = (@16-@14) */
+  w16 -= w14;
+  /* #56: @17 = (2.*@4) */
+  w17 = (2.* w04 );
+  /* #57: @17 = (@17*@16) */
+  w17 *= w16;
+  /* #58: @17 = (@17-@15) */
+  w17 -= w15;
+  /* #59: @18 = (2.*@4) */
+  w18 = (2.* w04 );
+  /* #60: @18 = (@18*@17) */
+  w18 *= w17;
+  /* #61: @18 = (@18-@16) */
+  w18 -= w16;
+  /* #62: @19 = (2.*@4) */
+  w19 = (2.* w04 );
+  /* #63: @19 = (@19*@18) */
+  w19 *= w18;
+  /* #64: @19 = (@19-@17) */
+  w19 -= w17;
+  /* #65: @20 = (2.*@4) */
+  w20 = (2.* w04 );
+  /* #66: @20 = (@20*@19) */
+  w20 *= w19;
+  /* #67: @20 = (@20-@18) */
+  w20 -= w18;
+  /* #68: @21 = (2.*@4) */
+  w21 = (2.* w04 );
+  /* #69: @21 = (@21*@20) */
+  w21 *= w20;
+  /* #70: @21 = (@21-@19) */
+  w21 -= w19;
+  /* #71: @22 = (2.*@4) */
+  w22 = (2.* w04 );
+  /* #72: @22 = (@22*@21) */
+  w22 *= w21;
+  /* #73: @22 = (@22-@20) */
+  w22 -= w20;
+  /* #74: @23 = (2.*@4) */
+  w23 = (2.* w04 );
+  /* #75: @23 = (@23*@22) */
+  w23 *= w22;
+  /* #76: @23 = (@23-@21) */
+  w23 -= w21;
+  /* #77: @24 = (2.*@4) */
+  w24 = (2.* w04 );
+  /* #78: @24 = (@24*@23) */
+  w24 *= w23;
+  /* #79: @24 = (@24-@22) */
+  w24 -= w22;
+  /* #80: @25 = (2.*@4) */
+  w25 = (2.* w04 );
+  /* #81: @25 = (@25*@24) */
+  w25 *= w24;
+  /* #82: @25 = (@25-@23) */
+  w25 -= w23;
+  /* #83: @26 = (2.*@4) */
+  w26 = (2.* w04 );
+  /* #84: @26 = (@26*@25) */
+  w26 *= w25;
+  /* #85: @26 = (@26-@24) */
+  w26 -= w24;
+  /* #86: @27 = (2.*@4) */
+  w27 = (2.* w04 );
+  /* #87: @27 = (@27*@26) */
+  w27 *= w26;
+  /* #88: @27 = (@27-@25) */
+  w27 -= w25;
+  /* #89: @28 = (2.*@4) */
+  w28 = (2.* w04 );
+  /* #90: @28 = (@28*@27) */
+  w28 *= w27;
+  /* #91: @28 = (@28-@26) */
+  w28 -= w26;
+  /* #92: @29 = (2.*@4) */
+  w29 = (2.* w04 );
+  /* #93: @29 = (@29*@28) */
+  w29 *= w28;
+  /* #94: @29 = (@29-@27) */
+  w29 -= w27;
+  /* #95: @30 = (2.*@4) */
+  w30 = (2.* w04 );
+  /* #96: @30 = (@30*@29) */
+  w30 *= w29;
+  /* #97: @30 = (@30-@28) */
+  w30 -= w28;
+  /* #98: @31 = (2.*@4) */
+  w31 = (2.* w04 );
+  /* #99: @31 = (@31*@30) */
+  w31 *= w30;
+  /* #100: @31 = (@31-@29) */
+  w31 -= w29;
+  /* #101: @32 = (2.*@4) */
+  w32 = (2.* w04 );
+  /* #102: @32 = (@32*@31) */
+  w32 *= w31;
+  /* #103: @32 = (@32-@30) */
+  w32 -= w30;
+  /* #104: @33 = (2.*@4) */
+  w33 = (2.* w04 );
+  /* #105: @33 = (@33*@32) */
+  w33 *= w32;
+  /* #106: @33 = (@33-@31) */
+  w33 -= w31;
+  /* #107: @34 = (2.*@4) */
+  w34 = (2.* w04 );
+  /* #108: @34 = (@34*@33) */
+  w34 *= w33;
+  /* #109: @34 = (@34-@32) */
+  w34 -= w32;
+  /* #110: @35 = vertcat(@1, @4, @5, @6, @7, @8, @9, @10, @11, @12, @13, @14, @15, @16, @17, @18, @19, @20, @21, @22, @23, @24, @25, @26, @27, @28, @29, @30, @31, @32, @33, @34) */
+  rr=w35;
+  *rr++ = w01;
+  *rr++ = w04;
+  *rr++ = w05;
+  *rr++ = w06;
+  *rr++ = w07;
+  *rr++ = w08;
+  *rr++ = w09;
+  *rr++ = w10;
+  *rr++ = w11;
+  *rr++ = w12;
+  *rr++ = w13;
+  *rr++ = w14;
+  *rr++ = w15;
+  *rr++ = w16;
+  *rr++ = w17;
+  *rr++ = w18;
+  *rr++ = w19;
+  *rr++ = w20;
+  *rr++ = w21;
+  *rr++ = w22;
+  *rr++ = w23;
+  *rr++ = w24;
+  *rr++ = w25;
+  *rr++ = w26;
+  *rr++ = w27;
+  *rr++ = w28;
+  *rr++ = w29;
+  *rr++ = w30;
+  *rr++ = w31;
+  *rr++ = w32;
+  *rr++ = w33;
+  *rr++ = w34;
+  /* #111: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #112: output[0][2] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+2);
+  /* #113: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #114: @3 = @0[771:1539] */
+  wr03 = wr00+771;
+  /* #115: @3 = reshape(@3) */
+  /* #116: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #117: output[0][3] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+26);
+  /* #118: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #119: @3 = @0[1539:2307] */
+  wr03 = wr00+1539;
+  /* #120: @3 = reshape(@3) */
+  /* #121: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #122: output[0][4] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+50);
+  /* #123: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #124: @3 = @0[2307:3075] */
+  wr03 = wr00+2307;
+  /* #125: @3 = reshape(@3) */
+  /* #126: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #127: output[0][5] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+74);
+  /* #128: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #129: @3 = @0[3075:3843] */
+  wr03 = wr00+3075;
+  /* #130: @3 = reshape(@3) */
+  /* #131: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #132: output[0][6] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+98);
+  /* #133: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #134: @3 = @0[3843:4611] */
+  wr03 = wr00+3843;
+  /* #135: @3 = reshape(@3) */
+  /* #136: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #137: output[0][7] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+122);
+  return 0;
+}
+
+int tcg_ring_table_speed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f12(arg, res, iw, w, mem);
+}
+
+int tcg_ring_table_speed_checkout(void) {
+  return 0;
+}
+
+void tcg_ring_table_speed_release(int mem) {
+}
+
+void tcg_ring_table_speed_incref(void) {
+}
+
+void tcg_ring_table_speed_decref(void) {
+}
+
+casadi_int tcg_ring_table_speed_n_in(void) { return 2;}
+
+casadi_int tcg_ring_table_speed_n_out(void) { return 1;}
+
+casadi_real tcg_ring_table_speed_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_ring_table_speed_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "speed";
+    case 1: return "table";
+    default: return 0;
+  }
+}
+
+const char* tcg_ring_table_speed_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "slice";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_ring_table_speed_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s8;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_ring_table_speed_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+int tcg_ring_table_speed_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 34;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 80;
+  return 0;
+}
+
+int tcg_ring_table_speed_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 34*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 80*sizeof(casadi_real);
+  return 0;
+}
+
 /* ring_table_theta:(theta0,slice[146])->(Q[6],dQ_dtheta0[6]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -32679,788 +33058,8 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* tcg_ring_table:(theta0,speed,table[4611])->(Q[6],dQ_dtheta0[6]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+2, *rr, w00, w02, w03, *w04=w+186, w06, w07, w08, w09, w10, w11;
-  casadi_real w12, w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23;
-  casadi_real w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35;
-  casadi_real w36, w37, *w38=w+210, *w39=w+242, *w40=w+266, *w41=w+290, *w42=w+314, *w43=w+338, *w44=w+362, *w45=w+508, *w46=w+514;
-  const casadi_real **arg1=arg+3, *cs, *wr01, *wr05;
-  /* #0: @0 = input[0][0] */
-  w00 = arg[0] ? arg[0][0] : 0;
-  /* #1: @1 = input[2][0] */
-  wr01 = arg[2] ? arg[2] : casadi_zeros;
-  /* #2: @2 = @1[0] */
-  w02 = wr01[0];
-  /* #3: @2 = sqrt(@2) */
-  w02 = sqrt( w02 );
-  /* #4: @3 = @1[1] */
-  w03 = wr01[1];
-  /* #5: @3 = sqrt(@3) */
-  w03 = sqrt( w03 );
-  /* #6: @4 = zeros(24x1) */
-  casadi_clear(w04, 24);
-  /* #7: @5 = @1[3:771] */
-  wr05 = wr01+3;
-  /* #8: @5 = reshape(@5) */
-  /* #9: @6 = 1 */
-  w06 = 1.;
-  /* #10: @7 = input[1][0] */
-  w07 = arg[1] ? arg[1][0] : 0;
-  /* #11: @7 = sq(@7) */
-  w07 = casadi_sq( w07 );
-  /* #12: @7 = (2.*@7) */
-  w07 = (2.* w07 );
-  /* #13: @8 = @1[2] */
-  w08 = wr01[2];
-  /* #14: @8 = sq(@8) */
-  w08 = casadi_sq( w08 );
-  /* #15: @7 = (@7/@8) */
-  w07 /= w08;
-  /* #16: @8 = 1 */
-  w08 = 1.;
-  /* #17: @7 = (@7-@8) */
-  w07 -= w08;
-  /* #18: @8 = (2.*@7) */
-  w08 = (2.* w07 );
-  /* #19: @8 = (@8*@7) */
-  w08 *= w07;
-  /* #20: @9 = 1 */
-  w09 = 1.;
-  /* #21: @8 = (@8-@9) */
-  w08 -= w09;
-  /* #22: @9 = (2.*@7) */
-  w09 = (2.* w07 );
-  /* #23: @9 = (@9*@8) */
-  w09 *= w08;
-  /* #24: @9 = (@9-@7) */
-  w09 -= w07;
-  /* #25: @10 = (2.*@7) */
-  w10 = (2.* w07 );
-  /* #26: @10 = (@10*@9) */
-  w10 *= w09;
-  /* #27: @10 = (@10-@8) */
-  w10 -= w08;
-  /* #28: @11 = (2.*@7) */
-  w11 = (2.* w07 );
-  /* #29: @11 = (@11*@10) */
-  w11 *= w10;
-  /* #30: @11 = (@11-@9) */
-  w11 -= w09;
-  /* #31: @12 = (2.*@7) */
-  w12 = (2.* w07 );
-  /* #32: @12 = (@12*@11) */
-  w12 *= w11;
-  /* #33: @12 = (@12-@10) */
-  w12 -= w10;
-  /* #34: @13 = (2.*@7) */
-  w13 = (2.* w07 );
-  /* #35: @13 = (@13*@12) */
-  w13 *= w12;
-  /* #36: @13 = (@13-@11) */
-  w13 -= w11;
-  /* #37: @14 = (2.*@7) */
-  w14 = (2.* w07 );
-  /* #38: @14 = (@14*@13) */
-  w14 *= w13;
-  /* #39: @14 = (@14-@12) */
-  w14 -= w12;
-  /* #40: @15 = (2.*@7) */
-  w15 = (2.* w07 );
-  /* #41: @15 = (@15*@14) */
-  w15 *= w14;
-  /* #42: @15 = (@15-@13) */
-  w15 -= w13;
-  /* #43: @16 = (2.*@7) */
-  w16 = (2.* w07 );
-  /* #44: @16 = (@16*@15) */
-  w16 *= w15;
-  /* #45: @16 = (@16-@14) */
-  w16 -= w14;
-  /* #46: @17 = (2.*@7) */
-  w17 = (2.* w07 );
-  /* #47: @17 = (@17*@16) */
-  w17 *= w16;
-  /* #48: @17 = (@17-@15) */
-  w17 -= w15;
-  /* #49: @18 = (2.*@7) */
-  w18 = (2.* w07 );
-  /* #50: @18 = (@18*@17) */
-  w18 *= w17;
-  /* #51: @18 = (@18-@16) */
-  w18 -= w16;
-  /* #52: @19 = (2.*@7) */
-  w19 = (2.* w07 );
-  /* #53: @19 = (@19*@18) */
-  w19 *= w18;
-  /* #54: @19 = (@19-@17) */
-  w19 -= w17;
-  /* #55: @20 = (2.*@7) */
-  w20 = (2.* w07 );
-  /* #56: @20 = (@20*@19) */
-  w20 *= w19;
-  /* #57: @20 = (@20-@18) */
-  w20 -= w18;
-  /* #58: @21 = (2.*@7) */
-  w21 = (2.* w07 );
-  /* #59: @21 = (@21*@20) */
-  w21 *= w20;
-  /* #60: @21 = (@21-@19) */
-  w21 -= w19;
-  /* #61: @22 = (2.*@7) */
-  w22 = (2.* w07 );
-  /* #62: @22 = (@22*@21) */
-  w22 *= w21;
-  /* #63: @22 = (@22-@20) */
-  w22 -= w20;
-  /* #64: @23 = (2.*@7) */
-  w23 = (2.* w07 );
-  /* #65: @23 = (@23*@22) */
-  w23 *= w22;
-  /* #66: @23 = (@23-@21) */
-  w23 -= w21;
-  /* #67: @24 = (2.*@7) */
-  w24 = (2.* w07 );
-  /* #68: @24 = (@24*@23) */
-  w24 *= w23;
-  /* #69: @24 = (@24-@22) */
-  w24 -= w22;
-  /* #70: @25 = (2.*@7) */
-  w25 = (2.* w07 );
-  /* #71: @25 = (@25*@24) */
-  w25 *= w24;
-  /* #72: @25 = (@25-@23) */
-  w25 -= w23;
-  /* #73: @26 = (2.*@7) */
-  w26 = (2.* w07 );
-  /* #74: @26 = (@26*@25) */
-  w26 *= w25;
-  /* #75: @26 = (@26-@24) */
-  w26 -= w24;
-  /* #76: @27 = (2.*@7) */
-  w27 = (2.* w07 );
-  /* #77: @27 = (@27*@26) */
-  w27 *= w26;
-  /* #78: @27 = (@27-@25) */
-  w27 -= w25;
-  /* #79: @28 = (2.*@7) */
-  w28 = (2.* w07 );
-  /* #80: @28 = (@28*@27) */
-  w28 *= w27;
-  /* #81: @28 = (@28-@26) */
-  w28 -= w26;
-  /* #82: @29 = (2.*@7) */
-  w29 = (2.* w07 );
-  /* #83: @29 = (@29*@28) */
-  w29 *= w28;
-  /* #84: @29 = (@29-@27) */
-  w29 -= w27;
-  /* #85: @30 = (2.*@7) */
-  w30 = (2.* w07 );
-  /* #86: @30 = (@30*@29) */
-  w30 *= w29;
-  /* #87: @30 = (@30-@28) */
-  w30 -= w28;
-  /* #88: @31 = (2.*@7) */
-  w31 = (2.* w07 );
-  /* #89: @31 = (@31*@30) */
-  w31 *= w30;
-  /* #90: @31 = (@31-@29) */
-  w31 -= w29;
-  /* #91: @32 = (2.*@7) */
-  w32 = (2.* w07 );
-  /* #92: @32 = (@32*@31) */
-  w32 *= w31;
-  /* #93: @32 = (@32-@30) */
-  w32 -= w30;
-  /* #94: @33 = (2.*@7) */
-  w33 = (2.* w07 );
-  /* #95: @33 = (@33*@32) */
-  w33 *= w32;
-  /* #96: @33 = (@33-@31) */
-  w33 -= w31;
-  /* #97: @34 = (2.*@7) */
-  w34 = (2.* w07 );
-  /* #98: @34 = (@34*@33) */
-  w34 *= w33;
-  /* #99: @34 = (@34-@32) */
-  w34 -= w32;
-  /* #100: @35 = (2.*@7) */
-  w35 = (2.* w07 );
-  /* #101: @35 = (@35*@34) */
-  w35 *= w34;
-  /* #102: @35 = (@35-@33) */
-  w35 -= w33;
-  /* #103: @36 = (2.*@7) */
-  w36 = (2.* w07 );
-  /* #104: @36 = (@36*@35) */
-  w36 *= w35;
-  /* #105: @36 = (@36-@34) */
-  w36 -= w34;
-  /* #106: @37 = (2.*@7) */
-  w37 = (2.* w07 );
-  /* #107: @37 = (@37*@36) */
-  w37 *= w36;
-  /* #108: @37 = (@37-@35) */
-  w37 -= w35;
-  /* #109: @38 = vertcat(@6, @7, @8, @9, @10, @11, @12, @13, @14, @15, @16, @17, @18, @19, @20, @21, @22, @23, @24, @25, @26, @27, @28, @29, @30, @31, @32, @33, @34, @35, @36, @37) */
-  rr=w38;
-  *rr++ = w06;
-  *rr++ = w07;
-  *rr++ = w08;
-  *rr++ = w09;
-  *rr++ = w10;
-  *rr++ = w11;
-  *rr++ = w12;
-  *rr++ = w13;
-  *rr++ = w14;
-  *rr++ = w15;
-  *rr++ = w16;
-  *rr++ = w17;
-  *rr++ = w18;
-  *rr++ = w19;
-  *rr++ = w20;
-  *rr++ = w21;
-  *rr++ = w22;
-  *rr++ = w23;
-  *rr++ = w24;
-  *rr++ = w25;
-  *rr++ = w26;
-  *rr++ = w27;
-  *rr++ = w28;
-  *rr++ = w29;
-  *rr++ = w30;
-  *rr++ = w31;
-  *rr++ = w32;
-  *rr++ = w33;
-  *rr++ = w34;
-  *rr++ = w35;
-  *rr++ = w36;
-  *rr++ = w37;
-  /* #110: @4 = mac(@5,@38,@4) */
-  casadi_mtimes_dense(wr05, 24, 32, w38, 1, w04, 0);
-  /* #111: @39 = zeros(24x1) */
-  casadi_clear(w39, 24);
-  /* #112: @5 = @1[771:1539] */
-  wr05 = wr01+771;
-  /* #113: @5 = reshape(@5) */
-  /* #114: @39 = mac(@5,@38,@39) */
-  casadi_mtimes_dense(wr05, 24, 32, w38, 1, w39, 0);
-  /* #115: @40 = zeros(24x1) */
-  casadi_clear(w40, 24);
-  /* #116: @5 = @1[1539:2307] */
-  wr05 = wr01+1539;
-  /* #117: @5 = reshape(@5) */
-  /* #118: @40 = mac(@5,@38,@40) */
-  casadi_mtimes_dense(wr05, 24, 32, w38, 1, w40, 0);
-  /* #119: @41 = zeros(24x1) */
-  casadi_clear(w41, 24);
-  /* #120: @5 = @1[2307:3075] */
-  wr05 = wr01+2307;
-  /* #121: @5 = reshape(@5) */
-  /* #122: @41 = mac(@5,@38,@41) */
-  casadi_mtimes_dense(wr05, 24, 32, w38, 1, w41, 0);
-  /* #123: @42 = zeros(24x1) */
-  casadi_clear(w42, 24);
-  /* #124: @5 = @1[3075:3843] */
-  wr05 = wr01+3075;
-  /* #125: @5 = reshape(@5) */
-  /* #126: @42 = mac(@5,@38,@42) */
-  casadi_mtimes_dense(wr05, 24, 32, w38, 1, w42, 0);
-  /* #127: @43 = zeros(24x1) */
-  casadi_clear(w43, 24);
-  /* #128: @5 = @1[3843:4611] */
-  wr05 = wr01+3843;
-  /* #129: @5 = reshape(@5) */
-  /* #130: @43 = mac(@5,@38,@43) */
-  casadi_mtimes_dense(wr05, 24, 32, w38, 1, w43, 0);
-  /* #131: @44 = vertcat(@2, @3, @4, @39, @40, @41, @42, @43) */
-  rr=w44;
-  *rr++ = w02;
-  *rr++ = w03;
-  for (i=0, cs=w04; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w39; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w40; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w41; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w42; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w43; i<24; ++i) *rr++ = *cs++;
-  /* #132: {@45, @46} = ring_table_theta(@0, @44) */
-  arg1[0]=(&w00);
-  arg1[1]=w44;
-  res1[0]=w45;
-  res1[1]=w46;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #133: output[0][0] = @45 */
-  casadi_copy(w45, 6, res[0]);
-  /* #134: output[1][0] = @46 */
-  casadi_copy(w46, 6, res[1]);
-  return 0;
-}
-
-int tcg_ring_table(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
-}
-
-int tcg_ring_table_checkout(void) {
-  return 0;
-}
-
-void tcg_ring_table_release(int mem) {
-}
-
-void tcg_ring_table_incref(void) {
-}
-
-void tcg_ring_table_decref(void) {
-}
-
-casadi_int tcg_ring_table_n_in(void) { return 3;}
-
-casadi_int tcg_ring_table_n_out(void) { return 2;}
-
-casadi_real tcg_ring_table_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-const char* tcg_ring_table_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "theta0";
-    case 1: return "speed";
-    case 2: return "table";
-    default: return 0;
-  }
-}
-
-const char* tcg_ring_table_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "Q";
-    case 1: return "dQ_dtheta0";
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_ring_table_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s7;
-    case 2: return casadi_s8;
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_ring_table_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s2;
-    case 1: return casadi_s2;
-    default: return 0;
-  }
-}
-
-int tcg_ring_table_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 35;
-  if (sz_res) *sz_res = 4;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 520;
-  return 0;
-}
-
-int tcg_ring_table_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 35*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 520*sizeof(casadi_real);
-  return 0;
-}
-
-/* tcg_ring_table_speed:(speed,table[4611])->(slice[146]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real *rr, w01, *w02=w+24, w04, w05, w06, w07, w08, w09, w10, w11, w12;
-  casadi_real w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24;
-  casadi_real w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, *w35=w+48;
-  const casadi_real *wr00, *wr03;
-  /* #0: @0 = input[1][0] */
-  wr00 = arg[1] ? arg[1] : casadi_zeros;
-  /* #1: @1 = @0[0] */
-  w01 = wr00[0];
-  /* #2: @1 = sqrt(@1) */
-  w01 = sqrt( w01 );
-  /* #3: output[0][0] = @1 */
-  if (res[0]) res[0][0] = w01;
-  /* #4: @1 = @0[1] */
-  w01 = wr00[1];
-  /* #5: @1 = sqrt(@1) */
-  w01 = sqrt( w01 );
-  /* #6: output[0][1] = @1 */
-  if (res[0]) res[0][1] = w01;
-  /* #7: @2 = zeros(24x1) */
-  casadi_clear(w02, 24);
-  /* #8: @3 = @0[3:771] */
-  wr03 = wr00+3;
-  /* #9: @3 = reshape(@3) */
-  /* #10: @1 = 1 */
-  w01 = 1.;
-  /* #11: @4 = input[0][0] */
-  w04 = arg[0] ? arg[0][0] : 0;
-  /* #12: @4 = sq(@4) */
-  w04 = casadi_sq( w04 );
-  /* #13: @4 = (2.*@4) */
-  w04 = (2.* w04 );
-  /* #14: @5 = @0[2] */
-  w05 = wr00[2];
-  /* #15: @5 = sq(@5) */
-  w05 = casadi_sq( w05 );
-  /* #16: @4 = (@4/@5) */
-  w04 /= w05;
-  /* #17: @5 = 1 */
-  w05 = 1.;
-  /* #18: @4 = (@4-@5) */
-  w04 -= w05;
-  /* #19: @5 = (2.*@4) */
-  w05 = (2.* w04 );
-  /* #20: @5 = (@5*@4) */
-  w05 *= w04;
-  /* #21: @6 = 1 */
-  w06 = 1.;
-  /* #22: @5 = (@5-@6) */
-  w05 -= w06;
-  /* #23: @6 = (2.*@4) */
-  w06 = (2.* w04 );
-  /* #24: @6 = (@6*@5) */
-  w06 *= w05;
-  /* #25: @6 = (@6-@4) */
-  w06 -= w04;
-  /* #26: @7 = (2.*@4) */
-  w07 = (2.* w04 );
-  /* #27: @7 = (@7*@6) */
-  w07 *= w06;
-  /* #28: @7 = (@7-@5) */
-  w07 -= w05;
-  /* #29: @8 = (2.*@4) */
-  w08 = (2.* w04 );
-  /* #30: @8 = (@8*@7) */
-  w08 *= w07;
-  /* #31: @8 = (@8-@6) */
-  w08 -= w06;
-  /* #32: @9 = (2.*@4) */
-  w09 = (2.* w04 );
-  /* #33: @9 = (@9*@8) */
-  w09 *= w08;
-  /* #34: @9 = (@9-@7) */
-  w09 -= w07;
-  /* #35: @10 = (2.*@4) */
-  w10 = (2.* w04 );
-  /* #36: @10 = (@10*@9) */
-  w10 *= w09;
-  /* #37: @10 = (@10-@8) */
-  w10 -= w08;
-  /* #38: @11 = (2.*@4) */
-  w11 = (2.* w04 );
-  /* #39: @11 = (@11*@10) */
-  w11 *= w10;
-  /* #40: @11 = (@11-@9) */
-  w11 -= w09;
-  /* #41: @12 = (2.*@4) */
-  w12 = (2.* w04 );
-  /* #42: @12 = (@12*@11) */
-  w12 *= w11;
-  /* #43: @12 = (@12-@10) */
-  w12 -= w10;
-  /* #44: @13 = (2.*@4) */
-  w13 = (2.* w04 );
-  /* #45: @13 = (@13*@12) */
-  w13 *= w12;
-  /* #46: @13 = (@13-@11) */
-  w13 -= w11;
-  /* #47: @14 = (2.*@4) */
-  w14 = (2.* w04 );
-  /* #48: @14 = (@14*@13) */
-  w14 *= w13;
-  /* #49: @14 = (@14-@12) */
-  w14 -= w12;
-  /* #50: @15 = (2.*@4) */
-  w15 = (2.* w04 );
-  /* #51: @15 = (@15*@14) */
-  w15 *= w14;
-  /* #52: @15 = (@15-@13) */
-  w15 -= w13;
-  /* #53: @16 = (2.*@4) */
-  w16 = (2.* w04 );
-  /* #54: @16 = (@16*@15) */
-  w16 *= w15;
-  /* #55: @16 = (@16-@14) */
-  w16 -= w14;
-  /* #56: @17 = (2.*@4) */
-  w17 = (2.* w04 );
-  /* #57: @17 = (@17*@16) */
-  w17 *= w16;
-  /* #58: @17 = (@17-@15) */
-  w17 -= w15;
-  /* #59: @18 = (2.*@4) */
-  w18 = (2.* w04 );
-  /* #60: @18 = (@18*@17) */
-  w18 *= w17;
-  /* #61: @18 = (@18-@16) */
-  w18 -= w16;
-  /* #62: @19 = (2.*@4) */
-  w19 = (2.* w04 );
-  /* #63: @19 = (@19*@18) */
-  w19 *= w18;
-  /* #64: @19 = (@19-@17) */
-  w19 -= w17;
-  /* #65: @20 = (2.*@4) */
-  w20 = (2.* w04 );
-  /* #66: @20 = (@20*@19) */
-  w20 *= w19;
-  /* #67: @20 = (@20-@18) */
-  w20 -= w18;
-  /* #68: @21 = (2.*@4) */
-  w21 = (2.* w04 );
-  /* #69: @21 = (@21*@20) */
-  w21 *= w20;
-  /* #70: @21 = (@21-@19) */
-  w21 -= w19;
-  /* #71: @22 = (2.*@4) */
-  w22 = (2.* w04 );
-  /* #72: @22 = (@22*@21) */
-  w22 *= w21;
-  /* #73: @22 = (@22-@20) */
-  w22 -= w20;
-  /* #74: @23 = (2.*@4) */
-  w23 = (2.* w04 );
-  /* #75: @23 = (@23*@22) */
-  w23 *= w22;
-  /* #76: @23 = (@23-@21) */
-  w23 -= w21;
-  /* #77: @24 = (2.*@4) */
-  w24 = (2.* w04 );
-  /* #78: @24 = (@24*@23) */
-  w24 *= w23;
-  /* #79: @24 = (@24-@22) */
-  w24 -= w22;
-  /* #80: @25 = (2.*@4) */
-  w25 = (2.* w04 );
-  /* #81: @25 = (@25*@24) */
-  w25 *= w24;
-  /* #82: @25 = (@25-@23) */
-  w25 -= w23;
-  /* #83: @26 = (2.*@4) */
-  w26 = (2.* w04 );
-  /* #84: @26 = (@26*@25) */
-  w26 *= w25;
-  /* #85: @26 = (@26-@24) */
-  w26 -= w24;
-  /* #86: @27 = (2.*@4) */
-  w27 = (2.* w04 );
-  /* #87: @27 = (@27*@26) */
-  w27 *= w26;
-  /* #88: @27 = (@27-@25) */
-  w27 -= w25;
-  /* #89: @28 = (2.*@4) */
-  w28 = (2.* w04 );
-  /* #90: @28 = (@28*@27) */
-  w28 *= w27;
-  /* #91: @28 = (@28-@26) */
-  w28 -= w26;
-  /* #92: @29 = (2.*@4) */
-  w29 = (2.* w04 );
-  /* #93: @29 = (@29*@28) */
-  w29 *= w28;
-  /* #94: @29 = (@29-@27) */
-  w29 -= w27;
-  /* #95: @30 = (2.*@4) */
-  w30 = (2.* w04 );
-  /* #96: @30 = (@30*@29) */
-  w30 *= w29;
-  /* #97: @30 = (@30-@28) */
-  w30 -= w28;
-  /* #98: @31 = (2.*@4) */
-  w31 = (2.* w04 );
-  /* #99: @31 = (@31*@30) */
-  w31 *= w30;
-  /* #100: @31 = (@31-@29) */
-  w31 -= w29;
-  /* #101: @32 = (2.*@4) */
-  w32 = (2.* w04 );
-  /* #102: @32 = (@32*@31) */
-  w32 *= w31;
-  /* #103: @32 = (@32-@30) */
-  w32 -= w30;
-  /* #104: @33 = (2.*@4) */
-  w33 = (2.* w04 );
-  /* #105: @33 = (@33*@32) */
-  w33 *= w32;
-  /* #106: @33 = (@33-@31) */
-  w33 -= w31;
-  /* #107: @34 = (2.*@4) */
-  w34 = (2.* w04 );
-  /* #108: @34 = (@34*@33) */
-  w34 *= w33;
-  /* #109: @34 = (@34-@32) */
-  w34 -= w32;
-  /* #110: @35 = vertcat(@1, @4, @5, @6, @7, @8, @9, @10, @11, @12, @13, @14, @15, @16, @17, @18, @19, @20, @21, @22, @23, @24, @25, @26, @27, @28, @29, @30, @31, @32, @33, @34) */
-  rr=w35;
-  *rr++ = w01;
-  *rr++ = w04;
-  *rr++ = w05;
-  *rr++ = w06;
-  *rr++ = w07;
-  *rr++ = w08;
-  *rr++ = w09;
-  *rr++ = w10;
-  *rr++ = w11;
-  *rr++ = w12;
-  *rr++ = w13;
-  *rr++ = w14;
-  *rr++ = w15;
-  *rr++ = w16;
-  *rr++ = w17;
-  *rr++ = w18;
-  *rr++ = w19;
-  *rr++ = w20;
-  *rr++ = w21;
-  *rr++ = w22;
-  *rr++ = w23;
-  *rr++ = w24;
-  *rr++ = w25;
-  *rr++ = w26;
-  *rr++ = w27;
-  *rr++ = w28;
-  *rr++ = w29;
-  *rr++ = w30;
-  *rr++ = w31;
-  *rr++ = w32;
-  *rr++ = w33;
-  *rr++ = w34;
-  /* #111: @2 = mac(@3,@35,@2) */
-  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
-  /* #112: output[0][2] = @2 */
-  if (res[0]) casadi_copy(w02, 24, res[0]+2);
-  /* #113: @2 = zeros(24x1) */
-  casadi_clear(w02, 24);
-  /* #114: @3 = @0[771:1539] */
-  wr03 = wr00+771;
-  /* #115: @3 = reshape(@3) */
-  /* #116: @2 = mac(@3,@35,@2) */
-  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
-  /* #117: output[0][3] = @2 */
-  if (res[0]) casadi_copy(w02, 24, res[0]+26);
-  /* #118: @2 = zeros(24x1) */
-  casadi_clear(w02, 24);
-  /* #119: @3 = @0[1539:2307] */
-  wr03 = wr00+1539;
-  /* #120: @3 = reshape(@3) */
-  /* #121: @2 = mac(@3,@35,@2) */
-  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
-  /* #122: output[0][4] = @2 */
-  if (res[0]) casadi_copy(w02, 24, res[0]+50);
-  /* #123: @2 = zeros(24x1) */
-  casadi_clear(w02, 24);
-  /* #124: @3 = @0[2307:3075] */
-  wr03 = wr00+2307;
-  /* #125: @3 = reshape(@3) */
-  /* #126: @2 = mac(@3,@35,@2) */
-  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
-  /* #127: output[0][5] = @2 */
-  if (res[0]) casadi_copy(w02, 24, res[0]+74);
-  /* #128: @2 = zeros(24x1) */
-  casadi_clear(w02, 24);
-  /* #129: @3 = @0[3075:3843] */
-  wr03 = wr00+3075;
-  /* #130: @3 = reshape(@3) */
-  /* #131: @2 = mac(@3,@35,@2) */
-  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
-  /* #132: output[0][6] = @2 */
-  if (res[0]) casadi_copy(w02, 24, res[0]+98);
-  /* #133: @2 = zeros(24x1) */
-  casadi_clear(w02, 24);
-  /* #134: @3 = @0[3843:4611] */
-  wr03 = wr00+3843;
-  /* #135: @3 = reshape(@3) */
-  /* #136: @2 = mac(@3,@35,@2) */
-  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
-  /* #137: output[0][7] = @2 */
-  if (res[0]) casadi_copy(w02, 24, res[0]+122);
-  return 0;
-}
-
-int tcg_ring_table_speed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
-}
-
-int tcg_ring_table_speed_checkout(void) {
-  return 0;
-}
-
-void tcg_ring_table_speed_release(int mem) {
-}
-
-void tcg_ring_table_speed_incref(void) {
-}
-
-void tcg_ring_table_speed_decref(void) {
-}
-
-casadi_int tcg_ring_table_speed_n_in(void) { return 2;}
-
-casadi_int tcg_ring_table_speed_n_out(void) { return 1;}
-
-casadi_real tcg_ring_table_speed_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-const char* tcg_ring_table_speed_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "speed";
-    case 1: return "table";
-    default: return 0;
-  }
-}
-
-const char* tcg_ring_table_speed_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "slice";
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_ring_table_speed_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s8;
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_ring_table_speed_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s5;
-    default: return 0;
-  }
-}
-
-int tcg_ring_table_speed_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 34;
-  if (sz_res) *sz_res = 2;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 80;
-  return 0;
-}
-
-int tcg_ring_table_speed_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 34*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 80*sizeof(casadi_real);
-  return 0;
-}
-
 /* tcg_ring_table_theta:(theta0,slice[146])->(Q[6],dQ_dtheta0[6]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, w0, *w2=w+186, *w3=w+192;
   const casadi_real **arg1=arg+2, *wr1;
   /* #0: @0 = input[0][0] */
@@ -33472,7 +33071,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   res1[0]=w2;
   res1[1]=w3;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #3: output[0][0] = @2 */
   casadi_copy(w2, 6, res[0]);
   /* #4: output[1][0] = @3 */
@@ -33481,7 +33080,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_ring_table_theta(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 int tcg_ring_table_theta_checkout(void) {
@@ -33552,505 +33151,6 @@ int tcg_ring_table_theta_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 198*sizeof(casadi_real);
-  return 0;
-}
-
-/* upward_load_consistent:(theta0,p[30],Q[6])->(W) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
-  a00=arg[1]? arg[1][2] : 0;
-  a01=arg[1]? arg[1][1] : 0;
-  a02=(2.*a01);
-  a03=arg[1]? arg[1][0] : 0;
-  a04=arg[0]? arg[0][0] : 0;
-  a05=(a03*a04);
-  a02=(a02*a05);
-  a00=(a00*a02);
-  a02=arg[2]? arg[2][1] : 0;
-  a02=(2.*a02);
-  a00=(a00+a02);
-  a02=5.0000000000000000e-01;
-  a06=arg[1]? arg[1][28] : 0;
-  a07=cos(a06);
-  a07=(a02*a07);
-  a08=arg[1]? arg[1][11] : 0;
-  a01=(a02*a01);
-  a09=tan(a06);
-  a09=(a09/a04);
-  a01=(a01*a09);
-  a09=(a05+a01);
-  a04=(a08*a09);
-  a10=2.0386023963448088e-01;
-  a11=2.2149434269977836e-01;
-  a09=casadi_sq(a09);
-  a09=(a09/a03);
-  a12=(a11*a09);
-  a13=arg[2]? arg[2][0] : 0;
-  a12=(a12+a13);
-  a14=arg[1]? arg[1][12] : 0;
-  a15=arg[1]? arg[1][13] : 0;
-  a16=(a12/a15);
-  a16=tanh(a16);
-  a16=(a14*a16);
-  a17=1.;
-  a16=(a16-a17);
-  a12=(a12*a16);
-  a12=(a10*a12);
-  a16=2.3638906392303682e-01;
-  a18=2.9771785761712621e-01;
-  a19=(a18*a09);
-  a19=(a19+a13);
-  a20=(a19/a15);
-  a20=tanh(a20);
-  a20=(a14*a20);
-  a20=(a20-a17);
-  a19=(a19*a20);
-  a19=(a16*a19);
-  a12=(a12+a19);
-  a19=2.6337727689835327e-01;
-  a20=3.6950745315888683e-01;
-  a21=(a20*a09);
-  a21=(a21+a13);
-  a22=(a21/a15);
-  a22=tanh(a22);
-  a22=(a14*a22);
-  a22=(a22-a17);
-  a21=(a21*a22);
-  a21=(a19*a21);
-  a12=(a12+a21);
-  a21=2.8419221863676408e-01;
-  a22=4.3017187962851150e-01;
-  a23=(a22*a09);
-  a23=(a23+a13);
-  a24=(a23/a15);
-  a24=tanh(a24);
-  a24=(a14*a24);
-  a24=(a24-a17);
-  a23=(a23*a24);
-  a23=(a21*a23);
-  a12=(a12+a23);
-  a23=2.9834597294520748e-01;
-  a24=4.7405680300983816e-01;
-  a25=(a24*a09);
-  a25=(a25+a13);
-  a26=(a25/a15);
-  a26=tanh(a26);
-  a26=(a14*a26);
-  a26=(a26-a17);
-  a25=(a25*a26);
-  a25=(a23*a25);
-  a12=(a12+a25);
-  a25=3.0550677426145167e-01;
-  a26=4.9707184578160218e-01;
-  a27=(a26*a09);
-  a27=(a27+a13);
-  a28=(a27/a15);
-  a28=tanh(a28);
-  a28=(a14*a28);
-  a28=(a28-a17);
-  a27=(a27*a28);
-  a27=(a25*a27);
-  a12=(a12+a27);
-  a27=3.5228014278304236e-02;
-  a28=6.8477927403255362e-03;
-  a29=(a28*a09);
-  a29=(a29+a13);
-  a30=(a29/a15);
-  a30=tanh(a30);
-  a30=(a14*a30);
-  a30=(a30-a17);
-  a29=(a29*a30);
-  a29=(a27*a29);
-  a12=(a12+a29);
-  a29=8.1202859600773877e-02;
-  a30=3.5379061710052243e-02;
-  a31=(a30*a09);
-  a31=(a31+a13);
-  a32=(a31/a15);
-  a32=tanh(a32);
-  a32=(a14*a32);
-  a32=(a32-a17);
-  a31=(a31*a32);
-  a31=(a29*a31);
-  a12=(a12+a31);
-  a31=1.2534409666821814e-01;
-  a32=8.3914173956488258e-02;
-  a33=(a32*a09);
-  a33=(a33+a13);
-  a34=(a33/a15);
-  a34=tanh(a34);
-  a34=(a14*a34);
-  a34=(a34-a17);
-  a33=(a33*a34);
-  a33=(a31*a33);
-  a12=(a12+a33);
-  a33=1.6655348315340951e-01;
-  a34=1.4794135379995482e-01;
-  a09=(a34*a09);
-  a09=(a09+a13);
-  a35=(a09/a15);
-  a35=tanh(a35);
-  a35=(a14*a35);
-  a35=(a35-a17);
-  a09=(a09*a35);
-  a09=(a33*a09);
-  a12=(a12+a09);
-  a04=(a04*a12);
-  a07=(a07*a04);
-  a00=(a00-a07);
-  a06=cos(a06);
-  a02=(a02*a06);
-  a05=(a05-a01);
-  a08=(a08*a05);
-  a05=casadi_sq(a05);
-  a05=(a05/a03);
-  a11=(a11*a05);
-  a11=(a11+a13);
-  a03=(a11/a15);
-  a03=tanh(a03);
-  a03=(a14*a03);
-  a03=(a03-a17);
-  a11=(a11*a03);
-  a10=(a10*a11);
-  a18=(a18*a05);
-  a18=(a18+a13);
-  a11=(a18/a15);
-  a11=tanh(a11);
-  a11=(a14*a11);
-  a11=(a11-a17);
-  a18=(a18*a11);
-  a16=(a16*a18);
-  a10=(a10+a16);
-  a20=(a20*a05);
-  a20=(a20+a13);
-  a16=(a20/a15);
-  a16=tanh(a16);
-  a16=(a14*a16);
-  a16=(a16-a17);
-  a20=(a20*a16);
-  a19=(a19*a20);
-  a10=(a10+a19);
-  a22=(a22*a05);
-  a22=(a22+a13);
-  a19=(a22/a15);
-  a19=tanh(a19);
-  a19=(a14*a19);
-  a19=(a19-a17);
-  a22=(a22*a19);
-  a21=(a21*a22);
-  a10=(a10+a21);
-  a24=(a24*a05);
-  a24=(a24+a13);
-  a21=(a24/a15);
-  a21=tanh(a21);
-  a21=(a14*a21);
-  a21=(a21-a17);
-  a24=(a24*a21);
-  a23=(a23*a24);
-  a10=(a10+a23);
-  a26=(a26*a05);
-  a26=(a26+a13);
-  a23=(a26/a15);
-  a23=tanh(a23);
-  a23=(a14*a23);
-  a23=(a23-a17);
-  a26=(a26*a23);
-  a25=(a25*a26);
-  a10=(a10+a25);
-  a28=(a28*a05);
-  a28=(a28+a13);
-  a25=(a28/a15);
-  a25=tanh(a25);
-  a25=(a14*a25);
-  a25=(a25-a17);
-  a28=(a28*a25);
-  a27=(a27*a28);
-  a10=(a10+a27);
-  a30=(a30*a05);
-  a30=(a30+a13);
-  a27=(a30/a15);
-  a27=tanh(a27);
-  a27=(a14*a27);
-  a27=(a27-a17);
-  a30=(a30*a27);
-  a29=(a29*a30);
-  a10=(a10+a29);
-  a32=(a32*a05);
-  a32=(a32+a13);
-  a29=(a32/a15);
-  a29=tanh(a29);
-  a29=(a14*a29);
-  a29=(a29-a17);
-  a32=(a32*a29);
-  a31=(a31*a32);
-  a10=(a10+a31);
-  a34=(a34*a05);
-  a34=(a34+a13);
-  a15=(a34/a15);
-  a15=tanh(a15);
-  a14=(a14*a15);
-  a14=(a14-a17);
-  a34=(a34*a14);
-  a33=(a33*a34);
-  a10=(a10+a33);
-  a08=(a08*a10);
-  a02=(a02*a08);
-  a00=(a00-a02);
-  if (res[0]!=0) res[0][0]=a00;
-  return 0;
-}
-
-/* tcg_upward_load_consistent:(theta0,p[30],Q[6])->(W) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, *w2=w+36, w3;
-  const casadi_real **arg1=arg+3, *wr1;
-  /* #0: @0 = input[0][0] */
-  w0 = arg[0] ? arg[0][0] : 0;
-  /* #1: @1 = input[1][0] */
-  wr1 = arg[1] ? arg[1] : casadi_zeros;
-  /* #2: @2 = input[2][0] */
-  casadi_copy(arg[2], 6, w2);
-  /* #3: @3 = upward_load_consistent(@0, @1, @2) */
-  arg1[0]=(&w0);
-  arg1[1]=wr1;
-  arg1[2]=w2;
-  res1[0]=(&w3);
-  if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
-  /* #4: output[0][0] = @3 */
-  if (res[0]) res[0][0] = w3;
-  return 0;
-}
-
-int tcg_upward_load_consistent(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
-}
-
-int tcg_upward_load_consistent_checkout(void) {
-  return 0;
-}
-
-void tcg_upward_load_consistent_release(int mem) {
-}
-
-void tcg_upward_load_consistent_incref(void) {
-}
-
-void tcg_upward_load_consistent_decref(void) {
-}
-
-casadi_int tcg_upward_load_consistent_n_in(void) { return 3;}
-
-casadi_int tcg_upward_load_consistent_n_out(void) { return 1;}
-
-casadi_real tcg_upward_load_consistent_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-const char* tcg_upward_load_consistent_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "theta0";
-    case 1: return "p";
-    case 2: return "Q";
-    default: return 0;
-  }
-}
-
-const char* tcg_upward_load_consistent_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "W";
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_upward_load_consistent_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s1;
-    case 2: return casadi_s2;
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_upward_load_consistent_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s7;
-    default: return 0;
-  }
-}
-
-int tcg_upward_load_consistent_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 2;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 42;
-  return 0;
-}
-
-int tcg_upward_load_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 42*sizeof(casadi_real);
-  return 0;
-}
-
-/* upward_load_paper:(theta0,p[30],Q[6])->(W) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  a00=arg[1]? arg[1][2] : 0;
-  a01=arg[1]? arg[1][1] : 0;
-  a02=(2.*a01);
-  a03=arg[1]? arg[1][0] : 0;
-  a04=arg[0]? arg[0][0] : 0;
-  a05=(a03*a04);
-  a02=(a02*a05);
-  a00=(a00*a02);
-  a02=arg[2]? arg[2][1] : 0;
-  a02=(2.*a02);
-  a00=(a00+a02);
-  a02=arg[1]? arg[1][11] : 0;
-  a06=5.0000000000000000e-01;
-  a06=(a06*a01);
-  a01=arg[1]? arg[1][28] : 0;
-  a01=tan(a01);
-  a01=(a01/a04);
-  a06=(a06*a01);
-  a01=(a05+a06);
-  a04=(a02*a01);
-  a07=3.3333333333333331e-01;
-  a01=casadi_sq(a01);
-  a01=(a07*a01);
-  a01=(a01/a03);
-  a08=arg[2]? arg[2][0] : 0;
-  a09=(2.*a08);
-  a09=(a01+a09);
-  a04=(a04*a09);
-  a09=arg[1]? arg[1][12] : 0;
-  a01=(a01+a08);
-  a10=arg[1]? arg[1][13] : 0;
-  a01=(a01/a10);
-  a01=tanh(a01);
-  a01=(a09*a01);
-  a11=1.;
-  a01=(a01-a11);
-  a04=(a04*a01);
-  a00=(a00-a04);
-  a05=(a05-a06);
-  a02=(a02*a05);
-  a05=casadi_sq(a05);
-  a07=(a07*a05);
-  a07=(a07/a03);
-  a03=(2.*a08);
-  a03=(a07+a03);
-  a02=(a02*a03);
-  a07=(a07+a08);
-  a07=(a07/a10);
-  a07=tanh(a07);
-  a09=(a09*a07);
-  a09=(a09-a11);
-  a02=(a02*a09);
-  a00=(a00-a02);
-  if (res[0]!=0) res[0][0]=a00;
-  return 0;
-}
-
-/* tcg_upward_load_paper:(theta0,p[30],Q[6])->(W) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, w0, *w2=w+12, w3;
-  const casadi_real **arg1=arg+3, *wr1;
-  /* #0: @0 = input[0][0] */
-  w0 = arg[0] ? arg[0][0] : 0;
-  /* #1: @1 = input[1][0] */
-  wr1 = arg[1] ? arg[1] : casadi_zeros;
-  /* #2: @2 = input[2][0] */
-  casadi_copy(arg[2], 6, w2);
-  /* #3: @3 = upward_load_paper(@0, @1, @2) */
-  arg1[0]=(&w0);
-  arg1[1]=wr1;
-  arg1[2]=w2;
-  res1[0]=(&w3);
-  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #4: output[0][0] = @3 */
-  if (res[0]) res[0][0] = w3;
-  return 0;
-}
-
-int tcg_upward_load_paper(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
-}
-
-int tcg_upward_load_paper_checkout(void) {
-  return 0;
-}
-
-void tcg_upward_load_paper_release(int mem) {
-}
-
-void tcg_upward_load_paper_incref(void) {
-}
-
-void tcg_upward_load_paper_decref(void) {
-}
-
-casadi_int tcg_upward_load_paper_n_in(void) { return 3;}
-
-casadi_int tcg_upward_load_paper_n_out(void) { return 1;}
-
-casadi_real tcg_upward_load_paper_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-const char* tcg_upward_load_paper_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "theta0";
-    case 1: return "p";
-    case 2: return "Q";
-    default: return 0;
-  }
-}
-
-const char* tcg_upward_load_paper_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "W";
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_upward_load_paper_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s1;
-    case 2: return casadi_s2;
-    default: return 0;
-  }
-}
-
-const casadi_int* tcg_upward_load_paper_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s7;
-    default: return 0;
-  }
-}
-
-int tcg_upward_load_paper_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 2;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 18;
-  return 0;
-}
-
-int tcg_upward_load_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 18*sizeof(casadi_real);
   return 0;
 }
 

@@ -180,24 +180,6 @@ int tcg_initial_guess_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_
 #define tcg_initial_guess_SZ_RES 2
 #define tcg_initial_guess_SZ_IW 0
 #define tcg_initial_guess_SZ_W 16
-int tcg_ring_table(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int tcg_ring_table_checkout(void);
-void tcg_ring_table_release(int mem);
-void tcg_ring_table_incref(void);
-void tcg_ring_table_decref(void);
-casadi_int tcg_ring_table_n_in(void);
-casadi_int tcg_ring_table_n_out(void);
-casadi_real tcg_ring_table_default_in(casadi_int i);
-const char* tcg_ring_table_name_in(casadi_int i);
-const char* tcg_ring_table_name_out(casadi_int i);
-const casadi_int* tcg_ring_table_sparsity_in(casadi_int i);
-const casadi_int* tcg_ring_table_sparsity_out(casadi_int i);
-int tcg_ring_table_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int tcg_ring_table_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define tcg_ring_table_SZ_ARG 35
-#define tcg_ring_table_SZ_RES 4
-#define tcg_ring_table_SZ_IW 0
-#define tcg_ring_table_SZ_W 520
 int tcg_ring_table_speed(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int tcg_ring_table_speed_checkout(void);
 void tcg_ring_table_speed_release(int mem);
@@ -234,42 +216,6 @@ int tcg_ring_table_theta_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
 #define tcg_ring_table_theta_SZ_RES 4
 #define tcg_ring_table_theta_SZ_IW 0
 #define tcg_ring_table_theta_SZ_W 198
-int tcg_upward_load_consistent(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int tcg_upward_load_consistent_checkout(void);
-void tcg_upward_load_consistent_release(int mem);
-void tcg_upward_load_consistent_incref(void);
-void tcg_upward_load_consistent_decref(void);
-casadi_int tcg_upward_load_consistent_n_in(void);
-casadi_int tcg_upward_load_consistent_n_out(void);
-casadi_real tcg_upward_load_consistent_default_in(casadi_int i);
-const char* tcg_upward_load_consistent_name_in(casadi_int i);
-const char* tcg_upward_load_consistent_name_out(casadi_int i);
-const casadi_int* tcg_upward_load_consistent_sparsity_in(casadi_int i);
-const casadi_int* tcg_upward_load_consistent_sparsity_out(casadi_int i);
-int tcg_upward_load_consistent_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int tcg_upward_load_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define tcg_upward_load_consistent_SZ_ARG 6
-#define tcg_upward_load_consistent_SZ_RES 2
-#define tcg_upward_load_consistent_SZ_IW 0
-#define tcg_upward_load_consistent_SZ_W 42
-int tcg_upward_load_paper(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int tcg_upward_load_paper_checkout(void);
-void tcg_upward_load_paper_release(int mem);
-void tcg_upward_load_paper_incref(void);
-void tcg_upward_load_paper_decref(void);
-casadi_int tcg_upward_load_paper_n_in(void);
-casadi_int tcg_upward_load_paper_n_out(void);
-casadi_real tcg_upward_load_paper_default_in(casadi_int i);
-const char* tcg_upward_load_paper_name_in(casadi_int i);
-const char* tcg_upward_load_paper_name_out(casadi_int i);
-const casadi_int* tcg_upward_load_paper_sparsity_in(casadi_int i);
-const casadi_int* tcg_upward_load_paper_sparsity_out(casadi_int i);
-int tcg_upward_load_paper_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int tcg_upward_load_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define tcg_upward_load_paper_SZ_ARG 6
-#define tcg_upward_load_paper_SZ_RES 2
-#define tcg_upward_load_paper_SZ_IW 0
-#define tcg_upward_load_paper_SZ_W 18
 void tirecasadi_functions_casadi_version(int* major, int* minor, int* patch);
 int tirecasadi_functions_casadi_int_size(void);
 int tirecasadi_functions_casadi_real_size(void);

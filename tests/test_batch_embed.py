@@ -110,3 +110,15 @@ def test_embed_example_prepares_a_tire_in_c(tmp_path, monkeypatch):
     vals, pres = _embed(tmp_path, "--prepare", "4000", "2", "60")
     assert vals["prepare"] == 0
     _compare(vals, pres, tc.solve(TIRE.replace(K_r0=TIRE.K_r0 * 1.1), 4000.0, 2 * DEG, 60 / 3.6))
+
+
+def test_driver_sizes_work_for_every_function_it_calls():
+    """tc_work_size is the max over the WORKS list: every generated Function the driver calls
+    (directly or through a table such as CONTACT_TABLE) must be in it, or a call could write
+    past the caller's work array."""
+    import re
+    src = (ROOT / "tirecasadi" / "csrc" / "tirecasadi.c").read_text()
+    works = set(re.findall(r"(tcg_\w+)_work\b", src))
+    called = set(re.findall(r"\b(tcg_\w+)\b(?!_work)", src)) - {w + "_work" for w in works}
+    called = {c for c in called if not c.endswith("_work")}
+    assert called and called <= works, called - works

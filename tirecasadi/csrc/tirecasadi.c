@@ -19,11 +19,13 @@ typedef int (*cfun)(const casadi_real **, casadi_real **, casadi_int *, casadi_r
 typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
 #define MAX_ARG 64
-#define NF 10
+/* every generated Function the driver calls (their work sizes make tc_work_size) */
+#define NF 11
 static const cwork WORKS[NF] = {
     tcg_contact_full_consistent_work, tcg_contact_full_paper_work, tcg_contact_table_consistent_work,
-    tcg_contact_table_paper_work, tcg_report_work, tcg_pressure_work, tcg_initial_guess_work,
-    tcg_ring_table_work, tcg_upward_load_consistent_work, tcg_upward_load_paper_work};
+    tcg_contact_table_paper_work, tcg_contact_table_r_consistent_work, tcg_contact_table_r_paper_work,
+    tcg_report_work, tcg_pressure_work, tcg_initial_guess_work, tcg_ring_table_speed_work,
+    tcg_ring_table_theta_work};
 static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
 static const cfun CONTACT_TABLE[2] = {tcg_contact_table_consistent, tcg_contact_table_paper};
 static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
