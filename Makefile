@@ -43,7 +43,7 @@ bench: setup
 calibrate: setup
 	$(PY) -m tirecasadi.calibration
 
-# Rewrites generated/ (about 35 s, including the default tire's ring tables, built by a
+# Rewrites generated/ (about 45 s, including the default tire's ring tables, built by a
 # temporary library compiled from the freshly generated C); the library is rebuilt from
 # it by the next target that needs it (its rule depends on the generated C).
 regenerate: setup

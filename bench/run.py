@@ -53,13 +53,14 @@ def timeit(fn, min_time=0.5, min_reps=3):
 
 
 def c_driver(points):
-    exe = Path(tempfile.mkdtemp()) / "bench"
     lib = ROOT / "tirecasadi" / "_lib"
-    subprocess.run(["cc", "-O2", f"-I{ROOT / 'generated'}", f"-I{ROOT / 'tirecasadi' / 'csrc'}",
-                    str(ROOT / "bench" / "bench.c"), f"-L{lib}", "-ltirecasadi", f"-Wl,-rpath,{lib}",
-                    "-lm", "-o", str(exe)], check=True)
-    inp = "".join(f"{W} {a} {V}\n" for W, a, V in points)
-    out = subprocess.run([str(exe), "50"], input=inp, capture_output=True, text=True, check=True).stdout
+    with tempfile.TemporaryDirectory() as tmp:
+        exe = Path(tmp) / "bench"
+        subprocess.run(["cc", "-O2", f"-I{ROOT / 'generated'}", f"-I{ROOT / 'tirecasadi' / 'csrc'}",
+                        str(ROOT / "bench" / "bench.c"), f"-L{lib}", "-ltirecasadi", f"-Wl,-rpath,{lib}",
+                        "-lm", "-o", str(exe)], check=True)
+        inp = "".join(f"{W} {a} {V}\n" for W, a, V in points)
+        out = subprocess.run([str(exe), "50"], input=inp, capture_output=True, text=True, check=True).stdout
     return json.loads(out)
 
 

@@ -1,7 +1,7 @@
 """CasADi stage of derive/: the model's Functions, built from the generated expressions.
 
 Build time only.  Every Function here is defined once and written twice by
-derive/generate.py: serialized into ``generated/functions.casadi`` (evaluated in process by
+derive/generate.py: serialized into ``generated/functions.json.gz`` (evaluated in process by
 the runtime) and code-generated into ``generated/tirecasadi_functions.c`` (called by the
 hand-written C driver).  Both carry the same operations.
 
@@ -250,8 +250,8 @@ class Model:
     def kernels(self, fns: dict) -> list:
         """The C entry points, each with the linearisation the C Newton needs.
 
-        tc_contact_full_<form>(z, p, Q) -> (R, dR/dz, dR/dQ): the rows with the ring's Q as an
-        input (the full ring supplies Q and dQ/dtheta0); tc_contact_table_<form>(z, p, table)
+        tcg_contact_full_<form>(z, p, Q) -> (R, dR/dz, dR/dQ): the rows with the ring's Q as an
+        input (the full ring supplies Q and dQ/dtheta0); tcg_contact_table_<form>(z, p, slice)
         -> (R, dR/dz): the same rows with Q from the table, the chain through theta0 taken here.
         """
         z, P, Q = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P), ca.SX.sym("Q", N_Q)

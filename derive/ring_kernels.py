@@ -11,7 +11,7 @@ generator prints every kernel twice from the same CSE'd expressions:
   round-off floor far below the discretisation error that Richardson extrapolation leaves).
 
 The hand-written C loop (tirecasadi/csrc/tc_ring.c) and the in-process assembly
-(tirecasadi/model/ring.py) call these kernels node by node; nothing is unrolled.
+(tirecasadi/inprocess.py) call these kernels node by node; nothing is unrolled.
 
 Units: nodal values are physical (v, u in m, phi in rad); every row is divided by the belt
 radius a (the scaling of the coupled system).  The coefficient vector ``c`` of every kernel

@@ -81,7 +81,7 @@ def test_a_perturbed_coefficient_is_caught(offnode, scale):
 def test_discretisation_error_of_the_extrapolation(th, V, scale):
     """The table's Q (Richardson over 120/240/480 intervals, h^2 and h^4 removed) against the
     same extrapolation one level finer (240/480/960): within 1e-5 of the scale (measured
-    <= 2e-7; the issue's budget is 1e-5).  A single 320-interval ring, the old default, is
+    <= 2e-7; the issue's budget is 1e-5).  A single 320-interval ring (the full ring's default) is
     off by ~1e-3: the extrapolation, not the resolution, buys the accuracy."""
     V = min(V, VMAX)
     q1, q2 = full_Q(th, V), full_Q(th, V, n=2 * N0)

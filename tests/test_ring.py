@@ -28,7 +28,7 @@ def test_resolution(formulation):
 def test_compiled_equals_casadi(formulation, point):
     """The same node kernels: compiled (long-double rows, banded LU, tc_ring.c) against in
     process (CasADi map + Newton in double).  They agree to the double solve's round-off floor:
-    the 7-point stencil (9) has cond(J) ~ 5e10 at 320 intervals and rows that cancel to
+    the 7-point stencil (9) has cond(J) ~ 2e10 at 320 intervals and rows that cancel to
     O(h^6) of their terms, so a double solve of the same rows is good to ~5e-8 relative on v
     (measured 0.6-5.5e-8), and the out-of-plane solve on top of it amplifies that by up to ~10
     in u, phi, T, M (measured <= 4.2e-7).  1e-6 is that floor with a margin, far below the

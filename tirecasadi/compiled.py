@@ -33,7 +33,7 @@ CSRC = Path(__file__).resolve().parent / "csrc"
 DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c")
 DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h")
 LIB_DIR = Path(__file__).resolve().parent / "_lib"
-CFLAGS = ["-O2", "-fPIC"]   # -O2: as fast as -O3 here (docs/model.md)
+CFLAGS = ["-O2", "-fPIC"]   # -O2: as fast as -O3 here (docs/sources.md)
 
 CONVERGED, NOT_CONVERGED, BAD_INPUT, OUT_OF_RANGE = 0, 1, 2, 3
 

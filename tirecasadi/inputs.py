@@ -39,7 +39,7 @@ def check_formulation(formulation):
 
 
 def check_nodes(nodes):
-    """The full ring's resolution (any even count from 16 to MAX_NODES)."""
+    """The full ring's resolution (any count from 16 to MAX_NODES)."""
     n = DEFAULT_NODES if nodes is None else nodes
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 16 <= n <= MAX_NODES:
         raise InputError("nodes", f"must be an integer in [16, {MAX_NODES}], got {nodes!r}")

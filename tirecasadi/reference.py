@@ -4,7 +4,7 @@ This module re-implements, from docs/model.md ("Notation", "Equations", "Radial
 sidewall spring", "Ring discretisation", "Contact belt and coupled solve") and the
 paper, the discrete free-belt ring and the coupled contact-belt problem.  It shares
 NO derived code with the project's SymPy/CasADi pipeline (derive/, generated/,
-tirecasadi/ring.py, contact.py, compiled.py): every row, coefficient and integral is
+tirecasadi/ring.py, derive/contact.py, compiled.py): every row, coefficient and integral is
 written out here by hand, so that agreement between the two is evidence of both.
 
 Implementation choices that do not change the model:

@@ -169,7 +169,7 @@ int tc_ring_response_full(int formulation, const double *tire, double theta0, do
 }
 
 /* ---- the table: Chebyshev nodes of the first kind in sqrt(theta0) and in s = 2 V^2/V_max^2 - 1
- * (the same maps as the evaluation, derive/functions.py ring_table_rows) */
+ * (the same maps as the evaluation, derive/functions.py ring_table_speed_rows, ring_table_theta_rows) */
 typedef struct {
   int formulation, thread, n_threads, failed;
   const double *tire, *domain;

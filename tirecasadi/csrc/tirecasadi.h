@@ -47,7 +47,7 @@ long long tc_work_size(void);
 long long tc_prepare_work_bytes(int n_threads);
 int tc_prepare(int formulation, const double *tire, const double *domain, int n_threads,
                double *prepared, void *work);
-/* a prepared tire from a table built before (e.g. TC_DEFAULT_TABLE of
+/* a prepared tire from a table built before (e.g. TC_DEFAULT_TABLE_CONSISTENT of
  * tirecasadi_default_tire.h): copies formulation, tire and table into prepared */
 int tc_prepare_from_table(int formulation, const double *tire, const double *table, double *prepared);
 
