@@ -119,6 +119,7 @@ class Model:
             e60 = M_0 - p * x_area + b / 2 * (side1 - side2) - T         # (60): w0 only, one T
         L = b / 2
         s6, s7 = p * L**6, p * L**7
+        # the order of layout.ROWS
         return ca.vertcat(r67 / s6, r68 / s7, e69_1 / s6, e69_2 / s6, r70_1 / s7, r70_2 / s7,
                           e56 / W, e57 / W, e60 / (W * b))
 
@@ -251,8 +252,10 @@ class Model:
         """The C entry points, each with the linearisation the C Newton needs.
 
         tcg_contact_full_<form>(z, p, Q) -> (R, dR/dz, dR/dQ): the rows with the ring's Q as an
-        input (the full ring supplies Q and dQ/dtheta0); tcg_contact_table_<form>(z, p, slice)
-        -> (R, dR/dz): the same rows with Q from the table, the chain through theta0 taken here.
+        input (the full ring or the table supplies Q and dQ/dtheta0; the driver chains them);
+        with Q from the table slice: tcg_contact_table_r_<form> (the rows),
+        tcg_contact_lin_<form> (the rows and their Jacobian in the eight unknowns other than
+        theta0) and tcg_load_row_<form> (row (57) and its derivative in theta0).
         """
         z, P, Q = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P), ca.SX.sym("Q", N_Q)
         sl = ca.SX.sym("slice", N_SLICE)
@@ -262,13 +265,24 @@ class Model:
             ks.append(ca.Function(f"tcg_contact_full_{form}", [z, P, Q],
                                   [R, ca.densify(ca.jacobian(R, z)), ca.densify(ca.jacobian(R, Q))],
                                   ["z", "p", "Q"], ["r", "dr_dz", "dr_dQ"], {"cse": True}))
-            # the same rows with Q = ring_table_theta(theta0, slice): one SX function, so the
-            # chain through theta0 is in its Jacobian; and the rows alone (a Newton step's check)
+            # the same rows with Q = ring_table_theta(theta0, slice): the rows alone (the check of a
+            # Newton step); the full Jacobian is tcg_contact_full's chained with the table's in C
             Rt = self.contact_rows(z, P, self.ring_table_theta_rows(z[N_Z - 1], sl), form)
-            ks.append(ca.Function(f"tcg_contact_table_{form}", [z, P, sl], [Rt, ca.densify(ca.jacobian(Rt, z))],
-                                  ["z", "p", "slice"], ["r", "dr_dz"], {"cse": True}))
             ks.append(ca.Function(f"tcg_contact_table_r_{form}", [z, P, sl], [Rt], ["z", "p", "slice"], ["r"],
                                   {"cse": True}))
+            # the rows with their Jacobian in the eight unknowns other than theta0 (in which they
+            # are linear): the step that follows theta0's solve of (57)
+            ks.append(ca.Function(f"tcg_contact_lin_{form}", [z, P, sl],
+                                  [Rt, ca.densify(ca.jacobian(Rt, z[: N_Z - 1]))], ["z", "p", "slice"],
+                                  ["r", "dr_dz_but_theta0"], {"cse": True}))
+            # the load row (57) alone: a function of theta0 (patch, sidewall springs, the ring's
+            # zeta and F), the same expression as row e57 of contact_rows
+            th = ca.SX.sym("theta0")
+            Qs = self.ring_table_theta_rows(th, sl)
+            prm = self._prm(P)
+            g = (self.upward_load(th, prm, Qs[0], Qs[1], form) - prm["load"]) / prm["load"]
+            ks.append(ca.Function(f"tcg_load_row_{form}", [th, P, sl], [g, ca.jacobian(g, th)],
+                                  ["theta0", "p", "slice"], ["e57", "de57_dtheta0"], {"cse": True}))
         for name in ("report", "pressure", "initial_guess", "ring_table_speed", "ring_table_theta"):
             f = fns[name]
             args = f.mx_in()

@@ -52,6 +52,10 @@ OP = [("load", "N", "vertical load W"), ("camber", "rad", "camber angle alpha (p
 Z = [("ahat0", "1"), ("ahat1", "1"), ("ahat2", "1"), ("ahat3", "1"), ("ahat4", "1"), ("ahat5", "1"),
      ("omega1hat", "1"), ("omega2", "rad"), ("theta0", "rad")]
 
+# The nine contact rows, in the order of the contact Function's output: (67), (68), (69) on
+# sides 1 and 2, (70) on sides 1 and 2, (56), (57), (60).  (57) depends on theta0 alone.
+ROWS = ["r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60"]
+
 # The seam: what the contact part sees of the ring at (theta0, speed).  T and M are
 # linear in the out-of-plane forcing: T = alpha T_alpha + tan(alpha) T_tan (same for M).
 RING_Q = [("zeta", "m"), ("F", "N"), ("T_alpha", "N m"), ("T_tan", "N m"), ("M_alpha", "N m"),
@@ -101,7 +105,7 @@ def sizes() -> dict:
 def groups() -> dict:
     """Named index groups: prefix -> names (C macros TC_<PREFIX>_<NAME>)."""
     return {"TIRE": list(TIRE_NAMES), "OP": [o[0] for o in OP], "Z": [z[0] for z in Z],
-            "RQ": [q[0] for q in RING_Q], "RE": [q[0] for q in RING_END],
+            "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RE": [q[0] for q in RING_END],
             "REPORT": [r[0] for r in REPORT], "TD": [d[0] for d in TABLE_DOMAIN]}
 
 

@@ -41,6 +41,7 @@ OP = (
     ('speed', 'm/s', 'running speed V'),
 )
 OP_NAMES = tuple(o[0] for o in OP)
+ROW_NAMES = ("r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60", )
 Z_NAMES = ("ahat0", "ahat1", "ahat2", "ahat3", "ahat4", "ahat5", "omega1hat", "omega2", "theta0", )
 RING_Q_NAMES = ("zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan", )
 RING_END_NAMES = ("zeta", "F", "T", "M", )

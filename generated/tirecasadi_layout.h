@@ -76,6 +76,17 @@
 #define TC_Z_omega2 7
 #define TC_Z_theta0 8
 
+/* ROW indices */
+#define TC_ROW_r67 0
+#define TC_ROW_r68 1
+#define TC_ROW_r69_1 2
+#define TC_ROW_r69_2 3
+#define TC_ROW_r70_1 4
+#define TC_ROW_r70_2 5
+#define TC_ROW_e56 6
+#define TC_ROW_e57 7
+#define TC_ROW_e60 8
+
 /* RQ indices */
 #define TC_RQ_zeta 0
 #define TC_RQ_F 1
@@ -119,6 +130,7 @@
 #define TC_TIRE_NAMES { "a", "b", "p", "r_C", "r_D", "phi_D", "D_x", "D_z", "Gamma", "I", "rho", "K_r0", "kappa_r", "xi_s", "K_t", "K_s", "D_xx", "D_yy", "D_xy", "D_ss", "h", "E_m", "alpha0", "K_m", "C_m", "G", "H" }
 #define TC_OP_NAMES { "load", "camber", "speed" }
 #define TC_Z_NAMES { "ahat0", "ahat1", "ahat2", "ahat3", "ahat4", "ahat5", "omega1hat", "omega2", "theta0" }
+#define TC_ROW_NAMES { "r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60" }
 #define TC_RQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan" }
 #define TC_RE_NAMES { "zeta", "F", "T", "M" }
 #define TC_REPORT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment" }

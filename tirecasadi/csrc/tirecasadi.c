@@ -20,15 +20,18 @@ typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
 #define MAX_ARG 64
 /* every generated Function the driver calls (their work sizes make tc_work_size) */
-#define NF 11
+#define NF 13
 static const cwork WORKS[NF] = {
-    tcg_contact_full_consistent_work, tcg_contact_full_paper_work, tcg_contact_table_consistent_work,
-    tcg_contact_table_paper_work, tcg_contact_table_r_consistent_work, tcg_contact_table_r_paper_work,
+    tcg_contact_lin_consistent_work, tcg_contact_lin_paper_work,
+    tcg_contact_full_consistent_work, tcg_contact_full_paper_work,
+    tcg_contact_table_r_consistent_work, tcg_contact_table_r_paper_work,
+    tcg_load_row_consistent_work, tcg_load_row_paper_work,
     tcg_report_work, tcg_pressure_work, tcg_initial_guess_work, tcg_ring_table_speed_work,
     tcg_ring_table_theta_work};
 static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
-static const cfun CONTACT_TABLE[2] = {tcg_contact_table_consistent, tcg_contact_table_paper};
 static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
+static const cfun LOAD_ROW[2] = {tcg_load_row_consistent, tcg_load_row_paper};
+static const cfun CONTACT_LIN[2] = {tcg_contact_lin_consistent, tcg_contact_lin_paper};
 
 /* work = [slice cache | the generated Functions' work]; the cache holds the table at the last
  * speed, tagged by that speed, the table's domain and 8 of its coefficients (the slice depends
@@ -296,6 +299,26 @@ int tc_ring_response(const double *prepared, double theta0, double speed, double
 }
 
 /* ------------------------------------------------------------------ Newton on z */
+/* J[:, theta0] += dR/dQ dQ/dtheta0 (column-major): the ring's chain through theta0 */
+static void chain_theta0(double *J, const double *JQ, const double *dQ) {
+  for (int i = 0; i < TC_N_Z; ++i)
+    for (int q = 0; q < TC_N_RING_Q; ++q) J[TC_Z_theta0 * TC_N_Z + i] += JQ[q * TC_N_Z + i] * dQ[q];
+}
+
+static int slice_response(const double *slice, double theta0, double *Q, double *dQ, double *work);
+
+/* the nine rows and their 9 x 9 Jacobian with Q from the table slice */
+static int rows_jacobian_table(int form, const double *z, const double *p, const double *slice, double *R,
+                               double *J, double *work) {
+  double Q[TC_N_RING_Q], dQ[TC_N_RING_Q], JQ[TC_N_Z * TC_N_RING_Q];
+  if (slice_response(slice, z[TC_Z_theta0], Q, dQ, work)) return 1;
+  const double *in[3] = {z, p, Q};
+  double *out[3] = {R, J, JQ};
+  if (call(CONTACT_FULL[form], in, 3, out, 3, work)) return 1;
+  chain_theta0(J, JQ, dQ);
+  return 0;
+}
+
 int tc_initial_guess(const double *prepared, const double *op, double *z, double *work) {
   if (!prepared_ok(prepared) || !op_ok(op) || !z || !work) return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
@@ -336,6 +359,55 @@ static int in_range(const double *report, double lo, double hi) {
   return th >= lo && th <= hi && report[TC_REPORT_ybar1] > 0.0 && report[TC_REPORT_ybar2] > 0.0;
 }
 
+/* The structure of the rows: (57) (the load carried by inflation, the free belt and the
+ * sidewall springs) depends on theta0 alone, and at fixed theta0 the other eight rows are
+ * linear in the other eight unknowns.  So theta0 first, by a scalar Newton on (57), then one
+ * linear solve for the rest: the coupled root in one evaluation of the nine rows' Jacobian.
+ * Returns 0 when it got there (the caller still checks all nine rows), 1 to fall back to
+ * Newton on all nine.  Counts its evaluations of the Jacobian into *k. */
+#if TC_Z_theta0 != TC_N_Z - 1
+#error "theta0_first takes theta0 as the last unknown"
+#endif
+static int theta0_first(int form, const double *p, const double *slice, double *z, double tol, int *k,
+                        double *work) {
+  double th = z[TC_Z_theta0], g = INFINITY, dg = 0.0;
+  int it = 0;
+  for (;; ++it) {
+    const double *in[3] = {&th, p, slice};
+    double *out[2] = {&g, &dg};
+    if (call(LOAD_ROW[form], in, 3, out, 2, work) || !isfinite(g) || !isfinite(dg)) return 1;
+    if (fabs(g) <= 0.01 * tol) break;
+    if (it >= 30 || !(dg > 0.0)) return 1; /* the load grows with theta0 on the physical branch */
+    double step = -g / dg;
+    if (step > 0.1) step = 0.1;            /* keep the iterates near the table's domain */
+    if (step < -0.5 * th) step = -0.5 * th;
+    th += step;
+    /* from |g| <= 1e-6 the next residual is ~g^2: take the step without evaluating (57) again
+     * (the caller's check of all nine rows includes it) */
+    if (fabs(g) <= 1e-6 && fabs(step) < 1e-3) break;
+  }
+  z[TC_Z_theta0] = th;
+  /* the other eight unknowns: one Newton step on the rows other than (57), theta0 held */
+  double R[TC_N_Z], J[TC_N_Z * (TC_N_Z - 1)], A[(TC_N_Z - 1) * (TC_N_Z - 1)], b[TC_N_Z - 1];
+  int perm[TC_N_Z - 1];
+  const double *in[3] = {z, p, slice};
+  double *out[2] = {R, J};
+  if (call(CONTACT_LIN[form], in, 3, out, 2, work)) return 1;
+  ++*k;
+  for (int i = 0, ii = 0; i < TC_N_Z; ++i) {
+    if (i == TC_ROW_e57) continue;
+    b[ii] = -R[i];
+    for (int j = 0; j < TC_N_Z - 1; ++j) A[ii * (TC_N_Z - 1) + j] = J[j * TC_N_Z + i]; /* J column-major */
+    ++ii;
+  }
+  if (tc_dense_solve(TC_N_Z - 1, A, b, perm)) return 1;
+  for (int j = 0; j < TC_N_Z - 1; ++j) {
+    if (!isfinite(b[j])) return 1;
+    z[j] += b[j];
+  }
+  return 0;
+}
+
 int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
              tc_stats *stats, double *report, double *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
@@ -351,6 +423,12 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
   if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
   int k = 0, status = TC_NOT_CONVERGED;
   double rn = INFINITY, rn_prev = INFINITY;
+  double z0[TC_N_Z];
+  memcpy(z0, z, sizeof z0);
+  if (theta0_first(form, p, slice, z, tol, &k, work) == 0)
+    rn_prev = 0.0;                       /* expect the tolerance: check the rows alone first */
+  else
+    memcpy(z, z0, sizeof z0);            /* back to the start; Newton on all nine */
   for (;;) {
     const double *in[3] = {z, p, slice};
     double *out[2] = {R, J};
@@ -360,14 +438,14 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
     if (rn_prev * rn_prev <= tol) {
       if (call(CONTACT_TABLE_R[form], in, 3, out, 1, work)) break;
     } else {
-      if (call(CONTACT_TABLE[form], in, 3, out, 2, work)) break;
+      if (rows_jacobian_table(form, z, p, slice, R, J, work)) break;
       have_j = 1;
     }
     rn = inf_norm(R, TC_N_Z);
     if (!isfinite(rn)) break;
     if (rn <= tol) { status = TC_CONVERGED; break; }
     if (k >= max_iter) break;
-    if (!have_j && call(CONTACT_TABLE[form], in, 3, out, 2, work)) break;
+    if (!have_j && rows_jacobian_table(form, z, p, slice, R, J, work)) break;
     if (newton_step(R, J, z)) break;
     rn_prev = rn;
     ++k;
@@ -514,8 +592,7 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
     if (!isfinite(rn)) break;
     if (rn <= tol) { status = TC_CONVERGED; break; }
     if (k >= max_iter) break;
-    for (int i = 0; i < TC_N_Z; ++i) /* the ring's chain through theta0 (column-major) */
-      for (int q = 0; q < TC_N_RING_Q; ++q) Jz[TC_Z_theta0 * TC_N_Z + i] += JQ[q * TC_N_Z + i] * dQ[q];
+    chain_theta0(Jz, JQ, dQ);
     if (newton_step(R, Jz, z)) break;
     ++k;
   }
