@@ -61,7 +61,9 @@ int main(int argc, char **argv) {
     }
   }
   const double warm = (now() - t0) / ((double)reps * n);
-  /* parts of one Newton iteration at the first point's solution */
+  /* parts of a solve at the first point's solution: the load row (57) and its derivative (the
+   * scalar Newton in theta0), the rows with their Jacobian in the other eight unknowns (the
+   * linear step), the rows alone (the check), the table at one speed */
   tc_solve(prep, op, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
   double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE], R[TC_N_Z], J[TC_N_Z * TC_N_Z];
   memcpy(p, TC_DEFAULT_TIRE, sizeof(double) * TC_N_TIRE);
@@ -78,16 +80,23 @@ int main(int argc, char **argv) {
   const casadi_real *arg[3] = {z, p, slice};
   casadi_real *res[2] = {R, J};
   t0 = now();
-  for (int j = 0; j < k; ++j) tcg_contact_table_consistent(arg, res, NULL, w, 0);
+  for (int j = 0; j < k; ++j) tcg_contact_lin_consistent(arg, res, NULL, w, 0);
   const double t_rj = (now() - t0) / k;
+  double g, dg;
+  const casadi_real *argl[3] = {&z[TC_Z_theta0], p, slice};
+  casadi_real *resl[2] = {&g, &dg};
+  t0 = now();
+  for (int j = 0; j < k; ++j) tcg_load_row_consistent(argl, resl, NULL, w, 0);
+  const double t_load = (now() - t0) / k;
   t0 = now();
   for (int j = 0; j < k; ++j) tcg_contact_table_r_consistent(arg, res, NULL, w, 0);
   const double t_r = (now() - t0) / k;
   printf("{\"points\": %d, \"reps\": %d, \"fails\": %d, \"cold_us\": %.3f, \"cold_nocache_us\": %.3f, "
          "\"warm_us\": %.3f, \"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, "
-         "\"rows_and_jacobian_us\": %.3f, \"rows_us\": %.3f, \"table_slice_us\": %.3f, \"unknowns\": %d}\n",
+         "\"rows_and_jacobian_us\": %.3f, \"rows_us\": %.3f, \"load_row_us\": %.3f, \"table_slice_us\": %.3f, "
+         "\"unknowns\": %d}\n",
          n, reps, fails, cold * 1e6, cold_nocache * 1e6, warm * 1e6, (double)it_cold / n, (double)it_warm / n,
-         t_rj * 1e6, t_r * 1e6, t_slice * 1e6, TC_N_Z);
+         t_rj * 1e6, t_r * 1e6, t_load * 1e6, t_slice * 1e6, TC_N_Z);
   free(op);
   free(work);
   return 0;

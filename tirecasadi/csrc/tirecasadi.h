@@ -30,7 +30,7 @@ extern "C" {
                                the table, or a patch side of zero length (load too small) */
 
 typedef struct {
-  int iterations;        /* Newton steps taken */
+  int iterations;        /* Jacobian evaluations (the structured solve's linear step counts 1) */
   double residual_norm;  /* infinity norm of the scaled contact rows at the returned z */
 } tc_stats;
 
@@ -56,7 +56,10 @@ int tc_ring_response(const double *prepared, double theta0, double speed, double
                      double *work);
 
 /* ------------------------------------------------------------------ solves
- * Newton on the nine contact rows.  z[TC_N_Z]: on entry the start if warm != 0 (e.g. the
+ * The nine contact rows solved along their structure: theta0 by a scalar Newton on the load
+ * row (57) (which depends on theta0 alone), then the other eight unknowns in one linear step
+ * (the rows are linear in them at fixed theta0), then a check of all nine; Newton on all nine
+ * if the scalar solve fails.  z[TC_N_Z]: on entry the start if warm != 0 (e.g. the
  * previous point of a sweep), else ignored (tc_initial_guess is used); on return the last
  * iterate.  tol: on the scaled rows, TC_RESIDUAL_TOL is the library's default. */
 #define TC_RESIDUAL_TOL 1e-10
