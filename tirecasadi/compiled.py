@@ -217,35 +217,11 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30):
     return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
 
 
-def initial_guess(prepared, op):
-    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
-    z, w = np.zeros(layout.N_Z), _work()
-    st = clib().tc_initial_guess(_p(prep), _p(o), _p(z), _p(w))
-    return st, z
-
-
-def report(prepared, op, z):
-    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
-    rep, w = np.zeros(layout.N_REPORT), _work()
-    st = clib().tc_report(_p(prep), _p(o), _p(zz), _p(rep), _p(w))
-    return st, rep
-
-
 def report_q(tire, op, z, Q):
     t, o, zz, q = _vec(tire, layout.N_TIRE), _vec(op, layout.N_OP), _vec(z, layout.N_Z), _vec(Q, layout.N_Q)
     rep, w = np.zeros(layout.N_REPORT), _work()
     st = clib().tc_report_q(_p(t), _p(o), _p(zz), _p(q), _p(rep), _p(w))
     return st, rep
-
-
-def pressure(prepared, op, z, x, y):
-    """(status, q, inside) at the points (x, y) (flat arrays of equal length)."""
-    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
-    x, y = _vec(x), _vec(y)
-    q, w = np.zeros(x.size), _work()
-    inside = np.zeros(x.size, dtype=np.intc)
-    st = clib().tc_pressure(_p(prep), _p(o), _p(zz), x.size, _p(x), _p(y), _p(q), _p(inside), _p(w))
-    return st, q, inside.astype(bool)
 
 
 def solve_many(prepared, ops, tol: float, max_iter: int, block: int, threads: int):
