@@ -208,7 +208,7 @@ def coupled(f, z0, n):
                                            TOL_FULL, 30)
     if st not in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
         return dict(st=st, it=it)
-    _s, rep = compiled.report_q(TV, op, z, Q)
+    _s, rep = compiled.report_q(0, TV, op, z, Q)
     r = dict(zip(layout.REPORT_NAMES, rep))
     return dict(st=st, it=it, z=z.copy(), Q=Q.copy(), th=r["theta0"], qx=r["camber_thrust"], zeta=r["zeta"],
                 defl=r["deflection"])

@@ -87,10 +87,7 @@ class Model:
         zeta, F, T, _ = ring_end(Q, al)
         N_x, N_y = rx.membrane_prestress(p, prm["r_C"], prm["r_D"], prm["phi_D"], b)
         beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
-        # (29) on the longer ("front") side: side 1 for camber > 0, side 2 for camber < 0, so
-        # that camber -> -camber mirrors the model in x (A is odd in camber through sin(alpha)).
-        (A,) = cx.relative_movement(a, ca.fmax(y1, y2), al)
-        GA_H = prm["G"] * A / prm["H"]
+        GA_H = prm["G"] * self.relative_movement(a, theta0, y1, y2, al, formulation) / prm["H"]
         N_B = cx.membrane_bending(prm["h"], prm["E_m"], prm["alpha0"], al, a)[0]
         D = (prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"])
         r67, r68 = cx.galerkin_field(*coeffs, omega1, omega2, b, c, tanb, *D, p, prm["rho"], V,
@@ -123,7 +120,17 @@ class Model:
         return ca.vertcat(r67 / s6, r68 / s7, e69_1 / s6, e69_2 / s6, r70_1 / s7, r70_2 / s7,
                           e56 / W, e57 / W, e60 / (W * b))
 
-    def report_rows(self, z, P, Q):
+    def relative_movement(self, a, theta0, y1, y2, al, formulation):
+        """Eq (29), A = (a/4) sin^4(theta1)/cos(theta1) sin(alpha) cos(alpha).  The printed theta1
+        (no bar, while (35) writes the bars) is read as the middle-line angle theta0 in the
+        consistent formulation: A is the relative movement of the bent belt's middle line, and
+        Q_x (35) is then linear in camber (conclusion 2).  The paper formulation takes the
+        longer ("front") side's angle, sin(theta1) = max(ybar1, ybar2)/a (side 1 for camber > 0,
+        side 2 for camber < 0, so that camber -> -camber mirrors the model in x)."""
+        ybar = a * ca.sin(theta0) if formulation == "consistent" else ca.fmax(y1, y2)
+        return self.cx.relative_movement(a, ybar, al)[0]
+
+    def report_rows(self, z, P, Q, formulation):
         """layout REPORT: theta0, omega1, omega2, a0..a5, delta (28), Q_x (35), ybar1, ybar2,
         beta and the ring's zeta, F, T, M."""
         cx = self.cx
@@ -132,7 +139,7 @@ class Model:
         coeffs, omega1, omega2, theta0 = unscale(z, a, b)
         beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
         y_front = ca.fmax(y1, y2)
-        (A,) = cx.relative_movement(a, y_front, al)
+        A = self.relative_movement(a, theta0, y1, y2, al, formulation)
         (Qx,) = cx.camber_thrust(b, c, tanb, prm["G"] * A / prm["H"])
         re = ring_end(Q, al)
         (delta,) = cx.deflection(a, y_front, re[0], al)
@@ -217,7 +224,9 @@ class Model:
         for form in layout.FORMULATIONS:
             out[f"contact_{form}"] = ca.Function(f"contact_{form}", [z, P, Q], [self.contact_rows(z, P, Q, form)],
                                                  ["z", "p", "Q"], ["r"])
-        out["report"] = ca.Function("report", [z, P, Q], [self.report_rows(z, P, Q)], ["z", "p", "Q"], ["report"])
+        for form in layout.FORMULATIONS:
+            out[f"report_{form}"] = ca.Function(f"report_{form}", [z, P, Q], [self.report_rows(z, P, Q, form)],
+                                                ["z", "p", "Q"], ["report"])
         q, inside = self.pressure_rows(z, P, x, y)
         out["pressure"] = ca.Function("pressure", [z, P, x, y], [q, inside], ["z", "p", "x", "y"], ["q", "inside"])
         wb, inside_w = self.wbar_rows(z, P, x, y)
@@ -283,7 +292,8 @@ class Model:
             g = (self.upward_load(th, prm, Qs[0], Qs[1], form) - prm["load"]) / prm["load"]
             ks.append(ca.Function(f"tcg_load_row_{form}", [th, P, sl], [g, ca.jacobian(g, th)],
                                   ["theta0", "p", "slice"], ["e57", "de57_dtheta0"], {"cse": True}))
-        for name in ("report", "pressure", "initial_guess", "ring_table_speed", "ring_table_theta"):
+        for name in ("report_consistent", "report_paper", "pressure", "initial_guess", "ring_table_speed",
+                     "ring_table_theta"):
             f = fns[name]
             args = f.mx_in()
             ks.append(ca.Function(f"tcg_{name}", args, f.call(args), f.name_in(), f.name_out()))

@@ -162,24 +162,42 @@ int tcg_load_row_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi
 #define tcg_load_row_paper_SZ_RES 2
 #define tcg_load_row_paper_SZ_IW 0
 #define tcg_load_row_paper_SZ_W 0
-int tcg_report(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int tcg_report_checkout(void);
-void tcg_report_release(int mem);
-void tcg_report_incref(void);
-void tcg_report_decref(void);
-casadi_int tcg_report_n_in(void);
-casadi_int tcg_report_n_out(void);
-casadi_real tcg_report_default_in(casadi_int i);
-const char* tcg_report_name_in(casadi_int i);
-const char* tcg_report_name_out(casadi_int i);
-const casadi_int* tcg_report_sparsity_in(casadi_int i);
-const casadi_int* tcg_report_sparsity_out(casadi_int i);
-int tcg_report_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int tcg_report_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define tcg_report_SZ_ARG 6
-#define tcg_report_SZ_RES 2
-#define tcg_report_SZ_IW 0
-#define tcg_report_SZ_W 38
+int tcg_report_consistent(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_report_consistent_checkout(void);
+void tcg_report_consistent_release(int mem);
+void tcg_report_consistent_incref(void);
+void tcg_report_consistent_decref(void);
+casadi_int tcg_report_consistent_n_in(void);
+casadi_int tcg_report_consistent_n_out(void);
+casadi_real tcg_report_consistent_default_in(casadi_int i);
+const char* tcg_report_consistent_name_in(casadi_int i);
+const char* tcg_report_consistent_name_out(casadi_int i);
+const casadi_int* tcg_report_consistent_sparsity_in(casadi_int i);
+const casadi_int* tcg_report_consistent_sparsity_out(casadi_int i);
+int tcg_report_consistent_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_report_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_report_consistent_SZ_ARG 6
+#define tcg_report_consistent_SZ_RES 2
+#define tcg_report_consistent_SZ_IW 0
+#define tcg_report_consistent_SZ_W 38
+int tcg_report_paper(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_report_paper_checkout(void);
+void tcg_report_paper_release(int mem);
+void tcg_report_paper_incref(void);
+void tcg_report_paper_decref(void);
+casadi_int tcg_report_paper_n_in(void);
+casadi_int tcg_report_paper_n_out(void);
+casadi_real tcg_report_paper_default_in(casadi_int i);
+const char* tcg_report_paper_name_in(casadi_int i);
+const char* tcg_report_paper_name_out(casadi_int i);
+const casadi_int* tcg_report_paper_sparsity_in(casadi_int i);
+const casadi_int* tcg_report_paper_sparsity_out(casadi_int i);
+int tcg_report_paper_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_report_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_report_paper_SZ_ARG 6
+#define tcg_report_paper_SZ_RES 2
+#define tcg_report_paper_SZ_IW 0
+#define tcg_report_paper_SZ_W 38
 int tcg_pressure(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int tcg_pressure_checkout(void);
 void tcg_pressure_release(int mem);

@@ -53,12 +53,15 @@ def test_2_camber_thrust_load_and_speed():
     assert all(b > a for a, b in zip(qa, qa[1:])) and sol(4000.0, 0).camber_thrust == 0.0
 
 
-@pytest.mark.xfail(strict=True, reason="eq (29) takes sin^4 of the front-side angle theta1, whose half "
-                   "length ybar1 = c + (b/2) tan(alpha)/theta0 grows with camber: Q_x grows faster than "
-                   "linearly (docs/model.md, Conclusions)")
 def test_2_camber_thrust_linear_in_camber():
-    q1, q2 = sol(4000.0, 1).camber_thrust, sol(4000.0, 2).camber_thrust
-    assert abs(q2 / q1 - 2.0) < 0.1
+    """With A (29) on the middle line theta0 (docs/model.md, row 29), Q_x/alpha is constant within
+    2 % over 0.5-2 deg (measured 2.82 -> 2.80 N/deg, 0.9 %), at 0 and 60 km/h.  With the
+    front side's angle (the paper formulation) it grows by 68 % over the same range."""
+    for V in (0, 60):
+        r = [sol(4000.0, al, V).camber_thrust / al for al in (0.5, 1.0, 1.5, 2.0)]
+        assert max(r) / min(r) - 1 < 0.02, r
+    p = [tc.solve(TIRE, 4000.0, al * DEG, 0.0, formulation="paper").camber_thrust / al for al in (0.5, 2.0)]
+    assert p[1] / p[0] - 1 > 0.2, p
 
 
 # 3. deep concave along the crown centre, shallow convex along both sides

@@ -126,7 +126,7 @@ def clib() -> ctypes.CDLL:
         "tc_initial_guess": (_i, [_D, _D, _D, _D]),
         "tc_solve": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
         "tc_report": (_i, [_D, _D, _D, _D, _D]),
-        "tc_report_q": (_i, [_D, _D, _D, _D, _D, _D]),
+        "tc_report_q": (_i, [_i, _D, _D, _D, _D, _D, _D]),
         "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
         "tc_solve_many": (_i, [_D, _i, _D, _d, _i, _i, _i, _D, _D, _D, _I, _I, _D]),
         "tc_full_work_bytes": (ctypes.c_longlong, [_i, _i]),
@@ -217,10 +217,10 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30):
     return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
 
 
-def report_q(tire, op, z, Q):
+def report_q(formulation: int, tire, op, z, Q):
     t, o, zz, q = _vec(tire, layout.N_TIRE), _vec(op, layout.N_OP), _vec(z, layout.N_Z), _vec(Q, layout.N_Q)
     rep, w = np.zeros(layout.N_REPORT), _work()
-    st = clib().tc_report_q(_p(t), _p(o), _p(zz), _p(q), _p(rep), _p(w))
+    st = clib().tc_report_q(formulation, _p(t), _p(o), _p(zz), _p(q), _p(rep), _p(w))
     return st, rep
 
 

@@ -372,9 +372,10 @@ def contact_geometry(tire: Tire, theta0: float, camber: float) -> dict:
     c = a * theta0
     tb = math.tan(camber) / theta0
     y1, y2 = c + b / 2 * tb, c - b / 2 * tb
-    s1 = max(y1, y2) / a   # theta1 of (28), (29) on the longer (front) side: mirror-symmetric in camber
+    s1 = max(y1, y2) / a   # theta1 of (28) on the longer (front) side: mirror-symmetric in camber
     cos1 = math.sqrt(1 - s1 * s1)
-    A = a / 4 * s1**4 / cos1 * math.sin(camber) * math.cos(camber)
+    # (29) on the middle line: sin(theta0) (docs/model.md, row 29)
+    A = a / 4 * math.sin(theta0)**4 / math.cos(theta0) * math.sin(camber) * math.cos(camber)
     cot0 = 1 / math.tan(tire.alpha0)
     E_y = tire.E_m * (1 - cot0**2 + cot0**4)
     return {"c": c, "tan_beta": tb, "beta": math.atan(tb), "ybar1": y1, "ybar2": y2,

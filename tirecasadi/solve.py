@@ -240,13 +240,13 @@ class _Runner:
         if self.backend == "compiled" and self.ring == "table":
             return Q                     # tc_solve returned the report of z
         if self.backend == "compiled":
-            st, rep = compiled.report_q(self.tv, op, z, Q)
+            st, rep = compiled.report_q(self.f, self.tv, op, z, Q)
             if st != compiled.CONVERGED:
                 raise SolveError("report of a converged point", math.nan, 0.0, {"status": st})
             return rep
         from . import inprocess
         P = np.concatenate([self.tv, np.asarray(op, float)])
-        return inprocess.evaluate("report", z, P, Q)[0].ravel()
+        return inprocess.evaluate(f"report_{self.formulation}", z, P, Q)[0].ravel()
 
 
 def _range_error(tire, load, camber, speed, formulation, report, prep):

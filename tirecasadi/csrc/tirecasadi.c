@@ -20,18 +20,19 @@ typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
 #define MAX_ARG 64
 /* every generated Function the driver calls (their work sizes make tc_work_size) */
-#define NF 13
+#define NF 14
 static const cwork WORKS[NF] = {
     tcg_contact_lin_consistent_work, tcg_contact_lin_paper_work,
     tcg_contact_full_consistent_work, tcg_contact_full_paper_work,
     tcg_contact_table_r_consistent_work, tcg_contact_table_r_paper_work,
     tcg_load_row_consistent_work, tcg_load_row_paper_work,
-    tcg_report_work, tcg_pressure_work, tcg_initial_guess_work, tcg_ring_table_speed_work,
+    tcg_report_consistent_work, tcg_report_paper_work, tcg_pressure_work, tcg_initial_guess_work, tcg_ring_table_speed_work,
     tcg_ring_table_theta_work};
 static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
 static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
 static const cfun LOAD_ROW[2] = {tcg_load_row_consistent, tcg_load_row_paper};
 static const cfun CONTACT_LIN[2] = {tcg_contact_lin_consistent, tcg_contact_lin_paper};
+static const cfun REPORT[2] = {tcg_report_consistent, tcg_report_paper};
 
 /* work = [slice cache | the generated Functions' work]; the cache holds the table at the last
  * speed, tagged by that speed, the table's domain and 8 of its coefficients (the slice depends
@@ -455,19 +456,19 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
   double own[TC_N_REPORT], Q[TC_N_RING_Q];
   double *rep = report ? report : own;
   if (slice_response(slice, z[TC_Z_theta0], Q, NULL, work) ||
-      tc_report_q(prepared + TC_PREP_TIRE, op, z, Q, rep, work))
+      tc_report_q(form, prepared + TC_PREP_TIRE, op, z, Q, rep, work))
     return TC_NOT_CONVERGED;
   return in_range(rep, table[TC_TD_theta_min], table[TC_TD_theta_max]) ? TC_CONVERGED : TC_OUT_OF_RANGE;
 }
 
-int tc_report_q(const double *tire, const double *op, const double *z, const double *Q, double *report,
-                double *work) {
-  if (!tire || !op || !z || !Q || !report || !work) return TC_BAD_INPUT;
+int tc_report_q(int formulation, const double *tire, const double *op, const double *z, const double *Q,
+                double *report, double *work) {
+  if (!formulation_ok(formulation) || !tire || !op || !z || !Q || !report || !work) return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
   params(tire, op, p);
   const double *in[3] = {z, p, Q};
   double *out[1] = {report};
-  return call(tcg_report, in, 3, out, 1, work) ? TC_BAD_INPUT : TC_CONVERGED;
+  return call(REPORT[formulation], in, 3, out, 1, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work) {
@@ -475,7 +476,7 @@ int tc_report(const double *prepared, const double *op, const double *z, double 
     return TC_BAD_INPUT;
   double Q[TC_N_RING_Q];
   if (tc_ring_response(prepared, z[TC_Z_theta0], op[TC_OP_speed], Q, NULL, work)) return TC_BAD_INPUT;
-  return tc_report_q(prepared + TC_PREP_TIRE, op, z, Q, report, work);
+  return tc_report_q((int)prepared[TC_PREP_FORMULATION], prepared + TC_PREP_TIRE, op, z, Q, report, work);
 }
 
 int tc_pressure(const double *prepared, const double *op, const double *z, int n, const double *x,
@@ -599,6 +600,6 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
   if (stats) { stats->iterations = k; stats->residual_norm = rn; }
   if (status != TC_CONVERGED) return status;
   double rep[TC_N_REPORT];
-  if (tc_report_q(tire, op, z, Q, rep, w)) return TC_NOT_CONVERGED;
+  if (tc_report_q(formulation, tire, op, z, Q, rep, w)) return TC_NOT_CONVERGED;
   return in_range(rep, 0.0, TC_THETA0_MAX) ? TC_CONVERGED : TC_OUT_OF_RANGE;
 }

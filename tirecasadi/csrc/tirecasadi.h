@@ -74,8 +74,8 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
 int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work);
 
 /* The same with the ring's Q given (e.g. from tc_solve_full) instead of the table. */
-int tc_report_q(const double *tire, const double *op, const double *z, const double *Q, double *report,
-                double *work);
+int tc_report_q(int formulation, const double *tire, const double *op, const double *z, const double *Q,
+                double *report, double *work);
 
 /* The model's contact pressure q (48) [Pa] at n points (x[i], y[i]) [m] (paper's frame) and
  * inside[i] = 1 where the point is in the patch (q is 0 outside).  q is not clipped: where
