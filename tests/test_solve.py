@@ -245,3 +245,22 @@ def test_lifted_region_consistent(sols):
     assert np.all(s.pressure(lf.x[lf.mask], lf.y[lf.mask]) == 0.0)
     assert 0 <= lf.fraction < 1 and lf.area == pytest.approx(lf.fraction * s.patch.area)
     assert np.all(s.pressure(np.array([0.0, 0.2]), np.array([1.0, 0.0])) == 0.0)  # outside the patch
+
+
+@pytest.mark.parametrize("formulation", inputs.FORMULATIONS)
+def test_structured_solve_equals_newton_on_nine(formulation):
+    """tc_solve's structured step (theta0 from the load row (57), then one linear step for the
+    other eight) against plain Newton on all nine rows (TC_NEWTON_ON_NINE, the fallback path):
+    the same root.  Both stop at rows <= 1e-10 (scaled); at these points cond(J) of the 9 x 9
+    Jacobian is 3e4-8e5, which keeps z within ~2e-11 (measured); 1e-9 relative keeps a margin.
+    (Just above the minimum load cond(J) grows to ~1e10 and the a_k become indeterminate:
+    2500 N at -4 deg, 1.1 W_min in the paper formulation, differs by 2e-8; issue 10.)"""
+    from tirecasadi import compiled, condensed
+    prep = condensed.prepared(TIRE, formulation)
+    for W, al, V in ((4000.0, 2 * DEG, 10 / 3.6), (3500.0, -3 * DEG, 40.0), (7000.0, 0.5 * DEG, 0.0)):
+        op = np.array([W, al, V])
+        st_s, z_s, rn_s, it_s, _ = compiled.solve(prep, op, tol=RESIDUAL_TOL)
+        st_n, z_n, rn_n, it_n, _ = compiled.solve(prep, op, tol=RESIDUAL_TOL, newton_on_nine=True)
+        assert st_s == st_n == 0 and rn_s <= RESIDUAL_TOL and rn_n <= RESIDUAL_TOL
+        assert it_s == 1 < it_n                        # one Jacobian against Newton's several
+        assert np.max(np.abs(z_s - z_n)) <= 1e-9 * np.max(np.abs(z_n))

@@ -202,8 +202,9 @@ def ring_response(prepared, theta0: float, speed: float):
     return st, Q, dQ
 
 
-def solve(prepared, op, z0=None, tol=1e-10, max_iter=30):
-    """(status, z, residual_norm, iterations, report) of tc_solve; z0 None: the initial guess."""
+def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False):
+    """(status, z, residual_norm, iterations, report) of tc_solve; z0 None: the initial guess;
+    newton_on_nine: skip the structured step (TC_NEWTON_ON_NINE)."""
     prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
     # one buffer for z and the report (fewer allocations and address lookups per call)
     buf = np.empty(layout.N_Z + layout.N_REPORT)
@@ -212,7 +213,8 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30):
     w = _work()
     st = Stats()
     a = buf.ctypes.data
-    status = clib().tc_solve(prep.ctypes.data, o.ctypes.data, a, int(z0 is not None), tol, max_iter,
+    flags = int(z0 is not None) | (2 if newton_on_nine else 0)     # TC_WARM, TC_NEWTON_ON_NINE
+    status = clib().tc_solve(prep.ctypes.data, o.ctypes.data, a, flags, tol, max_iter,
                              ctypes.byref(st), a + 8 * layout.N_Z, w.ctypes.data)
     return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
 

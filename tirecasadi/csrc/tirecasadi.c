@@ -419,14 +419,15 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
   const int form = (int)prepared[TC_PREP_FORMULATION];
   double p[TC_N_PARAMS], R[TC_N_Z], J[TC_N_Z * TC_N_Z], slice[TC_N_TABLE_SLICE];
   params(prepared + TC_PREP_TIRE, op, p);
-  if (!warm && tc_initial_guess(prepared, op, z, work)) return TC_BAD_INPUT;
+  const int structured = !(warm & TC_NEWTON_ON_NINE);
+  if (!(warm & TC_WARM) && tc_initial_guess(prepared, op, z, work)) return TC_BAD_INPUT;
   if (!all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
   if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
   int k = 0, status = TC_NOT_CONVERGED;
   double rn = INFINITY, rn_prev = INFINITY;
   double z0[TC_N_Z];
   memcpy(z0, z, sizeof z0);
-  if (theta0_first(form, p, slice, z, tol, &k, work) == 0)
+  if (structured && theta0_first(form, p, slice, z, tol, &k, work) == 0)
     rn_prev = 0.0;                       /* expect the tolerance: check the rows alone first */
   else
     memcpy(z, z0, sizeof z0);            /* back to the start; Newton on all nine */

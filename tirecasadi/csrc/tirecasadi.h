@@ -59,9 +59,12 @@ int tc_ring_response(const double *prepared, double theta0, double speed, double
  * The nine contact rows solved along their structure: theta0 by a scalar Newton on the load
  * row (57) (which depends on theta0 alone), then the other eight unknowns in one linear step
  * (the rows are linear in them at fixed theta0), then a check of all nine; Newton on all nine
- * if the scalar solve fails.  z[TC_N_Z]: on entry the start if warm != 0 (e.g. the
+ * if the scalar solve fails.  z[TC_N_Z]: on entry the start if warm & TC_WARM (e.g. the
  * previous point of a sweep), else ignored (tc_initial_guess is used); on return the last
- * iterate.  tol: on the scaled rows, TC_RESIDUAL_TOL is the library's default. */
+ * iterate.  warm & TC_NEWTON_ON_NINE skips the structured step (to check it against plain
+ * Newton on all nine).  tol: on the scaled rows, TC_RESIDUAL_TOL is the library's default. */
+#define TC_WARM 1          /* start flags of tc_solve: the start is z on entry */
+#define TC_NEWTON_ON_NINE 2 /* skip the structured step: Newton on all nine (a check of it) */
 #define TC_RESIDUAL_TOL 1e-10
 #define TC_MAX_ITER 30
 int tc_initial_guess(const double *prepared, const double *op, double *z, double *work);
