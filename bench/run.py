@@ -81,10 +81,12 @@ def main() -> int:
     # Python, one call
     W, a, V = pts[len(pts) // 2]
     res["python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V)) * 1e6
-    Ws, As, Vs = (np.array(c) for c in zip(*pts))
+    # per point, the same points and start policy as the C driver's warm sweep (486 points of
+    # 50 N load sweeps, warm along each sweep of 81 points): amortizes the per-call overhead
+    Ws, As, Vs = (np.array(c) for c in zip(*fine))
     for th in (1, 2):
-        t = timeit(lambda: tc.solve_many(tire, Ws, As, Vs, threads=th, block=6), 1.0)
-        res[f"python_solve_many_threads{th}_us_per_point"] = t / len(pts) * 1e6
+        t = timeit(lambda: tc.solve_many(tire, Ws, As, Vs, threads=th, block=81), 1.0)
+        res[f"python_solve_many_threads{th}_us_per_point"] = t / len(fine) * 1e6
     # throughput: a large sweep on both cores (load sweeps of 50 points per camber and speed)
     Wg, Ag, Vg = np.meshgrid(np.linspace(2000.0, 6000.0, 50), np.radians(np.linspace(-3, 3, 40)),
                              np.linspace(0, 45.0, 50), indexing="ij")
@@ -112,7 +114,8 @@ def main() -> int:
     res["ratios"] = {
         "reference_over_compiled": res["reference_solve_us"] / c_cold,
         "casadi_over_compiled": res["casadi_solve_us"] / c_cold,
-        "python_batch_over_c_driver": res["python_solve_many_threads1_us_per_point"] / c_cold,
+        "python_batch_over_c_driver": res["python_solve_many_threads1_us_per_point"]
+        / res["c_driver_fine_sweep"]["warm_us"],
     }
 
     # build-side numbers
@@ -145,7 +148,7 @@ def main() -> int:
          f"{res['c_driver_fine_sweep']['cold_us']:.1f} us"),
         ("Python tc.solve, one call", f"{res['python_solve_us']:.0f} us", "goal <= 100 us", ""),
         ("Python tc.solve_many, 1 thread", f"{res['python_solve_many_threads1_us_per_point']:.1f} us/pt",
-         "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x C cold"),
+         "goal <= 1.5x C", f"{res['ratios']['python_batch_over_c_driver']:.2f}x the C driver's warm sweep"),
         ("Python tc.solve_many, 2 threads", f"{res['python_solve_many_threads2_us_per_point']:.1f} us/pt", "", ""),
         ("solve_many throughput (2 cores)", f"{res['solve_many_points_per_minute'] / 1e6:.1f} M/min",
          "goal >= 3 M/min", f"{res['solve_many_sweep']['points']} points, "
