@@ -47,7 +47,7 @@ def write_layout(outdir: Path) -> None:
                ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT],
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),
-               constants=layout.constants())
+               constants=layout.constants(), offsets=list(layout.offsets().items()))
     (outdir / "layout.py").write_text(_env().get_template("layout.py.j2").render(**ctx).replace("inf,", "math.inf,"))
     (outdir / "tirecasadi_layout.h").write_text(_env().get_template("tirecasadi_layout.h.j2").render(**ctx))
 

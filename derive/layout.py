@@ -109,5 +109,10 @@ def groups() -> dict:
             "REPORT": [r[0] for r in REPORT], "TD": [d[0] for d in TABLE_DOMAIN]}
 
 
+def offsets() -> dict:
+    """Where the parts of a prepared tire start: [formulation, tire parameters, table]."""
+    return {"PREP_FORMULATION": 0, "PREP_TIRE": 1, "PREP_TABLE": 1 + len(TIRE)}
+
+
 def constants() -> list:
     return list(CONSTANTS.items())

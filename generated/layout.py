@@ -76,6 +76,12 @@ CONSTANTS = {
     "CAMBER_MAX": 0.10471975511965977,
     "SPEED_MAX_FRACTION": 0.8,
 }
+# a prepared tire: [formulation, tire parameters, table]
+OFFSETS = {
+    "PREP_FORMULATION": 0,
+    "PREP_TIRE": 1,
+    "PREP_TABLE": 28,
+}
 SIZES = {
     "TIRE": 27,
     "OP": 3,

@@ -141,7 +141,7 @@
 /* a prepared tire: [formulation, tire parameters, table domain, table coefficients] */
 #define TC_PREP_FORMULATION 0
 #define TC_PREP_TIRE 1
-#define TC_PREP_TABLE (1 + TC_N_TIRE)
+#define TC_PREP_TABLE 28
 /* table coefficients: quantity q (TC_RQ_*), theta index i, speed index j (speed-major) */
 #define TC_TABLE_COEF(q, i, j) (TC_N_TABLE - TC_N_TABLE_COEF + ((q) * TC_N_TABLE_SPEED + (j)) * TC_N_TABLE_THETA + (i))
 

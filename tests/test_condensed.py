@@ -70,7 +70,7 @@ def test_a_perturbed_coefficient_is_caught(offnode, scale):
     """One table coefficient off by 1e-6 of its quantity's scale breaks the 1e-7 bound."""
     bad = PREP.copy()
     q = layout.RING_Q_NAMES.index("T_alpha")
-    off = 1 + layout.N_TIRE + len(layout.TABLE_DOMAIN_NAMES)
+    off = layout.PREP_TABLE + len(layout.TABLE_DOMAIN_NAMES)
     k = off + (q * layout.SIZES["TABLE_SPEED"] + 2) * layout.SIZES["TABLE_THETA"] + 3
     bad[k] += 1e-6 * scale[q]
     err = interpolation_error(bad, offnode, scale)

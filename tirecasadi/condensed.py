@@ -43,12 +43,8 @@ def library_key() -> str:
 
 
 def critical_speed(tire_vector, formulation: str) -> float:
-    """The standing-wave onset of (1) [m/s] (C: tc_critical_speed; cached per tire)."""
-    return _critical_speed(tuple(tire_vector), formulation)
-
-
-@lru_cache(maxsize=256)
-def _critical_speed(tire_vector: tuple, formulation: str) -> float:
+    """The standing-wave onset of (1) [m/s] (C: tc_critical_speed; tirecasadi.inputs caches it
+    per tire)."""
     return compiled.critical_speed(layout.FORMULATION_CODE[formulation], tire_vector)
 
 
@@ -116,7 +112,7 @@ def prepared(tire, formulation: str = "consistent") -> np.ndarray:
             if path.is_file():
                 try:
                     prep = np.load(path)
-                    if prep.shape != (layout.N_PREPARED,) or not np.array_equal(prep[1:1 + layout.N_TIRE], vec):
+                    if prep.shape != (layout.N_PREPARED,) or not np.array_equal(prep[layout.PREP_TIRE:layout.PREP_TABLE], vec):
                         prep = None
                 except (OSError, ValueError):
                     prep = None
@@ -135,9 +131,10 @@ def prepared(tire, formulation: str = "consistent") -> np.ndarray:
 
 
 def speed_max(prep) -> float:
-    return float(prep[1 + layout.N_TIRE + layout.TABLE_DOMAIN_NAMES.index("speed_max")])
+    return float(prep[layout.PREP_TABLE + layout.TABLE_DOMAIN_NAMES.index("speed_max")])
 
 
 def theta0_range(prep) -> tuple:
-    t = prep[1 + layout.N_TIRE:]
-    return float(t[0]), float(t[1])
+    i = layout.PREP_TABLE + layout.TABLE_DOMAIN_NAMES.index("theta_min")
+    j = layout.PREP_TABLE + layout.TABLE_DOMAIN_NAMES.index("theta_max")
+    return float(prep[i]), float(prep[j])

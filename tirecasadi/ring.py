@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import compiled, condensed, inputs, layout
+from . import compiled, inputs, layout
 from .errors import InputError, SolveError
 from .tire import Tire
 
@@ -30,7 +30,7 @@ def critical_speed(tire: Tire, formulation: str = "consistent") -> float:
     """Standing-wave onset of (1) [m/s] (C: tc_critical_speed; docs/model.md)."""
     inputs.check_tire(tire)
     inputs.check_formulation(formulation)
-    return condensed.critical_speed(tire.vector(), formulation)
+    return inputs.speed_limit(tire, formulation)[1]
 
 
 def speed_max(tire: Tire, formulation: str = "consistent") -> float:

@@ -113,15 +113,16 @@ class Solution:
         return solve_ring(self.tire, self.theta0, self.camber, self.speed, formulation=self.formulation,
                           nodes=self.nodes)
 
-    def _pressure(self, x, y):
-        """Eq (48) by the pressure Function: (q, inside) at flat arrays x, y."""
+    def _at_points(self, name, x, y):
+        """A pointwise Function (pressure, wbar) at the points (x, y) of broadcast arrays:
+        (value, inside) of x's shape.  CasADi evaluates a Function column by column when its
+        scalar inputs are given as rows."""
         from . import functions
-        x, y = np.asarray(x, float).ravel(), np.asarray(y, float).ravel()
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         if x.size == 0:
-            return np.zeros(0), np.zeros(0, bool)
-        f = functions.get("pressure").map(x.size)
-        q, inside = f(self.z, self.params, x[None, :], y[None, :])
-        return np.asarray(q, float).ravel(), np.asarray(inside, float).ravel() != 0
+            return np.zeros(x.shape), np.zeros(x.shape, bool)
+        v, inside = functions.get(name)(self.z, self.params, x.ravel()[None, :], y.ravel()[None, :])
+        return np.asarray(v, float).reshape(x.shape), np.asarray(inside, float).reshape(x.shape) != 0
 
     def pressure(self, x, y, clip: bool = True):
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
@@ -129,17 +130,17 @@ class Solution:
         if self.q_model is not None:
             q = np.where(self.patch.contains(x, y), self.q_model(x, y), 0.0)
         else:
-            qf, inside = self._pressure(x, y)
-            q = np.where(inside, qf, 0.0).reshape(x.shape)
+            qf, inside = self._at_points("pressure", x, y)
+            q = np.where(inside, qf, 0.0)
         return np.maximum(q, 0.0) if clip else q
 
     def membrane_force_y(self, x, y):
         """Eqs (39)-(42): N_y = N_y_bar + N_B x over the contact belt [N/m] (nan outside the patch)."""
         from . import functions
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        f = functions.get("membrane_force").map(max(x.size, 1))
-        Ny = np.asarray(f(self.params, x.ravel()[None, :] if x.size else np.zeros((1, 1)))[1], float).ravel()
-        Ny = Ny[: x.size].reshape(x.shape)
+        if x.size == 0:
+            return np.zeros(x.shape)
+        Ny = np.asarray(functions.get("membrane_force")(self.params, x.ravel()[None, :])[1], float).reshape(x.shape)
         return np.where(self.patch.contains(x, y), Ny, np.nan)
 
     @cached_property
@@ -166,13 +167,8 @@ class Solution:
 
     def wbar(self, x, y):
         """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""
-        from . import functions
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-        if x.size == 0:
-            return np.zeros(x.shape)
-        w, inside = functions.get("wbar").map(x.size)(self.z, self.params, x.ravel()[None, :], y.ravel()[None, :])
-        w, inside = np.asarray(w, float).ravel(), np.asarray(inside, float).ravel() != 0
-        return np.where(inside, w, 0.0).reshape(x.shape)
+        w, inside = self._at_points("wbar", x, y)
+        return np.where(inside, w, 0.0)
 
 
 # ------------------------------------------------------------------ runners
@@ -231,7 +227,7 @@ class _Runner:
         from . import inprocess
         z0 = self.initial_guess(op) if z0 is None else np.asarray(z0, float)
         P = np.concatenate([self.tv, op])
-        data = self.prep[1 + layout.N_TIRE:] if self.ring == "table" else np.zeros(0)
+        data = self.prep[layout.PREP_TABLE:] if self.ring == "table" else np.zeros(0)
         z, rn, it, Q = inprocess.solve(self.formulation, self.ring, P, data, z0, self.n or 0)
         st = compiled.CONVERGED if (math.isfinite(rn) and rn <= self.tol) else compiled.NOT_CONVERGED
         return st, z, rn, it, Q
