@@ -98,6 +98,10 @@ REPORT = [("theta0", "rad"), ("omega1", "m"), ("omega2", "rad"),
           ("beta", "rad"), ("zeta", "m"), ("shear", "N"), ("torque", "N m"), ("moment", "N m"),
           ("buckling_ratio", "1")]
 
+# The floating-up grid's outputs (tc_pressure_grid; docs/model.md, "Pressure map"): over the
+# GRID_N x GRID_N grid in (x, s), y = ybar(x) s, edges in, trapezoidal weights.
+GRID_OUT = [("peak_pressure", "Pa"), ("lifted_area", "m^2"), ("full_grid", "1")]
+
 # The condensed ring: Chebyshev in sqrt(theta0) over [theta_min, theta_max] and in V^2 over
 # [0, speed_max^2] (docs/model.md, "The condensed ring": T and M have a branch point at
 # theta0 = 0, which sqrt removes; V_c^2 is the nearest singularity in V^2).
@@ -121,6 +125,9 @@ CONSTANTS = {
     "SIDE_RATIO_MIN": 0.05,      # envelope: the short side's half length >= this x the long side's
                                  # (below, the solution's pressure is ill-conditioned in the load)
     "SPEED_MAX_FRACTION": 0.8,   # V_max = this x the standing-wave onset V_c (unique solutions)
+    "GRID_N": 201,               # the floating-up grid: GRID_N x GRID_N points over the patch
+    "GRID_CHECK_TOL": 1e-9,      # its interpolation's check at 21 grid points, relative to max |q|
+                                 # at the nodes (the interpolation is exact: ~1e-13 in practice)
     "VARIANT_BASE": 3,           # variant code & this = the formulation (TC_CONSISTENT, TC_PAPER)
     "VARIANT_TORQUE": 4,         # flag: the other formulation's torque_ends in (60)
     "VARIANT_END": 8,            # flag: the other formulation's third ring end condition
@@ -133,7 +140,7 @@ def sizes() -> dict:
     table = len(TABLE_DOMAIN) + n_coef
     return {"TIRE": len(TIRE), "OP": len(OP), "READING": len(READING),
             "PARAMS": len(TIRE) + len(OP) + len(READING), "Z": len(Z),
-            "RING_Q": len(RING_Q), "RING_END": len(RING_END), "REPORT": len(REPORT),
+            "RING_Q": len(RING_Q), "RING_END": len(RING_END), "REPORT": len(REPORT), "GRID_OUT": len(GRID_OUT),
             "TABLE_THETA": TABLE_N_THETA, "TABLE_SPEED": TABLE_N_SPEED,
             "TABLE_COEF": n_coef, "TABLE_DOMAIN": len(TABLE_DOMAIN), "TABLE": table,
             # the table at one speed: sqrt(theta_min), sqrt(theta_max), then Q's coefficients in theta
@@ -147,7 +154,7 @@ def groups() -> dict:
     return {"TIRE": list(TIRE_NAMES), "OP": [o[0] for o in OP], "READING": [r[0] for r in READING],
             "Z": [z[0] for z in Z],
             "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RE": [q[0] for q in RING_END],
-            "REPORT": [r[0] for r in REPORT], "TD": [d[0] for d in TABLE_DOMAIN]}
+            "REPORT": [r[0] for r in REPORT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN]}
 
 
 def offsets() -> dict:

@@ -78,6 +78,7 @@ REPORT = (
     ('buckling_ratio', '1'),
 )
 REPORT_NAMES = tuple(r[0] for r in REPORT)
+GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
 TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
 CONSTANTS = {
@@ -92,6 +93,8 @@ CONSTANTS = {
     "CLIP_WARN": 0.05,
     "SIDE_RATIO_MIN": 0.05,
     "SPEED_MAX_FRACTION": 0.8,
+    "GRID_N": 201,
+    "GRID_CHECK_TOL": 1e-09,
     "VARIANT_BASE": 3,
     "VARIANT_TORQUE": 4,
     "VARIANT_END": 8,
@@ -111,6 +114,7 @@ SIZES = {
     "RING_Q": 6,
     "RING_END": 4,
     "REPORT": 19,
+    "GRID_OUT": 3,
     "TABLE_THETA": 24,
     "TABLE_SPEED": 32,
     "TABLE_COEF": 4608,

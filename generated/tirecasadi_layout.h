@@ -12,6 +12,7 @@
 #define TC_N_RING_Q 6
 #define TC_N_RING_END 4
 #define TC_N_REPORT 19
+#define TC_N_GRID_OUT 3
 #define TC_N_TABLE_THETA 24
 #define TC_N_TABLE_SPEED 32
 #define TC_N_TABLE_COEF 4608
@@ -32,6 +33,8 @@
 #define TC_CLIP_WARN 0.05
 #define TC_SIDE_RATIO_MIN 0.05
 #define TC_SPEED_MAX_FRACTION 0.8
+#define TC_GRID_N 201
+#define TC_GRID_CHECK_TOL 1e-09
 #define TC_VARIANT_BASE 3
 #define TC_VARIANT_TORQUE 4
 #define TC_VARIANT_END 8
@@ -144,6 +147,11 @@
 #define TC_REPORT_moment 17
 #define TC_REPORT_buckling_ratio 18
 
+/* GRID indices */
+#define TC_GRID_peak_pressure 0
+#define TC_GRID_lifted_area 1
+#define TC_GRID_full_grid 2
+
 /* TD indices */
 #define TC_TD_theta_min 0
 #define TC_TD_theta_max 1
@@ -158,6 +166,7 @@
 #define TC_RQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan" }
 #define TC_RE_NAMES { "zeta", "F", "T", "M" }
 #define TC_REPORT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio" }
+#define TC_GRID_NAMES { "peak_pressure", "lifted_area", "full_grid" }
 #define TC_TD_NAMES { "theta_min", "theta_max", "speed_max" }
 
 /* a parameter vector: the tire (TC_N_TIRE), the operating point (TC_OP_* offsets), then the

@@ -425,26 +425,33 @@ def test_grid_stats_is_solution_grid(load, camber, speed, formulation):
         warnings.simplefilter("ignore", tc.PressureMapWarning)
         sol = tc.solve(tire, load, al, V, formulation=formulation)
     gs = GridStats(tire, formulation)
-    args = (load, al, V, sol.z, sol.patch.ybar1, sol.patch.ybar2)
-    Q, yb = gs.grid(*args)
+    args = (load, al, V, sol.z)
+    Q = gs.evaluate(*args)[1]
     assert gs.full_grid_points == 0
     lf = sol.lifted
     S = np.linspace(-1, 1, GridStats.N) * (1 - 1e-13)
     Y = sol.patch.ybar(lf.x) * S[None, :]
     ref = sol.pressure(lf.x, Y, clip=False)
+    # interpolation of a polynomial from its Chebyshev nodes: exact to round-off (~1e-13)
     assert np.max(np.abs(Q - ref)) <= 1e-9 * np.max(np.abs(ref))
     peak, area = gs(*args)
     assert peak == pytest.approx(sol.peak_pressure, rel=1e-9)
     assert peak == pytest.approx(float(np.max(np.maximum(ref, 0))), rel=1e-9)
     interior = lf.mask[:, 1:-1]
     assert np.array_equal(Q[:, 1:-1] < 0, interior)
-    assert area == pytest.approx(lf.area, rel=2e-2, abs=1e-7)
-    gs.CHECK_TOL = -1.0                   # the check fails: the whole grid, the same numbers
-    Q2, _ = gs.grid(*args)
-    assert gs.full_grid_points == 1
+    # the lifted area against its own trapezoidal sum over ref's sign (the edges taken inside)
+    dA = np.outer(gs.wx * sol.patch.ybar(gs.xs), gs.ws)
+    assert area == pytest.approx(float(np.sum(dA * (ref < 0))), rel=1e-12, abs=1e-12)
+    assert area == pytest.approx(lf.area, rel=1e-12, abs=1e-12)
+    full = GridStats(tire, formulation, check_tol=-1.0)      # the check fails: the whole grid
+    Q2 = full.evaluate(*args)[1]
+    assert full.full_grid_points == 1
     close = np.abs(Q - Q2) <= 1e-9 * np.max(np.abs(ref))
     assert close[:, 1:-1].all()                         # the edges: as close, or out by rounding (0)
     assert (close | (Q2 == 0))[:, [0, -1]].all()
+    peak2, area2 = full(*args)
+    assert peak2 == pytest.approx(peak, rel=1e-9)
+    assert area2 == pytest.approx(area, rel=2e-2, abs=1e-7)   # edge cells in or out by rounding
 
 
 def test_tire_init_and_calibrate(tmp_path):

@@ -55,7 +55,7 @@ def expected(tire, Fz, gamma, V) -> dict:
     v = s.iso
     return {"deflection": s.deflection, "Fy": v.Fy, "Mx": v.Mx, "contact_length": v.contact_length,
             "contact_width": v.contact_width, "contact_area": v.contact_area, "cop_x": v.center_of_pressure[0],
-            "cop_y": v.center_of_pressure[1], "peak_pressure": s.peak_pressure,
+            "cop_y": v.center_of_pressure[1], "peak_pressure": s.peak_pressure, "lifted_area": s.lifted.area,
             "clipped_load_fraction": s.clipped_load_fraction}
 
 
@@ -149,6 +149,24 @@ def test_model_description_from_the_schema(fmu_path, tire):
     assert len(md.outputs) == len(OUT) + 1 and all(u.dependencies == [] for u in md.outputs)
 
 
+def test_model_description_template_escapes():
+    """The jinja2 template escapes what it is given (a tire label or description with XML's
+    special characters still gives well-formed XML that carries them)."""
+    import xml.etree.ElementTree as ET
+    from tirecasadi.fmu import _units, _variables, model_description
+    text = 'a "quoted" <tire> & co\'s'
+    variables = _variables(tc.load_tire().vector())
+    md = model_description(model_name=text, guid="{0}", description=text, version="0", date="2026-01-01T00:00:00Z",
+                           model_identifier="m", units=_units({v["unit"] for v in variables if v["unit"]}),
+                           variables=variables)
+    root = ET.fromstring(md.encode())
+    assert root.get("modelName") == text and root.get("description") == text
+    names = [v.get("name") for v in root.iter("ScalarVariable")]
+    assert names == [v["name"] for v in variables]
+    outputs = [int(u.get("index")) for u in root.find("ModelStructure/Outputs")]
+    assert [names[i - 1] for i in outputs] == OUT + [STATUS[0]]
+
+
 # ------------------------------------------------------------------ the simulation
 def test_ramp_matches_solve(fmu_path, tire):
     # Fz 2 -> 6 kN, gamma -2 -> 2 deg, V 10 -> 30 m/s over [0, 1] s, held to 1.01 s (the last step's inputs)
@@ -169,6 +187,7 @@ def test_ramp_matches_solve(fmu_path, tire):
         assert_close({k: r[k] for k in OUT}, w, scale)
     assert res["Fz"][0] == 2000.0 and res["Fz"][-1] == 6000.0 and res["gamma"][-1] == np.radians(2.0)
     assert np.ptp(res["Mx"]) > 50                                # the sweep moved
+    assert res["lifted_area"][0] > 0 and res["lifted_area"][50] == 0     # floats up at |gamma| = 2 deg, not at 0
 
 
 def test_bad_input_stops_with_an_error(fmu_path):

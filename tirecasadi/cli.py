@@ -272,8 +272,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                                    ("clipped_load_fraction", b.clipped_load_fraction)):
                         row[f] = float(arr[i])
                     stats = stats or pressure_grid.for_tire(tire, args.formulation)
-                    row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(
-                        W, al, V, b.z[i], float(b.ybar1[i]), float(b.ybar2[i]))
+                    row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(W, al, V, b.z[i])
                 yield row
 
 

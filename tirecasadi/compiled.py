@@ -40,7 +40,7 @@ GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasad
                "tirecasadi_default_tire.h")
 PACKAGE_DIR = Path(__file__).resolve().parent
 CSRC = PACKAGE_DIR / "csrc"
-DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c")
+DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c")
 DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h")
 LIB_DIR = PACKAGE_DIR / "_lib"
 # setup.py reads LIB_NAME, the file tuples, CFLAGS and LDLIBS from here (as literals, with ast):
@@ -194,6 +194,9 @@ def clib() -> ctypes.CDLL:
         "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
         "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
         "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
+        "tc_grid_size": (ctypes.c_longlong, []),
+        "tc_grid_init": (_i, [_D, _d]),
+        "tc_pressure_grid": (_i, [_D, _D, _D, _D, _D, _D, _D]),
         "tc_solve_many": (_i, [_D, _i, _D, _d, _i, _i, _i, _D, _D, _D, _I, _I, _D]),
         "tc_full_work_bytes": (ctypes.c_longlong, [_i, _i]),
         "tc_solve_full": (_i, [_i, _D, _D, _i, _i, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _V]),
@@ -299,6 +302,27 @@ def pressure_moments(prepared, op, z):
     out, w = np.zeros(3), _work()
     st = clib().tc_pressure_moments(_p(prep), _p(o), _p(zz), _p(out), _p(w))
     return st, out
+
+
+def grid_memory(check_tol: float | None = None):
+    """Grid memory for pressure_grid (tc_grid_init; check_tol: TC_GRID_CHECK_TOL by default)."""
+    lib = clib()
+    g = np.zeros(int(lib.tc_grid_size()))
+    tol = layout.CONSTANTS["GRID_CHECK_TOL"] if check_tol is None else check_tol
+    if lib.tc_grid_init(_p(g), float(tol)) != CONVERGED:
+        raise ValueError(f"tc_grid_init refused check_tol = {tol!r}")
+    return g
+
+
+def pressure_grid(prepared, op, z, grid, with_q: bool = False):
+    """(status, out [TC_GRID_*: peak pressure, lifted area, full_grid], q on the grid or None)
+    of tc_pressure_grid; grid: grid_memory() (one per thread)."""
+    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
+    n = layout.CONSTANTS["GRID_N"]
+    out, w = np.zeros(layout.SIZES["GRID_OUT"]), _work()
+    Q = np.zeros((n, n)) if with_q else None
+    st = clib().tc_pressure_grid(_p(prep), _p(o), _p(zz), _p(grid), _p(out), _p(Q), _p(w))
+    return st, out, Q
 
 
 def report_q(formulation: int, tire, op, z, Q):

@@ -167,35 +167,36 @@ class Solution:
 
     @cached_property
     def _grid(self):
-        """(q on the floating-up grid (unclipped), X, Y, area weights) (tirecasadi/pressure_grid.py)."""
+        """(q on the floating-up grid (unclipped), X, Y, area weights, (peak pressure, lifted
+        area)) (tirecasadi/pressure_grid.py: tc_pressure_grid computes the last two)."""
         from . import pressure_grid
         try:
             g = pressure_grid.for_tire(self.tire, self.formulation) if self.z.size else None
         except compiled.LibraryError:
             g = None                       # backend="casadi" without the library: the whole grid below
         if g is not None:
-            Q, yb = g.grid(self.load, self.camber, self.speed, self.z, self.patch.ybar1, self.patch.ybar2)
+            out, Q = g.evaluate(self.load, self.camber, self.speed, self.z)
             xs, ss, wx, ws = g.xs, g.ss, g.wx, g.ws
         else:   # the reference backend (its own q), or no library: q on the same grid point by point
             xs, ss, wx, ws = pressure_grid.axes(self.patch.width)
-            yb = self.patch.ybar(xs)
+            out = None
+        yb = self.patch.ybar(xs)
+        if out is None:
             Q = self.pressure(xs[:, None] + 0 * ss[None, :], yb[:, None] * ss[None, :] * (1 - 1e-13), clip=False)
-        X = np.repeat(xs[:, None], ss.size, 1)
-        Y = yb[:, None] * ss[None, :]
-        return Q, X, Y, (wx * yb)[:, None] * ws[None, :]
+        dA = (wx * yb)[:, None] * ws[None, :]
+        stats = out or (float(max(np.max(Q), 0.0)), float(np.sum(dA * (Q < 0))))
+        return Q, np.repeat(xs[:, None], ss.size, 1), yb[:, None] * ss[None, :], dA, stats
 
     @cached_property
     def lifted(self) -> Lifted:
         """Floating-up region: q < 0 on the 201 x 201 grid in (x, s), y = ybar(x) s (edges in)."""
-        Q, X, Y, dA = self._grid
-        mask = Q < 0
-        area = float(np.sum(dA * mask))
-        return Lifted(area=area, fraction=area / self.patch.area, x=X, y=Y, mask=mask)
+        Q, X, Y, _dA, (_peak, area) = self._grid
+        return Lifted(area=area, fraction=area / self.patch.area, x=X, y=Y, mask=Q < 0)
 
     @property
     def peak_pressure(self) -> float:
         """Largest (clipped) q over the grid [Pa]."""
-        return float(max(np.max(self._grid[0]), 0.0))
+        return self._grid[4][0]
 
     def wbar(self, x, y):
         """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""

@@ -107,6 +107,19 @@ int tc_clipped_load_fraction(const double *prepared, const double *op, const dou
 int tc_pressure_moments(const double *prepared, const double *op, const double *z, double *moments,
                         double *work);
 
+/* The floating-up grid (tc_pressure_grid.c; docs/model.md, "Pressure map"): q on TC_GRID_N x
+ * TC_GRID_N points over the patch, x uniform across the belt (row i), y = ybar(x) s with s
+ * uniform in [-1, 1] (column j; the edges belong to the patch), trapezoidal weights.
+ * out[TC_N_GRID_OUT] (TC_GRID_*): the peak pressure max(q, 0) [Pa], the lifted area (where q < 0)
+ * [m^2], and full_grid = 1 if the interpolation's check failed and the whole grid was evaluated
+ * (0 normally).  Q: NULL, or TC_GRID_N * TC_GRID_N doubles (row-major in (i, j)) for q unclipped.
+ * grid: tc_grid_size() doubles per thread (the interpolation matrices and scratch), filled once
+ * by tc_grid_init(grid, TC_GRID_CHECK_TOL) (a negative check_tol forces the whole grid). */
+long long tc_grid_size(void);
+int tc_grid_init(double *grid, double check_tol);
+int tc_pressure_grid(const double *prepared, const double *op, const double *z, double *grid, double *out,
+                     double *Q, double *work);
+
 /* Batched solves of n_points operating points (op row-major n_points x TC_N_OP).  Points
  * are taken in blocks of `block`: the first of a block starts cold, each next one from the
  * previous point's solution (a failed warm start is retried cold); blocks are shared over

@@ -2,7 +2,7 @@
 
 ``build_fmu(out_path, tire=None)`` writes NAME.fmu, a zip with
 
-* ``modelDescription.xml``: generated from modelDescription.template.xml, with one
+* ``modelDescription.xml``: rendered from the jinja2 template modelDescription.xml.j2, with one
   parameter ``tire.<name>`` per entry of the layout schema ``tirecasadi.layout.TIRE`` (its
   SI unit, meaning, physical range ``TIRE_RANGE`` as min/max, the tire's value as start),
   and the inputs and outputs of ``INPUTS`` / ``OUTPUTS`` below;
@@ -25,14 +25,12 @@ import math
 import os
 import platform
 import shutil
-import string
 import subprocess
 import sys
 import tempfile
 import uuid
 import zipfile
 from pathlib import Path
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
@@ -41,7 +39,7 @@ from .. import compiled, layout
 FMU_DIR = Path(__file__).resolve().parent
 WRAPPER_C = "tirecasadi_fmu.c"
 FMI2_DIR = FMU_DIR / "fmi2"            # the FMI 2.0.1 standard headers (fmi2/LICENSE.txt)
-TEMPLATE = FMU_DIR / "modelDescription.template.xml"
+TEMPLATE = FMU_DIR / "modelDescription.xml.j2"   # jinja2
 CONFIG_H = "tirecasadi_fmu_config.h"   # written per build from the lists below
 TABLE_FILE = "table.bin"
 PLATFORM = "linux64"
@@ -69,6 +67,7 @@ OUTPUTS = (
     ("cop_x", "m", "centre of pressure X = int int X q dA / W (sol.iso.center_of_pressure[0])"),
     ("cop_y", "m", "centre of pressure Y = int int Y q dA / W (sol.iso.center_of_pressure[1])"),
     ("peak_pressure", "Pa", "largest contact pressure on the 201 x 201 patch grid (sol.peak_pressure)"),
+    ("lifted_area", "m2", "area of the patch where the belt floats up (q < 0) on that grid (sol.lifted.area)"),
     ("clipped_load_fraction", "1", "load carried by the clipped map max(q, 0), over W (> 1 where the belt floats up)"),
 )
 STATUS = ("status", "tc_solve status of the last evaluation: 0 converged, 1 not converged, 2 bad input, "
@@ -123,58 +122,46 @@ def _fmt(x: float) -> str:
     return repr(float(x))
 
 
-def _units_xml(units) -> str:
-    lines = []
-    for u in sorted(units):
-        exps = _unit_exponents(u)
-        attrs = "".join(f' {b}="{e}"' for b, e in exps.items())
-        disp = DISPLAY_UNITS.get(u, ())
-        if not disp:
-            lines.append(f'    <Unit name="{u}"><BaseUnit{attrs}/></Unit>')
-        else:
-            lines.append(f'    <Unit name="{u}">\n      <BaseUnit{attrs}/>')
-            for name, factor in disp:
-                lines.append(f'      <DisplayUnit name="{name}" factor="{_fmt(factor)}"/>')
-            lines.append("    </Unit>")
-    return "\n".join(lines)
+def _units(units) -> list:
+    """The UnitDefinitions of the template: name, base-unit exponents, display units."""
+    return [{"name": u, "base": list(_unit_exponents(u).items()),
+             "display": [{"name": n, "factor": _fmt(f)} for n, f in DISPLAY_UNITS.get(u, ())]}
+            for u in sorted(units)]
 
 
-def _variables(tire_vector):
-    """(ModelVariables XML, output indices, units used): inputs, outputs, status, parameters."""
-    rows, outputs, units = [], [], set()
+def _variables(tire_vector) -> list:
+    """The ModelVariables of the template, in index order: inputs, outputs, status, parameters."""
+    rows = []
 
-    def real(name, vr, causality, variability, desc, unit, start=None, initial=None, lo=None, hi=None,
-             display=None):
-        units.add(unit)
-        attrs = f'unit="{unit}"'
-        if display:
-            attrs += f' displayUnit="{display}"'
-        if lo is not None:
-            attrs += f' min="{_fmt(lo)}"'
-        if hi is not None:
-            attrs += f' max="{_fmt(hi)}"'
-        if start is not None:
-            attrs += f' start="{_fmt(start)}"'
-        ini = f' initial="{initial}"' if initial else ""
-        rows.append(f'    <ScalarVariable name="{name}" valueReference="{vr}" causality="{causality}" '
-                    f'variability="{variability}"{ini} description={quoteattr(desc)}>\n'
-                    f'      <Real {attrs}/>\n    </ScalarVariable>')
+    def var(name, vr, causality, variability, desc, type_="Real", unit=None, start=None, initial=None, lo=None,
+            hi=None, display=None):
+        rows.append({"index": len(rows) + 1, "name": name, "vr": vr, "causality": causality,
+                     "variability": variability, "initial": initial, "description": desc, "type": type_,
+                     "unit": unit, "display": display, "min": None if lo is None else _fmt(lo),
+                     "max": None if hi is None else _fmt(hi), "start": None if start is None else _fmt(start)})
 
     for k, (name, unit, start, desc, (lo, hi)) in enumerate(INPUTS):
-        real(name, VR_INPUT0 + k, "input", "continuous", desc, unit, start=start, lo=lo, hi=hi,
-             display={"gamma": "deg", "V": "km/h"}.get(name))
+        var(name, VR_INPUT0 + k, "input", "continuous", desc, unit=unit, start=start, lo=lo, hi=hi,
+            display={"gamma": "deg", "V": "km/h"}.get(name))
     for k, (name, unit, desc) in enumerate(OUTPUTS):
-        real(name, VR_OUTPUT0 + k, "output", "continuous", desc, unit, initial="calculated")
-        outputs.append(len(rows))
-    rows.append(f'    <ScalarVariable name="{STATUS[0]}" valueReference="{VR_STATUS}" causality="output" '
-                f'variability="discrete" initial="calculated" description={quoteattr(STATUS[1])}>\n'
-                f'      <Integer/>\n    </ScalarVariable>')
-    outputs.append(len(rows))
+        var(name, VR_OUTPUT0 + k, "output", "continuous", desc, unit=unit, initial="calculated")
+    var(STATUS[0], VR_STATUS, "output", "discrete", STATUS[1], type_="Integer", initial="calculated")
     for k, (name, section, unit, _lo, _hi, _li, _hi_i, meaning) in enumerate(layout.TIRE):
         lo, hi = layout.TIRE_RANGE[name]
-        real(f"tire.{name}", VR_TIRE0 + k, "parameter", "fixed", f"{meaning} [{section}]", fmi_unit(unit),
-             start=tire_vector[k], initial="exact", lo=lo, hi=hi)
-    return "\n".join(rows), outputs, units
+        var(f"tire.{name}", VR_TIRE0 + k, "parameter", "fixed", f"{meaning} [{section}]", unit=fmi_unit(unit),
+            start=tire_vector[k], initial="exact", lo=lo, hi=hi)
+    return rows
+
+
+def model_description(**context) -> str:
+    """modelDescription.xml from the jinja2 template (modelDescription.xml.j2; values escaped)."""
+    try:
+        import jinja2
+    except ImportError:
+        raise FMUBuildError("building an FMU needs jinja2 (pip install 'tirecasadi[fmu]')") from None
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(FMU_DIR)), autoescape=True, trim_blocks=True,
+                             lstrip_blocks=True, keep_trailing_newline=True, undefined=jinja2.StrictUndefined)
+    return env.get_template(TEMPLATE.name).render(**context)
 
 
 def _c_array(ctype, name, values) -> str:
@@ -190,7 +177,6 @@ def _c_double(x) -> str:
 
 def _config_header(guid: str, model_identifier: str, description: str) -> str:
     """tirecasadi_fmu_config.h: what the wrapper takes from this module (one source with the XML)."""
-    from ..pressure_grid import PressureGrid as G
     L = [f"/* GENERATED by tirecasadi.fmu.build_fmu - do not edit (see tirecasadi/fmu/__init__.py) */",
          "#ifndef TIRECASADI_FMU_CONFIG_H", "#define TIRECASADI_FMU_CONFIG_H", "#include <math.h>",
          '#include "tirecasadi_layout.h"',
@@ -204,11 +190,6 @@ def _config_header(guid: str, model_identifier: str, description: str) -> str:
     L += [f"#define FMU_IN_{n} {k}" for k, (n, *_r) in enumerate(INPUTS)]
     L += [f"#define FMU_IN_START {{{', '.join(_c_double(s) for _n, _u, s, *_r in INPUTS)}}}"]
     L += [f"#define FMU_OUT_{n} {k}" for k, (n, *_r) in enumerate(OUTPUTS)]
-    # the peak-pressure grid of Solution.peak_pressure (tirecasadi/pressure_grid.py)
-    L += [f"#define FMU_PEAK_N {G.N}", f"#define FMU_PEAK_DEG_X {G.DEG_X}", f"#define FMU_PEAK_DEG_S {G.DEG_S}",
-          f"#define FMU_PEAK_CHECK_TOL {_c_double(G.CHECK_TOL)}",
-          _c_array("int", "FMU_PEAK_CHECK_X", map(str, G.CHECK_X)),
-          _c_array("int", "FMU_PEAK_CHECK_S", map(str, G.CHECK_S))]
     # the tire parameters' bounds (schema) and physical ranges (TIRE_RANGE), order TC_TIRE_*
     T = layout.TIRE
     L += [_c_array("double", "FMU_TIRE_BOUND_LO", (_c_double(t[3]) for t in T)),
@@ -308,13 +289,12 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     description = (f"tirecasadi {__version__}: contact pressure of a rolling cambered radial tire, "
                    f"{tire.label}, formulation {FORMULATION} (steady; static in time)")
     tire_vector = prep[layout.PREP_TIRE:layout.PREP_TABLE]
-    variables, output_index, units = _variables(tire_vector)
-    md = string.Template(TEMPLATE.read_text()).substitute(
-        model_name=_xml_text(f"tirecasadi {tire.label}"), guid=guid, description=_xml_text(description),
-        version=__version__, date=datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
-        model_identifier=model_identifier, unit_definitions=_units_xml(units), model_variables=variables,
-        outputs="\n".join(f'      <Unknown index="{i}" dependencies=""/>' for i in output_index),
-        initial_unknowns="\n".join(f'      <Unknown index="{i}"/>' for i in output_index))
+    variables = _variables(tire_vector)
+    md = model_description(
+        model_name=f"tirecasadi {tire.label}", guid=guid, description=description, version=__version__,
+        date=datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        model_identifier=model_identifier, units=_units({v["unit"] for v in variables if v["unit"]}),
+        variables=variables)
     with tempfile.TemporaryDirectory(prefix="tirecasadi-fmu-") as tmpdir:
         tmp = Path(tmpdir)
         (tmp / CONFIG_H).write_text(_config_header(guid, model_identifier, description))
@@ -365,10 +345,6 @@ is fmi2Error; a step outside the envelope or not converged is fmi2Warning with t
 <p>The FMI 2.0 headers: licenses/fmi2-headers-LICENSE.txt (2-clause BSD, Modelica Association).</p>
 </body></html>
 """
-
-
-def _xml_text(s: str) -> str:
-    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
 
 
 def main(argv=None) -> int:

@@ -7,8 +7,8 @@
  * converged z, and computes the outputs from its report and the model's pressure q:
  *   Mx, centre of pressure: the closed-form moments of q (tc_pressure_moments)
  *     (exact: q is a polynomial of degree 9 in x and 4 in y/ybar);
- *   peak pressure: the largest q on Solution.peak_pressure's 201 x 201 grid
- *     (tirecasadi/pressure_grid.py: q at 10 x 5 Chebyshev nodes, interpolated, checked);
+ *   peak pressure, lifted area: on Solution.peak_pressure's and Solution.lifted's grid
+ *     (tc_pressure_grid, csrc/tc_pressure_grid.c);
  *   clipped load fraction: tc_clipped_load_fraction.
  * A step that fails leaves the outputs at their last valid values, sets `status` and logs
  * why: fmi2Error for bad input (Fz <= 0, V < 0 or non-finite), fmi2Warning outside the
@@ -38,15 +38,6 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define NX (FMU_PEAK_DEG_X + 1) /* Chebyshev nodes across the belt */
-#define NS (FMU_PEAK_DEG_S + 1) /* ... along y / ybar */
-#define NG 0   /* the moments come from tc_pressure_moments (closed form), no quadrature points */
-#define N_CHECK_X ((int)(sizeof FMU_PEAK_CHECK_X / sizeof FMU_PEAK_CHECK_X[0]))
-#define N_CHECK_S ((int)(sizeof FMU_PEAK_CHECK_S / sizeof FMU_PEAK_CHECK_S[0]))
-#define N_CHECK (N_CHECK_X * N_CHECK_S)
-#define N_QPTS (NG + NX * NS + N_CHECK) /* points of one tc_pressure call per step */
-#define PAD (((FMU_PEAK_N + 7) / 8) * 8)  /* grid rows padded for the vector loop */
-
 typedef enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR } fmu_state;
 static const char *const STATE_NAME[] = {"instantiated", "initialization mode", "step mode", "terminated",
                                          "error"};
@@ -75,13 +66,7 @@ typedef struct {
   double z[TC_N_Z];        /* the last converged solution: the next warm start */
   int lifted;              /* the last step's clipped map carried more than (1 + TC_CLIP_WARN) W */
   double *work;            /* tc_work_size() doubles */
-  double grid_b;           /* the belt width the peak grid's matrices were built for */
-  double gx[FMU_PEAK_N], gs[FMU_PEAK_N];       /* grid: x uniform across the belt, s = y / ybar */
-  double Lx[FMU_PEAK_N * NX], Ls[FMU_PEAK_N * NS]; /* Lagrange interpolation matrices */
-  double xn[NX], sn[NS];                       /* Chebyshev nodes (xn in m) */
-  double A[NS][PAD];                           /* the nodes' values interpolated to the grid's x */
-  double qx[N_QPTS], qy[N_QPTS], qv[N_QPTS];
-  int qin[N_QPTS];
+  double *grid;            /* tc_grid_size() doubles: the floating-up grid (tc_grid_init) */
   double prep_start[TC_N_PREPARED]; /* the resource table (the start values' tire) */
   double prep[TC_N_PREPARED];       /* the prepared tire in use */
 } Fmu;
@@ -134,152 +119,19 @@ static int allowed(Fmu *c, const char *fn, int mask) {
     if (!allowed(c, fn, mask)) return fmi2Error; \
   } while (0)
 
-/* ------------------------------------------------------------------ the grids */
-static double cheb(int k, int m) { return cos(M_PI * (2 * k + 1) / (2.0 * m + 2.0)); } /* m + 1 nodes */
-
-/* numpy.linspace(lo, hi, n) */
-static void linspace(double lo, double hi, int n, double *v) {
-  const double step = (hi - lo) / (n - 1);
-  for (int i = 0; i < n; ++i) v[i] = lo + i * step;
-  v[n - 1] = hi;
-}
-
-/* L[i * m + k] = the k-th Lagrange polynomial of the nodes t[0..m) at at[i] */
-static void lagrange(const double *t, int m, const double *at, int n, double *L) {
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < m; ++k) {
-      double v = 1.0;
-      for (int j = 0; j < m; ++j)
-        if (j != k) v *= (at[i] - t[j]) / (t[k] - t[j]);
-      L[i * m + k] = v;
-    }
-}
-
-static void grid_setup(Fmu *c, double b) {
-  double tn[NX], ta[FMU_PEAK_N];
-  linspace(-b / 2, b / 2, FMU_PEAK_N, c->gx);
-  for (int k = 0; k < NX; ++k) {
-    c->xn[k] = b / 2 * cheb(k, FMU_PEAK_DEG_X);
-    tn[k] = 2 * c->xn[k] / b;
-  }
-  for (int i = 0; i < FMU_PEAK_N; ++i) ta[i] = 2 * c->gx[i] / b;
-  lagrange(tn, NX, ta, FMU_PEAK_N, c->Lx);
-  c->grid_b = b;
-}
-
-static void grids_init(Fmu *c) {
-  linspace(-1.0, 1.0, FMU_PEAK_N, c->gs);
-  for (int k = 0; k < NS; ++k) c->sn[k] = cheb(k, FMU_PEAK_DEG_S);
-  lagrange(c->sn, NS, c->gs, FMU_PEAK_N, c->Ls);
-  c->grid_b = NAN;
-}
-
 /* ------------------------------------------------------------------ the outputs of a solution */
-static double ybar_at(double y1, double y2, double b, double x) { return 0.5 * (y1 + y2) + (y2 - y1) / b * x; }
-
-/* The largest q on the full grid, evaluated point by point (the fallback of the interpolation) */
-static int peak_full(Fmu *c, const double *op, const double *z, double y1, double y2, double b, double *peak) {
-  double m = -INFINITY, x[FMU_PEAK_N], y[FMU_PEAK_N], q[FMU_PEAK_N];
-  for (int i = 0; i < FMU_PEAK_N; ++i) {
-    const double yb = ybar_at(y1, y2, b, c->gx[i]);
-    for (int j = 0; j < FMU_PEAK_N; ++j) {
-      x[j] = c->gx[i];
-      y[j] = yb * c->gs[j];
-    }
-    if (tc_pressure(c->prep, op, z, FMU_PEAK_N, x, y, q, NULL, c->work) != TC_CONVERGED) return 1;
-    for (int j = 0; j < FMU_PEAK_N; ++j)
-      if (q[j] > m) m = q[j];
-  }
-  *peak = m > 0.0 ? m : 0.0;
-  return 0;
-}
-
-/* A[k][i] = sum_m Lx[i][m] qn[m][k]: the nodes' values interpolated to the grid's x (rows past
- * FMU_PEAK_N repeat the last row: padding for the vector loop of grid_max) */
-static void interpolate_rows(Fmu *c, const double *qn) {
-  for (int i = 0; i < FMU_PEAK_N; ++i)
-    for (int k = 0; k < NS; ++k) {
-      double s = 0.0;
-      for (int m = 0; m < NX; ++m) s += c->Lx[i * NX + m] * qn[m * NS + k];
-      c->A[k][i] = s;
-    }
-  for (int i = FMU_PEAK_N; i < PAD; ++i)
-    for (int k = 0; k < NS; ++k) c->A[k][i] = c->A[k][FMU_PEAK_N - 1];
-}
-
-/* max over the grid of Q[i][j] = sum_k A[k][i] Ls[j][k]: column by column, an elementwise
- * running max over the rows (a loop the compiler vectorizes) */
-__attribute__((noinline)) static double grid_max(Fmu *c) {
-  double M[PAD];
-  for (int i = 0; i < PAD; ++i) M[i] = -INFINITY;
-  for (int j = 0; j < FMU_PEAK_N; ++j) {
-    const double *l = c->Ls + j * NS;
-    for (int i = 0; i < PAD; ++i) {
-      double v = 0.0;
-#pragma GCC unroll 8
-      for (int k = 0; k < NS; ++k) v += c->A[k][i] * l[k];
-      M[i] = v > M[i] ? v : M[i];
-    }
-  }
-  double m = -INFINITY;
-  for (int i = 0; i < PAD; ++i) m = M[i] > m ? M[i] : m;
-  return m;
-}
-
 static int outputs(Fmu *c, const double *op, const double *z, const double *rep, double *out) {
-  const double *tire = c->prep + TC_PREP_TIRE;
-  const double a = tire[TC_TIRE_a], b = tire[TC_TIRE_b];
-  const double y1 = rep[TC_REPORT_ybar1], y2 = rep[TC_REPORT_ybar2], cc = a * rep[TC_REPORT_theta0];
-  if (c->grid_b != b) grid_setup(c, b);
-  /* the points: the Chebyshev nodes, the checks */
-  int n = 0;
-  for (int i = 0; i < NX; ++i)
-    for (int j = 0; j < NS; ++j, ++n) {
-      c->qx[n] = c->xn[i];
-      c->qy[n] = ybar_at(y1, y2, b, c->xn[i]) * c->sn[j];
-    }
-  for (int i = 0; i < N_CHECK_X; ++i)
-    for (int j = 0; j < N_CHECK_S; ++j, ++n) {
-      const double x = c->gx[FMU_PEAK_CHECK_X[i]];
-      c->qx[n] = x;
-      c->qy[n] = ybar_at(y1, y2, b, x) * c->gs[FMU_PEAK_CHECK_S[j]];
-    }
-  if (tc_pressure(c->prep, op, z, n, c->qx, c->qy, c->qv, c->qin, c->work) != TC_CONVERGED) return 1;
-
+  const double a = c->prep[TC_PREP_TIRE + TC_TIRE_a], b = c->prep[TC_PREP_TIRE + TC_TIRE_b];
+  const double cc = a * rep[TC_REPORT_theta0];
   /* moments int int q, int int x q, int int y q (paper frame), in closed form */
-  double mom[3];
+  double mom[3], grid[TC_N_GRID_OUT], clipped = NAN;
   if (tc_pressure_moments(c->prep, op, z, mom, c->work) != TC_CONVERGED) return 1;
-  const double W = mom[0], M = mom[1], Y = mom[2];
-
-  /* peak: Q = Lx qn Ls^T on the grid (qn: q at the nodes), checked at the check points */
-  const double *qn = c->qv + NG, *qc = c->qv + NG + NX * NS;
-  double qmax_nodes = 0.0, peak = -INFINITY;
-  int ok = 1;
-  for (int k = 0; k < NX * NS; ++k) {
-    if (!c->qin[NG + k]) ok = 0;
-    if (fabs(qn[k]) > qmax_nodes) qmax_nodes = fabs(qn[k]);
-  }
-  for (int k = 0; k < N_CHECK; ++k)
-    if (!c->qin[NG + NX * NS + k]) ok = 0;
-  interpolate_rows(c, qn);
-  for (int i = 0; ok && i < N_CHECK_X; ++i)
-    for (int j = 0; j < N_CHECK_S; ++j) {
-      const int gi = FMU_PEAK_CHECK_X[i], gj = FMU_PEAK_CHECK_S[j];
-      double s = 0.0;
-      for (int k = 0; k < NS; ++k) s += c->A[k][gi] * c->Ls[gj * NS + k];
-      if (!(fabs(s - qc[i * N_CHECK_S + j]) <= FMU_PEAK_CHECK_TOL * qmax_nodes)) ok = 0;
-    }
-  if (ok) {
-    peak = grid_max(c);
-    if (peak < 0.0) peak = 0.0;
-  } else {
-    info(c, "peak pressure: q is not the expected polynomial on the grid; evaluating all %d points",
-         FMU_PEAK_N * FMU_PEAK_N);
-    if (peak_full(c, op, z, y1, y2, b, &peak)) return 1;
-  }
-
-  double clipped = NAN;
+  if (tc_pressure_grid(c->prep, op, z, c->grid, grid, NULL, c->work) != TC_CONVERGED) return 1;
+  if (grid[TC_GRID_full_grid])
+    info(c, "peak pressure: q is not the expected polynomial on the grid; all %d points were evaluated",
+         TC_GRID_N * TC_GRID_N);
   if (tc_clipped_load_fraction(c->prep, op, z, &clipped, c->work) != TC_CONVERGED) return 1;
+  const double W = mom[0], M = mom[1], Y = mom[2];
 
   out[FMU_OUT_deflection] = rep[TC_REPORT_deflection];
   out[FMU_OUT_Fy] = rep[TC_REPORT_camber_thrust];   /* F_y,ISO = Q_x (tirecasadi/iso.py) */
@@ -289,7 +141,8 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
   out[FMU_OUT_contact_area] = 2 * b * cc;
   out[FMU_OUT_cop_x] = Y / W;                        /* X_ISO = y */
   out[FMU_OUT_cop_y] = -M / W;                       /* Y_ISO = -x */
-  out[FMU_OUT_peak_pressure] = peak;
+  out[FMU_OUT_peak_pressure] = grid[TC_GRID_peak_pressure];
+  out[FMU_OUT_lifted_area] = grid[TC_GRID_lifted_area];
   out[FMU_OUT_clipped_load_fraction] = clipped;
   for (int k = 0; k < FMU_N_OUT; ++k)
     if (!isfinite(out[k])) return 1;
@@ -551,7 +404,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   c->state = ST_INSTANTIATED;
   const long long nw = tc_work_size();
   c->work = nw > 0 ? functions->allocateMemory((size_t)nw, sizeof(double)) : NULL;
-  int bad = !c->name || !c->work;
+  c->grid = functions->allocateMemory((size_t)tc_grid_size(), sizeof(double));
+  int bad = !c->name || !c->work || !c->grid;
   if (bad) fail(c, "fmi2Instantiate: out of memory");
   if (!bad && fmuType != fmi2CoSimulation) {
     fail(c, "fmi2Instantiate: this FMU supports co-simulation only");
@@ -562,13 +416,17 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     bad = 1;
   }
   if (!bad) bad = read_table(c, fmuResourceLocation);
+  if (!bad && tc_grid_init(c->grid, TC_GRID_CHECK_TOL) != TC_CONVERGED) {
+    fail(c, "fmi2Instantiate: tc_grid_init failed");
+    bad = 1;
+  }
   if (bad) {
+    if (c->grid) functions->freeMemory(c->grid);
     if (c->work) functions->freeMemory(c->work);
     if (c->name) functions->freeMemory(c->name);
     functions->freeMemory(c);
     return NULL;
   }
-  grids_init(c);
   start_values(c);
   info(c, "instantiated: %s", FMU_DESCRIPTION);
   return c;
@@ -578,6 +436,7 @@ void fmi2FreeInstance(fmi2Component comp) {
   Fmu *c = comp;
   if (!c) return;
   fmi2CallbackFreeMemory freemem = c->cb.freeMemory;
+  if (c->grid) freemem(c->grid);
   if (c->work) freemem(c->work);
   if (c->name) freemem(c->name);
   freemem(c);
