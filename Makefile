@@ -40,7 +40,7 @@ embed-example: setup
 bench: setup
 	$(PY) bench/run.py
 
-# An FMI 2.0 co-simulation FMU of the compiled solver (Linux x86-64; docs/fmu.md)
+# An FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver (Linux x86-64; docs/fmu.md)
 fmu: setup
 	mkdir -p build
 	$(VENV)/bin/tirecasadi fmu --out build/tirecasadi.fmu

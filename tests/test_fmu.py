@@ -27,7 +27,7 @@ from fmpy import read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from ctypes import byref  # noqa: E402
 from fmpy import calloc, free  # noqa: E402
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,  # noqa: E402
+from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,  # noqa: E402
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy.logging import addLoggerProxy  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
@@ -66,9 +66,10 @@ def signal(t, Fz, gamma, V):
 
 
 class Slave:
-    """An FMU instance through FMPy's low-level API (value references by name)."""
+    """An FMU instance through FMPy's low-level API (value references by name): co-simulation,
+    or model exchange with model_exchange=True."""
 
-    def __init__(self, path, tmp_path, name="t"):
+    def __init__(self, path, tmp_path, name="t", model_exchange=False):
         self.md = read_model_description(str(path))
         self.dir = fmpy.extract(str(path), unzipdir=str(tmp_path / name))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
@@ -83,8 +84,9 @@ class Slave:
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(cb))
         self._keep = (cb, logger)
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        kind, ident = ((FMU2Model, self.md.modelExchange.modelIdentifier) if model_exchange
+                       else (FMU2Slave, self.md.coSimulation.modelIdentifier))
+        self.fmu = kind(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=ident, instanceName=name)
         self.fmu.instantiate(callbacks=cb)
 
     def step(self, t, h):
@@ -131,7 +133,7 @@ def test_validates(fmu_path):
 
 def test_model_description_from_the_schema(fmu_path, tire):
     md = read_model_description(str(fmu_path))
-    assert md.fmiVersion == "2.0" and md.coSimulation is not None and md.modelExchange is None
+    assert md.fmiVersion == "2.0" and md.coSimulation is not None and md.modelExchange is not None
     by = {v.causality: [] for v in md.modelVariables}
     for v in md.modelVariables:
         by[v.causality].append(v)
@@ -146,7 +148,8 @@ def test_model_description_from_the_schema(fmu_path, tire):
         assert meaning in p.description
         assert p.unit.replace(".", "") == unit.replace(" ", "").replace("^", "")
     assert {u.name for u in md.unitDefinitions} >= {v.unit for v in md.modelVariables if v.unit}
-    assert len(md.outputs) == len(OUT) + 1 and all(u.dependencies == [] for u in md.outputs)
+    # a static model: every output depends directly on the three inputs (and on nothing else)
+    assert len(md.outputs) == len(OUT) + 1 and all(u.dependencies == by["input"] for u in md.outputs)
 
 
 def test_model_description_template_escapes():
@@ -188,6 +191,85 @@ def test_ramp_matches_solve(fmu_path, tire):
     assert res["Fz"][0] == 2000.0 and res["Fz"][-1] == 6000.0 and res["gamma"][-1] == np.radians(2.0)
     assert np.ptp(res["Mx"]) > 50                                # the sweep moved
     assert res["lifted_area"][0] > 0 and res["lifted_area"][50] == 0     # floats up at |gamma| = 2 deg, not at 0
+
+
+def test_direct_feedthrough_in_co_simulation(fmu_path, tmp_path, tire):
+    """The outputs depend directly on the inputs (as declared): after fmi2SetReal they are the
+    solution at the new inputs, before any step."""
+    s = Slave(fmu_path, tmp_path)
+    try:
+        s.init(Fz=3000.0, gamma=np.radians(1.0), V=10.0)
+        s.set(Fz=5000.0, gamma=np.radians(-1.5), V=20.0)
+        assert_close(s.get(*OUT), expected(tire, 5000.0, np.radians(-1.5), 20.0), natural_scale(5000.0, tire.b))
+        assert s.step(0.0, 0.01) == 0 and s.status == 0
+    finally:
+        s.close()
+
+
+# ------------------------------------------------------------------ model exchange
+@pytest.mark.parametrize("solver", ["Euler", "CVode"])
+def test_model_exchange_matches_solve(fmu_path, tire, solver):
+    """Model exchange (no states): at every output time the outputs are tc.solve's at the inputs
+    of that time (FMPy interpolates the input signal linearly)."""
+    t = np.linspace(0.0, 1.0, 11)
+    sig = signal(t, 2000.0 + 4000.0 * t, np.radians(-2.0 + 4.0 * t), 10.0 + 20.0 * t)
+    res = simulate_fmu(str(fmu_path), fmi_type="ModelExchange", solver=solver, stop_time=1.0, output_interval=0.05,
+                       input=sig, output=IN + OUT + [STATUS[0]])
+    assert len(res) == 21 and np.all(res["status"] == 0)
+    for name in IN:
+        np.testing.assert_allclose(res[name], np.interp(res["time"], sig["time"], sig[name]), rtol=1e-12)
+    want = [expected(tire, r["Fz"], r["gamma"], r["V"]) for r in res]
+    scale = {k: max(abs(w[k]) for w in want) for k in OUT}
+    for r, w in zip(res, want):
+        assert_close({k: r[k] for k in OUT}, w, scale)
+
+
+def test_model_exchange_status_changes_at_an_event(fmu_path, tmp_path, tire):
+    """`status` is a discrete output: in continuous-time mode it keeps the last event's value; an
+    evaluation outside the envelope is an fmi2Warning with the outputs held, and
+    fmi2CompletedIntegratorStep asks for the event in which `status` takes the new value."""
+    s = Slave(fmu_path, tmp_path, model_exchange=True)
+    try:
+        f = s.fmu
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
+        s.set(Fz=4000.0, gamma=np.radians(-2.0), V=10.0)
+        f.exitInitializationMode()
+        info = f.newDiscreteStates()
+        assert not info[0] and s.status == 0                      # newDiscreteStatesNeeded
+        f.enterContinuousTimeMode()
+        empty = (fmpy.fmi2.fmi2Real * 1)()
+        assert f.getDerivatives(empty, 0) == 0 and f.getEventIndicators(empty, 0) == 0     # no states
+        before = s.get(*OUT)
+        f.setTime(0.5)
+        s.set(Fz=1000.0)                                          # below tc.min_load at 2 deg
+        vr = [s.vr[k] for k in OUT]
+        assert f.fmi2GetReal(f.component, (fmpy.fmi2.fmi2ValueReference * len(vr))(*vr), len(vr),
+                             (fmpy.fmi2.fmi2Real * len(vr))()) == 1        # fmi2Warning
+        assert s.get(*OUT) == before and s.status == 0            # held; status frozen between events
+        assert "short side" in s.messages[-1][2]
+        enter, terminate = f.completedIntegratorStep()
+        assert enter and not terminate
+        f.enterEventMode()
+        f.newDiscreteStates()
+        assert s.status == 3                                      # the event took the new status
+        f.enterContinuousTimeMode()
+        s.set(Fz=4500.0, gamma=np.radians(1.0))
+        assert_close(s.get(*OUT), expected(tire, 4500.0, np.radians(1.0), 10.0), natural_scale(4500.0, tire.b))
+        assert s.status == 3 and f.completedIntegratorStep()[0]   # back inside: the next event takes 0
+        f.enterEventMode()
+        f.newDiscreteStates()
+        assert s.status == 0
+        import ctypes
+        do_step = f.dll.fmi2DoStep                                # an ME instance has no doStep
+        do_step.argtypes, do_step.restype = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int], ctypes.c_int
+        assert do_step(f.component, 0.0, 0.01, 1) == 3            # fmi2Error
+        assert "model exchange" in s.messages[-1][2]
+        with pytest.raises(FMICallException):
+            f.getDerivatives(empty, 1)
+        assert "no continuous states" in s.messages[-1][2]
+    finally:
+        s.close()
 
 
 def test_bad_input_stops_with_an_error(fmu_path):

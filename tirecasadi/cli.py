@@ -403,7 +403,7 @@ def cmd_tire_calibrate(args) -> int:
 
 
 def cmd_fmu(args) -> int:
-    """Write an FMI 2.0 co-simulation FMU of the compiled solver (tirecasadi.fmu.build_fmu; docs/fmu.md)."""
+    """Write an FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver (tirecasadi.fmu.build_fmu; docs/fmu.md)."""
     from . import fmu
     try:
         path = fmu.build_fmu(args.out, _tire(args.tire), model_identifier=args.model_identifier)
@@ -555,12 +555,12 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--free", default="K_t,D_x", help="comma-separated parameters to fit (default: K_t,D_x)")
     q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML)")
     q.set_defaults(func=cmd_tire_calibrate)
-    p = sub.add_parser("fmu", help="write an FMI 2.0 co-simulation FMU of the compiled solver (Linux x86-64)",
+    p = sub.add_parser("fmu", help="write an FMI 2.0 FMU (co-simulation, model exchange) of the compiled solver (Linux x86-64)",
                        formatter_class=fmt, epilog=EXIT_CODES,
-                       description="Write an FMI 2.0 co-simulation FMU (binaries/linux64): inputs Fz, gamma (ISO "
+                       description="Write an FMI 2.0 co-simulation and model-exchange FMU (binaries/linux64): inputs Fz, gamma (ISO "
                        "inclination), V; outputs deflection, Fy, Mx, contact length/width/area, centre of pressure, "
-                       "peak pressure, clipped load fraction, status; one parameter per tire parameter (docs/fmu.md). "
-                       "Needs a C compiler.")
+                       "peak pressure, lifted area, clipped load fraction, status; one parameter per tire parameter "
+                       "(docs/fmu.md). Needs a C compiler and jinja2.")
     p.add_argument("--out", required=True, metavar="FILE", help="the .fmu file to write")
     p.add_argument("--tire", default=None, metavar="FILE",
                    help="tire parameter file, TOML (default: the built-in 175SR14 at 0.18 MPa)")

@@ -1,4 +1,5 @@
-"""An FMI 2.0 co-simulation FMU of the compiled solver, for Linux x86-64 (issue 12; docs/fmu.md).
+"""An FMI 2.0 FMU of the compiled solver, co-simulation and model exchange, for Linux x86-64
+(issue 12; docs/fmu.md).
 
 ``build_fmu(out_path, tire=None)`` writes NAME.fmu, a zip with
 
@@ -13,8 +14,8 @@
   "consistent")``, ``layout.N_PREPARED`` little-endian doubles), read at fmi2Instantiate;
   ``resources/tire.toml``: the same tire as a tire file, for the reader.
 
-The wrapper (tirecasadi_fmu.c) solves at every doStep with tc_solve, warm-started from the
-previous step.  Changed parameters rebuild the ring table at fmi2ExitInitializationMode
+The wrapper (tirecasadi_fmu.c) solves with tc_solve when the outputs are asked for after an
+input changed (a static model: direct feedthrough), warm-started from the last solution.  Changed parameters rebuild the ring table at fmi2ExitInitializationMode
 (tc_prepare, about 1 s).
 """
 from __future__ import annotations
@@ -264,8 +265,8 @@ def _guid(prep: np.ndarray, model_identifier: str) -> str:
 
 def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: str | None = None,
               verbose: bool = False) -> Path:
-    """Write an FMI 2.0 co-simulation FMU of the compiled solver for ``tire`` (default: the
-    built-in 175SR14) to ``out_path`` (a .fmu file; a directory: <model_identifier>.fmu in it).
+    """Write an FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver for
+    ``tire`` (default: the built-in 175SR14) to ``out_path`` (a .fmu file; a directory: <model_identifier>.fmu in it).
     Needs a C compiler (about 6 s); Linux x86-64 only.  Returns the path written.  Raises
     FMUBuildError if it cannot be built here."""
     from .. import __version__, condensed, inputs
@@ -332,9 +333,11 @@ def _documentation(tire, description: str, prep) -> str:
     return f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>{escape(tire.label)} (tirecasadi FMU)</title></head><body>
 <h1>tirecasadi FMU: {escape(tire.label)}</h1>
-<p>{escape(description)}.  FMI 2.0 co-simulation, Linux x86-64.  Each step solves the steady contact
-at the inputs set before it (held over the step); the outputs do not depend on inputs set at the same
-communication point.  Valid for |gamma| &lt;= 6 deg, 0 &lt;= V &lt;= {speed_max:.6g} m/s, loads from
+<p>{escape(description)}.  FMI 2.0 co-simulation and model exchange, Linux x86-64.  The model is
+static (no states): the outputs are the steady contact at the current inputs (direct feedthrough),
+solved when they are asked for after an input changed; a co-simulation step holds the inputs set
+before it.  In model exchange, <code>status</code> changes at step events
+(fmi2CompletedIntegratorStep asks for one).  Valid for |gamma| &lt;= 6 deg, 0 &lt;= V &lt;= {speed_max:.6g} m/s, loads from
 tc.min_load(tire, camber) up to the load at theta0 = 0.5.  A bad input (Fz &lt;= 0, V &lt; 0, not finite)
 is fmi2Error; a step outside the envelope or not converged is fmi2Warning with the outputs held and
 <code>status</code> set.  Changed parameters rebuild the ring table at fmi2ExitInitializationMode
@@ -351,7 +354,7 @@ def main(argv=None) -> int:
     """python -m tirecasadi.fmu OUT.fmu [--tire FILE] [--model-identifier ID]"""
     import argparse
     ap = argparse.ArgumentParser(prog="python -m tirecasadi.fmu",
-                                 description="Write an FMI 2.0 co-simulation FMU (Linux x86-64) of the compiled solver.")
+                                 description="Write an FMI 2.0 FMU (co-simulation and model exchange, Linux x86-64) of the compiled solver.")
     ap.add_argument("out", help="the .fmu file to write")
     ap.add_argument("--tire", default=None, help="tire parameter file, TOML (default: the built-in 175SR14)")
     ap.add_argument("--model-identifier", dest="model_identifier", default="tirecasadi")

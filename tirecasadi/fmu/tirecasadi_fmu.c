@@ -1,18 +1,26 @@
-/* tirecasadi_fmu.c - FMI 2.0 co-simulation wrapper of the compiled solver (docs/fmu.md).
+/* tirecasadi_fmu.c - FMI 2.0 co-simulation and model-exchange wrapper of the compiled solver
+ * (docs/fmu.md).
  *
  * One instance = one prepared tire (resources/table.bin: the TC_N_PREPARED doubles of
  * tirecasadi.condensed.prepared(tire, "consistent"), little-endian) and the last solution z.
- * Every doStep solves the steady contact at the inputs set before the call (Fz, gamma, V,
- * held over the step; the model is static) with tc_solve, warm-started from the last
- * converged z, and computes the outputs from its report and the model's pressure q:
+ * The model is static (no states): the outputs are a function of the inputs (Fz, gamma, V),
+ * a direct feedthrough.  They are computed when asked for after an input changed (fmi2Get*,
+ * fmi2DoStep, fmi2NewDiscreteStates, fmi2CompletedIntegratorStep): the steady contact solved
+ * with tc_solve, warm-started from the last converged z, and from its report and the
+ * model's pressure q:
  *   Mx, centre of pressure: the closed-form moments of q (tc_pressure_moments)
  *     (exact: q is a polynomial of degree 9 in x and 4 in y/ybar);
  *   peak pressure, lifted area: on Solution.peak_pressure's and Solution.lifted's grid
  *     (tc_pressure_grid, csrc/tc_pressure_grid.c);
  *   clipped load fraction: tc_clipped_load_fraction.
- * A step that fails leaves the outputs at their last valid values, sets `status` and logs
- * why: fmi2Error for bad input (Fz <= 0, V < 0 or non-finite), fmi2Warning outside the
+ * An evaluation that fails leaves the outputs at their last valid values, sets `status` and
+ * logs why: fmi2Error for bad input (Fz <= 0, V < 0 or non-finite), fmi2Warning outside the
  * envelope (TC_OUT_OF_RANGE) or when the solve does not converge.
+ *
+ * Co-simulation: fmi2DoStep(t, h) gives the outputs at the inputs held over [t, t + h].
+ * Model exchange: `status` is a discrete output, so in continuous-time mode it keeps its value
+ * of the last event; when the evaluation's status differs, fmi2CompletedIntegratorStep asks for
+ * a (step) event, in which it takes the new value.
  *
  * Parameters: the tire's (tire.<name>, order TC_TIRE_*); if they differ from the resource
  * table's at fmi2ExitInitializationMode, the ring table is rebuilt there (tc_prepare,
@@ -38,15 +46,18 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-typedef enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR } fmu_state;
-static const char *const STATE_NAME[] = {"instantiated", "initialization mode", "step mode", "terminated",
-                                         "error"};
+typedef enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_EVENT, ST_CONT, ST_TERMINATED, ST_ERROR } fmu_state;
+static const char *const STATE_NAME[] = {"instantiated", "initialization mode", "step mode", "event mode",
+                                         "continuous-time mode", "terminated", "error"};
 #define M_INSTANTIATED (1 << ST_INSTANTIATED)
 #define M_INIT (1 << ST_INIT)
-#define M_STEP (1 << ST_STEP)
+#define M_STEP (1 << ST_STEP)    /* co-simulation */
+#define M_EVENT (1 << ST_EVENT)  /* model exchange */
+#define M_CONT (1 << ST_CONT)    /* model exchange */
+#define M_RUN (M_STEP | M_EVENT | M_CONT)
 #define M_TERMINATED (1 << ST_TERMINATED)
 #define M_ERROR (1 << ST_ERROR)
-#define M_ANY (M_INSTANTIATED | M_INIT | M_STEP | M_TERMINATED | M_ERROR)
+#define M_ANY (M_INSTANTIATED | M_INIT | M_RUN | M_TERMINATED | M_ERROR)
 
 enum { CAT_WARNING, CAT_ERROR, CAT_ALL, N_CAT };
 static const char *const CATEGORY[N_CAT] = {"logStatusWarning", "logStatusError", "logAll"};
@@ -56,11 +67,13 @@ typedef struct {
   char *name;
   int log_on[N_CAT];
   fmu_state state;
+  fmi2Type type;           /* fmi2CoSimulation or fmi2ModelExchange */
   double time;
   double tire[TC_N_TIRE];  /* the parameters' values (FMI tire.<name>) */
   double in[FMU_N_IN];     /* Fz, gamma, V */
   double out[FMU_N_OUT];   /* the last valid outputs (NaN before the first) */
-  int status;              /* tc_solve's status of the last evaluation (FMI `status`) */
+  int status;              /* tc_solve's status of the last evaluation */
+  int status_out;          /* FMI `status`: = status, but in continuous-time mode the last event's */
   int dirty;               /* inputs or parameters set since the outputs were computed */
   int have_z;
   double z[TC_N_Z];        /* the last converged solution: the next warm start */
@@ -154,7 +167,7 @@ static double speed_max(const Fmu *c) { return c->prep[TC_PREP_TABLE + TC_TD_spe
 
 /* Solve at the current inputs.  at_init: a bad input is a warning (the outputs stay NaN; the
  * master may not have connected its signals yet), in a step it is an error. */
-static fmi2Status evaluate(Fmu *c, int at_init) {
+static fmi2Status solve_outputs(Fmu *c, int at_init) {
   const double Fz = c->in[FMU_IN_Fz], gamma = c->in[FMU_IN_gamma], V = c->in[FMU_IN_V];
   const char *keep = at_init ? "the outputs are NaN (no valid values yet)" : "the outputs keep their last valid values";
   c->dirty = 0;
@@ -240,6 +253,14 @@ static fmi2Status evaluate(Fmu *c, int at_init) {
          c->time, out[FMU_OUT_clipped_load_fraction], TC_CLIP_WARN);
   c->lifted = lifted;
   return fmi2OK;
+}
+
+/* solve_outputs, and `status` follows unless in continuous-time mode (model exchange: a discrete
+ * output changes at events only; fmi2CompletedIntegratorStep asks for one) */
+static fmi2Status evaluate(Fmu *c, int at_init) {
+  const fmi2Status st = solve_outputs(c, at_init);
+  if (c->state != ST_CONT) c->status_out = c->status;
+  return st;
 }
 
 /* ------------------------------------------------------------------ parameters and the table */
@@ -381,7 +402,7 @@ static void start_values(Fmu *c) {
   memcpy(c->prep, c->prep_start, sizeof c->prep);
   memcpy(c->tire, c->prep_start + TC_PREP_TIRE, sizeof c->tire);
   for (int k = 0; k < FMU_N_OUT; ++k) c->out[k] = NAN;
-  c->status = FMU_STATUS_NONE; /* no evaluation yet */
+  c->status = c->status_out = FMU_STATUS_NONE; /* no evaluation yet */
   c->dirty = 1;
   c->have_z = 0;
   c->lifted = 0;
@@ -407,10 +428,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   c->grid = functions->allocateMemory((size_t)tc_grid_size(), sizeof(double));
   int bad = !c->name || !c->work || !c->grid;
   if (bad) fail(c, "fmi2Instantiate: out of memory");
-  if (!bad && fmuType != fmi2CoSimulation) {
-    fail(c, "fmi2Instantiate: this FMU supports co-simulation only");
+  if (!bad && fmuType != fmi2CoSimulation && fmuType != fmi2ModelExchange) {
+    fail(c, "fmi2Instantiate: unknown fmuType %d (fmi2ModelExchange or fmi2CoSimulation)", (int)fmuType);
     bad = 1;
   }
+  c->type = fmuType;
   if (!bad && (!fmuGUID || strcmp(fmuGUID, FMU_GUID) != 0)) {
     fail(c, "fmi2Instantiate: GUID %s does not match this FMU's %s", fmuGUID ? fmuGUID : "(null)", FMU_GUID);
     bad = 1;
@@ -486,18 +508,26 @@ static fmi2Status init_outputs(Fmu *c) {
   return c->dirty ? evaluate(c, 1) : fmi2OK;
 }
 
+/* the outputs at the current inputs (direct feedthrough): evaluated if an input or parameter
+ * changed since the last evaluation */
+static fmi2Status refresh(Fmu *c) {
+  if (!c->dirty) return fmi2OK;
+  if (c->state == ST_INIT) return init_outputs(c);
+  return (1 << c->state) & M_RUN ? evaluate(c, 0) : fmi2OK;
+}
+
 fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
   Fmu *c = comp;
   CHECK("fmi2ExitInitializationMode", M_INIT);
   const fmi2Status st = init_outputs(c);
   if (st == fmi2Error) return st;
-  c->state = ST_STEP;
+  c->state = c->type == fmi2CoSimulation ? ST_STEP : ST_EVENT;
   return st;
 }
 
 fmi2Status fmi2Terminate(fmi2Component comp) {
   Fmu *c = comp;
-  CHECK("fmi2Terminate", M_STEP);
+  CHECK("fmi2Terminate", M_RUN);
   c->state = ST_TERMINATED;
   return fmi2OK;
 }
@@ -523,11 +553,9 @@ fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
     if (in_block(r, FMU_VR_IN0, FMU_N_IN)) {
       value[i] = c->in[r - FMU_VR_IN0];
     } else if (in_block(r, FMU_VR_OUT0, FMU_N_OUT)) {
-      if (c->state == ST_INIT && c->dirty) { /* initial unknowns: computed on demand */
-        const fmi2Status st = init_outputs(c);
-        if (st == fmi2Error) return st;
-        if (st > status) status = st;
-      }
+      const fmi2Status st = refresh(c); /* computed on demand */
+      if (st == fmi2Error) return st;
+      if (st > status) status = st;
       value[i] = c->out[r - FMU_VR_OUT0];
     } else if (in_block(r, FMU_VR_TIRE0, TC_N_TIRE)) {
       value[i] = c->tire[r - FMU_VR_TIRE0];
@@ -545,12 +573,10 @@ fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], siz
   fmi2Status status = fmi2OK;
   for (size_t i = 0; i < nvr; ++i) {
     if (vr[i] != FMU_VR_STATUS) return fail(c, "fmi2GetInteger: unknown value reference %u", vr[i]);
-    if (c->state == ST_INIT && c->dirty) {
-      const fmi2Status st = init_outputs(c);
-      if (st == fmi2Error) return st;
-      if (st > status) status = st;
-    }
-    value[i] = c->status;
+    const fmi2Status st = refresh(c);
+    if (st == fmi2Error) return st;
+    if (st > status) status = st;
+    value[i] = c->status_out;
   }
   return status;
 }
@@ -572,7 +598,7 @@ fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size
 fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
   Fmu *c = comp;
   static const char *const names[TC_N_TIRE] = TC_TIRE_NAMES;
-  CHECK("fmi2SetReal", M_INSTANTIATED | M_INIT | M_STEP);
+  CHECK("fmi2SetReal", M_INSTANTIATED | M_INIT | M_RUN);
   if (nvr > 0 && (!vr || !value)) return fail(c, "fmi2SetReal: NULL arguments");
   for (size_t i = 0; i < nvr; ++i) {
     const fmi2ValueReference r = vr[i];
@@ -580,7 +606,7 @@ fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
       if (c->in[r - FMU_VR_IN0] != value[i]) c->dirty = 1;
       c->in[r - FMU_VR_IN0] = value[i];
     } else if (in_block(r, FMU_VR_TIRE0, TC_N_TIRE)) {
-      if (c->state == ST_STEP)
+      if ((1 << c->state) & M_RUN)
         return fail(c, "fmi2SetReal: tire.%s is a fixed parameter: set it before fmi2ExitInitializationMode",
                     names[r - FMU_VR_TIRE0]);
       if (memcmp(&c->tire[r - FMU_VR_TIRE0], &value[i], sizeof(double)) != 0) c->dirty = 1;
@@ -597,21 +623,21 @@ fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
 fmi2Status fmi2SetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
   Fmu *c = comp;
   (void)vr, (void)value;
-  CHECK("fmi2SetInteger", M_INSTANTIATED | M_INIT | M_STEP);
+  CHECK("fmi2SetInteger", M_INSTANTIATED | M_INIT | M_RUN);
   return nvr ? fail(c, "fmi2SetInteger: the only Integer variable, status, is an output") : fmi2OK;
 }
 
 fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
   Fmu *c = comp;
   (void)vr, (void)value;
-  CHECK("fmi2SetBoolean", M_INSTANTIATED | M_INIT | M_STEP);
+  CHECK("fmi2SetBoolean", M_INSTANTIATED | M_INIT | M_RUN);
   return nvr ? fail(c, "fmi2SetBoolean: this FMU has no Boolean variables") : fmi2OK;
 }
 
 fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
   Fmu *c = comp;
   (void)vr, (void)value;
-  CHECK("fmi2SetString", M_INSTANTIATED | M_INIT | M_STEP);
+  CHECK("fmi2SetString", M_INSTANTIATED | M_INIT | M_RUN);
   return nvr ? fail(c, "fmi2SetString: this FMU has no String variables") : fmi2OK;
 }
 
@@ -670,6 +696,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
   Fmu *c = comp;
   (void)noSetFMUStatePriorToCurrentPoint;
+  if (c && c->type != fmi2CoSimulation) return fail(c, "fmi2DoStep: this instance is model exchange");
   CHECK("fmi2DoStep", M_STEP);
   if (!isfinite(currentCommunicationPoint) || !isfinite(communicationStepSize) || communicationStepSize < 0.0)
     return fail(c, "fmi2DoStep: bad communication point %g or step size %g", currentCommunicationPoint,
@@ -721,4 +748,105 @@ fmi2Status fmi2GetStringStatus(fmi2Component comp, const fmi2StatusKind s, fmi2S
   (void)s, (void)value;
   CHECK("fmi2GetStringStatus", M_ANY);
   return fmi2Discard;
+}
+
+/* ------------------------------------------------------------------ model exchange (no states) */
+#define CHECK_ME(fn, mask)                                                              \
+  do {                                                                                  \
+    if (!c) return fmi2Error;                                                           \
+    if (c->type != fmi2ModelExchange) return fail(c, "%s: this instance is co-simulation", fn); \
+    if (!allowed(c, fn, mask)) return fmi2Error;                                        \
+  } while (0)
+
+/* the vectors of states, derivatives and event indicators have no element */
+static fmi2Status none(Fmu *c, const char *fn, const char *what, size_t n) {
+  return n == 0 ? fmi2OK : fail(c, "%s: the model has no %s (n = 0), got n = %zu", fn, what, n);
+}
+
+fmi2Status fmi2EnterEventMode(fmi2Component comp) {
+  Fmu *c = comp;
+  CHECK_ME("fmi2EnterEventMode", M_EVENT | M_CONT);
+  c->state = ST_EVENT;
+  return fmi2OK;
+}
+
+fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info) {
+  Fmu *c = comp;
+  CHECK_ME("fmi2NewDiscreteStates", M_EVENT);
+  if (!info) return fail(c, "fmi2NewDiscreteStates: NULL eventInfo");
+  const fmi2Status st = refresh(c);
+  if (st == fmi2Error) return st;
+  c->status_out = c->status; /* the event takes the evaluation's status */
+  info->newDiscreteStatesNeeded = fmi2False;
+  info->terminateSimulation = fmi2False;
+  info->nominalsOfContinuousStatesChanged = fmi2False;
+  info->valuesOfContinuousStatesChanged = fmi2False;
+  info->nextEventTimeDefined = fmi2False;
+  info->nextEventTime = 0.0;
+  return st;
+}
+
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component comp) {
+  Fmu *c = comp;
+  CHECK_ME("fmi2EnterContinuousTimeMode", M_EVENT);
+  c->state = ST_CONT;
+  return fmi2OK;
+}
+
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component comp, fmi2Boolean noSetFMUStatePriorToCurrentPoint,
+                                       fmi2Boolean *enterEventMode, fmi2Boolean *terminateSimulation) {
+  Fmu *c = comp;
+  (void)noSetFMUStatePriorToCurrentPoint;
+  CHECK_ME("fmi2CompletedIntegratorStep", M_CONT);
+  if (!enterEventMode || !terminateSimulation) return fail(c, "fmi2CompletedIntegratorStep: NULL arguments");
+  const fmi2Status st = refresh(c);
+  if (st == fmi2Error) return st;
+  *enterEventMode = c->status != c->status_out ? fmi2True : fmi2False; /* a step event: `status` changes */
+  *terminateSimulation = fmi2False;
+  return st;
+}
+
+fmi2Status fmi2SetTime(fmi2Component comp, fmi2Real time) {
+  Fmu *c = comp;
+  CHECK_ME("fmi2SetTime", M_EVENT | M_CONT);
+  if (!isfinite(time)) return fail(c, "fmi2SetTime: time %g is not finite", time);
+  c->time = time;
+  return fmi2OK;
+}
+
+fmi2Status fmi2SetContinuousStates(fmi2Component comp, const fmi2Real x[], size_t nx) {
+  Fmu *c = comp;
+  (void)x;
+  CHECK_ME("fmi2SetContinuousStates", M_CONT);
+  return none(c, "fmi2SetContinuousStates", "continuous states", nx);
+}
+
+#define M_ME_GET (M_INIT | M_EVENT | M_CONT | M_TERMINATED | M_ERROR)
+
+fmi2Status fmi2GetDerivatives(fmi2Component comp, fmi2Real derivatives[], size_t nx) {
+  Fmu *c = comp;
+  (void)derivatives;
+  CHECK_ME("fmi2GetDerivatives", M_ME_GET);
+  return none(c, "fmi2GetDerivatives", "continuous states", nx);
+}
+
+fmi2Status fmi2GetEventIndicators(fmi2Component comp, fmi2Real eventIndicators[], size_t ni) {
+  Fmu *c = comp;
+  (void)eventIndicators;
+  CHECK_ME("fmi2GetEventIndicators", M_ME_GET);
+  return none(c, "fmi2GetEventIndicators", "event indicators", ni);
+}
+
+fmi2Status fmi2GetContinuousStates(fmi2Component comp, fmi2Real x[], size_t nx) {
+  Fmu *c = comp;
+  (void)x;
+  CHECK_ME("fmi2GetContinuousStates", M_ME_GET);
+  return none(c, "fmi2GetContinuousStates", "continuous states", nx);
+}
+
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component comp, fmi2Real x_nominal[], size_t nx) {
+  Fmu *c = comp;
+  (void)x_nominal;
+  CHECK_ME("fmi2GetNominalsOfContinuousStates", M_ME_GET);
+  return none(c, "fmi2GetNominalsOfContinuousStates", "continuous states", nx);
 }
