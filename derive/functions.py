@@ -367,7 +367,7 @@ class Model:
             ks.append(ca.Function(f"tcg_load_row_{form}", [th, P, sl], [g, ca.jacobian(g, th)],
                                   ["theta0", "p", "slice"], ["e57", "de57_dtheta0"], {"cse": True}))
         for name in ("report_consistent", "report_paper", "pressure", "pressure_fractions", "pressure_moments",
-                     "initial_guess", "ring_table_speed", "ring_table_theta"):
+                     "initial_guess", "ring_table_speed", "ring_table_theta", "short_side_theta0"):
             f = fns[name]
             args = f.mx_in()
             ks.append(ca.Function(f"tcg_{name}", args, f.call(args), f.name_in(), f.name_out()))

@@ -51,11 +51,13 @@ TIRE_NAMES = tuple(t[0] for t in TIRE)
 # Physical ranges of the tire parameters, SI (like the [*_RANGE] sections of TYDEX .tir files):
 # passenger-car to light-truck radial tires, about x5 around the default 175SR14 either way.
 # tc.load_tire and every solve refuse a value outside (TireFileError naming the key and range);
-# the bounds of TIRE above are the mathematical ones every Tire must meet.
+# the bounds of TIRE above are the mathematical ones every Tire must meet.  rho >= 1 kg/m^2: a
+# massless belt has no standing wave (V_c infinite) and no speed range for the table; kappa_r
+# <= 0.75 inside its exclusive bound 0.8 (an FMU max is inclusive).
 TIRE_RANGE = {
     "a": (0.15, 0.6), "b": (0.05, 0.4), "p": (0.05e6, 0.6e6), "r_C": (0.1, 0.6), "r_D": (0.1, 0.6),
     "phi_D": (0.35, 1.5708), "D_x": (0.05, 100.0), "D_z": (10.0, 1e5), "Gamma": (0.1, 1e4),
-    "I": (0.0, 0.1), "rho": (0.0, 100.0), "K_r0": (1e4, 1e8), "kappa_r": (0.0, 0.8), "xi_s": (1e-3, 0.2),
+    "I": (0.0, 0.1), "rho": (1.0, 100.0), "K_r0": (1e4, 1e8), "kappa_r": (0.0, 0.75), "xi_s": (1e-3, 0.2),
     "K_t": (1e4, 1e8), "K_s": (1e3, 1e8), "D_xx": (1.0, 1e4), "D_yy": (0.1, 1e4), "D_xy": (0.0, 1e4),
     "D_ss": (0.0, 1e4), "h": (0.5e-3, 1e-2), "E_m": (1e6, 1e8), "alpha0": (0.17, 1.2),
     "E_c": (1e9, 2.5e11), "A_c": (1e-8, 5e-6), "n_c": (100.0, 5000.0), "S_k": (0.0, 1e10),

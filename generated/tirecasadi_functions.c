@@ -51,6 +51,8 @@ extern "C" {
 #define casadi_f21 CASADI_PREFIX(f21)
 #define casadi_f22 CASADI_PREFIX(f22)
 #define casadi_f23 CASADI_PREFIX(f23)
+#define casadi_f24 CASADI_PREFIX(f24)
+#define casadi_f25 CASADI_PREFIX(f25)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
@@ -32516,6 +32518,120 @@ int tcg_ring_table_theta_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 198*sizeof(casadi_real);
+  return 0;
+}
+
+/* short_side_theta0:(p[35],ratio)->(theta0) */
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][1] : 0;
+  a1=2.;
+  a0=(a0/a1);
+  a1=arg[0]? arg[0][32] : 0;
+  a1=casadi_fabs(a1);
+  a1=tan(a1);
+  a0=(a0*a1);
+  a1=1.;
+  a2=arg[1]? arg[1][0] : 0;
+  a3=(a1+a2);
+  a0=(a0*a3);
+  a3=arg[0]? arg[0][0] : 0;
+  a1=(a1-a2);
+  a3=(a3*a1);
+  a0=(a0/a3);
+  a0=sqrt(a0);
+  if (res[0]!=0) res[0][0]=a0;
+  return 0;
+}
+
+/* tcg_short_side_theta0:(p[35],ratio)->(theta0) */
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w1, w2;
+  const casadi_real **arg1=arg+2, *wr0;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = short_side_theta0(@0, @1) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  res1[0]=(&w2);
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
+  /* #3: output[0][0] = @2 */
+  if (res[0]) res[0][0] = w2;
+  return 0;
+}
+
+int tcg_short_side_theta0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f24(arg, res, iw, w, mem);
+}
+
+int tcg_short_side_theta0_checkout(void) {
+  return 0;
+}
+
+void tcg_short_side_theta0_release(int mem) {
+}
+
+void tcg_short_side_theta0_incref(void) {
+}
+
+void tcg_short_side_theta0_decref(void) {
+}
+
+casadi_int tcg_short_side_theta0_n_in(void) { return 2;}
+
+casadi_int tcg_short_side_theta0_n_out(void) { return 1;}
+
+casadi_real tcg_short_side_theta0_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_short_side_theta0_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "p";
+    case 1: return "ratio";
+    default: return 0;
+  }
+}
+
+const char* tcg_short_side_theta0_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta0";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_short_side_theta0_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s7;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_short_side_theta0_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+int tcg_short_side_theta0_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 4;
+  return 0;
+}
+
+int tcg_short_side_theta0_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 4*sizeof(casadi_real);
   return 0;
 }
 

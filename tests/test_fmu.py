@@ -272,6 +272,36 @@ def test_model_exchange_status_changes_at_an_event(fmu_path, tmp_path, tire):
         s.close()
 
 
+def test_model_exchange_bad_input_from_the_start_is_an_error(fmu_path):
+    """A bad input already at initialization (a warning there: signals may not be connected yet)
+    is an error at the first evaluation after it, in model exchange as in co-simulation: never
+    NaN outputs with fmi2OK."""
+    for kind in ("ModelExchange", "CoSimulation"):
+        with pytest.raises(FMICallException, match="status 3"):
+            simulate_fmu(str(fmu_path), fmi_type=kind, stop_time=0.1, output_interval=0.05,
+                         start_values={"Fz": -1000.0}, logger=lambda *a: None)
+
+
+def test_no_root_inside_the_envelope_and_repeated_warnings(fmu_path, tmp_path):
+    """Far below the envelope (no root: C's TC_OUT_OF_RANGE with tc_load_range) the status is 3
+    and the message names the load range; a run of steps failing the same way logs once."""
+    s = Slave(fmu_path, tmp_path)
+    try:
+        s.init(Fz=4000.0, gamma=np.radians(2.0), V=0.0)
+        n0 = len(s.messages)
+        for k, Fz in enumerate((300.0, 310.0, 320.0, 330.0)):
+            s.set(Fz=Fz)
+            assert s.step(0.01 * k, 0.01) == 1 and s.status == 3
+        new = s.messages[n0:]
+        assert len(new) == 1 and "outside the model's load range [1497.55, 12183.4] N" in new[0][2], new
+        s.set(Fz=4000.0)
+        assert s.step(0.04, 0.01) == 0 and s.status == 0
+        s.set(Fz=300.0)
+        assert s.step(0.05, 0.01) == 1 and len(s.messages) == n0 + 2      # after a success: logged again
+    finally:
+        s.close()
+
+
 def test_bad_input_stops_with_an_error(fmu_path):
     messages = []
 
@@ -377,6 +407,19 @@ def test_bad_parameters_are_refused(fmu_path, tmp_path, tire, name, factor, text
         assert status == 3 and category == "logStatusError" and text in msg, msg
     finally:
         s.close()
+
+
+def test_documentation_and_bad_identifier(fmu_path, tmp_path):
+    """documentation/index.html gives plain numbers and FMI unit names; a bad model identifier
+    is a bad input (exit 2), not an I/O error."""
+    import subprocess
+    import sys
+    import zipfile
+    html = zipfile.ZipFile(fmu_path).read("documentation/index.html").decode()
+    assert "np.float64" not in html and "N.m2" in html and "^" not in html
+    r = subprocess.run([sys.executable, "-m", "tirecasadi.cli", "fmu", "--out", str(tmp_path / "x.fmu"),
+                        "--model-identifier", "1bad-id"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "model_identifier" in r.stderr
 
 
 def test_cli_writes_an_fmu(tmp_path):

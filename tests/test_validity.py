@@ -41,6 +41,39 @@ def test_just_above_the_touch_load_is_outside_the_envelope():
     assert list(b.converged) == [False, True] and "short side" in b.reason[0]
 
 
+@pytest.mark.parametrize("deg, kmh", [(0.0, 0.0), (2.0, 10.0), (-4.0, 60.0)])
+def test_load_range_in_c_is_the_envelope(deg, kmh):
+    """tc_load_range: the smallest load is tc.min_load (the short side's bound (53)) or, without
+    camber, the load at theta_min; the largest the load at theta_max (both from (57), in process)."""
+    al, V = math.radians(deg), kmh / 3.6
+    prep = condensed.prepared(TIRE)
+    st, (lo, hi) = compiled.load_range(prep, [1.0, al, V])
+    assert st == compiled.CONVERGED
+    th_lo, th_hi = condensed.theta0_range(prep)
+    w_lo = tc.min_load(TIRE, al, V) if deg else tc.load_from_theta0(TIRE, th_lo, 0.0, V)
+    # the same expressions evaluated in C and in process: round-off of a sum of ~10 terms
+    assert lo == pytest.approx(w_lo, rel=1e-12)
+    assert hi == pytest.approx(tc.load_from_theta0(TIRE, th_hi, abs(al), V), rel=1e-12)
+
+
+@pytest.mark.parametrize("W", [50.0, 300.0, 2e4, 1e5])
+def test_no_root_inside_the_envelope_is_out_of_range(W):
+    """Far outside the load range the coupled Newton finds no root: C says TC_OUT_OF_RANGE (not
+    'not converged') with a NaN report, the batch names the range, tc.solve the load."""
+    al = math.radians(2)
+    prep = condensed.prepared(TIRE)
+    st, _z, _rn, _it, rep = compiled.solve(prep, [W, al, 0.0])
+    assert st == compiled.OUT_OF_RANGE
+    lo, hi = compiled.load_range(prep, [1.0, al, 0.0])[1]
+    b = tc.solve_many(TIRE, [W], al, 0.0)
+    assert not b.converged[0]
+    if W < 1000:      # measured: Newton finds no root (below, the short side is negative)
+        assert np.isnan(rep[0]) and f"[{lo:.0f}, {hi:.0f}] N" in b.reason[0]
+    with pytest.raises(InputError) as e:
+        tc.solve(TIRE, W, al, 0.0)
+    assert e.value.argument == "load"
+
+
 @pytest.mark.parametrize("fac", [1.0001, 1.05, 1.5])
 def test_inside_the_envelope_the_answer_is_unique_and_mirrors(fac):
     """From the envelope's edge on: cold start, warm start from far away (4 kN) and the mirrored

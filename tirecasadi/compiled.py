@@ -194,6 +194,7 @@ def clib() -> ctypes.CDLL:
         "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
         "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
         "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
+        "tc_load_range": (_i, [_D, _D, _D, _D]),
         "tc_grid_size": (ctypes.c_longlong, []),
         "tc_grid_init": (_i, [_D, _d]),
         "tc_pressure_grid": (_i, [_D, _D, _D, _D, _D, _D, _D]),
@@ -301,6 +302,14 @@ def pressure_moments(prepared, op, z):
     prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
     out, w = np.zeros(3), _work()
     st = clib().tc_pressure_moments(_p(prep), _p(o), _p(zz), _p(out), _p(w))
+    return st, out
+
+
+def load_range(prepared, op):
+    """(status, [smallest, largest load]) of the envelope at op's camber and speed (tc_load_range)."""
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    out, w = np.full(2, np.nan), _work()
+    st = clib().tc_load_range(_p(prep), _p(o), _p(out), _p(w))
     return st, out
 
 

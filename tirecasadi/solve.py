@@ -258,6 +258,8 @@ class _Runner:
         if self.backend == "compiled":
             if self.ring == "table":
                 st, z, rn, it, rep = compiled.solve(self.prep, op, z0, self.tol, MAX_ITER)
+                if st == compiled.OUT_OF_RANGE and not math.isfinite(rep[layout.REPORT_INDEX["theta0"]]):
+                    st = compiled.NOT_CONVERGED  # no root inside the envelope: solve() names the load's range
                 return st, z, rn, it, rep        # the report stands for Q: report() takes it as is
             st, z, rn, it, Q = compiled.solve_full(self.f, self.tv, op, self.n, self.levels, z0,
                                                    self.tol, MAX_ITER)
@@ -628,9 +630,13 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     reason = np.where(ok, "", "Newton did not converge").astype(object)
     reason[st == compiled.BAD_INPUT] = "bad input"
     out_of_range = st == compiled.OUT_OF_RANGE
-    shoulder = out_of_range & ~sides_in_envelope(col["ybar1"], col["ybar2"])
+    no_root = out_of_range & np.isnan(col["theta0"])     # no root inside the envelope (tc_load_range)
+    shoulder = out_of_range & ~no_root & ~sides_in_envelope(col["ybar1"], col["ybar2"])
     reason[out_of_range] = "theta0 outside the ring table's range"
     reason[shoulder] = "load too small for the camber (short side below SIDE_RATIO_MIN of the long side)"
+    for i in np.flatnonzero(no_root):
+        _, (lo, hi) = compiled.load_range(prep, ops[i])
+        reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"
 
     def out(a):
         return np.where(ok, a, np.nan).reshape(shape)

@@ -27,7 +27,7 @@ static const cwork WORKS[] = {
     tcg_load_row_consistent_work, tcg_load_row_paper_work,
     tcg_report_consistent_work, tcg_report_paper_work, tcg_pressure_work, tcg_pressure_fractions_work,
     tcg_pressure_moments_work,
-    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work};
+    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_short_side_theta0_work};
 #define NF ((int)(sizeof WORKS / sizeof WORKS[0]))
 static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
 static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
@@ -463,6 +463,40 @@ static int theta0_first(int form, const double *p, const double *slice, double *
   return 0;
 }
 
+/* The envelope's load range at (camber, speed) (docs/model.md, "Envelope"): the loads at theta_lo =
+ * max(theta_min, the short side's bound short_side_theta0 (53)) and at theta_max, from the load
+ * row (57): e57 = (W_up(theta0) - W) / W, so W_up = W (1 + e57) for the p of any load W > 0. */
+static int load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
+                       double *work) {
+  double ratio = TC_SIDE_RATIO_MIN, th_side = NAN, g = NAN, dg = NAN;
+  const double *in_s[2] = {p, &ratio};
+  double *out_s[1] = {&th_side};
+  if (call(tcg_short_side_theta0, in_s, 2, out_s, 1, work) || !isfinite(th_side)) return 1;
+  const double th[2] = {th_side > table[TC_TD_theta_min] ? th_side : table[TC_TD_theta_min],
+                        table[TC_TD_theta_max]};
+  for (int k = 0; k < 2; ++k) {
+    const double *in[3] = {&th[k], p, slice};
+    double *out[2] = {&g, &dg};
+    if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return 1;
+    range[k] = p[TC_N_TIRE + TC_OP_load] * (1.0 + g);
+  }
+  return !(range[0] < range[1]);
+}
+
+int tc_load_range(const double *prepared, const double *op, double *range, double *work) {
+  if (!prepared_ok(prepared) || !op || !range || !work || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
+      op[TC_OP_speed] < 0.0)
+    return TC_BAD_INPUT;
+  const double *table = prepared + TC_PREP_TABLE;
+  if (op[TC_OP_speed] > table[TC_TD_speed_max] || fabs(op[TC_OP_camber]) > TC_CAMBER_MAX) return TC_OUT_OF_RANGE;
+  double o[TC_N_OP] = {1.0, op[TC_OP_camber], op[TC_OP_speed]}, p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE];
+  const int form = (int)prepared[TC_PREP_FORMULATION];
+  params(prepared + TC_PREP_TIRE, o, form, p);
+  if (table_slice(prepared, op[TC_OP_speed], slice, work) || load_bounds(form, p, slice, table, range, work))
+    return TC_NOT_CONVERGED;
+  return TC_CONVERGED;
+}
+
 int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
              tc_stats *stats, double *report, double *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
@@ -507,7 +541,17 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
     ++k;
   }
   if (stats) { stats->iterations = k; stats->residual_norm = rn; }
-  if (status != TC_CONVERGED) return status;
+  if (status != TC_CONVERGED) {
+    /* no root found: is the load outside the envelope's range?  Then there is none inside it */
+    double range[2];
+    if (load_bounds(form, p, slice, table, range, work) == 0 &&
+        (op[TC_OP_load] < range[0] || op[TC_OP_load] > range[1])) {
+      if (report)
+        for (int i = 0; i < TC_N_REPORT; ++i) report[i] = NAN;
+      return TC_OUT_OF_RANGE;
+    }
+    return status;
+  }
   double own[TC_N_REPORT], Q[TC_N_RING_Q];
   double *rep = report ? report : own;
   if (slice_response(slice, z[TC_Z_theta0], Q, NULL, work) ||

@@ -26,9 +26,11 @@ extern "C" {
 #define TC_CONVERGED 0      /* converged, and the answer is inside the model's range */
 #define TC_NOT_CONVERGED 1  /* Newton stopped above the tolerance, or a singular/non-finite step */
 #define TC_BAD_INPUT 2      /* NULL pointer, unknown formulation, non-finite or non-physical input */
-#define TC_OUT_OF_RANGE 3   /* converged, but outside the model's envelope: theta0 or speed outside
+#define TC_OUT_OF_RANGE 3   /* outside the model's envelope: converged, but theta0 or speed outside
                                the table, or the short side below TC_SIDE_RATIO_MIN of the long
-                               side (load too small for the camber) */
+                               side (load too small for the camber); or not converged with the
+                               load outside tc_load_range (no root inside the envelope; the
+                               report is NaN then) */
 
 typedef struct {
   int iterations;        /* Jacobian evaluations (the structured solve's linear step counts 1) */
@@ -79,7 +81,13 @@ int tc_initial_guess(const double *prepared, const double *op, double *z, double
 int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
              tc_stats *stats, double *report, double *work);
 /* report (may be NULL): on TC_CONVERGED or TC_OUT_OF_RANGE, the outputs of the returned z
- * (as tc_report). */
+ * (as tc_report), NaN if TC_OUT_OF_RANGE came without a converged point. */
+
+/* The envelope's load range at op's camber and speed (its load is not used): range[0] = the
+ * smallest load (the short side TC_SIDE_RATIO_MIN of the long one, or theta0 = theta_min; as
+ * tc.min_load), range[1] = the load at theta0 = theta_max.  TC_OUT_OF_RANGE for a camber or
+ * speed outside the envelope. */
+int tc_load_range(const double *prepared, const double *op, double *range, double *work);
 
 /* Outputs of a solution z: TC_N_REPORT values in the order TC_REPORT_* (SI). */
 int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work);
@@ -127,7 +135,7 @@ int tc_pressure_grid(const double *prepared, const double *op, const double *z, 
  * (row-major, n_points rows): z (TC_N_Z), report (TC_N_REPORT), residual_norm, iterations,
  * status.  Every slot is written for every point: status[i] is tc_solve's; the report is NaN
  * unless status[i] is TC_CONVERGED or TC_OUT_OF_RANGE (then it is the converged point's,
- * outside the envelope); z is NaN for TC_BAD_INPUT; residual_norm is inf where no row was
+ * outside the envelope, or NaN when no root is inside it); z is NaN for TC_BAD_INPUT; residual_norm is inf where no row was
  * evaluated.  work: n_threads * tc_work_size() doubles.  Returns TC_CONVERGED if every point
  * did, TC_NOT_CONVERGED if some did not (see status[]), TC_BAD_INPUT for bad arguments. */
 int tc_solve_many(const double *prepared, int n_points, const double *op, double tol, int max_iter,

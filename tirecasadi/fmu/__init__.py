@@ -60,8 +60,11 @@ INPUTS = (
 # name, unit, description (ISO 8855 axes: X forward, Y left, Z up; origin at the contact centre)
 OUTPUTS = (
     ("deflection", "m", "deflection delta (28) of the longer (more loaded) side of the belt"),
-    ("Fy", "N", "lateral force: the paper's camber thrust Q_x (35), towards +Y for gamma < 0 (sol.iso.Fy)"),
-    ("Mx", "N.m", "overturning moment from the pressure, int int Y q dA = -int int x q dA (sol.iso.Mx)"),
+    ("Fy", "N", "lateral force: the paper's camber thrust Q_x (35) of the tread's shear under the belt, towards +Y "
+     "for gamma < 0 (sol.iso.Fy); about 1/20 to 1/40 of a measured camber thrust (docs/results.md): not a "
+     "tire lateral-force model"),
+    ("Mx", "N.m", "overturning moment of the contact pressure about the X axis through the contact centre, "
+     "int int Y q dA in ISO axes (sol.iso.Mx)"),
     ("contact_length", "m", "contact length along X on the belt's centre line, 2c = 2 a theta0"),
     ("contact_width", "m", "contact width along Y, the belt width b"),
     ("contact_area", "m2", "area of the trapezoidal patch, 2 b c"),
@@ -130,7 +133,7 @@ def _units(units) -> list:
             for u in sorted(units)]
 
 
-def _variables(tire_vector) -> list:
+def _variables(tire_vector, speed_max: float | None = None) -> list:
     """The ModelVariables of the template, in index order: inputs, outputs, status, parameters."""
     rows = []
 
@@ -142,6 +145,8 @@ def _variables(tire_vector) -> list:
                      "max": None if hi is None else _fmt(hi), "start": None if start is None else _fmt(start)})
 
     for k, (name, unit, start, desc, (lo, hi)) in enumerate(INPUTS):
+        if name == "V" and speed_max is not None:
+            desc += f"; {speed_max:.4g} m/s for the parameters' start values"
         var(name, VR_INPUT0 + k, "input", "continuous", desc, unit=unit, start=start, lo=lo, hi=hi,
             display={"gamma": "deg", "V": "km/h"}.get(name))
     for k, (name, unit, desc) in enumerate(OUTPUTS):
@@ -272,8 +277,10 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     from .. import __version__, condensed, inputs
     from ..tire import load_tire, tire_template
 
-    if not model_identifier.isidentifier() or not model_identifier.isascii():
-        raise FMUBuildError(f"model_identifier must be a C identifier, got {model_identifier!r}")
+    from ..errors import InputError
+    if not isinstance(model_identifier, str) or not model_identifier.isidentifier() or not model_identifier.isascii():
+        raise InputError("model_identifier", f"must be a C identifier (letters, digits, _; not starting with a digit), "
+                         f"got {model_identifier!r}")
     if not sys.platform.startswith("linux") or platform.machine() not in ("x86_64", "AMD64"):
         raise FMUBuildError(f"the FMU's binary is built for {PLATFORM} (Linux x86-64) only; this is "
                             f"{sys.platform} {platform.machine()}")
@@ -290,7 +297,7 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     description = (f"tirecasadi {__version__}: contact pressure of a rolling cambered radial tire, "
                    f"{tire.label}, formulation {FORMULATION} (steady; static in time)")
     tire_vector = prep[layout.PREP_TIRE:layout.PREP_TABLE]
-    variables = _variables(tire_vector)
+    variables = _variables(tire_vector, prep[layout.PREP_TABLE + layout.TABLE_DOMAIN_NAMES.index("speed_max")])
     md = model_description(
         model_name=f"tirecasadi {tire.label}", guid=guid, description=description, version=__version__,
         date=datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
@@ -328,7 +335,8 @@ def _documentation(tire, description: str, prep) -> str:
                           for n, u, d in items)
     ins = rows((n, u, d) for n, u, _s, d, _r in INPUTS)
     outs = rows(list(OUTPUTS) + [(STATUS[0], "Integer", STATUS[1])])
-    pars = rows((f"tire.{n}", u, f"{m} = {v!r} (range {layout.TIRE_RANGE[n][0]:g} to {layout.TIRE_RANGE[n][1]:g})")
+    pars = rows((f"tire.{n}", fmi_unit(u), f"{m} = {float(v)!r} (range {layout.TIRE_RANGE[n][0]:g} to "
+                 f"{layout.TIRE_RANGE[n][1]:g})")
                 for (n, _sec, u, *_b, m), v in zip(layout.TIRE, prep[layout.PREP_TIRE:layout.PREP_TABLE]))
     return f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>{escape(tire.label)} (tirecasadi FMU)</title></head><body>

@@ -77,6 +77,7 @@ typedef struct {
   int dirty;               /* inputs or parameters set since the outputs were computed */
   int have_z;
   double z[TC_N_Z];        /* the last converged solution: the next warm start */
+  const char *logged_fmt;  /* the message template of the last logged evaluation warning (warn_eval) */
   int lifted;              /* the last step's clipped map carried more than (1 + TC_CLIP_WARN) W */
   double *work;            /* tc_work_size() doubles */
   double *grid;            /* tc_grid_size() doubles: the floating-up grid (tc_grid_init) */
@@ -165,6 +166,19 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
 /* ------------------------------------------------------------------ one evaluation */
 static double speed_max(const Fmu *c) { return c->prep[TC_PREP_TABLE + TC_TD_speed_max]; }
 
+/* A warning of an evaluation: logged unless the previous evaluation failed the same way (the same
+ * message template, e.g. every step of a ramp below the envelope): logged once until the reason
+ * changes or an evaluation succeeds (logAll logs every one). */
+static fmi2Status warn_eval(Fmu *c, const char *fmt, ...) {
+  if (fmt == c->logged_fmt && !c->log_on[CAT_ALL]) return fmi2Warning;
+  c->logged_fmt = fmt;
+  va_list ap;
+  va_start(ap, fmt);
+  logv(c, fmi2Warning, CAT_WARNING, fmt, ap);
+  va_end(ap);
+  return fmi2Warning;
+}
+
 /* Solve at the current inputs.  at_init: a bad input is a warning (the outputs stay NaN; the
  * master may not have connected its signals yet), in a step it is an error. */
 static fmi2Status solve_outputs(Fmu *c, int at_init) {
@@ -175,17 +189,17 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
     c->status = TC_BAD_INPUT;
     const char *fmt = "bad input at t = %.9g s: Fz = %.9g N (must be finite and > 0), gamma = %.9g rad (finite), "
                       "V = %.9g m/s (finite, >= 0); status = %d, %s";
-    if (at_init) return warn(c, fmt, c->time, Fz, gamma, V, TC_BAD_INPUT, keep);
+    if (at_init) return warn_eval(c, fmt, c->time, Fz, gamma, V, TC_BAD_INPUT, keep);
     return fail(c, fmt, c->time, Fz, gamma, V, TC_BAD_INPUT, keep);
   }
   if (fabs(gamma) > TC_CAMBER_MAX) {
     c->status = TC_OUT_OF_RANGE;
-    return warn(c, "outside the model's envelope at t = %.9g s: |gamma| = %.6g deg is above %.6g deg; status = %d, %s",
+    return warn_eval(c, "outside the model's envelope at t = %.9g s: |gamma| = %.6g deg is above %.6g deg; status = %d, %s",
                 c->time, fabs(gamma) * 180 / M_PI, TC_CAMBER_MAX * 180 / M_PI, TC_OUT_OF_RANGE, keep);
   }
   if (V > speed_max(c)) {
     c->status = TC_OUT_OF_RANGE;
-    return warn(c, "outside the model's envelope at t = %.9g s: V = %.9g m/s is above the model's limit %.9g m/s "
+    return warn_eval(c, "outside the model's envelope at t = %.9g s: V = %.9g m/s is above the model's limit %.9g m/s "
                 "(%.2g x the standing-wave onset); status = %d, %s",
                 c->time, V, speed_max(c), TC_SPEED_MAX_FRACTION, TC_OUT_OF_RANGE, keep);
   }
@@ -208,9 +222,18 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
       if (st != TC_CONVERGED && st != TC_OUT_OF_RANGE) break;
     }
   }
-  if (st == TC_CONVERGED || st == TC_OUT_OF_RANGE) { /* a root: the next warm start */
+  if (st == TC_CONVERGED || (st == TC_OUT_OF_RANGE && isfinite(rep[TC_REPORT_theta0]))) { /* a root: the next warm start */
     memcpy(c->z, z, sizeof z);
     c->have_z = 1;
+  }
+  if (st == TC_OUT_OF_RANGE && !isfinite(rep[TC_REPORT_theta0])) { /* no root inside the envelope */
+    c->status = st;
+    double range[2] = {NAN, NAN};
+    tc_load_range(c->prep, op, range, c->work);
+    return warn_eval(c, "outside the model's envelope at t = %.9g s: Fz = %.9g N is outside the model's load range "
+                "[%.6g, %.6g] N at gamma = %.6g deg, V = %.6g m/s (below it the patch's short side is under %g of "
+                "the long side or theta0 under the table's range; above it theta0 is over %g rad); status = %d, %s",
+                c->time, Fz, range[0], range[1], gamma * 180 / M_PI, V, TC_SIDE_RATIO_MIN, TC_THETA0_MAX, st, keep);
   }
   if (st == TC_OUT_OF_RANGE) {
     c->status = st;
@@ -218,10 +241,10 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
     const double lo = c->prep[TC_PREP_TABLE + TC_TD_theta_min], hi = c->prep[TC_PREP_TABLE + TC_TD_theta_max];
     const double ys = y1 < y2 ? y1 : y2, yl = y1 < y2 ? y2 : y1;
     if (!(th >= lo && th <= hi))
-      return warn(c, "outside the model's envelope at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s): "
+      return warn_eval(c, "outside the model's envelope at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s): "
                   "theta0 = %.6g rad is outside the ring table's range [%g, %g] (load too %s); status = %d, %s",
                   c->time, Fz, gamma * 180 / M_PI, V, th, lo, hi, th > hi ? "large" : "small", st, keep);
-    return warn(c, "outside the model's envelope at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s): "
+    return warn_eval(c, "outside the model's envelope at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s): "
                 "the patch's short side (%.4g mm) is below %g of the long side (%.4g mm): the load is too small for "
                 "this inclination; status = %d, %s",
                 c->time, Fz, gamma * 180 / M_PI, V, 1e3 * ys, TC_SIDE_RATIO_MIN, 1e3 * yl, st, keep);
@@ -231,7 +254,7 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
     if (st == TC_BAD_INPUT && !at_init)
       return fail(c, "tc_solve rejected the input at t = %.9g s (Fz = %.9g N, gamma = %.9g rad, V = %.9g m/s); "
                   "status = %d, %s", c->time, Fz, gamma, V, st, keep);
-    return warn(c, "the contact solve did not converge at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s; "
+    return warn_eval(c, "the contact solve did not converge at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s; "
                 "residual %.3g; tried: %scold start%s; the load may be outside the model's range, tc.min_load to "
                 "the load at theta0 = %g); status = %d, %s",
                 c->time, Fz, gamma * 180 / M_PI, V, stats.residual_norm, warm ? "warm start, " : "",
@@ -240,11 +263,12 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
   double out[FMU_N_OUT];
   if (outputs(c, op, z, rep, out)) {
     c->status = TC_NOT_CONVERGED;
-    return warn(c, "the outputs of a converged point could not be evaluated at t = %.9g s (Fz = %.9g N); "
+    return warn_eval(c, "the outputs of a converged point could not be evaluated at t = %.9g s (Fz = %.9g N); "
                 "status = %d, %s", c->time, Fz, TC_NOT_CONVERGED, keep);
   }
   memcpy(c->out, out, sizeof out);
   c->status = TC_CONVERGED;
+  c->logged_fmt = NULL;
   const int lifted = out[FMU_OUT_clipped_load_fraction] > 1.0 + TC_CLIP_WARN;
   if (lifted != c->lifted)
     info(c, lifted ? "t = %.9g s: the model's q < 0 over part of the patch: the clipped pressure map carries %.4g W "
@@ -406,6 +430,7 @@ static void start_values(Fmu *c) {
   c->dirty = 1;
   c->have_z = 0;
   c->lifted = 0;
+  c->logged_fmt = NULL;
   c->time = 0.0;
 }
 
@@ -511,9 +536,11 @@ static fmi2Status init_outputs(Fmu *c) {
 /* the outputs at the current inputs (direct feedthrough): evaluated if an input or parameter
  * changed since the last evaluation */
 static fmi2Status refresh(Fmu *c) {
-  if (!c->dirty) return fmi2OK;
-  if (c->state == ST_INIT) return init_outputs(c);
-  return (1 << c->state) & M_RUN ? evaluate(c, 0) : fmi2OK;
+  const fmi2Status held = c->status == TC_CONVERGED ? fmi2OK : fmi2Warning; /* held or NaN outputs */
+  if (c->state == ST_INIT) return c->dirty ? init_outputs(c) : held;
+  if (!((1 << c->state) & M_RUN)) return fmi2OK;
+  /* a bad input kept from initialization is an error from the first evaluation after it */
+  return c->dirty || c->status == TC_BAD_INPUT ? evaluate(c, 0) : held;
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
@@ -570,15 +597,12 @@ fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], siz
   Fmu *c = comp;
   CHECK("fmi2GetInteger", M_ANY);
   if (nvr > 0 && (!vr || !value)) return fail(c, "fmi2GetInteger: NULL arguments");
-  fmi2Status status = fmi2OK;
   for (size_t i = 0; i < nvr; ++i) {
     if (vr[i] != FMU_VR_STATUS) return fail(c, "fmi2GetInteger: unknown value reference %u", vr[i]);
-    const fmi2Status st = refresh(c);
-    if (st == fmi2Error) return st;
-    if (st > status) status = st;
+    if (refresh(c) == fmi2Error) return fmi2Error; /* a failed evaluation's warning: `status` says it */
     value[i] = c->status_out;
   }
-  return status;
+  return fmi2OK;
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
