@@ -110,7 +110,9 @@ class Model:
         e57 = self.upward_load(theta0, prm, zeta, F, formulation) - W
         if formulation == "consistent":
             e56 = W_q - W
-            e60 = M_q - p * x_area + b / 2 * (side1 - side2) - prm["torque_ends"] * T   # 2T (derived)
+            # 2T (derived): T (24) is the free belt's torque on the contact belt's end, in the sense
+            # of +phi, which lifts side 1 off the hub like the extra spring force S1 (docs/model.md, 60)
+            e60 = M_q - p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * T
         else:
             zero = [0] * 6
             W_0, M_0, _, _ = cx.load_integrals(*zero, omega1, omega2, b, c, tanb, prm["K_m"], prm["C_m"], V)

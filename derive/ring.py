@@ -11,9 +11,12 @@ What is derived here rather than typed in:
   condition (12)-(14), (20)-(22) from its continuous form by finite-difference
   weights (``sympy.finite_diff_weights``);
 * the contact-end outputs (23), (24), zeta and F likewise.
-The out-of-plane coefficients (5), (7) are the paper's formulas (with the
-dimensional fix of delta_1, see docs/model.md); tests check every expression
-here for dimensional homogeneity (derive/dims.py).
+* the out-of-plane equations (4), (6) from the free belt's out-of-plane energy
+  (``outofplane_equations``): they give (5)'s delta_1 (with N_y b, the dimensional
+  fix), delta_2, delta_3 and (7)'s gamma_2 as printed, and gamma_1 with the sign
+  opposite to the print (the 'consistent' formulation; docs/model.md, "Torsion in
+  (6)"); delta_4, the follower pressure, has no potential and is the paper's.
+Tests check every expression here for dimensional homogeneity (derive/dims.py).
 """
 from __future__ import annotations
 
@@ -153,10 +156,50 @@ def deltas_printed():
 
 
 def gammas(K):
-    """Eq (7); K is the radial spring stiffness acting on the twist."""
+    """Eq (7) as printed; K is the radial spring stiffness acting on the twist (the 'paper'
+    formulation: with (6) as printed the torsion stiffness enters with the wrong sign)."""
     g1 = (Gamma - I * a**2 * Omega**2) * a / (Gamma + D_z)
     g2 = (D_z + K * a**2 * b**2 / 4) * a / (Gamma + D_z)
     return g1, g2
+
+
+def outofplane_equations(K):
+    """Eqs (4), (6) derived: the Euler-Lagrange equations of the free belt's out-of-plane energy.
+
+    Per unit angle: lateral bending D_z with the curvature change kappa = (u'' + a phi)/a^2 (zero
+    for a rigid tilt u = a e sin(theta), phi = e sin(theta)), torsion Gamma with the twist tau =
+    (phi' - u'/a)/a (T = Gamma tau, eq (24)), the lateral sidewall spring K_s, the radial springs K
+    at +-b/2 acting on the twist (K b^2 phi^2 / 8), the inflation tension N_y b on the slope u'/a,
+    minus the kinetic energy of the Lagrange-Euler transport d/dt = Omega d/dtheta (8) (belt mass
+    rho b, rotary inertia I per unit length).  The follower pressure's delta4 (5) has no potential
+    and is not part of it.  Returns (the u equation scaled to a unit coefficient of u^(4), the
+    phi equation scaled to a unit coefficient of u'', (u, phi)).
+    """
+    uf, pf = sp.Function("u"), sp.Function("phi")
+    U, P = uf(theta), pf(theta)
+    kappa = (U.diff(theta, 2) + a * P) / a**2
+    tau = (P.diff(theta) - U.diff(theta) / a) / a
+    strain = a * (D_z / 2 * kappa**2 + Gamma / 2 * tau**2 + K_s / 2 * U**2 + K * b**2 / 8 * P**2
+                  + N_y * b / (2 * a**2) * U.diff(theta) ** 2)
+    kinetic = a * (rho * b / 2 * (Omega * U.diff(theta)) ** 2 + I / 2 * (Omega * P.diff(theta)) ** 2)
+    eu, ep = (sp.expand(e.lhs) for e in euler_equations(strain - kinetic, [U, P], [theta]))
+    eu = sp.expand(eu / eu.coeff(U.diff(theta, 4)))
+    ep = sp.expand(ep / ep.coeff(U.diff(theta, 2)))
+    return eu, ep, (U, P)
+
+
+def deltas_derived():
+    """delta_1, delta_2, delta_3 of (5) read off the derived u equation (delta_4: no potential)."""
+    eu, _, (U, P) = outofplane_equations(K_r)
+    return tuple(sp.simplify(eu.coeff(d)) for d in (U.diff(theta, 2), U, P.diff(theta, 2)))
+
+
+def gammas_derived(K):
+    """Eq (7) derived (the 'consistent' formulation): gamma_1, gamma_2 of (6), u'' + gamma_1 phi''
+    + gamma_2 phi = 0, read off the derived phi equation.  gamma_2 is the printed one; gamma_1 is
+    minus the printed one: torsion resists twist (docs/model.md, "Torsion in (6)")."""
+    _, ep, (U, P) = outofplane_equations(K_r)       # with the symbol, then K (no rewriting of K)
+    return tuple(sp.simplify(ep.coeff(d)).subs(K_r, K) for d in (P.diff(theta, 2), P))
 
 
 # ------------------------------------------------------- sidewall law
@@ -328,7 +371,10 @@ def functions():
             alpha_args, list(ap), ["alpha1", "alpha2_0", "alpha3", "c_r"]),
         Gen("delta_coefficients", "Eq (5), delta_1 with N_y b.", [a, b, D_z, Gamma, N_y, rho, V, K_s, p],
             list(deltas()), ["delta1", "delta2", "delta3", "delta4"]),
-        Gen("gamma_coefficients", "Eq (7); K_r is the radial stiffness acting on the twist.",
+        Gen("gamma_consistent", "Eq (7) derived from the energy (gamma_1 = minus the printed one); K_r is the "
+            "radial stiffness acting on the twist.", [a, b, D_z, Gamma, I, V, K_r], list(gammas_derived(K_r)),
+            ["gamma1", "gamma2"]),
+        Gen("gamma_paper", "Eq (7) as printed; K_r is the radial stiffness acting on the twist.",
             [a, b, D_z, Gamma, I, V, K_r], [g1, g2], ["gamma1", "gamma2"]),
         Gen("sidewall_radial", "Section 3: K_r(xi) secant, force f(xi) = K_r(xi) xi, tangent f'(xi).",
             [xi, K_r0, kappa_r, xi_s], [Ksec, f, fprime], ["K_sec", "f", "f_tangent"]),

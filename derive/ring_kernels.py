@@ -128,9 +128,10 @@ def inplane_end(formulation):
 
 
 def _twist_gammas(formulation):
+    """(7): derived (consistent: torsion resists twist, tangent spring) or as printed (paper, secant)."""
     xi_k = R.fd(1, 1, R.v_)
     Ksec, _, Ktan = _spring(xi_k)
-    return R.gammas(Ktan if formulation == "consistent" else Ksec)
+    return R.gammas_derived(Ktan) if formulation == "consistent" else R.gammas(Ksec)
 
 
 def outofplane_interior(formulation):

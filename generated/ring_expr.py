@@ -10,7 +10,7 @@ floats.
 """
 from casadi import atan, cos, sin, sqrt, tan, tanh  # noqa: F401
 
-__all__ = ["membrane_prestress", "alpha_consistent", "alpha_paper", "delta_coefficients", "gamma_coefficients", "sidewall_radial", "inplane_row", "spring_row", "staggered_w", "centered_w", "outofplane_rows", "bc_inplane_consistent", "bc_inplane_paper", "contact_end_zeta", "bc_outofplane_common", "bc_slope", "bc_shear_paper", "contact_end_outputs"]
+__all__ = ["membrane_prestress", "alpha_consistent", "alpha_paper", "delta_coefficients", "gamma_consistent", "gamma_paper", "sidewall_radial", "inplane_row", "spring_row", "staggered_w", "centered_w", "outofplane_rows", "bc_inplane_consistent", "bc_inplane_paper", "contact_end_zeta", "bc_outofplane_common", "bc_slope", "bc_shear_paper", "contact_end_outputs"]
 
 def membrane_prestress(p, r_C, r_D, phi_D, b):
     """Eqs (36), (37): N_x, N_y [N/m].
@@ -56,8 +56,16 @@ def delta_coefficients(a, b, D_z, Gamma, N_y, rho, V, K_s, p):
     t2 = a**4*t0
     return (t0*(-Gamma - N_y*b*t1 + V**2*b*rho*t1), K_s*t2, a*(Gamma*t0 + 1), -b*p*t2,)
 
-def gamma_coefficients(a, b, D_z, Gamma, I, V, K_r):
-    """Eq (7); K_r is the radial stiffness acting on the twist.
+def gamma_consistent(a, b, D_z, Gamma, I, V, K_r):
+    """Eq (7) derived from the energy (gamma_1 = minus the printed one); K_r is the radial stiffness acting on the twist.
+
+    Returns (gamma1, gamma2).
+    """
+    t0 = a/(D_z + Gamma)
+    return (-t0*(Gamma - I*V**2), (1/4)*t0*(4*D_z + K_r*a**2*b**2),)
+
+def gamma_paper(a, b, D_z, Gamma, I, V, K_r):
+    """Eq (7) as printed; K_r is the radial stiffness acting on the twist.
 
     Returns (gamma1, gamma2).
     """

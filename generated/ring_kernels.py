@@ -219,13 +219,15 @@ def ring_oop_row_consistent(s, c):
     t28 = delta3*t27
     t29 = delta4*t1
     t30 = 2*t0
-    t31 = t15*t18
-    t32 = tanh(t31)
-    t33 = -t31*t32 + 1
-    t34 = t16*t22
-    t35 = (1/4)*h*t21*t25*t34
-    t36 = 1/n_nodes
-    return (t0*(delta4*phi_0*t3 + t1*t5 + t1*t6 - t1*t9 - t2*t7 + t2*u_m1 + t2*u_p1 + t4*u_0 + 6*u_0 - 4*u_m1 + u_m2 - 4*u_p1 + u_p2), t0*(a*t24*t25 + phi_m1*t13 + phi_p1*t13 - t13*t14 - t7 + u_m1 + u_p1), t0, t26, t0*(-2*t2 + t4 + 6), t26, t0, t28, -t27*(-t29 + t8), t28, 0, 0, 0, t0, -t30, t0, 0, t12, t10*(-2*Gamma + 2*t11 + t24), t12, -t33*t35, t33*t35, -h*t30*t36*(-delta1*t7 + delta1*u_m1 + delta1*u_p1 + delta2*t1*t7 + t14*t29 + t5 + t6 - t9), -1/8*t25*t36*(2*h*t23 + kappa_r*t15*t34*(t32**2 - 1)*(-t20*t32 + 2)),)
+    t31 = -t12
+    t32 = t15*t18
+    t33 = tanh(t32)
+    t34 = -t32*t33 + 1
+    t35 = (1/4)*t25
+    t36 = t16*t22
+    t37 = h*t21*t35*t36
+    t38 = 1/n_nodes
+    return (t0*(delta4*phi_0*t3 + t1*t5 + t1*t6 - t1*t9 - t2*t7 + t2*u_m1 + t2*u_p1 + t4*u_0 + 6*u_0 - 4*u_m1 + u_m2 - 4*u_p1 + u_p2), t0*(a*t24*t25 - phi_m1*t13 - phi_p1*t13 + t13*t14 - t7 + u_m1 + u_p1), t0, t26, t0*(-2*t2 + t4 + 6), t26, t0, t28, -t27*(-t29 + t8), t28, 0, 0, 0, t0, -t30, t0, 0, t31, t10*(2*Gamma - 2*t11 + t24), t31, -t34*t37, t34*t37, -h*t30*t38*(-delta1*t7 + delta1*u_m1 + delta1*u_p1 + delta2*t1*t7 + t14*t29 + t5 + t6 - t9), -t35*t38*(h*t23 + (1/2)*kappa_r*t15*t36*(t33**2 - 1)*(-t20*t33 + 2)),)
 
 
 def ring_oop_end_consistent(s, c):
@@ -298,34 +300,37 @@ def ring_end_consistent(s, c):
     t12 = -phi_m1 + phi_p1 + t11*(u_m1 - u_p1)
     t13 = Gamma*t4
     t14 = t11*t13
-    t15 = 1/(D_z + Gamma)
-    t16 = -2*phi_0 + phi_m1 + phi_p1
-    t17 = Gamma - I*V**2
-    t18 = 1/xi_s
-    t19 = t18*t4
-    t20 = -tanh(t1*t19)
-    t21 = t1*t18
-    t22 = t21*t3
-    t23 = kappa_r*(t20**2 - 1)
-    t24 = a**2
-    t25 = K_r0*b**2
-    t26 = t24*t25
-    t27 = t15*(8*D_z - t26*(2*kappa_r*t20 + t22*t23 - 2))
-    t28 = (1/8)*phi_0
-    t29 = D_z*t11
-    t30 = t9/h**4
-    t31 = t10*(1 - 4*t6)
-    t32 = t13/t24
-    t33 = t1*t19
-    t34 = tanh(t33)
-    t35 = -t33*t34 + 1
-    t36 = (1/4)*D_z*a*phi_0*t15*t18*t23*t25*t3
-    t37 = t15*t6
-    t38 = t17*t37
-    t39 = t29*t38
-    t40 = 1/n_nodes
-    t41 = (1/2)*t40*t6
-    return (t0*v_0 - t1*t5, t10*(t7 + t8), t12*t14, t29*(t15*t16*t17*t6 - t28*(8 - t27)), 0, -t5, t0, t5, 0, 0, 0, 0, 0, 0, t30, t31, -2*t10*(1 - 3*t6), t31, t30, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, t32, -t32, -t14, 0, t14, 0, -t35*t36, 0, t35*t36, 0, 0, 0, t39, -t29*(-1/8*t27 + 2*t38 + 1), t39, t0*t1*t4 - t1*t2*t41 + t2*v_0, 2*t40*t9*(2*t7 + t8)/h**3, Gamma*t11*t12*t41, -t29*t37*t40*(kappa_r*t21*t26*t28*(t34**2 - 1)*(-t22*t34 + 2) - 2*t16*t17*t3),)
+    t15 = Gamma - I*V**2
+    t16 = t15*(-2*phi_0 + phi_m1 + phi_p1)
+    t17 = 1/(D_z + Gamma)
+    t18 = t17*t6
+    t19 = 8*D_z
+    t20 = -t1
+    t21 = 1/xi_s
+    t22 = t21*t4
+    t23 = tanh(t20*t22)
+    t24 = t23**2 - 1
+    t25 = t21*t3
+    t26 = kappa_r*t25
+    t27 = 2*kappa_r*t23 - 2
+    t28 = a**2
+    t29 = K_r0*b**2
+    t30 = t28*t29
+    t31 = (1/8)*phi_0
+    t32 = D_z*t11
+    t33 = t9/h**4
+    t34 = t10*(1 - 4*t6)
+    t35 = t13/t28
+    t36 = t1*t22
+    t37 = tanh(t36)
+    t38 = -t36*t37 + 1
+    t39 = (1/4)*D_z*a*phi_0*t17*t24*t26*t29
+    t40 = t15*t18
+    t41 = -t32*t40
+    t42 = t1*t25
+    t43 = 1/n_nodes
+    t44 = (1/2)*t43*t6
+    return (t0*v_0 - t1*t5, t10*(t7 + t8), t12*t14, -t32*(t16*t18 + t31*(-t17*(t19 + t30*(t20*t24*t26 - t27)) + 8)), 0, -t5, t0, t5, 0, 0, 0, 0, 0, 0, t33, t34, -2*t10*(1 - 3*t6), t34, t33, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, t35, -t35, -t14, 0, t14, 0, -t38*t39, 0, t38*t39, 0, 0, 0, t41, -t32*(-1/8*t17*(t19 - t30*(kappa_r*t24*t42 + t27)) - 2*t40 + 1), t41, t0*t1*t4 - t1*t2*t44 + t2*v_0, 2*t43*t9*(2*t7 + t8)/h**3, Gamma*t11*t12*t44, -t18*t32*t43*(kappa_r*t1*t21*t30*t31*(t37**2 - 1)*(-t37*t42 + 2) + 2*t16*t3),)
 
 
 def ring_coef_paper(s):

@@ -3139,7 +3139,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a931=(a012*a931);
   a738=(a738+a931);
   a738=(a805*a738);
-  a795=(a795-a738);
+  a795=(a795+a738);
   a738=(a903*a001);
   a795=(a795/a738);
   if (res[0]!=0) res[0][8]=a795;
@@ -6333,7 +6333,6 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][25]=a838;
   a011=(a805*a011);
   a011=(a011/a738);
-  a011=(-a011);
   if (res[2]!=0) res[2][26]=a011;
   if (res[2]!=0) res[2][27]=a838;
   if (res[2]!=0) res[2][28]=a838;
@@ -6345,7 +6344,6 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][34]=a838;
   a805=(a805*a012);
   a805=(a805/a738);
-  a805=(-a805);
   if (res[2]!=0) res[2][35]=a805;
   if (res[2]!=0) res[2][36]=a838;
   if (res[2]!=0) res[2][37]=a838;
@@ -9687,7 +9685,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a012=(a012*a004);
   a011=(a011+a012);
   a097=(a097*a011);
-  a000=(a000-a097);
+  a000=(a000+a097);
   a266=(a266*a001);
   a000=(a000/a266);
   if (res[0]!=0) res[0][8]=a000;
@@ -13010,7 +13008,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a012=(a012*a006);
   a011=(a011+a012);
   a098=(a098*a011);
-  a029=(a029-a098);
+  a029=(a029+a098);
   a098=(a195*a001);
   a029=(a029/a098);
   if (res[0]!=0) res[0][8]=a029;

@@ -381,14 +381,16 @@ void tc_k_ring_oop_row_consistent(const double *s, const double *c, double *out)
   const double t28 = delta3*t27;
   const double t29 = delta4*t1;
   const double t30 = 2*t0;
-  const double t31 = t15*t18;
-  const double t32 = tanh(t31);
-  const double t33 = -t31*t32 + 1;
-  const double t34 = t16*t22;
-  const double t35 = (1.0/4.0)*h*t21*t25*t34;
-  const double t36 = (1.0/(n_nodes));
+  const double t31 = -t12;
+  const double t32 = t15*t18;
+  const double t33 = tanh(t32);
+  const double t34 = -t32*t33 + 1;
+  const double t35 = (1.0/4.0)*t25;
+  const double t36 = t16*t22;
+  const double t37 = h*t21*t35*t36;
+  const double t38 = (1.0/(n_nodes));
   out[0] = t0*(delta4*phi_0*t3 + t1*t5 + t1*t6 - t1*t9 - t2*t7 + t2*u_m1 + t2*u_p1 + t4*u_0 + 6*u_0 - 4*u_m1 + u_m2 - 4*u_p1 + u_p2);
-  out[1] = t0*(a*t24*t25 + phi_m1*t13 + phi_p1*t13 - t13*t14 - t7 + u_m1 + u_p1);
+  out[1] = t0*(a*t24*t25 - phi_m1*t13 - phi_p1*t13 + t13*t14 - t7 + u_m1 + u_p1);
   out[2] = t0;
   out[3] = t26;
   out[4] = t0*(-2*t2 + t4 + 6);
@@ -404,13 +406,13 @@ void tc_k_ring_oop_row_consistent(const double *s, const double *c, double *out)
   out[14] = -t30;
   out[15] = t0;
   out[16] = 0;
-  out[17] = t12;
-  out[18] = t10*(-2*Gamma + 2*t11 + t24);
-  out[19] = t12;
-  out[20] = -t33*t35;
-  out[21] = t33*t35;
-  out[22] = -h*t30*t36*(-delta1*t7 + delta1*u_m1 + delta1*u_p1 + delta2*t1*t7 + t14*t29 + t5 + t6 - t9);
-  out[23] = -1.0/8.0*t25*t36*(2*h*t23 + kappa_r*t15*t34*(((t32)*(t32)) - 1)*(-t20*t32 + 2));
+  out[17] = t31;
+  out[18] = t10*(2*Gamma - 2*t11 + t24);
+  out[19] = t31;
+  out[20] = -t34*t37;
+  out[21] = t34*t37;
+  out[22] = -h*t30*t38*(-delta1*t7 + delta1*u_m1 + delta1*u_p1 + delta2*t1*t7 + t14*t29 + t5 + t6 - t9);
+  out[23] = -t35*t38*(h*t23 + (1.0/2.0)*kappa_r*t15*t36*(((t33)*(t33)) - 1)*(-t20*t33 + 2));
 }
 
 /* the first 2 outputs of tc_k_ring_oop_row_consistent in long double */
@@ -454,7 +456,7 @@ void tc_kv_ring_oop_row_consistent(const long double *s, const long double *c, l
   const long double t10 = 1/(h*xi_s);
   const long double t11 = -((long double)tanh((double)((1.0L/2.0L)*t10*t9)));
   out[0] = t0*(delta2*t3*u_0 + delta4*phi_0*t3 + phi_m1*t4 + phi_p1*t4 - t2*t5 + t2*u_m1 + t2*u_p1 - t4*t6 + 6*u_0 - 4*u_m1 + u_m2 - 4*u_p1 + u_p2);
-  out[1] = t0*((1.0L/8.0L)*phi_0*t1*t7*(8*D_z - K_r0*((a)*(a))*((b)*(b))*(kappa_r*t10*t9*(((t11)*(t11)) - 1) + 2*kappa_r*t11 - 2)) + phi_m1*t8 + phi_p1*t8 - t5 - t6*t8 + u_m1 + u_p1);
+  out[1] = t0*((1.0L/8.0L)*phi_0*t1*t7*(8*D_z - K_r0*((a)*(a))*((b)*(b))*(kappa_r*t10*t9*(((t11)*(t11)) - 1) + 2*kappa_r*t11 - 2)) - phi_m1*t8 - phi_p1*t8 - t5 + t6*t8 + u_m1 + u_p1);
 }
 
 /* Eqs (20), (21), (22) (paper) or the slope condition (consistent) at the contact end (divided by a), forcing f_alpha, f_tan: rows, d/d(u_(-2..2), phi_(-1..1), v_(-1..1), int_u) (row-major 3 x 12), d/dtheta0.
@@ -601,37 +603,40 @@ void tc_k_ring_end_consistent(const double *s, const double *c, double *out) {
   const double t12 = -phi_m1 + phi_p1 + t11*(u_m1 - u_p1);
   const double t13 = Gamma*t4;
   const double t14 = t11*t13;
-  const double t15 = (1.0/(D_z + Gamma));
-  const double t16 = -2*phi_0 + phi_m1 + phi_p1;
-  const double t17 = Gamma - I*((V)*(V));
-  const double t18 = (1.0/(xi_s));
-  const double t19 = t18*t4;
-  const double t20 = -tanh(t1*t19);
-  const double t21 = t1*t18;
-  const double t22 = t21*t3;
-  const double t23 = kappa_r*(((t20)*(t20)) - 1);
-  const double t24 = ((a)*(a));
-  const double t25 = K_r0*((b)*(b));
-  const double t26 = t24*t25;
-  const double t27 = t15*(8*D_z - t26*(2*kappa_r*t20 + t22*t23 - 2));
-  const double t28 = (1.0/8.0)*phi_0;
-  const double t29 = D_z*t11;
-  const double t30 = t9/((h)*(h)*(h)*(h));
-  const double t31 = t10*(1 - 4*t6);
-  const double t32 = t13/t24;
-  const double t33 = t1*t19;
-  const double t34 = tanh(t33);
-  const double t35 = -t33*t34 + 1;
-  const double t36 = (1.0/4.0)*D_z*a*phi_0*t15*t18*t23*t25*t3;
-  const double t37 = t15*t6;
-  const double t38 = t17*t37;
-  const double t39 = t29*t38;
-  const double t40 = (1.0/(n_nodes));
-  const double t41 = (1.0/2.0)*t40*t6;
+  const double t15 = Gamma - I*((V)*(V));
+  const double t16 = t15*(-2*phi_0 + phi_m1 + phi_p1);
+  const double t17 = (1.0/(D_z + Gamma));
+  const double t18 = t17*t6;
+  const double t19 = 8*D_z;
+  const double t20 = -t1;
+  const double t21 = (1.0/(xi_s));
+  const double t22 = t21*t4;
+  const double t23 = tanh(t20*t22);
+  const double t24 = ((t23)*(t23)) - 1;
+  const double t25 = t21*t3;
+  const double t26 = kappa_r*t25;
+  const double t27 = 2*kappa_r*t23 - 2;
+  const double t28 = ((a)*(a));
+  const double t29 = K_r0*((b)*(b));
+  const double t30 = t28*t29;
+  const double t31 = (1.0/8.0)*phi_0;
+  const double t32 = D_z*t11;
+  const double t33 = t9/((h)*(h)*(h)*(h));
+  const double t34 = t10*(1 - 4*t6);
+  const double t35 = t13/t28;
+  const double t36 = t1*t22;
+  const double t37 = tanh(t36);
+  const double t38 = -t36*t37 + 1;
+  const double t39 = (1.0/4.0)*D_z*a*phi_0*t17*t24*t26*t29;
+  const double t40 = t15*t18;
+  const double t41 = -t32*t40;
+  const double t42 = t1*t25;
+  const double t43 = (1.0/(n_nodes));
+  const double t44 = (1.0/2.0)*t43*t6;
   out[0] = t0*v_0 - t1*t5;
   out[1] = t10*(t7 + t8);
   out[2] = t12*t14;
-  out[3] = t29*(t15*t16*t17*t6 - t28*(8 - t27));
+  out[3] = -t32*(t16*t18 + t31*(-t17*(t19 + t30*(t20*t24*t26 - t27)) + 8));
   out[4] = 0;
   out[5] = -t5;
   out[6] = t0;
@@ -642,11 +647,11 @@ void tc_k_ring_end_consistent(const double *s, const double *c, double *out) {
   out[11] = 0;
   out[12] = 0;
   out[13] = 0;
-  out[14] = t30;
-  out[15] = t31;
+  out[14] = t33;
+  out[15] = t34;
   out[16] = -2*t10*(1 - 3*t6);
-  out[17] = t31;
-  out[18] = t30;
+  out[17] = t34;
+  out[18] = t33;
   out[19] = 0;
   out[20] = 0;
   out[21] = 0;
@@ -657,25 +662,25 @@ void tc_k_ring_end_consistent(const double *s, const double *c, double *out) {
   out[26] = 0;
   out[27] = 0;
   out[28] = 0;
-  out[29] = t32;
-  out[30] = -t32;
+  out[29] = t35;
+  out[30] = -t35;
   out[31] = -t14;
   out[32] = 0;
   out[33] = t14;
   out[34] = 0;
-  out[35] = -t35*t36;
+  out[35] = -t38*t39;
   out[36] = 0;
-  out[37] = t35*t36;
+  out[37] = t38*t39;
   out[38] = 0;
   out[39] = 0;
   out[40] = 0;
-  out[41] = t39;
-  out[42] = -t29*(-1.0/8.0*t27 + 2*t38 + 1);
-  out[43] = t39;
-  out[44] = t0*t1*t4 - t1*t2*t41 + t2*v_0;
-  out[45] = 2*t40*t9*(2*t7 + t8)/((h)*(h)*(h));
-  out[46] = Gamma*t11*t12*t41;
-  out[47] = -t29*t37*t40*(kappa_r*t21*t26*t28*(((t34)*(t34)) - 1)*(-t22*t34 + 2) - 2*t16*t17*t3);
+  out[41] = t41;
+  out[42] = -t32*(-1.0/8.0*t17*(t19 - t30*(kappa_r*t24*t42 + t27)) - 2*t40 + 1);
+  out[43] = t41;
+  out[44] = t0*t1*t4 - t1*t2*t44 + t2*v_0;
+  out[45] = 2*t43*t9*(2*t7 + t8)/((h)*(h)*(h));
+  out[46] = Gamma*t11*t12*t44;
+  out[47] = -t18*t32*t43*(kappa_r*t1*t21*t30*t31*(((t37)*(t37)) - 1)*(-t37*t42 + 2) + 2*t16*t3);
 }
 
 /* the first 4 outputs of tc_k_ring_end_consistent in long double */
@@ -710,12 +715,12 @@ void tc_kv_ring_end_consistent(const long double *s, const long double *c, long 
   const long double t3 = (1.0L/((h)*(h)));
   const long double t4 = (1.0L/(a));
   const long double t5 = (1.0L/(D_z + Gamma));
-  const long double t6 = (1.0L/(xi_s));
-  const long double t7 = -((long double)tanh((double)(t0*t2*t6)));
+  const long double t6 = -t0/xi_s;
+  const long double t7 = ((long double)tanh((double)(t2*t6)));
   out[0] = -t0*t2*cosl(theta0) + v_0*sinl(theta0);
   out[1] = D_x*t3*(t3*(6*v_0 - 4*v_m1 + v_m2 - 4*v_p1 + v_p2) - 2*v_0 + v_m1 + v_p1)/((a)*(a)*(a));
   out[2] = -Gamma*t2*t4*(phi_m1 - phi_p1 - t4*(u_m1 - u_p1));
-  out[3] = D_z*t4*(-1.0L/8.0L*phi_0*(-t5*(8*D_z - K_r0*((a)*(a))*((b)*(b))*(kappa_r*t0*t1*t6*(((t7)*(t7)) - 1) + 2*kappa_r*t7 - 2)) + 8) + t3*t5*(Gamma - I*((V)*(V)))*(-2*phi_0 + phi_m1 + phi_p1));
+  out[3] = -D_z*t4*((1.0L/8.0L)*phi_0*(-t5*(8*D_z + K_r0*((a)*(a))*((b)*(b))*(-kappa_r*t1*t6*(1 - ((t7)*(t7))) - 2*kappa_r*t7 + 2)) + 8) + t3*t5*(Gamma - I*((V)*(V)))*(-2*phi_0 + phi_m1 + phi_p1));
 }
 
 /* RING_COEF from the tire, theta0, speed and n (paper; eqs 3, 5, 37).

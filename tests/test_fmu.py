@@ -392,7 +392,7 @@ def test_changed_parameter_rebuilds_the_table(fmu_path, tire, tmp_path, monkeypa
 
 @pytest.mark.parametrize("name, factor, text", [
     ("b", 0.5 / 0.12, "tire.b = 0.5 is outside its physical range"),
-    ("K_r0", 1.1, "ring table build failed"),   # a stiffer sidewall puts a pole of the ring in the table
+    ("r_D", 0.35 / 0.3, "lies outside the belt radius"),   # in its range, but r_D > a
 ])
 def test_bad_parameters_are_refused(fmu_path, tmp_path, tire, name, factor, text):
     changes = {f"tire.{name}": getattr(tire, name) * factor}

@@ -32,16 +32,20 @@ def test_table_of_each_end_condition_matches_the_full_ring(formulation, end):
 
 
 def test_the_shear_conditions_pole_fails_the_table_check():
-    """With (22) the ring's response has a pole near theta0 = 0.07 (it changes sign through
-    infinity): a table over [0.02, 0.5] cannot follow it, and tc_prepare says so."""
+    """With (22) and the printed (6) (the paper formulation) the ring's response has a pole near
+    theta0 = 0.08 (it changes sign through infinity): a table over [0.02, 0.5] cannot follow it,
+    and tc_prepare says so.  With the derived (6) (consistent) the same end condition has none."""
     v = np.array(TIRE.vector())
-    dom = condensed.domain(v, "consistent", "shear")
-    code = layout.variant_code("consistent", layout.readings("consistent", None, "shear"))
+    dom = condensed.domain(v, "paper", "shear")
+    code = layout.variant_code("paper", layout.readings("paper"))
     st, _ = compiled.prepare(code, v, dom, 2)
     assert st == compiled.CONVERGED
     dom[0] = layout.THETA0_MIN
     st, _ = compiled.prepare(code, v, dom, 2)
     assert st == compiled.NOT_CONVERGED
+    code = layout.variant_code("consistent", layout.readings("consistent", None, "shear"))
+    st, _ = compiled.prepare(code, v, dom, 2)
+    assert st == compiled.CONVERGED
 
 
 @pytest.mark.parametrize("ends,end", [(1, "slope"), (2, "shear"), (1, "shear")])

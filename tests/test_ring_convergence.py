@@ -30,7 +30,8 @@ def exact(tire):
     d2 = tire.K_s * a**4 / Dz
     d3 = 1 + G / Dz                       # delta_3 / a
     d4 = -tire.p * a**3 * b / Dz          # delta_4 / a
-    g1 = (G - tire.I * SPEED**2) / (G + Dz)                       # gamma_1 / a, eq (7)
+    # gamma_1 / a, eq (7) derived from the energy: minus the printed one (docs/model.md, "Torsion in (6)")
+    g1 = -(G - tire.I * SPEED**2) / (G + Dz)
     g2 = (Dz + tire.K_r0 * a**2 * b**2 / 4) / (G + Dz)            # gamma_2 / a
     op = cf.outofplane(d1, d2, d3, d4, g1, g2, THETA0, CAMBER, ip.zeta)
     t0 = THETA0

@@ -1,6 +1,6 @@
 """Near the widthwise buckling of the contact belt the solve stays robust (issue 9, item 5).
 
-The front side's centre floats up at 2 deg from about h E_y = 6e7 N/m (docs/model.md,
+The front side's centre floats up at 2 deg from about h E_y = 6.6e7 N/m (docs/model.md,
 Conclusions): the result is sensitive there.  Over the sweep 1-6 kN x 0-2 deg x 0-60 km/h,
 for the default tire and for belts stiffened across that threshold, every point either
 converges to the same root from a cold start (tc.solve, the default guess) and from a warm

@@ -98,3 +98,23 @@ def test_generated_module_matches_derivation():
     got = gx.alpha_consistent(*[vals[s] for s in (r.a, r.b, r.D_x, r.N_y, r.rho, r.V, r.K_t)])
     want = [float(e.subs(vals)) for e in r.alphas_derived()]
     assert max(abs(g - w) / abs(w) for g, w in zip(got, want)) < 1e-14  # float rounding only
+
+
+def test_outofplane_derivation_against_print():
+    """Eqs (4)-(7): the Euler-Lagrange equations of the free belt's out-of-plane energy
+    (derive/ring.py::outofplane_equations) reproduce (5)'s delta_1 with N_y b (the dimensional
+    fix), delta_2, delta_3 and (7)'s gamma_2 exactly; gamma_1 comes out as minus the printed one
+    (torsion resists twist: docs/model.md, "Torsion in (6)").  With the printed sign the
+    phi-operator gamma_1 phi'' + gamma_2 phi has the symbol gamma_2 - gamma_1 k^2, which changes
+    sign at a real wavenumber: an indefinite (non-physical) torsion stiffness."""
+    d = r.deltas_derived()
+    assert all(eq(x, y) for x, y in zip(d, r.deltas()[:3]))
+    assert not eq(d[0], r.deltas_printed()[0])                  # the printed delta_1 is not derived
+    g_derived, g_printed = r.gammas_derived(r.K_r), r.gammas(r.K_r)
+    assert eq(g_derived[1], g_printed[1])
+    assert eq(g_derived[0], -g_printed[0])
+    # the derived operator is positive for every wavenumber at V = 0 (gamma_1 < 0 < gamma_2)
+    k = sp.Symbol("k", positive=True)
+    symbol = sp.simplify((g_derived[1] - g_derived[0] * k**2).subs(r.V, 0))
+    assert sp.ask(sp.Q.positive(symbol), sp.Q.positive(r.a) & sp.Q.positive(r.b) & sp.Q.positive(r.D_z)
+                  & sp.Q.positive(r.Gamma) & sp.Q.positive(r.K_r)) is True

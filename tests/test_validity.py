@@ -117,9 +117,9 @@ def test_pressure_fractions_against_the_reference_quadrature(W, deg, kmh):
 def test_pressure_map_warning_past_the_threshold():
     with warnings.catch_warnings():
         warnings.simplefilter("error", PressureMapWarning)
-        tc.solve(TIRE, 4000.0, math.radians(2), 10 / 3.6)          # clipped map carries 1.013 W: quiet
-    with pytest.warns(PressureMapWarning, match="carries 1.5"):
-        s = tc.solve(TIRE, 1600.0, math.radians(2), 0.0)
+        tc.solve(TIRE, 4000.0, math.radians(2), 10 / 3.6)          # clipped map carries 1.001 W: quiet
+    with pytest.warns(PressureMapWarning, match="carries 1.1"):
+        s = tc.solve(TIRE, 2450.0, math.radians(4), 0.0)           # 1.15 W (measured)
     assert s.clipped_load_fraction > 1 + layout.CONSTANTS["CLIP_WARN"]
 
 
@@ -160,13 +160,16 @@ def test_solve_error_message_with_text_fields():
 
 @pytest.mark.parametrize("ring", ["table", "full"])
 def test_a_tire_with_a_singular_free_belt_is_refused_on_every_path(ring):
-    """K_r0 x 1.1 puts a pole of the out-of-plane ring response near theta0 = 0.10: the table
-    check refuses the tire, and ring='full' (which has no table) asks for the same check when
-    there is camber (without it the out-of-plane response does not enter), so no path returns
-    the nonsense near the pole."""
+    """The paper formulation's printed (6) (torsion with the wrong sign) gives the free belt's
+    response poles; with K_r0 x 1.1 and (22) one sits near theta0 = 0.25: the table check refuses
+    the tire, and ring='full' (which has no table) asks for the same check when there is camber
+    (without it the out-of-plane response does not enter), so no path returns the nonsense near
+    the pole.  The consistent formulation (derived (6)) has no pole for this tire."""
     t = TIRE.replace(K_r0=TIRE.K_r0 * 1.1)
+    nodes = None if ring == "table" else 120
     with pytest.raises(tc.SolveError, match="pole"):
-        tc.solve(t, 4000.0, 0.01, 0.0, ring=ring, nodes=None if ring == "table" else 120)
+        tc.solve(t, 4000.0, 0.01, 0.0, ring=ring, nodes=nodes, formulation="paper")
+    assert tc.solve(t, 4000.0, 0.01, 0.0, ring=ring, nodes=nodes).converged
 
 
 def test_solve_error_message_never_contradicts_itself():

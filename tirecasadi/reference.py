@@ -94,7 +94,9 @@ def ring_coefficients(tire: Tire, speed: float) -> dict:
         "delta2": LD(tire.K_s) * a**4 / Dz,
         "delta3": a + a * Gam / Dz,
         "delta4": -LD(tire.p) * a**4 * b / Dz,
-        "gamma1": (Gam - I_ * V**2) * a / (Gam + Dz),
+        # (7) derived from the energy: torsion resists twist, gamma1 = minus the printed one
+        # (docs/model.md, "Torsion in (6)")
+        "gamma1": -(Gam - I_ * V**2) * a / (Gam + Dz),
         "gamma2_K": a**3 * b**2 / (4 * (Gam + Dz)),   # gamma2 = gamma2_0 + gamma2_K * K
         "gamma2_0": Dz * a / (Gam + Dz),
     }
@@ -530,7 +532,8 @@ class _ContactProblem:
         E69b = Q2 - K2                                                           # (50): Q_x2 = +1/2 K_r xi_2
         E56 = np.sum(WT * q) - self.W
         E57 = 2 * p * b * c + 2 * ring["shear"] + S1 + S2 - self.W
-        E60 = np.sum(WT * X * (q - p)) + b / 2 * (S1 - S2) - 2 * ring["torque"]
+        # (60) derived: +2T, the free belt on both contact ends in the sense of +phi (docs/model.md, 60)
+        E60 = np.sum(WT * X * (q - p)) + b / 2 * (S1 - S2) + 2 * ring["torque"]
         return np.array([E67, E68, E69a, E69b, M1, M2, E56, E57, E60], dtype=float)
 
     # -- scaled form -------------------------------------------------------------------
