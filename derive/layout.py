@@ -118,7 +118,7 @@ CONSTANTS = {
     "TABLE_NODES": 120,          # intervals of the coarsest ring level of the table (x1, x2, x4)
     "TABLE_LEVELS": 3,           # Richardson levels: h^2 and h^4 eliminated
     "THETA0_MIN": 0.02,          # table domain in theta0 [rad]
-    "THETA0_MIN_SHEAR": 0.12,    # ... with the shear end condition (22): its response has a pole near 0.07
+    "THETA0_MIN_SHEAR": 0.12,    # ... paper formulation with (22): its response has a pole near 0.08
     "TABLE_CHECK_TOL": 1e-5,     # tc_prepare's check of the fit between the nodes (relative)
     "THETA0_MAX": 0.5,           # c = a theta0 up to ~150 mm, beyond any passenger-tire patch
     "CAMBER_MAX": math.radians(6.0),     # 6 deg (math.radians(6) itself is accepted)
