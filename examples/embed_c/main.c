@@ -36,7 +36,7 @@ int main(int argc, char **argv) {
   if (prepare) {
     double tire[TC_N_TIRE];
     memcpy(tire, TC_DEFAULT_TIRE, sizeof tire);
-    tire[TC_TIRE_K_r0] *= 0.9;   /* a softer sidewall (a stiffer one, x 1.1, puts a pole of the ring in the table: docs/model.md) */
+    tire[TC_TIRE_K_r0] *= 0.9;   /* another tire: a softer sidewall */
     /* the table's domain: theta0 range and V_max = 0.8 x the standing-wave onset */
     const double domain[TC_N_TABLE_DOMAIN] = {TC_THETA0_MIN, TC_THETA0_MAX,
                                               TC_SPEED_MAX_FRACTION * tc_critical_speed(TC_CONSISTENT, tire)};
