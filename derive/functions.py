@@ -117,7 +117,9 @@ class Model:
             zero = [0] * 6
             W_0, M_0, _, _ = cx.load_integrals(*zero, omega1, omega2, b, c, tanb, prm["K_m"], prm["C_m"], V)
             e56 = W_0 - W                                                # (58): wbar dropped
-            e60 = M_0 - p * x_area + b / 2 * (side1 - side2) - prm["torque_ends"] * T  # (60): w0, T as printed
+            # (60) with w0; the print has +T, this reading -n_T T (with the printed (6) T < 0: the
+            # free belt's torque on side 1's side; docs/model.md, row 60)
+            e60 = M_0 - p * x_area + b / 2 * (side1 - side2) - prm["torque_ends"] * T
         L = b / 2
         s6, s7 = p * L**6, p * L**7
         # the order of layout.ROWS
