@@ -8,6 +8,7 @@ camber > 0; y runs in the direction of travel, leading edge at +ybar(x).
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -92,7 +93,9 @@ def fig8_load_deflection(tire, path):
         w_env = tc.min_load(tire, al * DEG)          # the envelope's smallest load (docs/model.md)
         for V in (0.0, 60.0):
             loads = np.linspace(max(500.0, 1.001 * w_env), 6000.0, 23)
-            d = [tc.solve(tire, W, al * DEG, V / 3.6).deflection for W in loads]
+            with warnings.catch_warnings():   # near the envelope the map floats up: not this figure's subject
+                warnings.simplefilter("ignore", tc.PressureMapWarning)
+                d = [tc.solve(tire, W, al * DEG, V / 3.6).deflection for W in loads]
             data[(al, V)] = (loads, np.array(d))
             ax.plot(np.array(d) * 1e3, loads / 1e3, styles[V], color=colors[al],
                     label=f"camber {al} deg, V = {V:.0f} km/h")
