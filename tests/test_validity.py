@@ -119,7 +119,7 @@ def test_pressure_map_warning_past_the_threshold():
         warnings.simplefilter("error", PressureMapWarning)
         tc.solve(TIRE, 4000.0, math.radians(2), 10 / 3.6)          # clipped map carries 1.001 W: quiet
     with pytest.warns(PressureMapWarning, match="carries 1.1"):
-        s = tc.solve(TIRE, 2450.0, math.radians(4), 0.0)           # 1.15 W (measured)
+        s = tc.solve(TIRE, 2450.0, math.radians(4), 0.0)           # 1.14 W (measured)
     assert s.clipped_load_fraction > 1 + layout.CONSTANTS["CLIP_WARN"]
 
 
