@@ -144,13 +144,19 @@ class Model:
         a, b, al = prm["a"], prm["b"], prm["camber"]
         coeffs, omega1, omega2, theta0 = unscale(z, a, b)
         beta, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
-        y_front = ca.fmax(y1, y2)
         A = self.relative_movement(a, theta0, y1, y2, al, formulation)
         (Qx,) = cx.camber_thrust(b, c, tanb, prm["G"] * A / prm["H"])
         re = ring_end(Q, al)
-        (delta,) = cx.deflection(a, y_front, re[0], al)
+        delta = self.deflection(prm, theta0, re[0])
         ratio = self.buckling_ratio(prm, c, tanb, formulation)
         return ca.vertcat(theta0, omega1, omega2, *coeffs, delta, Qx, y1, y2, beta, *re, ratio)
+
+    def deflection(self, prm, theta0, zeta):
+        """Eq (28): delta of the longer side, a function of theta0 (and the ring's zeta at it)."""
+        a, al = prm["a"], prm["camber"]
+        _, _, y1, y2, _ = self.cx.patch_geometry(a, prm["b"], theta0, al)
+        (delta,) = self.cx.deflection(a, ca.fmax(y1, y2), zeta, al)
+        return delta
 
     def wbar_rows(self, z, P, x, y, with_slope=False):
         """Eq (61): w_bar(x, y) (and w_bar_y) and whether (x, y) is inside the patch (32), (53)."""
@@ -370,6 +376,13 @@ class Model:
             g = (self.upward_load(th, prm, Qs[0], Qs[1], form) - prm["load"]) / prm["load"]
             ks.append(ca.Function(f"tcg_load_row_{form}", [th, P, sl], [g, ca.jacobian(g, th)],
                                   ["theta0", "p", "slice"], ["e57", "de57_dtheta0"], {"cse": True}))
+        # the deflection (28) alone, a function of theta0 (the same expression as the report's):
+        # tc_load_at_deflection solves it for theta0, then (57) gives the load
+        th = ca.SX.sym("theta0")
+        prm = self._prm(P)
+        d = self.deflection(prm, th, ring_end(self.ring_table_theta_rows(th, sl), prm["camber"])[0])
+        ks.append(ca.Function("tcg_deflection_row", [th, P, sl], [d, ca.jacobian(d, th)],
+                              ["theta0", "p", "slice"], ["delta", "ddelta_dtheta0"], {"cse": True}))
         for name in ("report_consistent", "report_paper", "pressure", "pressure_fractions", "pressure_moments",
                      "initial_guess", "ring_table_speed", "ring_table_theta", "short_side_theta0"):
             f = fns[name]

@@ -162,6 +162,24 @@ int tcg_load_row_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi
 #define tcg_load_row_paper_SZ_RES 2
 #define tcg_load_row_paper_SZ_IW 0
 #define tcg_load_row_paper_SZ_W 0
+int tcg_deflection_row(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_deflection_row_checkout(void);
+void tcg_deflection_row_release(int mem);
+void tcg_deflection_row_incref(void);
+void tcg_deflection_row_decref(void);
+casadi_int tcg_deflection_row_n_in(void);
+casadi_int tcg_deflection_row_n_out(void);
+casadi_real tcg_deflection_row_default_in(casadi_int i);
+const char* tcg_deflection_row_name_in(casadi_int i);
+const char* tcg_deflection_row_name_out(casadi_int i);
+const casadi_int* tcg_deflection_row_sparsity_in(casadi_int i);
+const casadi_int* tcg_deflection_row_sparsity_out(casadi_int i);
+int tcg_deflection_row_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_deflection_row_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_deflection_row_SZ_ARG 3
+#define tcg_deflection_row_SZ_RES 2
+#define tcg_deflection_row_SZ_IW 0
+#define tcg_deflection_row_SZ_W 0
 int tcg_report_consistent(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int tcg_report_consistent_checkout(void);
 void tcg_report_consistent_release(int mem);

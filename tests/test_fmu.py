@@ -34,6 +34,7 @@ from fmpy.validation import validate_fmu  # noqa: E402
 
 OUT = [o[0] for o in OUTPUTS]
 IN = [i[0] for i in INPUTS]
+SIG = ("Fz", "gamma", "V")         # the inputs of signal(); delta only drives with use_deflection_input
 RTOL = 1e-9
 
 
@@ -56,7 +57,7 @@ def expected(tire, Fz, gamma, V) -> dict:
     return {"deflection": s.deflection, "Fy": v.Fy, "Mx": v.Mx, "contact_length": v.contact_length,
             "contact_width": v.contact_width, "contact_area": v.contact_area, "cop_x": v.center_of_pressure[0],
             "cop_y": v.center_of_pressure[1], "peak_pressure": s.peak_pressure, "lifted_area": s.lifted.area,
-            "clipped_load_fraction": s.clipped_load_fraction}
+            "clipped_load_fraction": s.clipped_load_fraction, "load": float(Fz)}
 
 
 def signal(t, Fz, gamma, V):
@@ -139,7 +140,9 @@ def test_model_description_from_the_schema(fmu_path, tire):
         by[v.causality].append(v)
     assert [v.name for v in by["input"]] == IN
     assert [v.name for v in by["output"]] == OUT + [STATUS[0]]
-    params = by["parameter"]
+    params = [v for v in by["parameter"] if v.name.startswith("tire.")]
+    (switch,) = [v for v in by["parameter"] if not v.name.startswith("tire.")]
+    assert switch.name == "use_deflection_input" and switch.type == "Boolean" and switch.variability == "fixed"
     assert [p.name for p in params] == [f"tire.{n}" for n in layout.TIRE_NAMES]
     for p, (name, section, unit, *_b, meaning), value in zip(params, layout.TIRE, tire.vector()):
         assert p.variability == "fixed" and p.initial == "exact"
@@ -181,7 +184,7 @@ def test_ramp_matches_solve(fmu_path, tire):
     # the outputs at t_k are the solution at the inputs held over the step [t_(k-1), t_k]: fmpy sets
     # the inputs at t_(k-1) before the step (and the inputs at 0 before initialization)
     held = np.concatenate([[0.0], res["time"][:-1]])
-    for name in IN:
+    for name in SIG:
         np.testing.assert_allclose(res[name], np.interp(held, sig["time"], sig[name]), rtol=1e-12, atol=1e-15)
     want = [expected(tire, r["Fz"], r["gamma"], r["V"]) for r in res]
     # relative to each output's range over the run (Mx, Fy and cop_y cross zero with gamma)
@@ -216,7 +219,7 @@ def test_model_exchange_matches_solve(fmu_path, tire, solver):
     res = simulate_fmu(str(fmu_path), fmi_type="ModelExchange", solver=solver, stop_time=1.0, output_interval=0.05,
                        input=sig, output=IN + OUT + [STATUS[0]])
     assert len(res) == 21 and np.all(res["status"] == 0)
-    for name in IN:
+    for name in SIG:
         np.testing.assert_allclose(res[name], np.interp(res["time"], sig["time"], sig[name]), rtol=1e-12)
     want = [expected(tire, r["Fz"], r["gamma"], r["V"]) for r in res]
     scale = {k: max(abs(w[k]) for w in want) for k in OUT}
@@ -298,6 +301,60 @@ def test_no_root_inside_the_envelope_and_repeated_warnings(fmu_path, tmp_path):
         assert s.step(0.04, 0.01) == 0 and s.status == 0
         s.set(Fz=300.0)
         assert s.step(0.05, 0.01) == 1 and len(s.messages) == n0 + 2      # after a success: logged again
+    finally:
+        s.close()
+
+
+@pytest.mark.parametrize("kind", ["ModelExchange", "CoSimulation"])
+def test_deflection_drives_the_model(fmu_path, tire, kind):
+    """use_deflection_input: the deflection delta drives the model; the output load is
+    tc.load_at_deflection's and the other outputs tc.solve's at that load; the output deflection
+    returns the input (the same (28))."""
+    t = np.linspace(0.0, 1.0, 11)
+    sig = np.zeros(t.size, dtype=[("time", float), ("gamma", float), ("V", float), ("delta", float)])
+    sig["time"], sig["gamma"], sig["V"], sig["delta"] = t, np.radians(-2.0 + 4.0 * t), 10.0, 0.015 + 0.015 * t
+    res = simulate_fmu(str(fmu_path), fmi_type=kind, stop_time=1.0, output_interval=0.1, input=sig,
+                       start_values={"use_deflection_input": True}, output=IN + OUT + [STATUS[0]])
+    assert np.all(res["status"] == 0)
+    for r in res[1:]:
+        W = tc.load_at_deflection(tire, float(r["delta"]), inclination=float(r["gamma"]), speed=float(r["V"]))
+        # theta0 from delta to 1e-13, then (57): the same arithmetic in C and Python
+        assert r["load"] == pytest.approx(W, rel=1e-12)
+        assert r["deflection"] == pytest.approx(r["delta"], rel=1e-12)
+        assert_close({k: r[k] for k in OUT}, expected(tire, W, r["gamma"], r["V"]), natural_scale(W, tire.b))
+
+
+def test_deflection_input_errors(fmu_path, tmp_path):
+    """With use_deflection_input a bad delta is the error, one outside the load range's
+    deflections a warning naming it; the switch is fixed after initialization."""
+    s = Slave(fmu_path, tmp_path)
+    try:
+        f = s.fmu
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
+        f.setBoolean([s.vr["use_deflection_input"]], [True])
+        s.set(delta=0.02, Fz=-1.0, gamma=np.radians(2.0))            # Fz is not used
+        f.exitInitializationMode()
+        assert s.status == 0 and s.get("deflection")["deflection"] == pytest.approx(0.02, rel=1e-12)
+        s.set(delta=0.002)                                          # below the envelope at 2 deg
+        assert s.step(0.0, 0.01) == 1 and s.status == 3
+        assert "delta = 0.002 m is outside the deflections" in s.messages[-1][2]
+        with pytest.raises(FMICallException):
+            f.setBoolean([s.vr["use_deflection_input"]], [False])
+        assert "fixed parameter" in s.messages[-1][2]
+    finally:
+        s.close()
+    s = Slave(fmu_path, tmp_path, name="u")
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        s.fmu.enterInitializationMode()
+        s.fmu.setBoolean([s.vr["use_deflection_input"]], [True])
+        s.set(delta=0.02)
+        s.fmu.exitInitializationMode()
+        s.set(delta=-0.01)
+        with pytest.raises(FMICallException):
+            s.step(0.0, 0.01)
+        assert "delta = -0.01 m (must be finite and > 0)" in s.messages[-1][2]
     finally:
         s.close()
 

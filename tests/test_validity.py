@@ -56,6 +56,34 @@ def test_load_range_in_c_is_the_envelope(deg, kmh):
     assert hi == pytest.approx(tc.load_from_theta0(TIRE, th_hi, abs(al), V), rel=1e-12)
 
 
+@pytest.mark.parametrize("W, deg, kmh", [(4000.0, 2.0, 10.0), (2000.0, -1.0, 0.0), (6000.0, 4.0, 100.0),
+                                         (800.0, 0.0, 0.0)])
+def test_load_at_deflection_inverts_the_solve(W, deg, kmh):
+    """tc.load_at_deflection (C: theta0 from delta (28), then (57)) returns the load whose
+    solution has that deflection: 1e-10, theta0 found to 1e-13 and W ~ theta0^2 (measured 3e-14
+    to 5e-13)."""
+    al, V = math.radians(deg), kmh / 3.6
+    s = tc.solve(TIRE, W, al, V)
+    assert tc.load_at_deflection(TIRE, s.deflection, al, V) == pytest.approx(W, rel=1e-10)
+    assert tc.load_at_deflection(TIRE, s.deflection, inclination=-al, speed=V) == pytest.approx(W, rel=1e-10)
+
+
+def test_load_at_deflection_refuses_what_it_cannot_answer():
+    import pint
+    u = pint.UnitRegistry()
+    d = tc.solve(TIRE, 4000.0).deflection
+    assert tc.load_at_deflection(TIRE, d * 1e3 * u.mm) == pytest.approx(4000.0, rel=1e-10)
+    for bad in (0.0, -0.01, math.nan, "1 cm"):
+        with pytest.raises(InputError) as e:
+            tc.load_at_deflection(TIRE, bad)
+        assert e.value.argument == "deflection"
+    with pytest.raises(InputError, match=r"outside the model's range \[0.011"):
+        tc.load_at_deflection(TIRE, 0.002, math.radians(2))       # below the envelope's smallest load
+    with pytest.raises(InputError) as e:
+        tc.load_at_deflection(TIRE, 0.02, math.radians(9))
+    assert e.value.argument == "camber"
+
+
 @pytest.mark.parametrize("W", [50.0, 300.0, 2e4, 1e5])
 def test_no_root_inside_the_envelope_is_out_of_range(W):
     """Far outside the load range the coupled Newton finds no root: C says TC_OUT_OF_RANGE (not

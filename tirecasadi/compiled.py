@@ -195,6 +195,7 @@ def clib() -> ctypes.CDLL:
         "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
         "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
         "tc_load_range": (_i, [_D, _D, _D, _D]),
+        "tc_load_at_deflection": (_i, [_D, _D, _d, _D, _D, _D]),
         "tc_grid_size": (ctypes.c_longlong, []),
         "tc_grid_init": (_i, [_D, _d]),
         "tc_pressure_grid": (_i, [_D, _D, _D, _D, _D, _D, _D]),
@@ -311,6 +312,14 @@ def load_range(prepared, op):
     out, w = np.full(2, np.nan), _work()
     st = clib().tc_load_range(_p(prep), _p(o), _p(out), _p(w))
     return st, out
+
+
+def load_at_deflection(prepared, op, deflection: float):
+    """(status, load [N], theta0) of tc_load_at_deflection (op's camber and speed)."""
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    out, w = np.full(2, np.nan), _work()
+    st = clib().tc_load_at_deflection(_p(prep), _p(o), float(deflection), _p(out), _p(out) + 8, _p(w))
+    return st, float(out[0]), float(out[1])
 
 
 def grid_memory(check_tol: float | None = None):

@@ -470,6 +470,36 @@ def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
     return _side_ratio_load(tire, camber, speed, formulation, 0.0)
 
 
+def load_at_deflection(tire, deflection, camber=0.0, speed=0.0, *, formulation: str = "consistent",
+                       inclination=None) -> float:
+    """The load W [N] at which the deflection delta (28) of the longer side is ``deflection`` [m]
+    (a number in SI or a pint quantity), at this camber (or ISO inclination) and speed: for a
+    vehicle model that knows the tire's deflection.  delta depends on theta0 alone, so theta0
+    first, then (57) (C: tc_load_at_deflection); tc.solve(tire, W, ...) gives the rest.  Raises
+    InputError naming the deflection outside the envelope."""
+    deflection = inputs.si("deflection", deflection)
+    _, camber, speed = _op_si(1.0, camber, speed, inclination)
+    inputs.check_tire(tire)
+    inputs.check_formulation(formulation)
+    if isinstance(deflection, bool) or not isinstance(deflection, (int, float)) or not math.isfinite(deflection) \
+            or deflection <= 0:
+        raise InputError("deflection", f"must be a finite length > 0, got {deflection!r}")
+    inputs.check_operating_point(1.0e3, camber, speed, tire, formulation)
+    prep = condensed.prepared(tire, formulation)
+    st, W, _ = compiled.load_at_deflection(prep, [1.0, float(camber), float(speed)], float(deflection))
+    if st == compiled.OUT_OF_RANGE:
+        lo, hi = compiled.load_range(prep, [1.0, float(camber), float(speed)])[1]
+        with warnings.catch_warnings():          # the range's ends, for the message only
+            warnings.simplefilter("ignore", PressureMapWarning)
+            d = [solve(tire, w, camber, speed, formulation=formulation).deflection for w in (lo * (1 + 1e-9), hi)]
+        raise InputError("deflection", f"{deflection:.6g} m is outside the model's range [{d[0]:.6g}, {d[1]:.6g}] m "
+                         f"at camber {math.degrees(camber):.3g} deg, speed {speed:.6g} m/s (loads {lo:.0f} to {hi:.0f} N)")
+    if st != compiled.CONVERGED:
+        raise SolveError("load at deflection", math.nan, 0.0, {"deflection": deflection, "camber": camber,
+                                                                "speed": speed, "status": st})
+    return W
+
+
 def min_load(tire, camber, speed=0.0, formulation="consistent"):
     """The envelope's smallest load at this camber: the short side SIDE_RATIO_MIN of the long
     one (docs/model.md, "Envelope"); 0 at zero camber (the table's theta_min bounds it there)."""

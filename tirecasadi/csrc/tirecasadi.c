@@ -27,7 +27,8 @@ static const cwork WORKS[] = {
     tcg_load_row_consistent_work, tcg_load_row_paper_work,
     tcg_report_consistent_work, tcg_report_paper_work, tcg_pressure_work, tcg_pressure_fractions_work,
     tcg_pressure_moments_work,
-    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_short_side_theta0_work};
+    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_short_side_theta0_work,
+    tcg_deflection_row_work};
 #define NF ((int)(sizeof WORKS / sizeof WORKS[0]))
 static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
 static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
@@ -494,6 +495,63 @@ int tc_load_range(const double *prepared, const double *op, double *range, doubl
   params(prepared + TC_PREP_TIRE, o, form, p);
   if (table_slice(prepared, op[TC_OP_speed], slice, work) || load_bounds(form, p, slice, table, range, work))
     return TC_NOT_CONVERGED;
+  return TC_CONVERGED;
+}
+
+/* The load at a given deflection (28): delta depends on theta0 alone (the patch's longer side and
+ * the ring's zeta), and grows with it; so theta0 by a safeguarded Newton on delta(theta0) =
+ * deflection inside [theta_lo, theta_max] (the envelope's theta0 range, load_bounds), then the
+ * load from (57): W_up = W (1 + e57) for the p of any W > 0 (here 1 N). */
+int tc_load_at_deflection(const double *prepared, const double *op, double deflection, double *load,
+                          double *theta0, double *work) {
+  if (!prepared_ok(prepared) || !op || !load || !work || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
+      op[TC_OP_speed] < 0.0 || !isfinite(deflection) || !(deflection > 0.0))
+    return TC_BAD_INPUT;
+  const double *table = prepared + TC_PREP_TABLE;
+  if (op[TC_OP_speed] > table[TC_TD_speed_max] || fabs(op[TC_OP_camber]) > TC_CAMBER_MAX) return TC_OUT_OF_RANGE;
+  double o[TC_N_OP] = {1.0, op[TC_OP_camber], op[TC_OP_speed]}, p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE];
+  const int form = (int)prepared[TC_PREP_FORMULATION];
+  params(prepared + TC_PREP_TIRE, o, form, p);
+  if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
+  /* the bracket: theta_lo from the envelope (as load_bounds), theta_max */
+  double ratio = TC_SIDE_RATIO_MIN, th_side = NAN;
+  const double *in_s[2] = {p, &ratio};
+  double *out_s[1] = {&th_side};
+  if (call(tcg_short_side_theta0, in_s, 2, out_s, 1, work) || !isfinite(th_side)) return TC_NOT_CONVERGED;
+  double lo = th_side > table[TC_TD_theta_min] ? th_side : table[TC_TD_theta_min], hi = table[TC_TD_theta_max];
+  double d = NAN, dd = NAN, th = NAN;
+#define DEFLECTION_AT(t)                                          \
+  do {                                                            \
+    const double *in_[3] = {&(t), p, slice};                      \
+    double *out_[2] = {&d, &dd};                                  \
+    if (call(tcg_deflection_row, in_, 3, out_, 2, work) || !isfinite(d)) return TC_NOT_CONVERGED; \
+  } while (0)
+  DEFLECTION_AT(lo);
+  const double d_lo = d;
+  DEFLECTION_AT(hi);
+  const double d_hi = d;
+  if (!(d_lo < d_hi)) return TC_NOT_CONVERGED;           /* delta grows with theta0 in the envelope */
+  if (deflection < d_lo || deflection > d_hi) return TC_OUT_OF_RANGE;
+  th = lo + (hi - lo) * (deflection - d_lo) / (d_hi - d_lo);   /* a secant start */
+  int ok = 0;
+  for (int it = 0; it < 60; ++it) {
+    DEFLECTION_AT(th);
+    const double r = d - deflection;
+    if (fabs(r) <= 1e-13 * deflection) { ok = 1; break; }
+    if (r > 0.0) hi = th; else lo = th;
+    double next = dd > 0.0 ? th - r / dd : NAN;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  /* Newton outside the bracket: bisect */
+    if (fabs(next - th) <= 1e-15 * th) { th = next; ok = 1; break; }
+    th = next;
+  }
+#undef DEFLECTION_AT
+  if (!ok) return TC_NOT_CONVERGED;
+  double g = NAN, dg = NAN;
+  const double *in[3] = {&th, p, slice};
+  double *out[2] = {&g, &dg};
+  if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return TC_NOT_CONVERGED;
+  *load = 1.0 + g;     /* W_up at theta0 for W = 1 N: e57 = W_up / W - 1 */
+  if (theta0) *theta0 = th;
   return TC_CONVERGED;
 }
 

@@ -89,6 +89,14 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
  * speed outside the envelope. */
 int tc_load_range(const double *prepared, const double *op, double *range, double *work);
 
+/* The load [N] whose solution has the deflection delta (28) `deflection` [m] at op's camber and
+ * speed (its load is not used), and that solution's theta0 (may be NULL): delta depends on
+ * theta0 alone, so theta0 first (a safeguarded Newton), then (57).  Solve at that load with
+ * tc_solve for the rest.  TC_OUT_OF_RANGE if the deflection lies outside the envelope's
+ * (theta0 from the envelope's smallest load to theta_max). */
+int tc_load_at_deflection(const double *prepared, const double *op, double deflection, double *load,
+                          double *theta0, double *work);
+
 /* Outputs of a solution z: TC_N_REPORT values in the order TC_REPORT_* (SI). */
 int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work);
 

@@ -72,6 +72,7 @@ typedef struct {
   double tire[TC_N_TIRE];  /* the parameters' values (FMI tire.<name>) */
   double in[FMU_N_IN];     /* Fz, gamma, V */
   double out[FMU_N_OUT];   /* the last valid outputs (NaN before the first) */
+  int use_deflection;      /* FMI use_deflection_input: the input delta drives the model, not Fz */
   int status;              /* tc_solve's status of the last evaluation */
   int status_out;          /* FMI `status`: = status, but in continuous-time mode the last event's */
   int dirty;               /* inputs or parameters set since the outputs were computed */
@@ -158,6 +159,7 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
   out[FMU_OUT_peak_pressure] = grid[TC_GRID_peak_pressure];
   out[FMU_OUT_lifted_area] = grid[TC_GRID_lifted_area];
   out[FMU_OUT_clipped_load_fraction] = clipped;
+  out[FMU_OUT_load] = op[TC_OP_load];
   for (int k = 0; k < FMU_N_OUT; ++k)
     if (!isfinite(out[k])) return 1;
   return 0;
@@ -182,15 +184,19 @@ static fmi2Status warn_eval(Fmu *c, const char *fmt, ...) {
 /* Solve at the current inputs.  at_init: a bad input is a warning (the outputs stay NaN; the
  * master may not have connected its signals yet), in a step it is an error. */
 static fmi2Status solve_outputs(Fmu *c, int at_init) {
-  const double Fz = c->in[FMU_IN_Fz], gamma = c->in[FMU_IN_gamma], V = c->in[FMU_IN_V];
+  const double gamma = c->in[FMU_IN_gamma], V = c->in[FMU_IN_V], delta = c->in[FMU_IN_delta];
+  double Fz = c->in[FMU_IN_Fz];
   const char *keep = at_init ? "the outputs are NaN (no valid values yet)" : "the outputs keep their last valid values";
+  /* the driving input: Fz, or with use_deflection_input the deflection delta */
+  const char *drive = c->use_deflection ? "delta" : "Fz", *unit = c->use_deflection ? "m" : "N";
+  const double x = c->use_deflection ? delta : Fz;
   c->dirty = 0;
-  if (!isfinite(Fz) || !isfinite(gamma) || !isfinite(V) || !(Fz > 0.0) || V < 0.0) {
+  if (!isfinite(x) || !isfinite(gamma) || !isfinite(V) || !(x > 0.0) || V < 0.0) {
     c->status = TC_BAD_INPUT;
-    const char *fmt = "bad input at t = %.9g s: Fz = %.9g N (must be finite and > 0), gamma = %.9g rad (finite), "
+    const char *fmt = "bad input at t = %.9g s: %s = %.9g %s (must be finite and > 0), gamma = %.9g rad (finite), "
                       "V = %.9g m/s (finite, >= 0); status = %d, %s";
-    if (at_init) return warn_eval(c, fmt, c->time, Fz, gamma, V, TC_BAD_INPUT, keep);
-    return fail(c, fmt, c->time, Fz, gamma, V, TC_BAD_INPUT, keep);
+    if (at_init) return warn_eval(c, fmt, c->time, drive, x, unit, gamma, V, TC_BAD_INPUT, keep);
+    return fail(c, fmt, c->time, drive, x, unit, gamma, V, TC_BAD_INPUT, keep);
   }
   if (fabs(gamma) > TC_CAMBER_MAX) {
     c->status = TC_OUT_OF_RANGE;
@@ -202,6 +208,24 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
     return warn_eval(c, "outside the model's envelope at t = %.9g s: V = %.9g m/s is above the model's limit %.9g m/s "
                 "(%.2g x the standing-wave onset); status = %d, %s",
                 c->time, V, speed_max(c), TC_SPEED_MAX_FRACTION, TC_OUT_OF_RANGE, keep);
+  }
+  if (c->use_deflection) { /* the load at the deflection (tc_load_at_deflection) */
+    const double op1[TC_N_OP] = {1.0, -gamma, V};
+    const int sd = tc_load_at_deflection(c->prep, op1, delta, &Fz, NULL, c->work);
+    if (sd == TC_OUT_OF_RANGE) {
+      c->status = TC_OUT_OF_RANGE;
+      double range[2] = {NAN, NAN};
+      tc_load_range(c->prep, op1, range, c->work);
+      return warn_eval(c, "outside the model's envelope at t = %.9g s: delta = %.9g m is outside the deflections of the "
+                       "model's load range [%.6g, %.6g] N at gamma = %.6g deg, V = %.6g m/s; status = %d, %s",
+                       c->time, delta, range[0], range[1], gamma * 180 / M_PI, V, TC_OUT_OF_RANGE, keep);
+    }
+    if (sd != TC_CONVERGED) {
+      c->status = TC_NOT_CONVERGED;
+      return warn_eval(c, "the load at delta = %.9g m could not be found at t = %.9g s (gamma = %.6g deg, V = %.6g m/s; "
+                       "tc_load_at_deflection status %d); status = %d, %s",
+                       delta, c->time, gamma * 180 / M_PI, V, sd, TC_NOT_CONVERGED, keep);
+    }
   }
   const double op[TC_N_OP] = {Fz, -gamma, V}; /* paper camber alpha = -gamma (ISO inclination) */
   double z[TC_N_Z], rep[TC_N_REPORT];
@@ -427,6 +451,7 @@ static void start_values(Fmu *c) {
   memcpy(c->tire, c->prep_start + TC_PREP_TIRE, sizeof c->tire);
   for (int k = 0; k < FMU_N_OUT; ++k) c->out[k] = NAN;
   c->status = c->status_out = FMU_STATUS_NONE; /* no evaluation yet */
+  c->use_deflection = 0;
   c->dirty = 1;
   c->have_z = 0;
   c->lifted = 0;
@@ -607,9 +632,13 @@ fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], siz
 
 fmi2Status fmi2GetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
   Fmu *c = comp;
-  (void)vr, (void)value;
   CHECK("fmi2GetBoolean", M_ANY);
-  return nvr ? fail(c, "fmi2GetBoolean: this FMU has no Boolean variables") : fmi2OK;
+  if (nvr > 0 && (!vr || !value)) return fail(c, "fmi2GetBoolean: NULL arguments");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vr[i] != FMU_VR_USE_DEFLECTION) return fail(c, "fmi2GetBoolean: unknown value reference %u", vr[i]);
+    value[i] = c->use_deflection ? fmi2True : fmi2False;
+  }
+  return fmi2OK;
 }
 
 fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
@@ -653,9 +682,18 @@ fmi2Status fmi2SetInteger(fmi2Component comp, const fmi2ValueReference vr[], siz
 
 fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
   Fmu *c = comp;
-  (void)vr, (void)value;
   CHECK("fmi2SetBoolean", M_INSTANTIATED | M_INIT | M_RUN);
-  return nvr ? fail(c, "fmi2SetBoolean: this FMU has no Boolean variables") : fmi2OK;
+  if (nvr > 0 && (!vr || !value)) return fail(c, "fmi2SetBoolean: NULL arguments");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vr[i] != FMU_VR_USE_DEFLECTION) return fail(c, "fmi2SetBoolean: unknown value reference %u", vr[i]);
+    if ((1 << c->state) & M_RUN)
+      return fail(c, "fmi2SetBoolean: use_deflection_input is a fixed parameter: set it before "
+                  "fmi2ExitInitializationMode");
+    const int v = value[i] != fmi2False;
+    if (v != c->use_deflection) c->dirty = 1;
+    c->use_deflection = v;
+  }
+  return fmi2OK;
 }
 
 fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
