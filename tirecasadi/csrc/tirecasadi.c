@@ -464,62 +464,75 @@ static int theta0_first(int form, const double *p, const double *slice, double *
   return 0;
 }
 
-/* The envelope's load range at (camber, speed) (docs/model.md, "Envelope"): the loads at theta_lo =
- * max(theta_min, the short side's bound short_side_theta0 (53)) and at theta_max, from the load
- * row (57): e57 = (W_up(theta0) - W) / W, so W_up = W (1 + e57) for the p of any load W > 0. */
+/* The envelope's theta0 range at p's camber (docs/model.md, "Envelope"): th[0] = max(theta_min,
+ * the short side's bound short_side_theta0 (53)), th[1] = theta_max.  0 when it got them. */
+static int theta_bounds(const double *p, const double *table, double *th, double *work) {
+  double ratio = TC_SIDE_RATIO_MIN, th_side = NAN;
+  const double *in[2] = {p, &ratio};
+  double *out[1] = {&th_side};
+  if (call(tcg_short_side_theta0, in, 2, out, 1, work) || !isfinite(th_side)) return 1;
+  th[0] = th_side > table[TC_TD_theta_min] ? th_side : table[TC_TD_theta_min];
+  th[1] = table[TC_TD_theta_max];
+  return 0;
+}
+
+/* The load the patch carries at theta0 by (57): e57 = (W_up(theta0) - W) / W, so W_up = W (1 +
+ * e57) for the p of any load W > 0.  0 when it got it. */
+static int upward_load(int form, const double *p, const double *slice, double theta0, double *W, double *work) {
+  double g = NAN, dg = NAN;
+  const double *in[3] = {&theta0, p, slice};
+  double *out[2] = {&g, &dg};
+  if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return 1;
+  *W = p[TC_N_TIRE + TC_OP_load] * (1.0 + g);
+  return 0;
+}
+
+/* The envelope's load range at (camber, speed): the loads at its theta0 range's ends. */
 static int load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
                        double *work) {
-  double ratio = TC_SIDE_RATIO_MIN, th_side = NAN, g = NAN, dg = NAN;
-  const double *in_s[2] = {p, &ratio};
-  double *out_s[1] = {&th_side};
-  if (call(tcg_short_side_theta0, in_s, 2, out_s, 1, work) || !isfinite(th_side)) return 1;
-  const double th[2] = {th_side > table[TC_TD_theta_min] ? th_side : table[TC_TD_theta_min],
-                        table[TC_TD_theta_max]};
-  for (int k = 0; k < 2; ++k) {
-    const double *in[3] = {&th[k], p, slice};
-    double *out[2] = {&g, &dg};
-    if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return 1;
-    range[k] = p[TC_N_TIRE + TC_OP_load] * (1.0 + g);
-  }
+  double th[2];
+  if (theta_bounds(p, table, th, work)) return 1;
+  for (int k = 0; k < 2; ++k)
+    if (upward_load(form, p, slice, th[k], &range[k], work)) return 1;
   return !(range[0] < range[1]);
 }
 
-int tc_load_range(const double *prepared, const double *op, double *range, double *work) {
-  if (!prepared_ok(prepared) || !op || !range || !work || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
+/* The common start of tc_load_range and tc_load_at_deflection: op's camber and speed checked, and
+ * p with a load of 1 N (neither uses op's load). */
+static int envelope_start(const double *prepared, const double *op, double *p) {
+  if (!prepared_ok(prepared) || !op || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
       op[TC_OP_speed] < 0.0)
     return TC_BAD_INPUT;
   const double *table = prepared + TC_PREP_TABLE;
   if (op[TC_OP_speed] > table[TC_TD_speed_max] || fabs(op[TC_OP_camber]) > TC_CAMBER_MAX) return TC_OUT_OF_RANGE;
-  double o[TC_N_OP] = {1.0, op[TC_OP_camber], op[TC_OP_speed]}, p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE];
-  const int form = (int)prepared[TC_PREP_FORMULATION];
-  params(prepared + TC_PREP_TIRE, o, form, p);
-  if (table_slice(prepared, op[TC_OP_speed], slice, work) || load_bounds(form, p, slice, table, range, work))
+  const double o[TC_N_OP] = {1.0, op[TC_OP_camber], op[TC_OP_speed]};
+  params(prepared + TC_PREP_TIRE, o, (int)prepared[TC_PREP_FORMULATION], p);
+  return TC_CONVERGED;
+}
+
+int tc_load_range(const double *prepared, const double *op, double *range, double *work) {
+  if (!range || !work) return TC_BAD_INPUT;
+  double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE];
+  const int st = envelope_start(prepared, op, p);
+  if (st != TC_CONVERGED) return st;
+  if (table_slice(prepared, op[TC_OP_speed], slice, work) ||
+      load_bounds((int)prepared[TC_PREP_FORMULATION], p, slice, prepared + TC_PREP_TABLE, range, work))
     return TC_NOT_CONVERGED;
   return TC_CONVERGED;
 }
 
 /* The load at a given deflection (28): delta depends on theta0 alone (the patch's longer side and
  * the ring's zeta), and grows with it; so theta0 by a safeguarded Newton on delta(theta0) =
- * deflection inside [theta_lo, theta_max] (the envelope's theta0 range, load_bounds), then the
- * load from (57): W_up = W (1 + e57) for the p of any W > 0 (here 1 N). */
+ * deflection inside the envelope's theta0 range (theta_bounds), then the load from (57). */
 int tc_load_at_deflection(const double *prepared, const double *op, double deflection, double *load,
                           double *theta0, double *work) {
-  if (!prepared_ok(prepared) || !op || !load || !work || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
-      op[TC_OP_speed] < 0.0 || !isfinite(deflection) || !(deflection > 0.0))
-    return TC_BAD_INPUT;
-  const double *table = prepared + TC_PREP_TABLE;
-  if (op[TC_OP_speed] > table[TC_TD_speed_max] || fabs(op[TC_OP_camber]) > TC_CAMBER_MAX) return TC_OUT_OF_RANGE;
-  double o[TC_N_OP] = {1.0, op[TC_OP_camber], op[TC_OP_speed]}, p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE];
-  const int form = (int)prepared[TC_PREP_FORMULATION];
-  params(prepared + TC_PREP_TIRE, o, form, p);
+  if (!load || !work || !isfinite(deflection) || !(deflection > 0.0)) return TC_BAD_INPUT;
+  double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE], th2[2];
+  const int st = envelope_start(prepared, op, p);
+  if (st != TC_CONVERGED) return st;
   if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
-  /* the bracket: theta_lo from the envelope (as load_bounds), theta_max */
-  double ratio = TC_SIDE_RATIO_MIN, th_side = NAN;
-  const double *in_s[2] = {p, &ratio};
-  double *out_s[1] = {&th_side};
-  if (call(tcg_short_side_theta0, in_s, 2, out_s, 1, work) || !isfinite(th_side)) return TC_NOT_CONVERGED;
-  double lo = th_side > table[TC_TD_theta_min] ? th_side : table[TC_TD_theta_min], hi = table[TC_TD_theta_max];
-  double d = NAN, dd = NAN, th = NAN;
+  if (theta_bounds(p, prepared + TC_PREP_TABLE, th2, work)) return TC_NOT_CONVERGED;
+  double lo = th2[0], hi = th2[1], d = NAN, dd = NAN, th = NAN;
 #define DEFLECTION_AT(t)                                          \
   do {                                                            \
     const double *in_[3] = {&(t), p, slice};                      \
@@ -545,12 +558,7 @@ int tc_load_at_deflection(const double *prepared, const double *op, double defle
     th = next;
   }
 #undef DEFLECTION_AT
-  if (!ok) return TC_NOT_CONVERGED;
-  double g = NAN, dg = NAN;
-  const double *in[3] = {&th, p, slice};
-  double *out[2] = {&g, &dg};
-  if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return TC_NOT_CONVERGED;
-  *load = 1.0 + g;     /* W_up at theta0 for W = 1 N: e57 = W_up / W - 1 */
+  if (!ok || upward_load((int)prepared[TC_PREP_FORMULATION], p, slice, th, load, work)) return TC_NOT_CONVERGED;
   if (theta0) *theta0 = th;
   return TC_CONVERGED;
 }
