@@ -61,6 +61,7 @@ class Model:
     def __init__(self, gendir: Path):
         self.cx = load_module(gendir / "contact_expr.py", "contact_expr")
         self.rx = load_module(gendir / "ring_expr.py", "ring_expr")
+        self.bx = load_module(gendir / "belt_expr.py", "belt_expr")
 
     # ---------------------------------------------------------------- physics
     def _prm(self, P):
@@ -258,6 +259,74 @@ class Model:
         w1 = prm["load"] / (prm["K_m"] * 2 * prm["b"] * prm["a"] * th)
         return ca.vertcat(0, 0, 0, 0, 0, 0, w1 / prm["a"], 0, th)
 
+    # ---------------------------------------------------------------- the belt's weak form
+    def belt_setup_rows(self, theta0, P, Q):
+        """What the weak form's assembly needs at theta0 (layout BELT_SETUP; consistent formulation):
+        the patch (27), (53), the plate's stiffnesses, the membrane forces (36)-(44), the tread
+        (48), the edge springs' work (49)-(52) on the even y-modes and the constant part of (60)."""
+        cx, rx, bx = self.cx, self.rx, self.bx
+        prm = self._prm(P)
+        a, b, p = prm["a"], prm["b"], prm["p"]
+        W, al, V = prm["load"], prm["camber"], prm["speed"]
+        zeta, _, T, _ = ring_end(Q, al)
+        N_x, N_y = rx.membrane_prestress(p, prm["r_C"], prm["r_D"], prm["phi_D"], b)
+        _, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
+        GA_H = prm["G"] * self.relative_movement(a, theta0, y1, y2, al, "consistent") / prm["H"]
+        N_B = self.bending_membrane_force(prm, "consistent")
+        law = (prm["K_r0"], prm["kappa_r"], prm["xi_s"])
+        half = 0.5 * ca.cos(al)       # (72): half the radial spring force, along the road normal
+        side1 = half * cx.sidewall_integrals(y1, zeta, a, *law)[0]
+        side2 = half * cx.sidewall_integrals(y2, zeta, a, *law)[0]
+        x_area = -tanb * b**3 / 6     # int int x dA over the trapezoid (32), (53)
+        # (60) without the pressure's moment: -p int int x dA + (b/2)(S_1 - S_2) + n_T T
+        M_ext = -p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * T
+        E1 = [half * e for e in bx.belt_edge(y1, zeta, a, *law, c)]
+        E2 = [half * e for e in bx.belt_edge(y2, zeta, a, *law, c)]
+        return ca.vertcat(b, c, tanb, prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"], N_x, N_y, N_B, GA_H,
+                          prm["rho"] * V**2, prm["K_m"], prm["C_m"] * V, p, W, M_ext, *E1, *E2)
+
+    def belt_point_rows(self, xi, s, S):
+        """The point kernel (layout BELT_POINT): the chain matrix and the weak form's law at (xi, s)."""
+        bs = {n: S[i] for i, n in enumerate(layout.BELT_SETUP)}
+        geo = (bs["b"], bs["c"], bs["tan_beta"])
+        mat = [bs[n] for n in ("D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV")]
+        return ca.vertcat(*self.bx.belt_chain(xi, s, *geo), *self.bx.belt_law(xi, s, *geo, *mat))
+
+    @staticmethod
+    def belt_px_rows(xi):
+        """P_i(xi), P_i', P_i'' (i < BELT_NX_MAX) by derive/belt.py's recurrence (legendre_rows), in
+        CasADi: the recurrence stays a recurrence (SymPy would expand it into monomials)."""
+        from .belt import legendre_rows
+        P0, P1, P2 = legendre_rows(layout.BELT_NX_MAX, xi)
+        return P0 + P1 + P2
+
+    @staticmethod
+    def belt_ry_rows(s):
+        """R_j = (1 - s^2)^2 L_j(s), R_j', R_j'' (j < 2 BELT_NY_MAX), as derive/belt.py's y_shapes."""
+        from .belt import legendre_rows
+        L0, L1, L2 = legendre_rows(2 * layout.BELT_NY_MAX, s)
+        B0, B1, B2 = (1 - s**2) ** 2, -4 * s * (1 - s**2), 12 * s**2 - 4
+        return ([B0 * v for v in L0] + [B1 * v + B0 * d for v, d in zip(L0, L1)]
+                + [B2 * v + 2 * B1 * d + B0 * e for v, d, e in zip(L0, L1, L2)])
+
+    def belt_kernels(self) -> list:
+        """The weak form's C kernels (tirecasadi/csrc/tc_belt.c loops over them): the setup at theta0
+        from the table's slice, the point kernel and the two 1-D bases."""
+        th, P, sl = ca.SX.sym("theta0"), ca.SX.sym("p", N_P), ca.SX.sym("slice", N_SLICE)
+        xi, s, S = ca.SX.sym("xi"), ca.SX.sym("s"), ca.SX.sym("setup", len(layout.BELT_SETUP))
+        x, y = ca.SX.sym("x"), ca.SX.sym("y")
+        assert layout.BELT_SETUP[:3] == ["b", "c", "tan_beta"]
+        return [
+            ca.Function("tcg_belt_setup", [th, P, sl], [self.belt_setup_rows(th, P, self.ring_table_theta_rows(th, sl))],
+                        ["theta0", "p", "slice"], ["setup"], {"cse": True}),
+            ca.Function("tcg_belt_point", [xi, s, S], [self.belt_point_rows(xi, s, S)], ["xi", "s", "setup"],
+                        ["point"], {"cse": True}),
+            ca.Function("tcg_belt_coords", [x, y, S], [ca.vertcat(*self.bx.belt_coords(x, y, S[0], S[1], S[2]))],
+                        ["x", "y", "setup"], ["xi_s"]),
+            ca.Function("tcg_belt_px", [xi], [ca.vertcat(*self.belt_px_rows(xi))], ["xi"], ["P"]),
+            ca.Function("tcg_belt_ry", [s], [ca.vertcat(*self.belt_ry_rows(s))], ["s"], ["R"]),
+        ]
+
     # ---------------------------------------------------------------- the table
     @staticmethod
     def chebyshev(s, n):
@@ -388,4 +457,4 @@ class Model:
             f = fns[name]
             args = f.mx_in()
             ks.append(ca.Function(f"tcg_{name}", args, f.call(args), f.name_in(), f.name_out()))
-        return ks
+        return ks + self.belt_kernels()

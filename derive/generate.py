@@ -17,7 +17,7 @@ import casadi as ca
 import jinja2
 import sympy as sp
 
-from . import contact, layout, ring, ring_kernels
+from . import belt, contact, layout, ring, ring_kernels
 from .codeprint import render_function
 from .kernelprint import render_kernel
 
@@ -46,11 +46,19 @@ def write_layout(outdir: Path) -> None:
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
                reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), tire_range=repr(layout.TIRE_RANGE), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
                ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], grid=layout.GRID_OUT,
-               domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS,
+               domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS,
+               belt_setup=layout.BELT_SETUP,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),
                constants=layout.constants(), offsets=list(layout.offsets().items()))
     (outdir / "layout.py").write_text(_env().get_template("layout.py.j2").render(**ctx).replace("inf,", "math.inf,"))
     (outdir / "tirecasadi_layout.h").write_text(_env().get_template("tirecasadi_layout.h.j2").render(**ctx))
+
+
+def write_belt_rules(outdir: Path) -> None:
+    """generated/tirecasadi_belt_rules.h: the Gauss-Legendre rules of the belt's weak form."""
+    rules = [(n, [repr(float(v)) for v in xs], [repr(float(v)) for v in ws]) for n, (xs, ws) in belt.rules().items()]
+    (outdir / "tirecasadi_belt_rules.h").write_text(_env().get_template("belt_rules.h.j2").render(
+        rules=rules, n_max=max(rules)[0], total=sum(r[0] for r in rules)))
 
 
 def write_expr_module(outdir: Path, filename: str, source: str, title: str, gens) -> Path:
@@ -119,7 +127,11 @@ def main(argv=None) -> int:
     write_expr_module(outdir, "contact_expr.py", "contact.py",
                       "Contact belt (paper eqs 25-73): closed-form Galerkin integrals over the trapezoid.",
                       contact.functions())
+    write_expr_module(outdir, "belt_expr.py", "belt.py",
+                      "Contact belt, consistent formulation: the weak form's point kernels and bases.",
+                      belt.functions())
     write_layout(outdir)
+    write_belt_rules(outdir)
     write_ring_kernels(outdir)
     write_functions(outdir)
     write_default_tire(outdir)

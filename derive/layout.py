@@ -113,6 +113,21 @@ TABLE_DOMAIN = [("theta_min", "rad"), ("theta_max", "rad"), ("speed_max", "m/s")
 
 FORMULATIONS = ("consistent", "paper")
 
+# The contact belt's weak form (consistent formulation; derive/belt.py, docs/model.md "The contact
+# belt's weak form"): what one solve's assembly needs at theta0, computed once by the belt_setup
+# Function from the parameters and the ring's seam Q.  edge1_k, edge2_k: the edge springs' work on
+# the even y-mode L_2k at x = -+b/2 (without P_i(-+1)); M_ext: the constant part of row (60).
+BELT_NX_MAX = 16     # Legendre modes across the belt
+BELT_NY_MAX = 6      # even modes along y (as many odd ones with the C_m V term)
+BELT_SETUP = (["b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2",
+               "K_m", "C_mV", "p", "W", "M_ext"]
+              + [f"edge1_{k}" for k in range(BELT_NY_MAX)] + [f"edge2_{k}" for k in range(BELT_NY_MAX)])
+# The point kernel's outputs (belt_point): the chain matrix M (6 x 9), the energy's Hessian C
+# (upper triangle of 6 x 6), g = dq/d(w, w_x, w_y, w_xx, w_yy, w_xy), the point's x, y, dA/(dxi ds).
+BELT_POINT = ([f"M_{i}_{j}" for i in range(6) for j in range(9)]
+              + [f"C_{i}_{j}" for i in range(6) for j in range(i, 6)] + [f"g_{k}" for k in range(6)] + ["x", "y", "jac"])
+FOUNDATIONS = ("bilateral", "tensionless")
+
 # Model range and numerics shared by Python and C (TC_<NAME>).  Reasons: docs/model.md.
 CONSTANTS = {
     "TABLE_NODES": 120,          # intervals of the coarsest ring level of the table (x1, x2, x4)
@@ -133,6 +148,9 @@ CONSTANTS = {
     "VARIANT_BASE": 3,           # variant code & this = the formulation (TC_CONSISTENT, TC_PAPER)
     "VARIANT_TORQUE": 4,         # flag: the other formulation's torque_ends in (60)
     "VARIANT_END": 8,            # flag: the other formulation's third ring end condition
+    "BELT_NX_MAX": BELT_NX_MAX,
+    "BELT_NY_MAX": BELT_NY_MAX,
+    "BELT_ACTIVE_MAX": 40,       # active-set sweeps of the tensionless foundation before it is refused
 }
 
 
@@ -148,7 +166,8 @@ def sizes() -> dict:
             # the table at one speed: sqrt(theta_min), sqrt(theta_max), then Q's coefficients in theta
             "TABLE_SLICE": 2 + len(RING_Q) * TABLE_N_THETA,
             # a prepared tire: formulation code, tire parameters, table
-            "PREPARED": 1 + len(TIRE) + table}
+            "PREPARED": 1 + len(TIRE) + table,
+            "BELT_SETUP": len(BELT_SETUP), "BELT_POINT": len(BELT_POINT)}
 
 
 def groups() -> dict:
@@ -156,7 +175,8 @@ def groups() -> dict:
     return {"TIRE": list(TIRE_NAMES), "OP": [o[0] for o in OP], "READING": [r[0] for r in READING],
             "Z": [z[0] for z in Z],
             "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RE": [q[0] for q in RING_END],
-            "REPORT": [r[0] for r in REPORT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN]}
+            "REPORT": [r[0] for r in REPORT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
+            "BS": BELT_SETUP, "BP": BELT_POINT, "FOUNDATION": [f.upper() for f in FOUNDATIONS]}
 
 
 def offsets() -> dict:

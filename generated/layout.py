@@ -81,6 +81,8 @@ REPORT_NAMES = tuple(r[0] for r in REPORT)
 GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
 TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
+FOUNDATIONS = ('bilateral', 'tensionless')
+BELT_SETUP_NAMES = ("b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_ext", "edge1_0", "edge1_1", "edge1_2", "edge1_3", "edge1_4", "edge1_5", "edge2_0", "edge2_1", "edge2_2", "edge2_3", "edge2_4", "edge2_5", )
 CONSTANTS = {
     "TABLE_NODES": 120,
     "TABLE_LEVELS": 3,
@@ -98,6 +100,9 @@ CONSTANTS = {
     "VARIANT_BASE": 3,
     "VARIANT_TORQUE": 4,
     "VARIANT_END": 8,
+    "BELT_NX_MAX": 16,
+    "BELT_NY_MAX": 6,
+    "BELT_ACTIVE_MAX": 40,
 }
 # a prepared tire: [formulation, tire parameters, table]
 OFFSETS = {
@@ -122,4 +127,6 @@ SIZES = {
     "TABLE": 4611,
     "TABLE_SLICE": 146,
     "PREPARED": 4643,
+    "BELT_SETUP": 29,
+    "BELT_POINT": 84,
 }

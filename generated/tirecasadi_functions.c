@@ -54,7 +54,12 @@ extern "C" {
 #define casadi_f24 CASADI_PREFIX(f24)
 #define casadi_f25 CASADI_PREFIX(f25)
 #define casadi_f26 CASADI_PREFIX(f26)
+#define casadi_f27 CASADI_PREFIX(f27)
+#define casadi_f28 CASADI_PREFIX(f28)
+#define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f30 CASADI_PREFIX(f30)
+#define casadi_f31 CASADI_PREFIX(f31)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
@@ -68,6 +73,11 @@ extern "C" {
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
+#define casadi_s11 CASADI_PREFIX(s11)
+#define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
+#define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -168,6 +178,11 @@ static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {19, 1, 1};
 static const casadi_int casadi_s9[3] = {3, 1, 1};
 static const casadi_int casadi_s10[3] = {4611, 1, 1};
+static const casadi_int casadi_s11[3] = {29, 1, 1};
+static const casadi_int casadi_s12[3] = {84, 1, 1};
+static const casadi_int casadi_s13[3] = {2, 1, 1};
+static const casadi_int casadi_s14[3] = {48, 1, 1};
+static const casadi_int casadi_s15[3] = {36, 1, 1};
 
 static const casadi_real casadi_c0[24] = 
   {-9.9518721999702131e-01, -9.7472855597130947e-01, -9.3827455200273280e-01, -8.8641552700440107e-01, -8.2000198597390295e-01, -7.4012419157855436e-01, -6.4809365193697555e-01, -5.4542147138883956e-01,
@@ -33039,6 +33054,2079 @@ int tcg_short_side_theta0_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, cas
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 4*sizeof(casadi_real);
+  return 0;
+}
+
+/* tcg_belt_setup:(theta0,p[35],slice[146])->(setup[29]) */
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77;
+  a00=arg[1]? arg[1][1] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[1]? arg[1][0] : 0;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=(a01*a02);
+  if (res[0]!=0) res[0][1]=a03;
+  a04=arg[1]? arg[1][32] : 0;
+  a05=tan(a04);
+  a06=(a05/a02);
+  if (res[0]!=0) res[0][2]=a06;
+  a07=arg[1]? arg[1][16] : 0;
+  if (res[0]!=0) res[0][3]=a07;
+  a07=arg[1]? arg[1][17] : 0;
+  if (res[0]!=0) res[0][4]=a07;
+  a07=arg[1]? arg[1][18] : 0;
+  if (res[0]!=0) res[0][5]=a07;
+  a07=arg[1]? arg[1][19] : 0;
+  if (res[0]!=0) res[0][6]=a07;
+  a07=-5.0000000000000000e-01;
+  a08=arg[1]? arg[1][2] : 0;
+  a07=(a07*a08);
+  a09=arg[1]? arg[1][3] : 0;
+  a09=casadi_sq(a09);
+  a10=arg[1]? arg[1][4] : 0;
+  a11=casadi_sq(a10);
+  a09=(a09-a11);
+  a09=(a09/a10);
+  a07=(a07*a09);
+  if (res[0]!=0) res[0][7]=a07;
+  a10=(a08*a10);
+  a07=1.;
+  a11=arg[1]? arg[1][5] : 0;
+  a11=tan(a11);
+  a09=(a09/a11);
+  a09=(a09/a00);
+  a09=(a07+a09);
+  a10=(a10*a09);
+  if (res[0]!=0) res[0][8]=a10;
+  a10=4.;
+  a09=arg[1]? arg[1][20] : 0;
+  a11=(a10*a09);
+  a12=25.;
+  a13=arg[1]? arg[1][22] : 0;
+  a14=cos(a13);
+  a14=casadi_sq(a14);
+  a15=casadi_sq(a14);
+  a16=(a12*a15);
+  a17=arg[1]? arg[1][23] : 0;
+  a18=arg[1]? arg[1][24] : 0;
+  a19=arg[1]? arg[1][25] : 0;
+  a18=(a18*a19);
+  a18=(a18/a09);
+  a19=(2.*a18);
+  a20=(a17*a19);
+  a21=arg[1]? arg[1][21] : 0;
+  a22=(a19-a07);
+  a22=(a21*a22);
+  a20=(a20-a22);
+  a17=(a17/a21);
+  a22=(a17-a07);
+  a23=2.;
+  a24=(a17+a23);
+  a22=(a22/a24);
+  a10=(a10*a18);
+  a18=(a22*a10);
+  a18=(a18+a07);
+  a24=(a21*a18);
+  a25=5.;
+  a10=(a10-a25);
+  a25=casadi_sq(a10);
+  a25=(a24*a25);
+  a22=(a19*a22);
+  a22=(a22-a07);
+  a26=(a22*a20);
+  a25=(a25/a26);
+  a26=100.;
+  a25=(a25+a26);
+  a20=(a20/a25);
+  a16=(a16*a20);
+  a12=(a12*a21);
+  a12=(a12*a18);
+  a12=(a12/a25);
+  a13=sin(a13);
+  a13=casadi_sq(a13);
+  a26=casadi_sq(a13);
+  a12=(a12*a26);
+  a12=(a12/a22);
+  a27=3.3333333333333331e-01;
+  a09=(a27*a09);
+  a28=(2.*a14);
+  a28=(a28*a13);
+  a29=15.;
+  a17=(a29*a17);
+  a30=13.;
+  a31=(a17-a30);
+  a19=(a19*a31);
+  a17=(a17+a30);
+  a19=(a19/a17);
+  a17=(a19+a07);
+  a19=(a19-a07);
+  a17=(a17/a19);
+  a19=(a21*a17);
+  a30=75.;
+  a31=(a30*a24);
+  a32=(-a25);
+  a32=(1./a32);
+  a32=(a32/a22);
+  a31=(a31*a32);
+  a19=(a19+a31);
+  a20=(a30*a20);
+  a19=(a19+a20);
+  a28=(a28*a19);
+  a29=(a29*a32);
+  a29=(a29*a10);
+  a24=(a24*a29);
+  a10=(a15+a26);
+  a24=(a24*a10);
+  a28=(a28-a24);
+  a28=casadi_sq(a28);
+  a09=(a09*a28);
+  a28=3.;
+  a24=arg[1]? arg[1][26] : 0;
+  a28=(a28*a24);
+  a26=(a26*a20);
+  a30=(a30*a21);
+  a30=(a30*a15);
+  a30=(a30*a18);
+  a30=(a30/a25);
+  a30=(a30/a22);
+  a26=(a26-a30);
+  a21=(a21*a14);
+  a21=(a21*a13);
+  a18=(a18*a29);
+  a18=(a18+a17);
+  a21=(a21*a18);
+  a26=(a26-a21);
+  a26=(a11*a26);
+  a28=(a28+a26);
+  a09=(a09/a28);
+  a12=(a12+a09);
+  a16=(a16-a12);
+  a27=(a27*a21);
+  a16=(a16-a27);
+  a11=(a11*a16);
+  a16=sin(a04);
+  a11=(a11*a16);
+  a11=(a11/a01);
+  if (res[0]!=0) res[0][9]=a11;
+  a11=arg[1]? arg[1][29] : 0;
+  a27=2.5000000000000000e-01;
+  a21=sin(a02);
+  a21=(a01*a21);
+  a21=casadi_sq(a21);
+  a12=casadi_sq(a21);
+  a27=(a27*a12);
+  a27=(a27*a16);
+  a16=cos(a04);
+  a27=(a27*a16);
+  a12=casadi_sq(a01);
+  a09=(a01*a12);
+  a21=(a21/a12);
+  a21=(a07-a21);
+  a21=sqrt(a21);
+  a09=(a09*a21);
+  a27=(a27/a09);
+  a11=(a11*a27);
+  a27=arg[1]? arg[1][30] : 0;
+  a11=(a11/a27);
+  if (res[0]!=0) res[0][10]=a11;
+  a11=arg[1]? arg[1][10] : 0;
+  a27=arg[1]? arg[1][33] : 0;
+  a09=casadi_sq(a27);
+  a11=(a11*a09);
+  if (res[0]!=0) res[0][11]=a11;
+  a11=arg[1]? arg[1][27] : 0;
+  if (res[0]!=0) res[0][12]=a11;
+  a11=arg[1]? arg[1][28] : 0;
+  a11=(a11*a27);
+  if (res[0]!=0) res[0][13]=a11;
+  if (res[0]!=0) res[0][14]=a08;
+  a11=arg[1]? arg[1][31] : 0;
+  if (res[0]!=0) res[0][15]=a11;
+  a11=casadi_sq(a00);
+  a11=(a00*a11);
+  a11=(a06*a11);
+  a27=6.;
+  a11=(a11/a27);
+  a08=(a08*a11);
+  a23=(a00/a23);
+  a11=5.0000000000000000e-01;
+  a16=(a11*a16);
+  a27=arg[1]? arg[1][11] : 0;
+  a11=(a11*a00);
+  a11=(a11*a06);
+  a06=(a03-a11);
+  a00=(a27*a06);
+  a09=2.0386023963448088e-01;
+  a21=2.2149434269977836e-01;
+  a12=casadi_sq(a06);
+  a28=(a12/a01);
+  a26=(a21*a28);
+  a18=arg[2]? arg[2][2] : 0;
+  a02=sqrt(a02);
+  a02=(2.*a02);
+  a17=arg[2]? arg[2][0] : 0;
+  a02=(a02-a17);
+  a29=arg[2]? arg[2][1] : 0;
+  a02=(a02-a29);
+  a29=(a29-a17);
+  a02=(a02/a29);
+  a29=arg[2]? arg[2][3] : 0;
+  a29=(a02*a29);
+  a18=(a18+a29);
+  a29=(2.*a02);
+  a17=(a29*a02);
+  a17=(a17-a07);
+  a13=arg[2]? arg[2][4] : 0;
+  a13=(a17*a13);
+  a18=(a18+a13);
+  a13=(a29*a17);
+  a13=(a13-a02);
+  a14=arg[2]? arg[2][5] : 0;
+  a14=(a13*a14);
+  a18=(a18+a14);
+  a14=(a29*a13);
+  a14=(a14-a17);
+  a30=arg[2]? arg[2][6] : 0;
+  a30=(a14*a30);
+  a18=(a18+a30);
+  a30=(a29*a14);
+  a30=(a30-a13);
+  a22=arg[2]? arg[2][7] : 0;
+  a22=(a30*a22);
+  a18=(a18+a22);
+  a22=(a29*a30);
+  a22=(a22-a14);
+  a25=arg[2]? arg[2][8] : 0;
+  a25=(a22*a25);
+  a18=(a18+a25);
+  a25=(a29*a22);
+  a25=(a25-a30);
+  a15=arg[2]? arg[2][9] : 0;
+  a15=(a25*a15);
+  a18=(a18+a15);
+  a15=(a29*a25);
+  a15=(a15-a22);
+  a20=arg[2]? arg[2][10] : 0;
+  a20=(a15*a20);
+  a18=(a18+a20);
+  a20=(a29*a15);
+  a20=(a20-a25);
+  a24=arg[2]? arg[2][11] : 0;
+  a24=(a20*a24);
+  a18=(a18+a24);
+  a24=(a29*a20);
+  a24=(a24-a15);
+  a10=arg[2]? arg[2][12] : 0;
+  a10=(a24*a10);
+  a18=(a18+a10);
+  a10=(a29*a24);
+  a10=(a10-a20);
+  a32=arg[2]? arg[2][13] : 0;
+  a32=(a10*a32);
+  a18=(a18+a32);
+  a32=(a29*a10);
+  a32=(a32-a24);
+  a19=arg[2]? arg[2][14] : 0;
+  a19=(a32*a19);
+  a18=(a18+a19);
+  a19=(a29*a32);
+  a19=(a19-a10);
+  a31=arg[2]? arg[2][15] : 0;
+  a31=(a19*a31);
+  a18=(a18+a31);
+  a31=(a29*a19);
+  a31=(a31-a32);
+  a33=arg[2]? arg[2][16] : 0;
+  a33=(a31*a33);
+  a18=(a18+a33);
+  a33=(a29*a31);
+  a33=(a33-a19);
+  a34=arg[2]? arg[2][17] : 0;
+  a34=(a33*a34);
+  a18=(a18+a34);
+  a34=(a29*a33);
+  a34=(a34-a31);
+  a35=arg[2]? arg[2][18] : 0;
+  a35=(a34*a35);
+  a18=(a18+a35);
+  a35=(a29*a34);
+  a35=(a35-a33);
+  a36=arg[2]? arg[2][19] : 0;
+  a36=(a35*a36);
+  a18=(a18+a36);
+  a36=(a29*a35);
+  a36=(a36-a34);
+  a37=arg[2]? arg[2][20] : 0;
+  a37=(a36*a37);
+  a18=(a18+a37);
+  a37=(a29*a36);
+  a37=(a37-a35);
+  a38=arg[2]? arg[2][21] : 0;
+  a38=(a37*a38);
+  a18=(a18+a38);
+  a38=(a29*a37);
+  a38=(a38-a36);
+  a39=arg[2]? arg[2][22] : 0;
+  a39=(a38*a39);
+  a18=(a18+a39);
+  a39=(a29*a38);
+  a39=(a39-a37);
+  a40=arg[2]? arg[2][23] : 0;
+  a40=(a39*a40);
+  a18=(a18+a40);
+  a40=(a29*a39);
+  a40=(a40-a38);
+  a41=arg[2]? arg[2][24] : 0;
+  a41=(a40*a41);
+  a18=(a18+a41);
+  a29=(a29*a40);
+  a29=(a29-a39);
+  a41=arg[2]? arg[2][25] : 0;
+  a41=(a29*a41);
+  a18=(a18+a41);
+  a26=(a26+a18);
+  a41=arg[1]? arg[1][12] : 0;
+  a42=arg[1]? arg[1][13] : 0;
+  a43=(a26/a42);
+  a43=tanh(a43);
+  a43=(a41*a43);
+  a43=(a43-a07);
+  a26=(a26*a43);
+  a43=(a09*a26);
+  a44=2.3638906392303682e-01;
+  a45=2.9771785761712621e-01;
+  a46=(a45*a28);
+  a46=(a46+a18);
+  a47=(a46/a42);
+  a47=tanh(a47);
+  a47=(a41*a47);
+  a47=(a47-a07);
+  a46=(a46*a47);
+  a47=(a44*a46);
+  a43=(a43+a47);
+  a47=2.6337727689835327e-01;
+  a48=3.6950745315888683e-01;
+  a49=(a48*a28);
+  a49=(a49+a18);
+  a50=(a49/a42);
+  a50=tanh(a50);
+  a50=(a41*a50);
+  a50=(a50-a07);
+  a49=(a49*a50);
+  a50=(a47*a49);
+  a43=(a43+a50);
+  a50=2.8419221863676408e-01;
+  a51=4.3017187962851150e-01;
+  a52=(a51*a28);
+  a52=(a52+a18);
+  a53=(a52/a42);
+  a53=tanh(a53);
+  a53=(a41*a53);
+  a53=(a53-a07);
+  a52=(a52*a53);
+  a53=(a50*a52);
+  a43=(a43+a53);
+  a53=2.9834597294520748e-01;
+  a54=4.7405680300983816e-01;
+  a55=(a54*a28);
+  a55=(a55+a18);
+  a56=(a55/a42);
+  a56=tanh(a56);
+  a56=(a41*a56);
+  a56=(a56-a07);
+  a55=(a55*a56);
+  a56=(a53*a55);
+  a43=(a43+a56);
+  a56=3.0550677426145167e-01;
+  a57=4.9707184578160218e-01;
+  a58=(a57*a28);
+  a58=(a58+a18);
+  a59=(a58/a42);
+  a59=tanh(a59);
+  a59=(a41*a59);
+  a59=(a59-a07);
+  a58=(a58*a59);
+  a59=(a56*a58);
+  a43=(a43+a59);
+  a59=3.5228014278304236e-02;
+  a60=6.8477927403255362e-03;
+  a61=(a60*a28);
+  a61=(a61+a18);
+  a62=(a61/a42);
+  a62=tanh(a62);
+  a62=(a41*a62);
+  a62=(a62-a07);
+  a61=(a61*a62);
+  a62=(a59*a61);
+  a43=(a43+a62);
+  a62=8.1202859600773877e-02;
+  a63=3.5379061710052243e-02;
+  a64=(a63*a28);
+  a64=(a64+a18);
+  a65=(a64/a42);
+  a65=tanh(a65);
+  a65=(a41*a65);
+  a65=(a65-a07);
+  a64=(a64*a65);
+  a65=(a62*a64);
+  a43=(a43+a65);
+  a65=1.2534409666821814e-01;
+  a66=8.3914173956488258e-02;
+  a67=(a66*a28);
+  a67=(a67+a18);
+  a68=(a67/a42);
+  a68=tanh(a68);
+  a68=(a41*a68);
+  a68=(a68-a07);
+  a67=(a67*a68);
+  a68=(a65*a67);
+  a43=(a43+a68);
+  a68=1.6655348315340951e-01;
+  a69=1.4794135379995482e-01;
+  a28=(a69*a28);
+  a28=(a28+a18);
+  a70=(a28/a42);
+  a70=tanh(a70);
+  a70=(a41*a70);
+  a70=(a70-a07);
+  a28=(a28*a70);
+  a70=(a68*a28);
+  a43=(a43+a70);
+  a00=(a00*a43);
+  a00=(a16*a00);
+  a11=(a03+a11);
+  a43=(a27*a11);
+  a70=casadi_sq(a11);
+  a01=(a70/a01);
+  a21=(a21*a01);
+  a21=(a21+a18);
+  a71=(a21/a42);
+  a71=tanh(a71);
+  a71=(a41*a71);
+  a71=(a71-a07);
+  a21=(a21*a71);
+  a09=(a09*a21);
+  a45=(a45*a01);
+  a45=(a45+a18);
+  a71=(a45/a42);
+  a71=tanh(a71);
+  a71=(a41*a71);
+  a71=(a71-a07);
+  a45=(a45*a71);
+  a44=(a44*a45);
+  a09=(a09+a44);
+  a48=(a48*a01);
+  a48=(a48+a18);
+  a44=(a48/a42);
+  a44=tanh(a44);
+  a44=(a41*a44);
+  a44=(a44-a07);
+  a48=(a48*a44);
+  a47=(a47*a48);
+  a09=(a09+a47);
+  a51=(a51*a01);
+  a51=(a51+a18);
+  a47=(a51/a42);
+  a47=tanh(a47);
+  a47=(a41*a47);
+  a47=(a47-a07);
+  a51=(a51*a47);
+  a50=(a50*a51);
+  a09=(a09+a50);
+  a54=(a54*a01);
+  a54=(a54+a18);
+  a50=(a54/a42);
+  a50=tanh(a50);
+  a50=(a41*a50);
+  a50=(a50-a07);
+  a54=(a54*a50);
+  a53=(a53*a54);
+  a09=(a09+a53);
+  a57=(a57*a01);
+  a57=(a57+a18);
+  a53=(a57/a42);
+  a53=tanh(a53);
+  a53=(a41*a53);
+  a53=(a53-a07);
+  a57=(a57*a53);
+  a56=(a56*a57);
+  a09=(a09+a56);
+  a60=(a60*a01);
+  a60=(a60+a18);
+  a56=(a60/a42);
+  a56=tanh(a56);
+  a56=(a41*a56);
+  a56=(a56-a07);
+  a60=(a60*a56);
+  a59=(a59*a60);
+  a09=(a09+a59);
+  a63=(a63*a01);
+  a63=(a63+a18);
+  a59=(a63/a42);
+  a59=tanh(a59);
+  a59=(a41*a59);
+  a59=(a59-a07);
+  a63=(a63*a59);
+  a62=(a62*a63);
+  a09=(a09+a62);
+  a66=(a66*a01);
+  a66=(a66+a18);
+  a62=(a66/a42);
+  a62=tanh(a62);
+  a62=(a41*a62);
+  a62=(a62-a07);
+  a66=(a66*a62);
+  a65=(a65*a66);
+  a09=(a09+a65);
+  a69=(a69*a01);
+  a69=(a69+a18);
+  a42=(a69/a42);
+  a42=tanh(a42);
+  a41=(a41*a42);
+  a41=(a41-a07);
+  a69=(a69*a41);
+  a68=(a68*a69);
+  a09=(a09+a68);
+  a43=(a43*a09);
+  a43=(a16*a43);
+  a00=(a00-a43);
+  a23=(a23*a00);
+  a08=(a08+a23);
+  a23=arg[1]? arg[1][34] : 0;
+  a00=arg[2]? arg[2][50] : 0;
+  a43=arg[2]? arg[2][51] : 0;
+  a43=(a02*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][52] : 0;
+  a43=(a17*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][53] : 0;
+  a43=(a13*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][54] : 0;
+  a43=(a14*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][55] : 0;
+  a43=(a30*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][56] : 0;
+  a43=(a22*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][57] : 0;
+  a43=(a25*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][58] : 0;
+  a43=(a15*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][59] : 0;
+  a43=(a20*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][60] : 0;
+  a43=(a24*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][61] : 0;
+  a43=(a10*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][62] : 0;
+  a43=(a32*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][63] : 0;
+  a43=(a19*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][64] : 0;
+  a43=(a31*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][65] : 0;
+  a43=(a33*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][66] : 0;
+  a43=(a34*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][67] : 0;
+  a43=(a35*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][68] : 0;
+  a43=(a36*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][69] : 0;
+  a43=(a37*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][70] : 0;
+  a43=(a38*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][71] : 0;
+  a43=(a39*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][72] : 0;
+  a43=(a40*a43);
+  a00=(a00+a43);
+  a43=arg[2]? arg[2][73] : 0;
+  a43=(a29*a43);
+  a00=(a00+a43);
+  a04=(a04*a00);
+  a00=arg[2]? arg[2][74] : 0;
+  a43=arg[2]? arg[2][75] : 0;
+  a02=(a02*a43);
+  a00=(a00+a02);
+  a02=arg[2]? arg[2][76] : 0;
+  a17=(a17*a02);
+  a00=(a00+a17);
+  a17=arg[2]? arg[2][77] : 0;
+  a13=(a13*a17);
+  a00=(a00+a13);
+  a13=arg[2]? arg[2][78] : 0;
+  a14=(a14*a13);
+  a00=(a00+a14);
+  a14=arg[2]? arg[2][79] : 0;
+  a30=(a30*a14);
+  a00=(a00+a30);
+  a30=arg[2]? arg[2][80] : 0;
+  a22=(a22*a30);
+  a00=(a00+a22);
+  a22=arg[2]? arg[2][81] : 0;
+  a25=(a25*a22);
+  a00=(a00+a25);
+  a25=arg[2]? arg[2][82] : 0;
+  a15=(a15*a25);
+  a00=(a00+a15);
+  a15=arg[2]? arg[2][83] : 0;
+  a20=(a20*a15);
+  a00=(a00+a20);
+  a20=arg[2]? arg[2][84] : 0;
+  a24=(a24*a20);
+  a00=(a00+a24);
+  a24=arg[2]? arg[2][85] : 0;
+  a10=(a10*a24);
+  a00=(a00+a10);
+  a10=arg[2]? arg[2][86] : 0;
+  a32=(a32*a10);
+  a00=(a00+a32);
+  a32=arg[2]? arg[2][87] : 0;
+  a19=(a19*a32);
+  a00=(a00+a19);
+  a19=arg[2]? arg[2][88] : 0;
+  a31=(a31*a19);
+  a00=(a00+a31);
+  a31=arg[2]? arg[2][89] : 0;
+  a33=(a33*a31);
+  a00=(a00+a33);
+  a33=arg[2]? arg[2][90] : 0;
+  a34=(a34*a33);
+  a00=(a00+a34);
+  a34=arg[2]? arg[2][91] : 0;
+  a35=(a35*a34);
+  a00=(a00+a35);
+  a35=arg[2]? arg[2][92] : 0;
+  a36=(a36*a35);
+  a00=(a00+a36);
+  a36=arg[2]? arg[2][93] : 0;
+  a37=(a37*a36);
+  a00=(a00+a37);
+  a37=arg[2]? arg[2][94] : 0;
+  a38=(a38*a37);
+  a00=(a00+a38);
+  a38=arg[2]? arg[2][95] : 0;
+  a39=(a39*a38);
+  a00=(a00+a39);
+  a39=arg[2]? arg[2][96] : 0;
+  a40=(a40*a39);
+  a00=(a00+a40);
+  a40=arg[2]? arg[2][97] : 0;
+  a29=(a29*a40);
+  a00=(a00+a29);
+  a05=(a05*a00);
+  a04=(a04+a05);
+  a23=(a23*a04);
+  a08=(a08+a23);
+  if (res[0]!=0) res[0][16]=a08;
+  a70=casadi_sq(a70);
+  a11=(a11*a70);
+  a11=(a27*a11);
+  a03=casadi_sq(a03);
+  a03=casadi_sq(a03);
+  a11=(a11/a03);
+  a70=4.0005324549043708e-02;
+  a08=(a70*a21);
+  a23=8.3810251229759380e-02;
+  a04=(a23*a45);
+  a08=(a08+a04);
+  a04=1.4384166450192482e-01;
+  a05=(a04*a48);
+  a08=(a08+a05);
+  a05=2.1035663166106658e-01;
+  a00=(a05*a51);
+  a08=(a08+a00);
+  a00=2.6818898595180501e-01;
+  a29=(a00*a54);
+  a08=(a08+a29);
+  a29=3.0193896822904187e-01;
+  a40=(a29*a57);
+  a08=(a08+a40);
+  a40=6.6076855822498271e-06;
+  a39=(a40*a60);
+  a08=(a08+a39);
+  a39=4.0655933402829620e-04;
+  a38=(a39*a63);
+  a08=(a08+a38);
+  a38=3.5304862440921144e-03;
+  a37=(a38*a66);
+  a08=(a08+a37);
+  a37=1.4581187280322630e-02;
+  a36=(a37*a69);
+  a08=(a08+a36);
+  a08=(a11*a08);
+  a08=(a16*a08);
+  a08=(-a08);
+  if (res[0]!=0) res[0][17]=a08;
+  a08=1.3422465352598478e-02;
+  a36=(a08*a21);
+  a35=8.9548259023281319e-03;
+  a34=(a35*a45);
+  a36=(a36+a34);
+  a34=1.5610036822799071e-02;
+  a33=(a34*a48);
+  a36=(a36-a33);
+  a33=6.1111891240823800e-02;
+  a31=(a33*a51);
+  a36=(a36-a31);
+  a31=1.1322145389648423e-01;
+  a19=(a31*a54);
+  a36=(a36-a19);
+  a19=1.4831711252396529e-01;
+  a32=(a19*a57);
+  a36=(a36-a32);
+  a32=6.4719413981683752e-06;
+  a10=(a32*a60);
+  a36=(a36+a10);
+  a10=3.6340827072614171e-04;
+  a24=(a10*a63);
+  a36=(a36+a24);
+  a24=2.6417127335789108e-03;
+  a20=(a24*a66);
+  a36=(a36+a20);
+  a20=8.1097055215377974e-03;
+  a15=(a20*a69);
+  a36=(a36+a15);
+  a36=(a11*a36);
+  a36=(a16*a36);
+  a36=(-a36);
+  if (res[0]!=0) res[0][18]=a36;
+  a36=-1.4257814044455591e-02;
+  a15=(a36*a21);
+  a25=3.5707351514585435e-02;
+  a22=(a25*a45);
+  a15=(a15-a22);
+  a22=4.3972219573445180e-02;
+  a30=(a22*a48);
+  a15=(a15-a30);
+  a30=1.3332716931257513e-02;
+  a14=(a30*a51);
+  a15=(a15-a14);
+  a14=5.1547099993668577e-02;
+  a13=(a14*a54);
+  a15=(a15+a13);
+  a13=1.0664148900236117e-01;
+  a17=(a13*a57);
+  a15=(a15+a17);
+  a17=6.1606273322017035e-06;
+  a02=(a17*a60);
+  a15=(a15+a02);
+  a02=2.7162788045440543e-04;
+  a43=(a02*a63);
+  a15=(a15+a43);
+  a43=1.0029619297013239e-03;
+  a09=(a43*a66);
+  a15=(a15+a09);
+  a09=1.4055865761231593e-03;
+  a68=(a09*a69);
+  a15=(a15-a68);
+  a15=(a11*a15);
+  a15=(a16*a15);
+  a15=(-a15);
+  if (res[0]!=0) res[0][19]=a15;
+  a15=-1.0813880817576576e-02;
+  a68=(a15*a21);
+  a41=6.3820067044411651e-03;
+  a07=(a41*a45);
+  a68=(a68+a07);
+  a07=4.5437337602136002e-02;
+  a42=(a07*a48);
+  a68=(a68+a42);
+  a42=5.4553282279437766e-02;
+  a18=(a42*a51);
+  a68=(a68+a18);
+  a18=6.1633673249676876e-03;
+  a01=(a18*a54);
+  a68=(a68-a01);
+  a01=8.2954798326656046e-02;
+  a65=(a01*a57);
+  a68=(a68-a65);
+  a65=5.6865119908220601e-06;
+  a62=(a65*a60);
+  a68=(a68+a62);
+  a62=1.5051174843099400e-04;
+  a59=(a62*a63);
+  a68=(a68+a59);
+  a59=5.8258396831315548e-04;
+  a56=(a59*a66);
+  a68=(a68-a56);
+  a56=6.0141944089232898e-03;
+  a53=(a56*a69);
+  a68=(a68-a53);
+  a68=(a11*a68);
+  a68=(a16*a68);
+  a68=(-a68);
+  if (res[0]!=0) res[0][20]=a68;
+  a68=8.3829301237653888e-03;
+  a53=(a68*a21);
+  a50=2.3896699739854584e-02;
+  a47=(a50*a45);
+  a53=(a53+a47);
+  a47=6.1736607314362823e-03;
+  a44=(a47*a48);
+  a53=(a53-a44);
+  a44=5.9287571261185314e-02;
+  a71=(a44*a51);
+  a53=(a53-a71);
+  a71=2.7973833969662572e-02;
+  a72=(a71*a54);
+  a53=(a53-a72);
+  a72=6.5710222864290249e-02;
+  a73=(a72*a57);
+  a53=(a53+a73);
+  a73=5.0689718255002855e-06;
+  a74=(a73*a60);
+  a53=(a53+a74);
+  a74=2.4949480833206297e-05;
+  a75=(a74*a63);
+  a53=(a53+a75);
+  a75=1.4003927330007782e-03;
+  a76=(a75*a66);
+  a53=(a53-a76);
+  a76=3.1844124852839872e-03;
+  a77=(a76*a69);
+  a53=(a53-a77);
+  a53=(a11*a53);
+  a53=(a16*a53);
+  a53=(-a53);
+  if (res[0]!=0) res[0][21]=a53;
+  a53=1.0185367205429891e-02;
+  a21=(a53*a21);
+  a77=1.3365242555926976e-02;
+  a45=(a77*a45);
+  a21=(a21-a45);
+  a45=3.0476728823375404e-02;
+  a48=(a45*a48);
+  a21=(a21-a48);
+  a48=3.4049909674385606e-02;
+  a51=(a48*a51);
+  a21=(a21+a51);
+  a51=5.0022135462215497e-02;
+  a54=(a51*a54);
+  a21=(a21+a54);
+  a54=5.1565330886927829e-02;
+  a57=(a54*a57);
+  a21=(a21-a57);
+  a57=4.3331089163497846e-06;
+  a60=(a57*a60);
+  a21=(a21+a60);
+  a60=8.0347934933855915e-05;
+  a63=(a60*a63);
+  a21=(a21-a63);
+  a63=1.2014664362590825e-03;
+  a66=(a63*a66);
+  a21=(a21-a66);
+  a66=2.4273711864758007e-03;
+  a69=(a66*a69);
+  a21=(a21+a69);
+  a11=(a11*a21);
+  a11=(a16*a11);
+  a11=(-a11);
+  if (res[0]!=0) res[0][22]=a11;
+  a12=casadi_sq(a12);
+  a06=(a06*a12);
+  a27=(a27*a06);
+  a27=(a27/a03);
+  a70=(a70*a26);
+  a23=(a23*a46);
+  a70=(a70+a23);
+  a04=(a04*a49);
+  a70=(a70+a04);
+  a05=(a05*a52);
+  a70=(a70+a05);
+  a00=(a00*a55);
+  a70=(a70+a00);
+  a29=(a29*a58);
+  a70=(a70+a29);
+  a40=(a40*a61);
+  a70=(a70+a40);
+  a39=(a39*a64);
+  a70=(a70+a39);
+  a38=(a38*a67);
+  a70=(a70+a38);
+  a37=(a37*a28);
+  a70=(a70+a37);
+  a70=(a27*a70);
+  a70=(a16*a70);
+  a70=(-a70);
+  if (res[0]!=0) res[0][23]=a70;
+  a08=(a08*a26);
+  a35=(a35*a46);
+  a08=(a08+a35);
+  a34=(a34*a49);
+  a08=(a08-a34);
+  a33=(a33*a52);
+  a08=(a08-a33);
+  a31=(a31*a55);
+  a08=(a08-a31);
+  a19=(a19*a58);
+  a08=(a08-a19);
+  a32=(a32*a61);
+  a08=(a08+a32);
+  a10=(a10*a64);
+  a08=(a08+a10);
+  a24=(a24*a67);
+  a08=(a08+a24);
+  a20=(a20*a28);
+  a08=(a08+a20);
+  a08=(a27*a08);
+  a08=(a16*a08);
+  a08=(-a08);
+  if (res[0]!=0) res[0][24]=a08;
+  a36=(a36*a26);
+  a25=(a25*a46);
+  a36=(a36-a25);
+  a22=(a22*a49);
+  a36=(a36-a22);
+  a30=(a30*a52);
+  a36=(a36-a30);
+  a14=(a14*a55);
+  a36=(a36+a14);
+  a13=(a13*a58);
+  a36=(a36+a13);
+  a17=(a17*a61);
+  a36=(a36+a17);
+  a02=(a02*a64);
+  a36=(a36+a02);
+  a43=(a43*a67);
+  a36=(a36+a43);
+  a09=(a09*a28);
+  a36=(a36-a09);
+  a36=(a27*a36);
+  a36=(a16*a36);
+  a36=(-a36);
+  if (res[0]!=0) res[0][25]=a36;
+  a15=(a15*a26);
+  a41=(a41*a46);
+  a15=(a15+a41);
+  a07=(a07*a49);
+  a15=(a15+a07);
+  a42=(a42*a52);
+  a15=(a15+a42);
+  a18=(a18*a55);
+  a15=(a15-a18);
+  a01=(a01*a58);
+  a15=(a15-a01);
+  a65=(a65*a61);
+  a15=(a15+a65);
+  a62=(a62*a64);
+  a15=(a15+a62);
+  a59=(a59*a67);
+  a15=(a15-a59);
+  a56=(a56*a28);
+  a15=(a15-a56);
+  a15=(a27*a15);
+  a15=(a16*a15);
+  a15=(-a15);
+  if (res[0]!=0) res[0][26]=a15;
+  a68=(a68*a26);
+  a50=(a50*a46);
+  a68=(a68+a50);
+  a47=(a47*a49);
+  a68=(a68-a47);
+  a44=(a44*a52);
+  a68=(a68-a44);
+  a71=(a71*a55);
+  a68=(a68-a71);
+  a72=(a72*a58);
+  a68=(a68+a72);
+  a73=(a73*a61);
+  a68=(a68+a73);
+  a74=(a74*a64);
+  a68=(a68+a74);
+  a75=(a75*a67);
+  a68=(a68-a75);
+  a76=(a76*a28);
+  a68=(a68-a76);
+  a68=(a27*a68);
+  a68=(a16*a68);
+  a68=(-a68);
+  if (res[0]!=0) res[0][27]=a68;
+  a53=(a53*a26);
+  a77=(a77*a46);
+  a53=(a53-a77);
+  a45=(a45*a49);
+  a53=(a53-a45);
+  a48=(a48*a52);
+  a53=(a53+a48);
+  a51=(a51*a55);
+  a53=(a53+a51);
+  a54=(a54*a58);
+  a53=(a53-a54);
+  a57=(a57*a61);
+  a53=(a53+a57);
+  a60=(a60*a64);
+  a53=(a53-a60);
+  a63=(a63*a67);
+  a53=(a53-a63);
+  a66=(a66*a28);
+  a53=(a53+a66);
+  a27=(a27*a53);
+  a16=(a16*a27);
+  a16=(-a16);
+  if (res[0]!=0) res[0][28]=a16;
+  return 0;
+}
+
+int tcg_belt_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f27(arg, res, iw, w, mem);
+}
+
+int tcg_belt_setup_checkout(void) {
+  return 0;
+}
+
+void tcg_belt_setup_release(int mem) {
+}
+
+void tcg_belt_setup_incref(void) {
+}
+
+void tcg_belt_setup_decref(void) {
+}
+
+casadi_int tcg_belt_setup_n_in(void) { return 3;}
+
+casadi_int tcg_belt_setup_n_out(void) { return 1;}
+
+casadi_real tcg_belt_setup_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_setup_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta0";
+    case 1: return "p";
+    case 2: return "slice";
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_setup_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "setup";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_setup_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s1;
+    case 2: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_setup_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    default: return 0;
+  }
+}
+
+int tcg_belt_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int tcg_belt_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* tcg_belt_point:(xi,s,setup[29])->(point[84]) */
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16;
+  a00=6.2500000000000000e-02;
+  a01=arg[2]? arg[2][0] : 0;
+  a02=arg[2]? arg[2][2] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][0] : 0;
+  a03=(a03*a04);
+  a05=arg[2]? arg[2][1] : 0;
+  a06=(2.*a05);
+  a03=(a03-a06);
+  a06=casadi_sq(a03);
+  a07=casadi_sq(a06);
+  a08=casadi_sq(a05);
+  a08=casadi_sq(a08);
+  a07=(a07/a08);
+  a00=(a00*a07);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=0.;
+  if (res[0]!=0) res[0][1]=a00;
+  if (res[0]!=0) res[0][2]=a00;
+  if (res[0]!=0) res[0][3]=a00;
+  if (res[0]!=0) res[0][4]=a00;
+  if (res[0]!=0) res[0][5]=a00;
+  if (res[0]!=0) res[0][6]=a00;
+  if (res[0]!=0) res[0][7]=a00;
+  if (res[0]!=0) res[0][8]=a00;
+  a09=5.0000000000000000e-01;
+  a03=(a03*a06);
+  a03=(a03/a08);
+  a10=(a03*a02);
+  a11=(a09*a10);
+  if (res[0]!=0) res[0][9]=a11;
+  a12=1.2500000000000000e-01;
+  a13=(a12*a07);
+  a13=(a13/a01);
+  if (res[0]!=0) res[0][10]=a13;
+  if (res[0]!=0) res[0][11]=a00;
+  a12=(a12*a03);
+  a13=arg[1]? arg[1][0] : 0;
+  a14=(a13*a02);
+  a15=(a12*a14);
+  a15=(-a15);
+  if (res[0]!=0) res[0][12]=a15;
+  if (res[0]!=0) res[0][13]=a00;
+  if (res[0]!=0) res[0][14]=a00;
+  if (res[0]!=0) res[0][15]=a00;
+  if (res[0]!=0) res[0][16]=a00;
+  if (res[0]!=0) res[0][17]=a00;
+  if (res[0]!=0) res[0][18]=a00;
+  if (res[0]!=0) res[0][19]=a00;
+  if (res[0]!=0) res[0][20]=a00;
+  a12=(-a12);
+  if (res[0]!=0) res[0][21]=a12;
+  if (res[0]!=0) res[0][22]=a00;
+  if (res[0]!=0) res[0][23]=a00;
+  if (res[0]!=0) res[0][24]=a00;
+  if (res[0]!=0) res[0][25]=a00;
+  if (res[0]!=0) res[0][26]=a00;
+  a12=3.;
+  a06=(a06/a08);
+  a08=casadi_sq(a02);
+  a15=(a06*a08);
+  a16=(a12*a15);
+  if (res[0]!=0) res[0][27]=a16;
+  a10=(2.*a10);
+  a10=(a10/a01);
+  if (res[0]!=0) res[0][28]=a10;
+  a10=2.5000000000000000e-01;
+  a07=(a10*a07);
+  a16=casadi_sq(a01);
+  a07=(a07/a16);
+  if (res[0]!=0) res[0][29]=a07;
+  a07=-1.5000000000000000e+00;
+  a07=(a07*a13);
+  a07=(a07*a15);
+  if (res[0]!=0) res[0][30]=a07;
+  a11=(a13*a11);
+  a11=(a11/a01);
+  a11=(-a11);
+  if (res[0]!=0) res[0][31]=a11;
+  if (res[0]!=0) res[0][32]=a00;
+  a11=casadi_sq(a13);
+  a10=(a10*a06);
+  a07=(a11*a10);
+  a07=(a07*a08);
+  if (res[0]!=0) res[0][33]=a07;
+  if (res[0]!=0) res[0][34]=a00;
+  if (res[0]!=0) res[0][35]=a00;
+  if (res[0]!=0) res[0][36]=a00;
+  if (res[0]!=0) res[0][37]=a00;
+  if (res[0]!=0) res[0][38]=a00;
+  if (res[0]!=0) res[0][39]=a00;
+  if (res[0]!=0) res[0][40]=a00;
+  if (res[0]!=0) res[0][41]=a00;
+  if (res[0]!=0) res[0][42]=a10;
+  if (res[0]!=0) res[0][43]=a00;
+  if (res[0]!=0) res[0][44]=a00;
+  if (res[0]!=0) res[0][45]=a00;
+  if (res[0]!=0) res[0][46]=a00;
+  if (res[0]!=0) res[0][47]=a00;
+  a07=-7.5000000000000000e-01;
+  a07=(a07*a06);
+  a07=(a07*a02);
+  if (res[0]!=0) res[0][48]=a07;
+  a07=-2.5000000000000000e-01;
+  a07=(a07*a03);
+  a07=(a07/a01);
+  if (res[0]!=0) res[0][49]=a07;
+  if (res[0]!=0) res[0][50]=a00;
+  a10=(a10*a14);
+  if (res[0]!=0) res[0][51]=a10;
+  if (res[0]!=0) res[0][52]=a00;
+  if (res[0]!=0) res[0][53]=a00;
+  if (res[0]!=0) res[0][54]=a00;
+  if (res[0]!=0) res[0][55]=a00;
+  if (res[0]!=0) res[0][56]=a00;
+  if (res[0]!=0) res[0][57]=a00;
+  if (res[0]!=0) res[0][58]=a00;
+  if (res[0]!=0) res[0][59]=a00;
+  a10=arg[2]? arg[2][7] : 0;
+  if (res[0]!=0) res[0][60]=a10;
+  a10=-1.6666666666666666e-01;
+  a14=arg[2]? arg[2][10] : 0;
+  a10=(a10*a14);
+  a10=(a10*a13);
+  a14=-2.;
+  a14=(a14*a05);
+  a04=(a01*a04);
+  a02=(a04*a02);
+  a14=(a14+a02);
+  a10=(a10*a14);
+  a11=(a11-a12);
+  a10=(a10*a11);
+  if (res[0]!=0) res[0][61]=a10;
+  if (res[0]!=0) res[0][62]=a00;
+  if (res[0]!=0) res[0][63]=a00;
+  if (res[0]!=0) res[0][64]=a00;
+  a10=arg[2]? arg[2][9] : 0;
+  a10=(a09*a10);
+  a10=(a10*a04);
+  a11=arg[2]? arg[2][8] : 0;
+  a10=(a10+a11);
+  a11=arg[2]? arg[2][11] : 0;
+  a10=(a10-a11);
+  if (res[0]!=0) res[0][65]=a10;
+  if (res[0]!=0) res[0][66]=a00;
+  if (res[0]!=0) res[0][67]=a00;
+  if (res[0]!=0) res[0][68]=a00;
+  a10=arg[2]? arg[2][3] : 0;
+  if (res[0]!=0) res[0][69]=a10;
+  a10=arg[2]? arg[2][5] : 0;
+  if (res[0]!=0) res[0][70]=a10;
+  if (res[0]!=0) res[0][71]=a00;
+  a10=arg[2]? arg[2][4] : 0;
+  if (res[0]!=0) res[0][72]=a10;
+  if (res[0]!=0) res[0][73]=a00;
+  a10=4.;
+  a11=arg[2]? arg[2][6] : 0;
+  a10=(a10*a11);
+  if (res[0]!=0) res[0][74]=a10;
+  a10=arg[2]? arg[2][12] : 0;
+  a10=(-a10);
+  if (res[0]!=0) res[0][75]=a10;
+  if (res[0]!=0) res[0][76]=a00;
+  a10=arg[2]? arg[2][13] : 0;
+  if (res[0]!=0) res[0][77]=a10;
+  if (res[0]!=0) res[0][78]=a00;
+  if (res[0]!=0) res[0][79]=a00;
+  if (res[0]!=0) res[0][80]=a00;
+  a04=(a09*a04);
+  if (res[0]!=0) res[0][81]=a04;
+  a09=(a09*a02);
+  a09=(a09-a05);
+  a13=(a13*a09);
+  a13=(-a13);
+  if (res[0]!=0) res[0][82]=a13;
+  a13=-5.0000000000000000e-01;
+  a13=(a13*a01);
+  a13=(a13*a09);
+  if (res[0]!=0) res[0][83]=a13;
+  return 0;
+}
+
+int tcg_belt_point(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f28(arg, res, iw, w, mem);
+}
+
+int tcg_belt_point_checkout(void) {
+  return 0;
+}
+
+void tcg_belt_point_release(int mem) {
+}
+
+void tcg_belt_point_incref(void) {
+}
+
+void tcg_belt_point_decref(void) {
+}
+
+casadi_int tcg_belt_point_n_in(void) { return 3;}
+
+casadi_int tcg_belt_point_n_out(void) { return 1;}
+
+casadi_real tcg_belt_point_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_point_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "xi";
+    case 1: return "s";
+    case 2: return "setup";
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_point_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "point";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_point_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s7;
+    case 2: return casadi_s11;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_point_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s12;
+    default: return 0;
+  }
+}
+
+int tcg_belt_point_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int tcg_belt_point_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* tcg_belt_coords:(x,y,setup[29])->(xi_s[2]) */
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=(2.*a0);
+  a2=arg[2]? arg[2][0] : 0;
+  a1=(a1/a2);
+  if (res[0]!=0) res[0][0]=a1;
+  a1=arg[1]? arg[1][0] : 0;
+  a2=arg[2]? arg[2][1] : 0;
+  a3=arg[2]? arg[2][2] : 0;
+  a3=(a3*a0);
+  a2=(a2-a3);
+  a1=(a1/a2);
+  if (res[0]!=0) res[0][1]=a1;
+  return 0;
+}
+
+int tcg_belt_coords(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f29(arg, res, iw, w, mem);
+}
+
+int tcg_belt_coords_checkout(void) {
+  return 0;
+}
+
+void tcg_belt_coords_release(int mem) {
+}
+
+void tcg_belt_coords_incref(void) {
+}
+
+void tcg_belt_coords_decref(void) {
+}
+
+casadi_int tcg_belt_coords_n_in(void) { return 3;}
+
+casadi_int tcg_belt_coords_n_out(void) { return 1;}
+
+casadi_real tcg_belt_coords_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_coords_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "y";
+    case 2: return "setup";
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_coords_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "xi_s";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_coords_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s7;
+    case 2: return casadi_s11;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_coords_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s13;
+    default: return 0;
+  }
+}
+
+int tcg_belt_coords_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int tcg_belt_coords_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* tcg_belt_px:(xi)->(P[48]) */
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30;
+  a00=1.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=3.;
+  a03=(a02*a01);
+  a03=(a03*a01);
+  a03=(a03-a00);
+  a04=2.;
+  a03=(a03/a04);
+  if (res[0]!=0) res[0][2]=a03;
+  a04=5.;
+  a05=(a04*a01);
+  a05=(a05*a03);
+  a06=(2.*a01);
+  a05=(a05-a06);
+  a05=(a05/a02);
+  if (res[0]!=0) res[0][3]=a05;
+  a06=7.;
+  a07=(a06*a01);
+  a07=(a07*a05);
+  a08=(a02*a03);
+  a07=(a07-a08);
+  a08=4.;
+  a07=(a07/a08);
+  if (res[0]!=0) res[0][4]=a07;
+  a09=9.;
+  a10=(a09*a01);
+  a10=(a10*a07);
+  a08=(a08*a05);
+  a10=(a10-a08);
+  a10=(a10/a04);
+  if (res[0]!=0) res[0][5]=a10;
+  a08=11.;
+  a11=(a08*a01);
+  a11=(a11*a10);
+  a12=(a04*a07);
+  a11=(a11-a12);
+  a12=6.;
+  a11=(a11/a12);
+  if (res[0]!=0) res[0][6]=a11;
+  a13=13.;
+  a14=(a13*a01);
+  a14=(a14*a11);
+  a12=(a12*a10);
+  a14=(a14-a12);
+  a14=(a14/a06);
+  if (res[0]!=0) res[0][7]=a14;
+  a12=15.;
+  a15=(a12*a01);
+  a15=(a15*a14);
+  a16=(a06*a11);
+  a15=(a15-a16);
+  a16=8.;
+  a15=(a15/a16);
+  if (res[0]!=0) res[0][8]=a15;
+  a17=17.;
+  a18=(a17*a01);
+  a18=(a18*a15);
+  a16=(a16*a14);
+  a18=(a18-a16);
+  a18=(a18/a09);
+  if (res[0]!=0) res[0][9]=a18;
+  a16=19.;
+  a19=(a16*a01);
+  a19=(a19*a18);
+  a20=(a09*a15);
+  a19=(a19-a20);
+  a20=10.;
+  a19=(a19/a20);
+  if (res[0]!=0) res[0][10]=a19;
+  a21=21.;
+  a22=(a21*a01);
+  a22=(a22*a19);
+  a20=(a20*a18);
+  a22=(a22-a20);
+  a22=(a22/a08);
+  if (res[0]!=0) res[0][11]=a22;
+  a20=23.;
+  a23=(a20*a01);
+  a23=(a23*a22);
+  a24=(a08*a19);
+  a23=(a23-a24);
+  a24=12.;
+  a23=(a23/a24);
+  if (res[0]!=0) res[0][12]=a23;
+  a25=25.;
+  a26=(a25*a01);
+  a26=(a26*a23);
+  a24=(a24*a22);
+  a26=(a26-a24);
+  a26=(a26/a13);
+  if (res[0]!=0) res[0][13]=a26;
+  a24=27.;
+  a27=(a24*a01);
+  a27=(a27*a26);
+  a28=(a13*a23);
+  a27=(a27-a28);
+  a28=14.;
+  a27=(a27/a28);
+  if (res[0]!=0) res[0][14]=a27;
+  a29=29.;
+  a30=(a29*a01);
+  a30=(a30*a27);
+  a28=(a28*a26);
+  a30=(a30-a28);
+  a30=(a30/a12);
+  if (res[0]!=0) res[0][15]=a30;
+  a30=0.;
+  if (res[0]!=0) res[0][16]=a30;
+  if (res[0]!=0) res[0][17]=a00;
+  a28=(a02*a01);
+  if (res[0]!=0) res[0][18]=a28;
+  a04=(a04*a03);
+  a00=(a00+a04);
+  if (res[0]!=0) res[0][19]=a00;
+  a05=(a06*a05);
+  a28=(a28+a05);
+  if (res[0]!=0) res[0][20]=a28;
+  a07=(a09*a07);
+  a07=(a00+a07);
+  if (res[0]!=0) res[0][21]=a07;
+  a10=(a08*a10);
+  a10=(a28+a10);
+  if (res[0]!=0) res[0][22]=a10;
+  a11=(a13*a11);
+  a11=(a07+a11);
+  if (res[0]!=0) res[0][23]=a11;
+  a14=(a12*a14);
+  a14=(a10+a14);
+  if (res[0]!=0) res[0][24]=a14;
+  a15=(a17*a15);
+  a15=(a11+a15);
+  if (res[0]!=0) res[0][25]=a15;
+  a18=(a16*a18);
+  a18=(a14+a18);
+  if (res[0]!=0) res[0][26]=a18;
+  a19=(a21*a19);
+  a19=(a15+a19);
+  if (res[0]!=0) res[0][27]=a19;
+  a22=(a20*a22);
+  a22=(a18+a22);
+  if (res[0]!=0) res[0][28]=a22;
+  a23=(a25*a23);
+  a23=(a19+a23);
+  if (res[0]!=0) res[0][29]=a23;
+  a26=(a24*a26);
+  a26=(a22+a26);
+  if (res[0]!=0) res[0][30]=a26;
+  a27=(a29*a27);
+  a27=(a23+a27);
+  if (res[0]!=0) res[0][31]=a27;
+  if (res[0]!=0) res[0][32]=a30;
+  if (res[0]!=0) res[0][33]=a30;
+  if (res[0]!=0) res[0][34]=a02;
+  a01=(a12*a01);
+  if (res[0]!=0) res[0][35]=a01;
+  a06=(a06*a00);
+  a02=(a02+a06);
+  if (res[0]!=0) res[0][36]=a02;
+  a09=(a09*a28);
+  a01=(a01+a09);
+  if (res[0]!=0) res[0][37]=a01;
+  a08=(a08*a07);
+  a02=(a02+a08);
+  if (res[0]!=0) res[0][38]=a02;
+  a13=(a13*a10);
+  a01=(a01+a13);
+  if (res[0]!=0) res[0][39]=a01;
+  a12=(a12*a11);
+  a02=(a02+a12);
+  if (res[0]!=0) res[0][40]=a02;
+  a17=(a17*a14);
+  a01=(a01+a17);
+  if (res[0]!=0) res[0][41]=a01;
+  a16=(a16*a15);
+  a02=(a02+a16);
+  if (res[0]!=0) res[0][42]=a02;
+  a21=(a21*a18);
+  a01=(a01+a21);
+  if (res[0]!=0) res[0][43]=a01;
+  a20=(a20*a19);
+  a02=(a02+a20);
+  if (res[0]!=0) res[0][44]=a02;
+  a25=(a25*a22);
+  a01=(a01+a25);
+  if (res[0]!=0) res[0][45]=a01;
+  a24=(a24*a23);
+  a02=(a02+a24);
+  if (res[0]!=0) res[0][46]=a02;
+  a29=(a29*a26);
+  a01=(a01+a29);
+  if (res[0]!=0) res[0][47]=a01;
+  return 0;
+}
+
+int tcg_belt_px(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f30(arg, res, iw, w, mem);
+}
+
+int tcg_belt_px_checkout(void) {
+  return 0;
+}
+
+void tcg_belt_px_release(int mem) {
+}
+
+void tcg_belt_px_incref(void) {
+}
+
+void tcg_belt_px_decref(void) {
+}
+
+casadi_int tcg_belt_px_n_in(void) { return 1;}
+
+casadi_int tcg_belt_px_n_out(void) { return 1;}
+
+casadi_real tcg_belt_px_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_px_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "xi";
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_px_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "P";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_px_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_px_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s14;
+    default: return 0;
+  }
+}
+
+int tcg_belt_px_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int tcg_belt_px_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* tcg_belt_ry:(s)->(R[36]) */
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
+  a00=1.;
+  a01=arg[0]? arg[0][0] : 0;
+  a02=casadi_sq(a01);
+  a02=(a00-a02);
+  a02=casadi_sq(a02);
+  if (res[0]!=0) res[0][0]=a02;
+  a03=(a02*a01);
+  if (res[0]!=0) res[0][1]=a03;
+  a03=3.;
+  a04=(a03*a01);
+  a04=(a04*a01);
+  a04=(a04-a00);
+  a05=2.;
+  a04=(a04/a05);
+  a05=(a02*a04);
+  if (res[0]!=0) res[0][2]=a05;
+  a05=5.;
+  a06=(a05*a01);
+  a06=(a06*a04);
+  a07=(2.*a01);
+  a06=(a06-a07);
+  a06=(a06/a03);
+  a07=(a02*a06);
+  if (res[0]!=0) res[0][3]=a07;
+  a07=7.;
+  a08=(a07*a01);
+  a08=(a08*a06);
+  a09=(a03*a04);
+  a08=(a08-a09);
+  a09=4.;
+  a08=(a08/a09);
+  a10=(a02*a08);
+  if (res[0]!=0) res[0][4]=a10;
+  a10=9.;
+  a11=(a10*a01);
+  a11=(a11*a08);
+  a12=(a09*a06);
+  a11=(a11-a12);
+  a11=(a11/a05);
+  a12=(a02*a11);
+  if (res[0]!=0) res[0][5]=a12;
+  a12=11.;
+  a13=(a12*a01);
+  a13=(a13*a11);
+  a14=(a05*a08);
+  a13=(a13-a14);
+  a14=6.;
+  a13=(a13/a14);
+  a15=(a02*a13);
+  if (res[0]!=0) res[0][6]=a15;
+  a15=13.;
+  a16=(a15*a01);
+  a16=(a16*a13);
+  a14=(a14*a11);
+  a16=(a16-a14);
+  a16=(a16/a07);
+  a14=(a02*a16);
+  if (res[0]!=0) res[0][7]=a14;
+  a14=15.;
+  a17=(a14*a01);
+  a17=(a17*a16);
+  a18=(a07*a13);
+  a17=(a17-a18);
+  a18=8.;
+  a17=(a17/a18);
+  a19=(a02*a17);
+  if (res[0]!=0) res[0][8]=a19;
+  a19=17.;
+  a20=(a19*a01);
+  a20=(a20*a17);
+  a18=(a18*a16);
+  a20=(a20-a18);
+  a20=(a20/a10);
+  a18=(a02*a20);
+  if (res[0]!=0) res[0][9]=a18;
+  a18=19.;
+  a21=(a18*a01);
+  a21=(a21*a20);
+  a22=(a10*a17);
+  a21=(a21-a22);
+  a22=10.;
+  a21=(a21/a22);
+  a23=(a02*a21);
+  if (res[0]!=0) res[0][10]=a23;
+  a23=21.;
+  a24=(a23*a01);
+  a24=(a24*a21);
+  a22=(a22*a20);
+  a24=(a24-a22);
+  a24=(a24/a12);
+  a22=(a02*a24);
+  if (res[0]!=0) res[0][11]=a22;
+  a22=-4.;
+  a22=(a22*a01);
+  a25=casadi_sq(a01);
+  a25=(a00-a25);
+  a22=(a22*a25);
+  if (res[0]!=0) res[0][12]=a22;
+  a25=(a22*a01);
+  a25=(a25+a02);
+  if (res[0]!=0) res[0][13]=a25;
+  a25=(a22*a04);
+  a26=(a03*a01);
+  a27=(a02*a26);
+  a25=(a25+a27);
+  if (res[0]!=0) res[0][14]=a25;
+  a25=(a22*a06);
+  a05=(a05*a04);
+  a00=(a00+a05);
+  a05=(a02*a00);
+  a25=(a25+a05);
+  if (res[0]!=0) res[0][15]=a25;
+  a25=(a22*a08);
+  a05=(a07*a06);
+  a05=(a26+a05);
+  a27=(a02*a05);
+  a25=(a25+a27);
+  if (res[0]!=0) res[0][16]=a25;
+  a25=(a22*a11);
+  a27=(a10*a08);
+  a27=(a00+a27);
+  a28=(a02*a27);
+  a25=(a25+a28);
+  if (res[0]!=0) res[0][17]=a25;
+  a25=(a22*a13);
+  a28=(a12*a11);
+  a28=(a05+a28);
+  a29=(a02*a28);
+  a25=(a25+a29);
+  if (res[0]!=0) res[0][18]=a25;
+  a25=(a22*a16);
+  a29=(a15*a13);
+  a29=(a27+a29);
+  a30=(a02*a29);
+  a25=(a25+a30);
+  if (res[0]!=0) res[0][19]=a25;
+  a25=(a22*a17);
+  a30=(a14*a16);
+  a30=(a28+a30);
+  a31=(a02*a30);
+  a25=(a25+a31);
+  if (res[0]!=0) res[0][20]=a25;
+  a25=(a22*a20);
+  a31=(a19*a17);
+  a31=(a29+a31);
+  a32=(a02*a31);
+  a25=(a25+a32);
+  if (res[0]!=0) res[0][21]=a25;
+  a25=(a22*a21);
+  a32=(a18*a20);
+  a32=(a30+a32);
+  a33=(a02*a32);
+  a25=(a25+a33);
+  if (res[0]!=0) res[0][22]=a25;
+  a25=(a22*a24);
+  a33=(a23*a21);
+  a33=(a31+a33);
+  a34=(a02*a33);
+  a25=(a25+a34);
+  if (res[0]!=0) res[0][23]=a25;
+  a25=12.;
+  a34=casadi_sq(a01);
+  a25=(a25*a34);
+  a25=(a25-a09);
+  if (res[0]!=0) res[0][24]=a25;
+  a09=(a25*a01);
+  a34=(2.*a22);
+  a09=(a09+a34);
+  if (res[0]!=0) res[0][25]=a09;
+  a04=(a25*a04);
+  a09=(2.*a22);
+  a09=(a09*a26);
+  a04=(a04+a09);
+  a09=(a03*a02);
+  a04=(a04+a09);
+  if (res[0]!=0) res[0][26]=a04;
+  a06=(a25*a06);
+  a04=(2.*a22);
+  a04=(a04*a00);
+  a06=(a06+a04);
+  a01=(a14*a01);
+  a04=(a02*a01);
+  a06=(a06+a04);
+  if (res[0]!=0) res[0][27]=a06;
+  a08=(a25*a08);
+  a06=(2.*a22);
+  a06=(a06*a05);
+  a08=(a08+a06);
+  a07=(a07*a00);
+  a03=(a03+a07);
+  a07=(a02*a03);
+  a08=(a08+a07);
+  if (res[0]!=0) res[0][28]=a08;
+  a11=(a25*a11);
+  a08=(2.*a22);
+  a08=(a08*a27);
+  a11=(a11+a08);
+  a10=(a10*a05);
+  a01=(a01+a10);
+  a10=(a02*a01);
+  a11=(a11+a10);
+  if (res[0]!=0) res[0][29]=a11;
+  a13=(a25*a13);
+  a11=(2.*a22);
+  a11=(a11*a28);
+  a13=(a13+a11);
+  a12=(a12*a27);
+  a03=(a03+a12);
+  a12=(a02*a03);
+  a13=(a13+a12);
+  if (res[0]!=0) res[0][30]=a13;
+  a16=(a25*a16);
+  a13=(2.*a22);
+  a13=(a13*a29);
+  a16=(a16+a13);
+  a15=(a15*a28);
+  a01=(a01+a15);
+  a15=(a02*a01);
+  a16=(a16+a15);
+  if (res[0]!=0) res[0][31]=a16;
+  a17=(a25*a17);
+  a16=(2.*a22);
+  a16=(a16*a30);
+  a17=(a17+a16);
+  a14=(a14*a29);
+  a03=(a03+a14);
+  a14=(a02*a03);
+  a17=(a17+a14);
+  if (res[0]!=0) res[0][32]=a17;
+  a20=(a25*a20);
+  a17=(2.*a22);
+  a17=(a17*a31);
+  a20=(a20+a17);
+  a19=(a19*a30);
+  a01=(a01+a19);
+  a19=(a02*a01);
+  a20=(a20+a19);
+  if (res[0]!=0) res[0][33]=a20;
+  a21=(a25*a21);
+  a20=(2.*a22);
+  a20=(a20*a32);
+  a21=(a21+a20);
+  a18=(a18*a31);
+  a03=(a03+a18);
+  a03=(a02*a03);
+  a21=(a21+a03);
+  if (res[0]!=0) res[0][34]=a21;
+  a25=(a25*a24);
+  a22=(2.*a22);
+  a22=(a22*a33);
+  a25=(a25+a22);
+  a23=(a23*a32);
+  a01=(a01+a23);
+  a02=(a02*a01);
+  a25=(a25+a02);
+  if (res[0]!=0) res[0][35]=a25;
+  return 0;
+}
+
+int tcg_belt_ry(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f31(arg, res, iw, w, mem);
+}
+
+int tcg_belt_ry_checkout(void) {
+  return 0;
+}
+
+void tcg_belt_ry_release(int mem) {
+}
+
+void tcg_belt_ry_incref(void) {
+}
+
+void tcg_belt_ry_decref(void) {
+}
+
+casadi_int tcg_belt_ry_n_in(void) { return 1;}
+
+casadi_int tcg_belt_ry_n_out(void) { return 1;}
+
+casadi_real tcg_belt_ry_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_ry_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "s";
+    default: return 0;
+  }
+}
+
+const char* tcg_belt_ry_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "R";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_ry_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_belt_ry_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s15;
+    default: return 0;
+  }
+}
+
+int tcg_belt_ry_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int tcg_belt_ry_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 

@@ -342,6 +342,96 @@ int tcg_short_side_theta0_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, cas
 #define tcg_short_side_theta0_SZ_RES 2
 #define tcg_short_side_theta0_SZ_IW 0
 #define tcg_short_side_theta0_SZ_W 4
+int tcg_belt_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_belt_setup_checkout(void);
+void tcg_belt_setup_release(int mem);
+void tcg_belt_setup_incref(void);
+void tcg_belt_setup_decref(void);
+casadi_int tcg_belt_setup_n_in(void);
+casadi_int tcg_belt_setup_n_out(void);
+casadi_real tcg_belt_setup_default_in(casadi_int i);
+const char* tcg_belt_setup_name_in(casadi_int i);
+const char* tcg_belt_setup_name_out(casadi_int i);
+const casadi_int* tcg_belt_setup_sparsity_in(casadi_int i);
+const casadi_int* tcg_belt_setup_sparsity_out(casadi_int i);
+int tcg_belt_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_belt_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_belt_setup_SZ_ARG 3
+#define tcg_belt_setup_SZ_RES 1
+#define tcg_belt_setup_SZ_IW 0
+#define tcg_belt_setup_SZ_W 0
+int tcg_belt_point(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_belt_point_checkout(void);
+void tcg_belt_point_release(int mem);
+void tcg_belt_point_incref(void);
+void tcg_belt_point_decref(void);
+casadi_int tcg_belt_point_n_in(void);
+casadi_int tcg_belt_point_n_out(void);
+casadi_real tcg_belt_point_default_in(casadi_int i);
+const char* tcg_belt_point_name_in(casadi_int i);
+const char* tcg_belt_point_name_out(casadi_int i);
+const casadi_int* tcg_belt_point_sparsity_in(casadi_int i);
+const casadi_int* tcg_belt_point_sparsity_out(casadi_int i);
+int tcg_belt_point_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_belt_point_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_belt_point_SZ_ARG 3
+#define tcg_belt_point_SZ_RES 1
+#define tcg_belt_point_SZ_IW 0
+#define tcg_belt_point_SZ_W 0
+int tcg_belt_coords(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_belt_coords_checkout(void);
+void tcg_belt_coords_release(int mem);
+void tcg_belt_coords_incref(void);
+void tcg_belt_coords_decref(void);
+casadi_int tcg_belt_coords_n_in(void);
+casadi_int tcg_belt_coords_n_out(void);
+casadi_real tcg_belt_coords_default_in(casadi_int i);
+const char* tcg_belt_coords_name_in(casadi_int i);
+const char* tcg_belt_coords_name_out(casadi_int i);
+const casadi_int* tcg_belt_coords_sparsity_in(casadi_int i);
+const casadi_int* tcg_belt_coords_sparsity_out(casadi_int i);
+int tcg_belt_coords_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_belt_coords_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_belt_coords_SZ_ARG 3
+#define tcg_belt_coords_SZ_RES 1
+#define tcg_belt_coords_SZ_IW 0
+#define tcg_belt_coords_SZ_W 0
+int tcg_belt_px(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_belt_px_checkout(void);
+void tcg_belt_px_release(int mem);
+void tcg_belt_px_incref(void);
+void tcg_belt_px_decref(void);
+casadi_int tcg_belt_px_n_in(void);
+casadi_int tcg_belt_px_n_out(void);
+casadi_real tcg_belt_px_default_in(casadi_int i);
+const char* tcg_belt_px_name_in(casadi_int i);
+const char* tcg_belt_px_name_out(casadi_int i);
+const casadi_int* tcg_belt_px_sparsity_in(casadi_int i);
+const casadi_int* tcg_belt_px_sparsity_out(casadi_int i);
+int tcg_belt_px_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_belt_px_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_belt_px_SZ_ARG 1
+#define tcg_belt_px_SZ_RES 1
+#define tcg_belt_px_SZ_IW 0
+#define tcg_belt_px_SZ_W 0
+int tcg_belt_ry(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_belt_ry_checkout(void);
+void tcg_belt_ry_release(int mem);
+void tcg_belt_ry_incref(void);
+void tcg_belt_ry_decref(void);
+casadi_int tcg_belt_ry_n_in(void);
+casadi_int tcg_belt_ry_n_out(void);
+casadi_real tcg_belt_ry_default_in(casadi_int i);
+const char* tcg_belt_ry_name_in(casadi_int i);
+const char* tcg_belt_ry_name_out(casadi_int i);
+const casadi_int* tcg_belt_ry_sparsity_in(casadi_int i);
+const casadi_int* tcg_belt_ry_sparsity_out(casadi_int i);
+int tcg_belt_ry_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_belt_ry_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_belt_ry_SZ_ARG 1
+#define tcg_belt_ry_SZ_RES 1
+#define tcg_belt_ry_SZ_IW 0
+#define tcg_belt_ry_SZ_W 0
 void tirecasadi_functions_casadi_version(int* major, int* minor, int* patch);
 int tirecasadi_functions_casadi_int_size(void);
 int tirecasadi_functions_casadi_real_size(void);

@@ -20,6 +20,8 @@
 #define TC_N_TABLE 4611
 #define TC_N_TABLE_SLICE 146
 #define TC_N_PREPARED 4643
+#define TC_N_BELT_SETUP 29
+#define TC_N_BELT_POINT 84
 
 /* model range and numerics (derive/layout.py CONSTANTS) */
 #define TC_TABLE_NODES 120
@@ -38,6 +40,9 @@
 #define TC_VARIANT_BASE 3
 #define TC_VARIANT_TORQUE 4
 #define TC_VARIANT_END 8
+#define TC_BELT_NX_MAX 16
+#define TC_BELT_NY_MAX 6
+#define TC_BELT_ACTIVE_MAX 40
 
 /* formulations */
 #define TC_CONSISTENT 0
@@ -157,6 +162,127 @@
 #define TC_TD_theta_max 1
 #define TC_TD_speed_max 2
 
+/* BS indices */
+#define TC_BS_b 0
+#define TC_BS_c 1
+#define TC_BS_tan_beta 2
+#define TC_BS_D_xx 3
+#define TC_BS_D_yy 4
+#define TC_BS_D_xy 5
+#define TC_BS_D_ss 6
+#define TC_BS_N_x 7
+#define TC_BS_N_y0 8
+#define TC_BS_N_B 9
+#define TC_BS_GA_H 10
+#define TC_BS_rhoV2 11
+#define TC_BS_K_m 12
+#define TC_BS_C_mV 13
+#define TC_BS_p 14
+#define TC_BS_W 15
+#define TC_BS_M_ext 16
+#define TC_BS_edge1_0 17
+#define TC_BS_edge1_1 18
+#define TC_BS_edge1_2 19
+#define TC_BS_edge1_3 20
+#define TC_BS_edge1_4 21
+#define TC_BS_edge1_5 22
+#define TC_BS_edge2_0 23
+#define TC_BS_edge2_1 24
+#define TC_BS_edge2_2 25
+#define TC_BS_edge2_3 26
+#define TC_BS_edge2_4 27
+#define TC_BS_edge2_5 28
+
+/* BP indices */
+#define TC_BP_M_0_0 0
+#define TC_BP_M_0_1 1
+#define TC_BP_M_0_2 2
+#define TC_BP_M_0_3 3
+#define TC_BP_M_0_4 4
+#define TC_BP_M_0_5 5
+#define TC_BP_M_0_6 6
+#define TC_BP_M_0_7 7
+#define TC_BP_M_0_8 8
+#define TC_BP_M_1_0 9
+#define TC_BP_M_1_1 10
+#define TC_BP_M_1_2 11
+#define TC_BP_M_1_3 12
+#define TC_BP_M_1_4 13
+#define TC_BP_M_1_5 14
+#define TC_BP_M_1_6 15
+#define TC_BP_M_1_7 16
+#define TC_BP_M_1_8 17
+#define TC_BP_M_2_0 18
+#define TC_BP_M_2_1 19
+#define TC_BP_M_2_2 20
+#define TC_BP_M_2_3 21
+#define TC_BP_M_2_4 22
+#define TC_BP_M_2_5 23
+#define TC_BP_M_2_6 24
+#define TC_BP_M_2_7 25
+#define TC_BP_M_2_8 26
+#define TC_BP_M_3_0 27
+#define TC_BP_M_3_1 28
+#define TC_BP_M_3_2 29
+#define TC_BP_M_3_3 30
+#define TC_BP_M_3_4 31
+#define TC_BP_M_3_5 32
+#define TC_BP_M_3_6 33
+#define TC_BP_M_3_7 34
+#define TC_BP_M_3_8 35
+#define TC_BP_M_4_0 36
+#define TC_BP_M_4_1 37
+#define TC_BP_M_4_2 38
+#define TC_BP_M_4_3 39
+#define TC_BP_M_4_4 40
+#define TC_BP_M_4_5 41
+#define TC_BP_M_4_6 42
+#define TC_BP_M_4_7 43
+#define TC_BP_M_4_8 44
+#define TC_BP_M_5_0 45
+#define TC_BP_M_5_1 46
+#define TC_BP_M_5_2 47
+#define TC_BP_M_5_3 48
+#define TC_BP_M_5_4 49
+#define TC_BP_M_5_5 50
+#define TC_BP_M_5_6 51
+#define TC_BP_M_5_7 52
+#define TC_BP_M_5_8 53
+#define TC_BP_C_0_0 54
+#define TC_BP_C_0_1 55
+#define TC_BP_C_0_2 56
+#define TC_BP_C_0_3 57
+#define TC_BP_C_0_4 58
+#define TC_BP_C_0_5 59
+#define TC_BP_C_1_1 60
+#define TC_BP_C_1_2 61
+#define TC_BP_C_1_3 62
+#define TC_BP_C_1_4 63
+#define TC_BP_C_1_5 64
+#define TC_BP_C_2_2 65
+#define TC_BP_C_2_3 66
+#define TC_BP_C_2_4 67
+#define TC_BP_C_2_5 68
+#define TC_BP_C_3_3 69
+#define TC_BP_C_3_4 70
+#define TC_BP_C_3_5 71
+#define TC_BP_C_4_4 72
+#define TC_BP_C_4_5 73
+#define TC_BP_C_5_5 74
+#define TC_BP_g_0 75
+#define TC_BP_g_1 76
+#define TC_BP_g_2 77
+#define TC_BP_g_3 78
+#define TC_BP_g_4 79
+#define TC_BP_g_5 80
+#define TC_BP_x 81
+#define TC_BP_y 82
+#define TC_BP_jac 83
+
+/* FOUNDATION indices */
+#define TC_FOUNDATION_BILATERAL 0
+#define TC_FOUNDATION_TENSIONLESS 1
+
 /* names in index order (for printing and parsing) */
 #define TC_TIRE_NAMES { "a", "b", "p", "r_C", "r_D", "phi_D", "D_x", "D_z", "Gamma", "I", "rho", "K_r0", "kappa_r", "xi_s", "K_t", "K_s", "D_xx", "D_yy", "D_xy", "D_ss", "h", "E_m", "alpha0", "E_c", "A_c", "n_c", "S_k", "K_m", "C_m", "G", "H" }
 #define TC_OP_NAMES { "load", "camber", "speed" }
@@ -168,6 +294,9 @@
 #define TC_REPORT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio" }
 #define TC_GRID_NAMES { "peak_pressure", "lifted_area", "full_grid" }
 #define TC_TD_NAMES { "theta_min", "theta_max", "speed_max" }
+#define TC_BS_NAMES { "b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_ext", "edge1_0", "edge1_1", "edge1_2", "edge1_3", "edge1_4", "edge1_5", "edge2_0", "edge2_1", "edge2_2", "edge2_3", "edge2_4", "edge2_5" }
+#define TC_BP_NAMES { "M_0_0", "M_0_1", "M_0_2", "M_0_3", "M_0_4", "M_0_5", "M_0_6", "M_0_7", "M_0_8", "M_1_0", "M_1_1", "M_1_2", "M_1_3", "M_1_4", "M_1_5", "M_1_6", "M_1_7", "M_1_8", "M_2_0", "M_2_1", "M_2_2", "M_2_3", "M_2_4", "M_2_5", "M_2_6", "M_2_7", "M_2_8", "M_3_0", "M_3_1", "M_3_2", "M_3_3", "M_3_4", "M_3_5", "M_3_6", "M_3_7", "M_3_8", "M_4_0", "M_4_1", "M_4_2", "M_4_3", "M_4_4", "M_4_5", "M_4_6", "M_4_7", "M_4_8", "M_5_0", "M_5_1", "M_5_2", "M_5_3", "M_5_4", "M_5_5", "M_5_6", "M_5_7", "M_5_8", "C_0_0", "C_0_1", "C_0_2", "C_0_3", "C_0_4", "C_0_5", "C_1_1", "C_1_2", "C_1_3", "C_1_4", "C_1_5", "C_2_2", "C_2_3", "C_2_4", "C_2_5", "C_3_3", "C_3_4", "C_3_5", "C_4_4", "C_4_5", "C_5_5", "g_0", "g_1", "g_2", "g_3", "g_4", "g_5", "x", "y", "jac" }
+#define TC_FOUNDATION_NAMES { "BILATERAL", "TENSIONLESS" }
 
 /* a parameter vector: the tire (TC_N_TIRE), the operating point (TC_OP_* offsets), then the
  * readings (TC_READING_* offsets) */

@@ -36,12 +36,12 @@ from . import layout
 
 LIB_NAME = "libtirecasadi.so"
 GENERATED_C = ("tirecasadi_functions.c", "tirecasadi_ring_kernels.c")
-GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasadi_layout.h",
+GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasadi_layout.h", "tirecasadi_belt_rules.h",
                "tirecasadi_default_tire.h")
 PACKAGE_DIR = Path(__file__).resolve().parent
 CSRC = PACKAGE_DIR / "csrc"
-DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c")
-DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h")
+DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c")
+DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h")
 LIB_DIR = PACKAGE_DIR / "_lib"
 # setup.py reads LIB_NAME, the file tuples, CFLAGS and LDLIBS from here (as literals, with ast):
 # the wheel's library is compiled and hashed exactly as build() and _digest() do.
@@ -168,6 +168,11 @@ class Stats(ctypes.Structure):
     _fields_ = [("iterations", ctypes.c_int), ("residual_norm", ctypes.c_double)]
 
 
+class BeltStats(ctypes.Structure):
+    _fields_ = [("active_sweeps", ctypes.c_int), ("lifted_points", ctypes.c_int), ("active_cycle", ctypes.c_int),
+                ("residual_norm", ctypes.c_double)]
+
+
 class RingInfo(ctypes.Structure):
     _fields_ = [("iterations", ctypes.c_int), ("residual_norm", ctypes.c_double),
                 ("oop_residual", ctypes.c_double)]
@@ -206,6 +211,13 @@ def clib() -> ctypes.CDLL:
         "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
         "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
         "tc_critical_speed": (_d, [_i, _D]),
+        "tc_belt_basis_ok": (_i, [_i, _i]),
+        "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
+        "tc_solve_belt": (_i, [_D, _D, _i, _i, _i, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
+        "tc_belt_pressure": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _I, _D]),
+        "tc_belt_pressure_rule": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _D]),
+        "tc_belt_moments": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
+        "tc_belt_setup": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
     }
     for name, (res, args) in sig.items():
         fn = getattr(lib, name)
@@ -376,6 +388,83 @@ def solve_many(prepared, ops, tol: float, max_iter: int, block: int, threads: in
 
 
 CHUNK_POINTS = 65536
+
+
+# ---------------------------------------------------------------- the contact belt's weak form
+def belt_unknowns(nx: int, ny: int) -> int:
+    """TC_BELT_NU: the even and odd modes' coefficients, omega1, omega2, theta0."""
+    return 2 * nx * ny + 3
+
+
+_BELT_WORK = threading.local()
+
+
+def _belt_work(nx: int, ny: int):
+    """This thread's work for the belt entries of basis (nx, ny) (its first tc_work_size doubles
+    carry the table's slice cache, as _work's)."""
+    size = int(clib().tc_belt_work_size(nx, ny))
+    if size < 0:
+        raise ValueError(f"basis ({nx}, {ny}) outside the library's range")
+    w = getattr(_BELT_WORK, "work", None)
+    if w is None or w.size < size:
+        w = _BELT_WORK.work = np.zeros(size)
+    return w
+
+
+def solve_belt(prepared, op, basis, foundation: int, tol=1e-10):
+    """(status, u, stats, report) of tc_solve_belt."""
+    nx, ny = basis
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    u = np.full(belt_unknowns(nx, ny), np.nan)
+    rep = np.full(layout.N_REPORT, np.nan)
+    st = BeltStats()
+    w = _belt_work(nx, ny)
+    status = clib().tc_solve_belt(_p(prep), _p(o), nx, ny, foundation, _p(u), tol, ctypes.byref(st), _p(rep), _p(w))
+    return status, u, st, rep
+
+
+def belt_pressure(prepared, op, basis, foundation: int, u, x, y):
+    """(status, q, inside) of tc_belt_pressure at the points (x, y) (flattened)."""
+    nx, ny = basis
+    prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
+    xx, yy = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    xs, ys = _vec(xx.ravel()), _vec(yy.ravel())
+    q, inside = np.zeros(xs.size), np.zeros(xs.size, dtype=np.intc)
+    w = _belt_work(nx, ny)
+    st = clib().tc_belt_pressure(_p(prep), _p(o), nx, ny, foundation, _p(uu), xs.size, _p(xs), _p(ys), _p(q),
+                                 _p(inside), _p(w))
+    return st, q.reshape(xx.shape), inside.reshape(xx.shape).astype(bool)
+
+
+def belt_pressure_rule(prepared, op, basis, foundation: int, u, xi, s):
+    """(status, q unclipped, wbar) of tc_belt_pressure_rule at (xi, s) in the rule's coordinates."""
+    nx, ny = basis
+    prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
+    xx, ss = np.broadcast_arrays(np.asarray(xi, dtype=float), np.asarray(s, dtype=float))
+    xs, sv = _vec(xx.ravel()), _vec(ss.ravel())
+    q, wb = np.zeros(xs.size), np.zeros(xs.size)
+    w = _belt_work(nx, ny)
+    st = clib().tc_belt_pressure_rule(_p(prep), _p(o), nx, ny, foundation, _p(uu), xs.size, _p(xs), _p(sv), _p(q),
+                                      _p(wb), _p(w))
+    return st, q.reshape(xx.shape), wb.reshape(xx.shape)
+
+
+def belt_moments(prepared, op, basis, foundation: int, u):
+    """(status, [int int q, int int x q, int int y q]) of tc_belt_moments."""
+    nx, ny = basis
+    prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
+    out, w = np.zeros(3), _belt_work(nx, ny)
+    st = clib().tc_belt_moments(_p(prep), _p(o), nx, ny, foundation, _p(uu), _p(out), _p(w))
+    return st, out
+
+
+def belt_setup(prepared, op, basis, foundation: int, u):
+    """(status, setup [layout BELT_SETUP]) of tc_belt_setup at u's theta0."""
+    nx, ny = basis
+    prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
+    out, w = np.zeros(layout.SIZES["BELT_SETUP"]), _belt_work(nx, ny)
+    st = clib().tc_belt_setup(_p(prep), _p(o), nx, ny, foundation, _p(uu), _p(out), _p(w))
+    return st, out
 
 
 def ring_response_full(formulation: int, tire, theta0: float, speed: float, n: int, levels: int):

@@ -20,6 +20,8 @@ REPORT_NAMES = _g.REPORT_NAMES
 GRID_NAMES = _g.GRID_NAMES          # tc_pressure_grid's outputs (tirecasadi/pressure_grid.py)
 TABLE_DOMAIN_NAMES = _g.TABLE_DOMAIN_NAMES
 FORMULATIONS = _g.FORMULATIONS
+FOUNDATIONS = _g.FOUNDATIONS        # the contact belt's tread foundation (tirecasadi/belt.py)
+BELT_SETUP_NAMES = _g.BELT_SETUP_NAMES
 SIZES = _g.SIZES
 CONSTANTS = _g.CONSTANTS
 

@@ -106,6 +106,9 @@ class Solution:
     tire: Tire = field(repr=False)
     z: np.ndarray = field(repr=False)            # the nine unknowns (layout Z; warm starts)
     q_model: object = field(default=None, repr=False, compare=False)  # reference backend's own q(x, y)
+    basis: tuple | None = None   # (n_x, n_y) of the weak-form belt; None: the paper's scheme (67)-(70)
+    foundation: str = "bilateral"  # the tread foundation: "bilateral" or "tensionless" (q >= 0)
+    belt: object = field(default=None, repr=False, compare=False)  # the weak-form belt's state (belt.BeltState)
 
     @property
     def params(self) -> np.ndarray:
@@ -132,6 +135,17 @@ class Solution:
     def pressure(self, x, y, clip: bool = True):
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        if self.belt is not None:
+            if clip or self.foundation == "bilateral":
+                q, _ = self.belt.pressure(x, y)
+                return np.maximum(q, 0.0) if clip else q
+            # the tensionless belt's linear law where it lifts off (q < 0: the gap's measure)
+            xi, s = 2 * x / self.patch.width, y / np.maximum(self.patch.ybar(x), 1e-300)
+            inside = self.patch.contains(x, y) & (np.abs(xi) <= 1) & (np.abs(s) <= 1)
+            q = np.zeros(x.shape)
+            if inside.any():
+                q[inside] = self.belt.rule_values(xi[inside], s[inside])[0]
+            return q
         if self.q_model is not None:
             q = np.where(self.patch.contains(x, y), self.q_model(x, y), 0.0)
         else:
@@ -143,7 +157,9 @@ class Solution:
     def iso(self) -> "iso.IsoView":
         """The solution in ISO 8855 / TYDEX-W axes (tirecasadi/iso.py; docs/model.md, conventions)."""
         from . import functions, iso
-        if self.z.size:
+        if self.belt is not None:
+            W_q, M_q, Y_q = (float(v) for v in self.belt.moments())
+        elif self.z.size:
             W_q, M_q, Y_q = (float(v) for v in np.asarray(functions.get("pressure_moments")(self.z, self.params)).ravel())
         else:   # the reference backend: its own q, by quadrature
             W_q, M_q, Y_q = iso.quadrature_moments(lambda x, y: self.pressure(x, y, clip=False), self.patch.c,
@@ -170,6 +186,15 @@ class Solution:
         """(q on the floating-up grid (unclipped), X, Y, area weights, (peak pressure, lifted
         area)) (tirecasadi/pressure_grid.py: tc_pressure_grid computes the last two)."""
         from . import pressure_grid
+        if self.belt is not None:
+            # the weak-form belt: its linear law on the same grid (tc_belt_pressure_rule)
+            xs, ss, wx, ws = pressure_grid.axes(self.patch.width)
+            Q, _ = self.belt.rule_values(np.repeat(2 * xs[:, None] / self.patch.width, ss.size, 1),
+                                         np.repeat(ss[None, :], xs.size, 0))
+            yb = self.patch.ybar(xs)
+            dA = (wx * yb)[:, None] * ws[None, :]
+            stats = (float(max(np.max(Q), 0.0)), float(np.sum(dA * (Q < 0))))
+            return Q, np.repeat(xs[:, None], ss.size, 1), yb[:, None] * ss[None, :], dA, stats
         try:
             g = pressure_grid.for_tire(self.tire, self.formulation) if self.z.size else None
         except compiled.LibraryError:
@@ -200,8 +225,31 @@ class Solution:
 
     def wbar(self, x, y):
         """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""
+        if self.belt is not None:
+            x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+            xi, s = 2 * x / self.patch.width, y / np.maximum(self.patch.ybar(x), 1e-300)
+            inside = self.patch.contains(x, y) & (np.abs(xi) <= 1) & (np.abs(s) <= 1)
+            w = np.zeros(x.shape)
+            if inside.any():
+                w[inside] = self.belt.rule_values(xi[inside], s[inside])[1]
+            return w
         w, inside = self._at_points("wbar", x, y)
         return np.where(inside, w, 0.0)
+
+    def belt_problem(self) -> dict:
+        """The weak-form belt's plate problem at this solution (SI): the patch (b, c, tan_beta), the
+        plate and membrane data, the tread, the load W, the edge springs' law and M_ext, the constant
+        part of (60) -- what an independent solver of the same weak form needs (tests/fe_plate.py)."""
+        if self.belt is None:
+            raise InputError("basis", "belt_problem belongs to a weak-form solution (solve with basis=...)")
+        S = self.belt.setup()
+        t = self.tire
+        keys = ("b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "K_m", "p",
+                "W", "M_ext")
+        out = {k: S[k] for k in keys}
+        out.update(a=t.a, rho=t.rho, V=self.speed, C_m=t.C_m, cos_alpha=math.cos(self.camber),
+                   zeta=self.ring_end.zeta, K_r0=t.K_r0, kappa_r=t.kappa_r, xi_s=t.xi_s)
+        return out
 
 
 # ------------------------------------------------------------------ runners
@@ -346,7 +394,8 @@ def _op_si(load, camber, speed, inclination):
 def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
           backend: str = "compiled", formulation: str = "consistent", ring: str = "table",
           nodes: int | None = None, extrapolate: bool = False, z0=None, torque_ends: int | None = None,
-          end_condition: str | None = None, inclination: float | None = None) -> Solution:
+          end_condition: str | None = None, inclination: float | None = None, basis=None,
+          foundation: str | None = None) -> Solution:
     """Contact pressure of the tire at load W [N], camber [rad], speed [m/s] (eqs 1-73).
 
     Each of load, camber, speed (and inclination) is a number in SI or a pint quantity;
@@ -359,12 +408,19 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     ``torque_ends`` (2 or 1) and ``end_condition`` ("slope" or "shear") switch the two
     readings of the printed text that decide omega2 (docs/model.md, "Readings"); None takes
     the formulation's (consistent: 2, "slope"; paper: 1, "shear").
+    ``basis=(n_x, n_y)`` and ``foundation`` ("tensionless" or "bilateral") solve the consistent
+    formulation's contact belt as a weak form on an enrichable basis (docs/model.md, "The contact
+    belt's weak form"; n_x Legendre modes across, n_y even modes along the patch and as many odd
+    ones when the tread's damping acts); either one given selects it, the other then takes
+    belt.DEFAULT_BASIS or "tensionless".  Without them, the paper's scheme (67)-(70).
     Raises SolveError (never an unconverged result), InputError naming a bad argument.
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)
     n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
     readings = inputs.check_readings(formulation, torque_ends, end_condition)
     load, camber, speed = float(load), float(camber), float(speed)
+    if basis is not None or foundation is not None:
+        return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0)
     if backend == "reference":
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
     run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
@@ -426,6 +482,53 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                     clipped_load_fraction=clipped, patch=patch,
                     ring_end=RingEnd(r["zeta"], r["shear"], r["torque"], r["moment"]), tire=tire,
                     z=np.asarray(z, float))
+
+
+def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0):
+    """The weak-form contact belt (tirecasadi/belt.py, tc_solve_belt)."""
+    from . import belt
+    if formulation != "consistent":
+        raise InputError("basis", "the paper formulation is the print's scheme (67)-(70) on its quintic; "
+                         "basis and foundation belong to the consistent formulation's weak form")
+    basis = belt.check_basis(belt.DEFAULT_BASIS if basis is None else basis)
+    foundation = "tensionless" if foundation is None else foundation
+    belt.check_foundation(foundation)
+    if backend != "compiled":
+        raise InputError("backend", "the weak-form belt runs in the compiled library (backend='compiled')")
+    if ring != "table":
+        raise InputError("ring", "the weak-form belt takes the ring's response from the table (ring='table')")
+    if z0 is not None:
+        raise InputError("z0", "the weak-form belt needs no start (theta0 from (57), then a linear solve)")
+    prep = condensed.prepared(tire, formulation, readings)
+    op = np.array([load, camber, speed])
+    st, u, stats, report = belt.solve(prep, op, basis, foundation, RESIDUAL_TOL)
+    if st == compiled.OUT_OF_RANGE:
+        rep = report if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
+        if rep is None:
+            lo, hi = condensed.theta0_range(prep)
+            w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation)
+            if load > w_hi:
+                raise InputError("load", f"{load:.6g} N is above {w_hi:.0f} N, the load at theta0 = {hi:g} rad, "
+                                 "the upper end of the ring table's range")
+        raise _range_error(tire, load, camber, speed, formulation, rep, prep)
+    if st != compiled.CONVERGED:
+        raise SolveError("contact belt weak form", stats.residual_norm, RESIDUAL_TOL,
+                         {"load": load, "camber": camber, "speed": speed, "status": st})
+    r = dict(zip(layout.REPORT_NAMES, (float(v) for v in report)))
+    patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
+    state = belt.BeltState(tire, op, basis, foundation, u, readings)
+    clipped = 1.0 if foundation == "tensionless" else float(state.moments(clip=True)[0]) / load
+    if foundation == "bilateral":
+        _warn_pressure_map(clipped, load, camber, speed)
+    return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
+                    readings=readings, ring_model=ring, nodes=None, converged=True,
+                    residual_norm=float(stats.residual_norm), iterations=int(stats.active_sweeps),
+                    theta0=r["theta0"], omega1=r["omega1"], omega2=r["omega2"],
+                    coefficients=state.coefficients(), deflection=r["deflection"],
+                    camber_thrust=r["camber_thrust"], buckling_ratio=r["buckling_ratio"],
+                    clipped_load_fraction=clipped, patch=patch,
+                    ring_end=RingEnd(r["zeta"], r["shear"], r["torque"], r["moment"]), tire=tire,
+                    z=np.zeros(0), basis=basis, foundation=foundation, belt=state)
 
 
 def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent", ring="table", nodes=None):

@@ -11,11 +11,11 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "tc_driver.h"
 #include "tc_linalg.h"
 #include "tc_ring.h"
 #include "tirecasadi_functions.h"
 
-typedef int (*cfun)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
 typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
 #define MAX_ARG 64
@@ -28,7 +28,8 @@ static const cwork WORKS[] = {
     tcg_report_consistent_work, tcg_report_paper_work, tcg_pressure_work, tcg_pressure_fractions_work,
     tcg_pressure_moments_work,
     tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_short_side_theta0_work,
-    tcg_deflection_row_work};
+    tcg_deflection_row_work, tcg_belt_setup_work, tcg_belt_point_work, tcg_belt_coords_work, tcg_belt_px_work,
+    tcg_belt_ry_work};
 #define NF ((int)(sizeof WORKS / sizeof WORKS[0]))
 static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
 static const cfun CONTACT_TABLE_R[2] = {tcg_contact_table_r_consistent, tcg_contact_table_r_paper};
@@ -54,7 +55,7 @@ long long tc_work_size(void) {
 }
 
 /* call a generated Function with inputs in[0..] and outputs out[0..]; w = the caller's work */
-static int call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work) {
+int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work) {
   double *w = work + CACHE_SIZE;
   const casadi_real *arg[MAX_ARG] = {0};
   casadi_real *res[MAX_ARG] = {0};
@@ -63,7 +64,7 @@ static int call(cfun f, const double *const *in, int n_in, double *const *out, i
   return f(arg, res, NULL, w, 0);
 }
 
-static int all_finite(const double *x, int n) {
+int tc__all_finite(const double *x, int n) {
   for (int i = 0; i < n; ++i)
     if (!isfinite(x[i])) return 0;
   return 1;
@@ -85,7 +86,7 @@ static double torque_ends(int f) {
 
 /* the cheap checks of a prepared tire on every call (formulation code, table domain); the
  * full check (every value finite) is done once, when it is prepared */
-static int prepared_ok(const double *prep) {
+int tc__prepared_ok(const double *prep) {
   if (!prep) return 0;
   const double f = prep[TC_PREP_FORMULATION];
   const double *d = prep + TC_PREP_TABLE;
@@ -94,19 +95,19 @@ static int prepared_ok(const double *prep) {
 }
 
 static int prepared_valid(const double *prep) {
-  return prepared_ok(prep) && all_finite(prep + TC_PREP_TIRE, TC_N_TIRE) &&
-         all_finite(prep + TC_PREP_TABLE, TC_N_TABLE);
+  return tc__prepared_ok(prep) && tc__all_finite(prep + TC_PREP_TIRE, TC_N_TIRE) &&
+         tc__all_finite(prep + TC_PREP_TABLE, TC_N_TABLE);
 }
 
 /* p = [tire, op, readings] */
-static void params(const double *tire, const double *op, int form, double *p) {
+void tc__params(const double *tire, const double *op, int form, double *p) {
   memcpy(p, tire, sizeof(double) * TC_N_TIRE);
   memcpy(p + TC_N_TIRE, op, sizeof(double) * TC_N_OP);
   p[TC_P_READING(TC_READING_torque_ends)] = torque_ends(form);
 }
 
-static int op_ok(const double *op) {
-  return op && all_finite(op, TC_N_OP) && op[TC_OP_load] > 0.0 && op[TC_OP_speed] >= 0.0 &&
+int tc__op_ok(const double *op) {
+  return op && tc__all_finite(op, TC_N_OP) && op[TC_OP_load] > 0.0 && op[TC_OP_speed] >= 0.0 &&
          fabs(op[TC_OP_camber]) <= TC_CAMBER_MAX;
 }
 
@@ -177,7 +178,7 @@ static int ring_full(int formulation, const double *tire, double theta0, double 
 int tc_ring_response_full(int formulation, const double *tire, double theta0, double speed, int n,
                           int levels, double *Q, double *dQ, void *work) {
   if (!formulation_ok(formulation) || !tire || !Q || !work || tc_full_work_bytes(n, levels) < 0 ||
-      !all_finite(tire, TC_N_TIRE) || !(theta0 > 0.0) || !(speed >= 0.0) || !isfinite(speed))
+      !tc__all_finite(tire, TC_N_TIRE) || !(theta0 > 0.0) || !(speed >= 0.0) || !isfinite(speed))
     return TC_BAD_INPUT;
   full_ws f;
   full_layout(n, levels, &f, (char *)work + full_offset());
@@ -277,7 +278,7 @@ static int table_check(const double *prepared, char *thread_work) {
 int tc_prepare(int formulation, const double *tire, const double *domain, int n_threads,
                double *prepared, void *work) {
   if (!formulation_ok(formulation) || !tire || !domain || !prepared || !work || n_threads < 1 ||
-      n_threads > 64 || !all_finite(tire, TC_N_TIRE) || !all_finite(domain, TC_N_TABLE_DOMAIN) ||
+      n_threads > 64 || !tc__all_finite(tire, TC_N_TIRE) || !tc__all_finite(domain, TC_N_TABLE_DOMAIN) ||
       !(domain[TC_TD_theta_min] > 0.0) || !(domain[TC_TD_theta_max] > domain[TC_TD_theta_min]) ||
       !(domain[TC_TD_theta_max] <= 1.0) || !(domain[TC_TD_speed_max] > 0.0))
     return TC_BAD_INPUT;
@@ -317,7 +318,7 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
 
 /* the table at one speed (the contraction in V): cached in work for the next call at the
  * same speed with the same prepared tire, as in a load sweep */
-static int table_slice(const double *prepared, double speed, double *slice, double *work) {
+int tc__table_slice(const double *prepared, double speed, double *slice, double *work) {
   const double *d = prepared + TC_PREP_TABLE;
   double tag[CACHE_TAG];
   tag[0] = speed;
@@ -330,25 +331,25 @@ static int table_slice(const double *prepared, double speed, double *slice, doub
   }
   const double *in[2] = {&speed, d};
   double *out[1] = {slice};
-  if (call(tcg_ring_table_speed, in, 2, out, 1, work)) return 1;
+  if (tc__call(tcg_ring_table_speed, in, 2, out, 1, work)) return 1;
   memcpy(work, tag, sizeof(tag));
   memcpy(work + CACHE_TAG, slice, sizeof(double) * TC_N_TABLE_SLICE);
   return 0;
 }
 
-static int slice_response(const double *slice, double theta0, double *Q, double *dQ, double *work) {
+int tc__slice_response(const double *slice, double theta0, double *Q, double *dQ, double *work) {
   double dq[TC_N_RING_Q];
   const double *in[2] = {&theta0, slice};
   double *out[2] = {Q, dQ ? dQ : dq};
-  return call(tcg_ring_table_theta, in, 2, out, 2, work);
+  return tc__call(tcg_ring_table_theta, in, 2, out, 2, work);
 }
 
 int tc_ring_response(const double *prepared, double theta0, double speed, double *Q, double *dQ,
                      double *work) {
-  if (!prepared_ok(prepared) || !Q || !work || !isfinite(theta0) || !isfinite(speed)) return TC_BAD_INPUT;
+  if (!tc__prepared_ok(prepared) || !Q || !work || !isfinite(theta0) || !isfinite(speed)) return TC_BAD_INPUT;
   double slice[TC_N_TABLE_SLICE];
-  if (table_slice(prepared, speed, slice, work)) return TC_BAD_INPUT;
-  return slice_response(slice, theta0, Q, dQ, work) ? TC_BAD_INPUT : TC_CONVERGED;
+  if (tc__table_slice(prepared, speed, slice, work)) return TC_BAD_INPUT;
+  return tc__slice_response(slice, theta0, Q, dQ, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 /* ------------------------------------------------------------------ Newton on z */
@@ -358,27 +359,25 @@ static void chain_theta0(double *J, const double *JQ, const double *dQ) {
     for (int q = 0; q < TC_N_RING_Q; ++q) J[TC_Z_theta0 * TC_N_Z + i] += JQ[q * TC_N_Z + i] * dQ[q];
 }
 
-static int slice_response(const double *slice, double theta0, double *Q, double *dQ, double *work);
-
 /* the nine rows and their 9 x 9 Jacobian with Q from the table slice */
 static int rows_jacobian_table(int form, const double *z, const double *p, const double *slice, double *R,
                                double *J, double *work) {
   double Q[TC_N_RING_Q], dQ[TC_N_RING_Q], JQ[TC_N_Z * TC_N_RING_Q];
-  if (slice_response(slice, z[TC_Z_theta0], Q, dQ, work)) return 1;
+  if (tc__slice_response(slice, z[TC_Z_theta0], Q, dQ, work)) return 1;
   const double *in[3] = {z, p, Q};
   double *out[3] = {R, J, JQ};
-  if (call(CONTACT_FULL[BASE(form)], in, 3, out, 3, work)) return 1;
+  if (tc__call(CONTACT_FULL[BASE(form)], in, 3, out, 3, work)) return 1;
   chain_theta0(J, JQ, dQ);
   return 0;
 }
 
 int tc_initial_guess(const double *prepared, const double *op, double *z, double *work) {
-  if (!prepared_ok(prepared) || !op_ok(op) || !z || !work) return TC_BAD_INPUT;
+  if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !work) return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
-  params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
+  tc__params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
   const double *in[1] = {p};
   double *out[1] = {z};
-  return call(tcg_initial_guess, in, 1, out, 1, work) || !all_finite(z, TC_N_Z) ? TC_BAD_INPUT
+  return tc__call(tcg_initial_guess, in, 1, out, 1, work) || !tc__all_finite(z, TC_N_Z) ? TC_BAD_INPUT
                                                                                 : TC_CONVERGED;
 }
 
@@ -409,7 +408,7 @@ static double inf_norm(const double *x, int n) {
 /* the range checks of a converged point: theta0 in the table, and the short side at least
  * TC_SIDE_RATIO_MIN of the long side (below, the pressure is ill-conditioned in the load:
  * docs/model.md, "Envelope") */
-static int in_range(const double *report, double lo, double hi) {
+int tc__in_range(const double *report, double lo, double hi) {
   const double th = report[TC_REPORT_theta0], y1 = report[TC_REPORT_ybar1], y2 = report[TC_REPORT_ybar2];
   const double ys = y1 < y2 ? y1 : y2, yl = y1 < y2 ? y2 : y1;
   return th >= lo && th <= hi && ys > 0.0 && ys >= TC_SIDE_RATIO_MIN * yl;
@@ -424,14 +423,13 @@ static int in_range(const double *report, double lo, double hi) {
 #if TC_Z_theta0 != TC_N_Z - 1
 #error "theta0_first takes theta0 as the last unknown"
 #endif
-static int theta0_first(int form, const double *p, const double *slice, double *z, double tol, int *k,
-                        double *work) {
-  double th = z[TC_Z_theta0], g = INFINITY, dg = 0.0;
-  int it = 0;
-  for (;; ++it) {
+int tc__theta0_from_load(int form, const double *p, const double *slice, double *theta0, double tol,
+                         double *work) {
+  double th = *theta0, g = INFINITY, dg = 0.0;
+  for (int it = 0;; ++it) {
     const double *in[3] = {&th, p, slice};
     double *out[2] = {&g, &dg};
-    if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g) || !isfinite(dg)) return 1;
+    if (tc__call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g) || !isfinite(dg)) return 1;
     if (fabs(g) <= 0.01 * tol) break;
     if (it >= 30 || !(dg > 0.0)) return 1; /* the load grows with theta0 on the physical branch */
     double step = -g / dg;
@@ -439,16 +437,24 @@ static int theta0_first(int form, const double *p, const double *slice, double *
     if (step < -0.5 * th) step = -0.5 * th;
     th += step;
     /* from |g| <= 1e-6 the next residual is ~g^2: take the step without evaluating (57) again
-     * (the caller's check of all nine rows includes it) */
+     * (the caller's check of the rows includes it) */
     if (fabs(g) <= 1e-6 && fabs(step) < 1e-3) break;
   }
+  *theta0 = th;
+  return 0;
+}
+
+static int theta0_first(int form, const double *p, const double *slice, double *z, double tol, int *k,
+                        double *work) {
+  double th = z[TC_Z_theta0];
+  if (tc__theta0_from_load(form, p, slice, &th, tol, work)) return 1;
   z[TC_Z_theta0] = th;
   /* the other eight unknowns: one Newton step on the rows other than (57), theta0 held */
   double R[TC_N_Z], J[TC_N_Z * (TC_N_Z - 1)], A[(TC_N_Z - 1) * (TC_N_Z - 1)], b[TC_N_Z - 1];
   int perm[TC_N_Z - 1];
   const double *in[3] = {z, p, slice};
   double *out[2] = {R, J};
-  if (call(CONTACT_LIN[BASE(form)], in, 3, out, 2, work)) return 1;
+  if (tc__call(CONTACT_LIN[BASE(form)], in, 3, out, 2, work)) return 1;
   ++*k;
   for (int i = 0, ii = 0; i < TC_N_Z; ++i) {
     if (i == TC_ROW_e57) continue;
@@ -470,7 +476,7 @@ static int theta_bounds(const double *p, const double *table, double *th, double
   double ratio = TC_SIDE_RATIO_MIN, th_side = NAN;
   const double *in[2] = {p, &ratio};
   double *out[1] = {&th_side};
-  if (call(tcg_short_side_theta0, in, 2, out, 1, work) || !isfinite(th_side)) return 1;
+  if (tc__call(tcg_short_side_theta0, in, 2, out, 1, work) || !isfinite(th_side)) return 1;
   th[0] = th_side > table[TC_TD_theta_min] ? th_side : table[TC_TD_theta_min];
   th[1] = table[TC_TD_theta_max];
   return 0;
@@ -482,13 +488,13 @@ static int upward_load(int form, const double *p, const double *slice, double th
   double g = NAN, dg = NAN;
   const double *in[3] = {&theta0, p, slice};
   double *out[2] = {&g, &dg};
-  if (call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return 1;
+  if (tc__call(LOAD_ROW[BASE(form)], in, 3, out, 2, work) || !isfinite(g)) return 1;
   *W = p[TC_N_TIRE + TC_OP_load] * (1.0 + g);
   return 0;
 }
 
 /* The envelope's load range at (camber, speed): the loads at its theta0 range's ends. */
-static int load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
+int tc__load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
                        double *work) {
   double th[2];
   if (theta_bounds(p, table, th, work)) return 1;
@@ -500,13 +506,13 @@ static int load_bounds(int form, const double *p, const double *slice, const dou
 /* The common start of tc_load_range and tc_load_at_deflection: op's camber and speed checked, and
  * p with a load of 1 N (neither uses op's load). */
 static int envelope_start(const double *prepared, const double *op, double *p) {
-  if (!prepared_ok(prepared) || !op || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
+  if (!tc__prepared_ok(prepared) || !op || !isfinite(op[TC_OP_camber]) || !isfinite(op[TC_OP_speed]) ||
       op[TC_OP_speed] < 0.0)
     return TC_BAD_INPUT;
   const double *table = prepared + TC_PREP_TABLE;
   if (op[TC_OP_speed] > table[TC_TD_speed_max] || fabs(op[TC_OP_camber]) > TC_CAMBER_MAX) return TC_OUT_OF_RANGE;
   const double o[TC_N_OP] = {1.0, op[TC_OP_camber], op[TC_OP_speed]};
-  params(prepared + TC_PREP_TIRE, o, (int)prepared[TC_PREP_FORMULATION], p);
+  tc__params(prepared + TC_PREP_TIRE, o, (int)prepared[TC_PREP_FORMULATION], p);
   return TC_CONVERGED;
 }
 
@@ -515,8 +521,8 @@ int tc_load_range(const double *prepared, const double *op, double *range, doubl
   double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE];
   const int st = envelope_start(prepared, op, p);
   if (st != TC_CONVERGED) return st;
-  if (table_slice(prepared, op[TC_OP_speed], slice, work) ||
-      load_bounds((int)prepared[TC_PREP_FORMULATION], p, slice, prepared + TC_PREP_TABLE, range, work))
+  if (tc__table_slice(prepared, op[TC_OP_speed], slice, work) ||
+      tc__load_bounds((int)prepared[TC_PREP_FORMULATION], p, slice, prepared + TC_PREP_TABLE, range, work))
     return TC_NOT_CONVERGED;
   return TC_CONVERGED;
 }
@@ -530,14 +536,14 @@ int tc_load_at_deflection(const double *prepared, const double *op, double defle
   double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE], th2[2];
   const int st = envelope_start(prepared, op, p);
   if (st != TC_CONVERGED) return st;
-  if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
+  if (tc__table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
   if (theta_bounds(p, prepared + TC_PREP_TABLE, th2, work)) return TC_NOT_CONVERGED;
   double lo = th2[0], hi = th2[1], d = NAN, dd = NAN, th = NAN;
 #define DEFLECTION_AT(t)                                          \
   do {                                                            \
     const double *in_[3] = {&(t), p, slice};                      \
     double *out_[2] = {&d, &dd};                                  \
-    if (call(tcg_deflection_row, in_, 3, out_, 2, work) || !isfinite(d)) return TC_NOT_CONVERGED; \
+    if (tc__call(tcg_deflection_row, in_, 3, out_, 2, work) || !isfinite(d)) return TC_NOT_CONVERGED; \
   } while (0)
   DEFLECTION_AT(lo);
   const double d_lo = d;
@@ -566,17 +572,17 @@ int tc_load_at_deflection(const double *prepared, const double *op, double defle
 int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
              tc_stats *stats, double *report, double *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
-  if (!prepared_ok(prepared) || !op_ok(op) || !z || !work || !(tol > 0.0) || max_iter < 0)
+  if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !work || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
   const double *table = prepared + TC_PREP_TABLE;
   if (op[TC_OP_speed] > table[TC_TD_speed_max]) return TC_OUT_OF_RANGE;
   const int form = (int)prepared[TC_PREP_FORMULATION];
   double p[TC_N_PARAMS], R[TC_N_Z], J[TC_N_Z * TC_N_Z], slice[TC_N_TABLE_SLICE];
-  params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
+  tc__params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
   const int structured = !(warm & TC_NEWTON_ON_NINE);
   if (!(warm & TC_WARM) && tc_initial_guess(prepared, op, z, work)) return TC_BAD_INPUT;
-  if (!all_finite(z, TC_N_Z) || !(z[TC_Z_theta0] > 0.0)) return TC_BAD_INPUT;   /* theta0 > 0: a patch */
-  if (table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
+  if (!tc__all_finite(z, TC_N_Z) || !(z[TC_Z_theta0] > 0.0)) return TC_BAD_INPUT;   /* theta0 > 0: a patch */
+  if (tc__table_slice(prepared, op[TC_OP_speed], slice, work)) return TC_BAD_INPUT;
   int k = 0, status = TC_NOT_CONVERGED;
   double rn = INFINITY, rn_prev = INFINITY;
   double z0[TC_N_Z];
@@ -592,7 +598,7 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
      * check the rows alone first, the Jacobian only if they are not there */
     int have_j = 0;
     if (rn_prev * rn_prev <= tol) {
-      if (call(CONTACT_TABLE_R[BASE(form)], in, 3, out, 1, work)) break;
+      if (tc__call(CONTACT_TABLE_R[BASE(form)], in, 3, out, 1, work)) break;
     } else {
       if (rows_jacobian_table(form, z, p, slice, R, J, work)) break;
       have_j = 1;
@@ -610,7 +616,7 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
   if (status != TC_CONVERGED) {
     /* no root found: is the load outside the envelope's range?  Then there is none inside it */
     double range[2];
-    if (load_bounds(form, p, slice, table, range, work) == 0 &&
+    if (tc__load_bounds(form, p, slice, table, range, work) == 0 &&
         (op[TC_OP_load] < range[0] || op[TC_OP_load] > range[1])) {
       if (report)
         for (int i = 0; i < TC_N_REPORT; ++i) report[i] = NAN;
@@ -620,24 +626,24 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
   }
   double own[TC_N_REPORT], Q[TC_N_RING_Q];
   double *rep = report ? report : own;
-  if (slice_response(slice, z[TC_Z_theta0], Q, NULL, work) ||
+  if (tc__slice_response(slice, z[TC_Z_theta0], Q, NULL, work) ||
       tc_report_q(form, prepared + TC_PREP_TIRE, op, z, Q, rep, work))
     return TC_NOT_CONVERGED;
-  return in_range(rep, table[TC_TD_theta_min], table[TC_TD_theta_max]) ? TC_CONVERGED : TC_OUT_OF_RANGE;
+  return tc__in_range(rep, table[TC_TD_theta_min], table[TC_TD_theta_max]) ? TC_CONVERGED : TC_OUT_OF_RANGE;
 }
 
 int tc_report_q(int formulation, const double *tire, const double *op, const double *z, const double *Q,
                 double *report, double *work) {
   if (!formulation_ok(formulation) || !tire || !op || !z || !Q || !report || !work) return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
-  params(tire, op, formulation, p);
+  tc__params(tire, op, formulation, p);
   const double *in[3] = {z, p, Q};
   double *out[1] = {report};
-  return call(REPORT[BASE(formulation)], in, 3, out, 1, work) ? TC_BAD_INPUT : TC_CONVERGED;
+  return tc__call(REPORT[BASE(formulation)], in, 3, out, 1, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work) {
-  if (!prepared_ok(prepared) || !op_ok(op) || !z || !report || !work || !all_finite(z, TC_N_Z))
+  if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !report || !work || !tc__all_finite(z, TC_N_Z))
     return TC_BAD_INPUT;
   double Q[TC_N_RING_Q];
   if (tc_ring_response(prepared, z[TC_Z_theta0], op[TC_OP_speed], Q, NULL, work)) return TC_BAD_INPUT;
@@ -646,16 +652,16 @@ int tc_report(const double *prepared, const double *op, const double *z, double 
 
 int tc_pressure(const double *prepared, const double *op, const double *z, int n, const double *x,
                 const double *y, double *q, int *inside, double *work) {
-  if (!prepared_ok(prepared) || !op_ok(op) || !z || n < 0 || (n > 0 && (!x || !y || !q)) || !work ||
-      !all_finite(z, TC_N_Z))
+  if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || n < 0 || (n > 0 && (!x || !y || !q)) || !work ||
+      !tc__all_finite(z, TC_N_Z))
     return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
-  params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
+  tc__params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
   for (int i = 0; i < n; ++i) {
     double qi = 0.0, in_i = 0.0;
     const double *in[4] = {z, p, &x[i], &y[i]};
     double *out[2] = {&qi, &in_i};
-    if (!isfinite(x[i]) || !isfinite(y[i]) || call(tcg_pressure, in, 4, out, 2, work)) return TC_BAD_INPUT;
+    if (!isfinite(x[i]) || !isfinite(y[i]) || tc__call(tcg_pressure, in, 4, out, 2, work)) return TC_BAD_INPUT;
     q[i] = in_i != 0.0 ? qi : 0.0;
     if (inside) inside[i] = in_i != 0.0;
   }
@@ -665,12 +671,12 @@ int tc_pressure(const double *prepared, const double *op, const double *z, int n
 /* a generated Function f(z, p) -> out[n] of a solution z at op: the checks, p, the call */
 static int of_solution(cfun f, const double *prepared, const double *op, const double *z, double *out, int n,
                        double *work) {
-  if (!prepared_ok(prepared) || !op_ok(op) || !z || !out || !work || !all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
+  if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !out || !work || !tc__all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
-  params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
+  tc__params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
   const double *in[2] = {z, p};
   double *res[1] = {out};
-  return call(f, in, 2, res, 1, work) || !all_finite(out, n) ? TC_BAD_INPUT : TC_CONVERGED;
+  return tc__call(f, in, 2, res, 1, work) || !tc__all_finite(out, n) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 int tc_clipped_load_fraction(const double *prepared, const double *op, const double *z, double *fraction,
@@ -726,7 +732,7 @@ static void *batch_worker(void *arg) {
 int tc_solve_many(const double *prepared, int n_points, const double *op, double tol, int max_iter,
                   int block, int n_threads, double *z, double *report, double *residual_norm,
                   int *iterations, int *status, double *work) {
-  if (!prepared_ok(prepared) || n_points < 0 || (n_points > 0 && (!op || !z || !report || !residual_norm ||
+  if (!tc__prepared_ok(prepared) || n_points < 0 || (n_points > 0 && (!op || !z || !report || !residual_norm ||
       !iterations || !status)) || !work || block < 1 || n_threads < 1 || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
   if (n_threads > 64) n_threads = 64;
@@ -746,7 +752,7 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
                   int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
   const long long fb = tc_full_work_bytes(n, levels);
-  if (!formulation_ok(formulation) || !tire || !all_finite(tire, TC_N_TIRE) || !op_ok(op) || !z || !Q ||
+  if (!formulation_ok(formulation) || !tire || !tc__all_finite(tire, TC_N_TIRE) || !tc__op_ok(op) || !z || !Q ||
       !work || fb < 0 || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
   double *w = (double *)work;                       /* generated Functions' work */
@@ -754,13 +760,13 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
   full_layout(n, levels, &f, (char *)work + full_offset());
   for (int L = 0; L < levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((n << L) + 3));
   double p[TC_N_PARAMS], R[TC_N_Z], Jz[TC_N_Z * TC_N_Z], JQ[TC_N_Z * TC_N_RING_Q], dQ[TC_N_RING_Q];
-  params(tire, op, formulation, p);
+  tc__params(tire, op, formulation, p);
   if (!warm) {
     const double *in[1] = {p};
     double *out[1] = {z};
-    if (call(tcg_initial_guess, in, 1, out, 1, w)) return TC_BAD_INPUT;
+    if (tc__call(tcg_initial_guess, in, 1, out, 1, w)) return TC_BAD_INPUT;
   }
-  if (!all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
+  if (!tc__all_finite(z, TC_N_Z)) return TC_BAD_INPUT;
   int k = 0, status = TC_NOT_CONVERGED;
   double rn = INFINITY;
   for (;;) {
@@ -768,7 +774,7 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
     if (ring_full(formulation, tire, z[TC_Z_theta0], op[TC_OP_speed], &f, Q, dQ)) break;
     const double *in[3] = {z, p, Q};
     double *out[3] = {R, Jz, JQ};
-    if (call(CONTACT_FULL[BASE(formulation)], in, 3, out, 3, w)) break;
+    if (tc__call(CONTACT_FULL[BASE(formulation)], in, 3, out, 3, w)) break;
     rn = inf_norm(R, TC_N_Z);
     if (!isfinite(rn)) break;
     if (rn <= tol) { status = TC_CONVERGED; break; }
@@ -781,5 +787,5 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
   if (status != TC_CONVERGED) return status;
   double rep[TC_N_REPORT];
   if (tc_report_q(formulation, tire, op, z, Q, rep, w)) return TC_NOT_CONVERGED;
-  return in_range(rep, 0.0, TC_THETA0_MAX) ? TC_CONVERGED : TC_OUT_OF_RANGE;
+  return tc__in_range(rep, 0.0, TC_THETA0_MAX) ? TC_CONVERGED : TC_OUT_OF_RANGE;
 }

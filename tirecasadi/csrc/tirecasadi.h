@@ -163,6 +163,48 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
 int tc_ring_response_full(int formulation, const double *tire, double theta0, double speed, int n,
                           int levels, double *Q, double *dQ, void *work);
 
+/* ------------------------------------------------------------------ the converged contact belt
+ * The consistent formulation's contact belt as a weak form (docs/model.md, "The contact belt's
+ * weak form"; tc_belt.c): the Bubnov-Galerkin solution of (47)-(55) on the basis
+ * phi_ik = (ybar^2 - y^2)^2 P_i(2x/b) L_j(y/ybar) / c^4 (P, L Legendre; i < nx, the even
+ * y-modes j = 2k and, when C_m V != 0, the odd ones j = 2k + 1, k < ny), integrated exactly by a
+ * Gauss-Legendre rule of (nx + 4) x (2 ny + 5) points, with the tread foundation bilateral or
+ * tensionless (q = max(K_m (omega1 + omega2 x - w) + C_m V w_y, 0): an active set on the rule's
+ * points).  theta0 comes from (57) as in tc_solve (it depends on theta0 alone).  The prepared
+ * tire must be of the consistent formulation (TC_BAD_INPUT otherwise).
+ *
+ * u[TC_BELT_NU(nx, ny)]: the even modes' a_ik at i ny + k [m], the odd ones' at nx ny + i ny + k
+ * (0 when not solved), omega1 [m], omega2 [rad], theta0.  work: tc_belt_work_size(nx, ny)
+ * doubles (-1 for a basis outside 1 <= nx <= TC_BELT_NX_MAX, 1 <= ny <= TC_BELT_NY_MAX).
+ * foundation: TC_FOUNDATION_BILATERAL or TC_FOUNDATION_TENSIONLESS, optionally | TC_BELT_ODD (the
+ * odd modes solved even without the damping term, which leaves them zero: a check). */
+#define TC_BELT_NU(nx, ny) (2 * (nx) * (ny) + 3)
+#define TC_BELT_ODD 4
+typedef struct {
+  int active_sweeps;     /* linear solves of the active set (1 for bilateral) */
+  int lifted_points;     /* rule points out of contact at the end */
+  int active_cycle;      /* 1 if the active set came back to an earlier one (refused) */
+  double residual_norm;  /* inf-norm of the scaled weak-form rows at the returned u */
+} tc_belt_stats;
+int tc_belt_basis_ok(int nx, int ny);
+long long tc_belt_work_size(int nx, int ny);
+/* report as tc_solve's (the quintic's a0..a5 are NaN); TC_NOT_CONVERGED with
+ * stats->active_cycle = 1 when the contact set cycles */
+int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int foundation, double *u, double tol,
+                  tc_belt_stats *stats, double *report, double *work);
+/* the reported pressure [Pa] at points (x, y) (clipped at 0 when tensionless), 0 outside */
+int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                     int n, const double *x, const double *y, double *q, int *inside, double *work);
+/* the linear law's q (unclipped) and wbar at points of the rule's coordinates (xi = 2x/b, s = y/ybar) */
+int tc_belt_pressure_rule(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                          int n, const double *xi, const double *s, double *q, double *wbar, double *work);
+/* int int q dA, int int x q dA, int int y q dA of the reported q by the solve's rule */
+int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                    double *moments, double *work);
+/* the setup vector (layout TC_BS_*) at u's theta0 */
+int tc_belt_setup(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                  double *setup, double *work);
+
 #ifdef __cplusplus
 }
 #endif

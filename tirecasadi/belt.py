@@ -1,0 +1,108 @@
+"""The converged contact belt: the weak form of (47)-(55) on an enrichable basis, with a bilateral
+or tensionless tread foundation (consistent formulation; docs/model.md, "The contact belt's weak
+form").  The C does the work (tirecasadi/csrc/tc_belt.c over kernels derived in derive/belt.py);
+this module checks the arguments, calls it and maps its status to the package's errors.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+
+from . import compiled, condensed, layout
+from .errors import InputError, SolveError
+
+NX_MAX = layout.CONSTANTS["BELT_NX_MAX"]
+NY_MAX = layout.CONSTANTS["BELT_NY_MAX"]
+FOUNDATIONS = layout.FOUNDATIONS
+PAPER_BASIS = (6, 1)        # the paper's quintic f(x) (63) times (ybar^2 - y^2)^2 (61)
+# the smallest basis whose map is within 1 % of p of the next richer one (docs/results.md,
+# "Convergence of the contact belt"; tests/test_belt.py checks the choice)
+DEFAULT_BASIS = (10, 3)
+
+
+def check_basis(basis) -> tuple[int, int]:
+    """A pair (n_x, n_y) of integers with 1 <= n_x <= NX_MAX, 1 <= n_y <= NY_MAX, else InputError('basis')."""
+    try:
+        nx, ny = basis
+    except (TypeError, ValueError):
+        raise InputError("basis", f"must be a pair (n_x, n_y) of positive integers, got {basis!r}") from None
+    for v in (nx, ny):
+        if isinstance(v, bool) or not isinstance(v, numbers.Integral):
+            raise InputError("basis", f"must be a pair (n_x, n_y) of positive integers, got {basis!r}")
+    nx, ny = int(nx), int(ny)
+    if not (1 <= nx <= NX_MAX and 1 <= ny <= NY_MAX):
+        raise InputError("basis", f"({nx}, {ny}) is outside the supported range 1 <= n_x <= {NX_MAX}, "
+                         f"1 <= n_y <= {NY_MAX} (Legendre modes across the belt, even modes along it)")
+    return nx, ny
+
+
+def check_foundation(foundation) -> int:
+    """The foundation's code (layout FOUNDATIONS), else InputError('foundation')."""
+    if not isinstance(foundation, str) or foundation not in FOUNDATIONS:
+        raise InputError("foundation", f"must be one of {', '.join(map(repr, FOUNDATIONS))}, got {foundation!r}")
+    return FOUNDATIONS.index(foundation)
+
+
+def solve(prep, op, basis, foundation: str, tol: float):
+    """(u, stats, report) of the belt at op; SolveError (contact set cycling, not converged)."""
+    code = check_foundation(foundation)
+    st, u, stats, rep = compiled.solve_belt(prep, op, basis, code, tol)
+    if st == compiled.NOT_CONVERGED:
+        point = {"load": float(op[0]), "camber": float(op[1]), "speed": float(op[2]), "basis": tuple(basis),
+                 "foundation": foundation, "active-set sweeps": stats.active_sweeps}
+        if stats.active_cycle:
+            raise SolveError("tensionless contact set (the contact set cycles: it came back to an earlier one)",
+                             math.inf, tol, point)
+        if stats.active_sweeps >= layout.CONSTANTS["BELT_ACTIVE_MAX"]:
+            raise SolveError(f"tensionless contact set (it still changed after {stats.active_sweeps} sweeps)",
+                             math.inf, tol, point)
+        raise SolveError("contact belt weak form", stats.residual_norm, tol, point)
+    return st, u, stats, rep
+
+
+class BeltState:
+    """A belt solution's evaluation at points: pressure, wbar, moments (all in C)."""
+
+    def __init__(self, tire, op, basis, foundation, u, readings):
+        self.prep = condensed.prepared(tire, "consistent", readings)
+        self.op = np.asarray(op, float)
+        self.basis = tuple(basis)
+        self.foundation = foundation
+        self.code = check_foundation(foundation)
+        self.u = np.asarray(u, float)
+
+    def _ok(self, st, what):
+        if st != compiled.CONVERGED:
+            raise SolveError(f"{what} of a converged belt", math.nan, 0.0, {"status": st})
+
+    def pressure(self, x, y):
+        """The reported q(x, y) [Pa] (clipped at 0 when tensionless; 0 outside) and inside."""
+        st, q, inside = compiled.belt_pressure(self.prep, self.op, self.basis, self.code, self.u, x, y)
+        self._ok(st, "pressure")
+        return q, inside
+
+    def rule_values(self, xi, s):
+        """The linear law's q (unclipped) and wbar at the rule's coordinates (xi, s)."""
+        st, q, wb = compiled.belt_pressure_rule(self.prep, self.op, self.basis, self.code, self.u, xi, s)
+        self._ok(st, "pressure")
+        return q, wb
+
+    def moments(self, clip: bool | None = None):
+        """int int q dA, int int x q dA, int int y q dA of the reported q (clip: of max(q, 0))."""
+        code = check_foundation("tensionless") if clip else self.code
+        st, m = compiled.belt_moments(self.prep, self.op, self.basis, code, self.u)
+        self._ok(st, "moments")
+        return m
+
+    def setup(self) -> dict:
+        """The belt's problem at this theta0 (layout BELT_SETUP), by name."""
+        st, s = compiled.belt_setup(self.prep, self.op, self.basis, self.code, self.u)
+        self._ok(st, "setup")
+        return dict(zip(layout.BELT_SETUP_NAMES, (float(v) for v in s)))
+
+    def coefficients(self) -> np.ndarray:
+        """a_ik [m] as an array (parity, i, k): parity 0 the even y-modes L_2k, 1 the odd L_2k+1."""
+        nx, ny = self.basis
+        return self.u[: 2 * nx * ny].reshape(2, nx, ny)

@@ -1,0 +1,34 @@
+/* tc_driver.h - the driver's internals shared by its C files (not part of the C API).
+ *
+ * tirecasadi.c owns them: calling a generated Function with the caller's work, the checks of a
+ * prepared tire and an operating point, the parameter vector, the table's slice at a speed, the
+ * ring's response from it, theta0 from the load row (57) and the envelope's checks.  tc_belt.c
+ * (the contact belt's weak form) composes them with its own assembly. */
+#ifndef TC_DRIVER_H
+#define TC_DRIVER_H
+
+#include "tirecasadi.h"
+#include "tirecasadi_functions.h"
+
+typedef int (*cfun)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
+
+/* f(in) -> out with the generated Functions' part of work (tc_work_size doubles) */
+int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work);
+int tc__all_finite(const double *x, int n);
+int tc__prepared_ok(const double *prep);
+int tc__op_ok(const double *op);
+/* p = [tire, op, readings of the variant code form] */
+void tc__params(const double *tire, const double *op, int form, double *p);
+/* the table at one speed (cached in work); 0 ok */
+int tc__table_slice(const double *prepared, double speed, double *slice, double *work);
+int tc__slice_response(const double *slice, double theta0, double *Q, double *dQ, double *work);
+/* theta0 from (57) alone by a safeguarded scalar Newton from *theta0; 0 ok */
+int tc__theta0_from_load(int form, const double *p, const double *slice, double *theta0, double tol,
+                         double *work);
+/* the envelope's load range at p's camber and speed; 0 ok */
+int tc__load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
+                    double *work);
+/* a report inside the envelope (theta0 in [lo, hi], the short side long enough) */
+int tc__in_range(const double *report, double lo, double hi);
+
+#endif
