@@ -118,7 +118,7 @@ FORMULATIONS = ("consistent", "paper")
 # Function from the parameters and the ring's seam Q.  edge1_k, edge2_k: the edge springs' work on
 # the even y-mode L_2k at x = -+b/2 (without P_i(-+1)); M_ext: the constant part of row (60).
 BELT_NX_MAX = 16     # Legendre modes across the belt
-BELT_NY_MAX = 6      # even modes along y (as many odd ones with the C_m V term)
+BELT_NY_MAX = 8      # even modes along y (as many odd ones with the C_m V term)
 BELT_SETUP = (["b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2",
                "K_m", "C_mV", "p", "W", "M_ext"]
               + [f"edge1_{k}" for k in range(BELT_NY_MAX)] + [f"edge2_{k}" for k in range(BELT_NY_MAX)])
