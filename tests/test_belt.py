@@ -128,12 +128,12 @@ def _closed_form_ritz(prm):
         A[i, 6] = -Km * I(v)
         A[i, 7] = -Km * I(x * v)
         r[i] = f["p"] * I(v)
-    # (56): int q = W;  (60): int x q + M_ext = 0,  q = K_m (omega1 + omega2 x - w) + C_m V w_y
+    # (56): int q = W;  (60): int x q - p int x + M_ext = 0,  q = K_m (omega1 + omega2 x - w) + C_m V w_y
     for j, w in enumerate(phis):
         A[6, j] = -Km * I(w) + CmV * I(d(w, y))
         A[7, j] = -Km * I(x * w) + CmV * I(x * d(w, y))
     A[6, 6], A[6, 7], A[7, 6], A[7, 7] = Km * I(1), Km * I(x), Km * I(x), Km * I(x**2)
-    r[6], r[7] = -prm["W"], prm["M_ext"]
+    r[6], r[7] = -prm["W"], prm["M_ext"] - f["p"] * I(x)
     # the edge springs: + int g_i(y) v(x_i, y) dy,  g = 0.5 cos(alpha) K_r(xi) xi
     for xe in (-b / 2, b / 2):
         ybi = c - t * xe
@@ -201,7 +201,8 @@ def test_load_and_moment_balance_by_independent_quadrature(foundation, camber, s
     prm = sol.belt_problem()
     tol = 1e-9 if foundation == "bilateral" or not sol.lifted else 2e-3
     assert abs(W_q - 4000.0) < tol * 4000.0
-    assert abs(M_q + prm["M_ext"]) < tol * 4000.0 * sol.patch.width
+    x_area = -prm["tan_beta"] * prm["b"] ** 3 / 6
+    assert abs(M_q - prm["p"] * x_area + prm["M_ext"]) < tol * 4000.0 * sol.patch.width
     # the ISO view takes its moments from the same map
     assert abs(sol.iso.Fz - 4000.0) < tol * 4000.0
 

@@ -3,13 +3,14 @@
 Model: Hiraoka-type spring-bedded belt ring with a trapezoidal contact belt
 (see docs/model.md for the paper, notation and equation map).  SI units.
 """
+from . import belt
 from .errors import InputError, PressureMapWarning, SolveError, SpeedError, TireFileError
 from .ring import RingSolution, critical_speed, solve_ring, speed_max
 from .solve import (Batch, Lifted, Patch, RingEnd, Solution, load_at_deflection, load_from_theta0, min_load,
                     min_load_both_shoulders, solve, solve_many)
 from .tire import Tire, load_tire, tire_template
 
-__all__ = ["InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
+__all__ = ["belt", "InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
            "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load", "min_load_both_shoulders", "solve_many", "Batch", "tire_template",
            "calibrate", "CalibrationResult"]

@@ -238,8 +238,10 @@ class Solution:
 
     def belt_problem(self) -> dict:
         """The weak-form belt's plate problem at this solution (SI): the patch (b, c, tan_beta), the
-        plate and membrane data, the tread, the load W, the edge springs' law and M_ext, the constant
-        part of (60) -- what an independent solver of the same weak form needs (tests/fe_plate.py)."""
+        plate and membrane data, the tread, the load W, the edge springs' law and M_ext =
+        (b/2)(S_1 - S_2) + n_T T, the end torques' and edge springs' part of (60), which then reads
+        int int x q dA - p int int x dA + M_ext = 0 -- what an independent solver of the same weak
+        form needs (tests/fe_plate.py)."""
         if self.belt is None:
             raise InputError("basis", "belt_problem belongs to a weak-form solution (solve with basis=...)")
         S = self.belt.setup()
@@ -247,6 +249,8 @@ class Solution:
         keys = ("b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "K_m", "p",
                 "W", "M_ext")
         out = {k: S[k] for k in keys}
+        # the setup's M_ext also holds -p int int x dA (= p tan(beta) b^3/6, (32), (53))
+        out["M_ext"] = S["M_ext"] - S["p"] * S["tan_beta"] * S["b"] ** 3 / 6
         out.update(a=t.a, rho=t.rho, V=self.speed, C_m=t.C_m, cos_alpha=math.cos(self.camber),
                    zeta=self.ring_end.zeta, K_r0=t.K_r0, kappa_r=t.kappa_r, xi_s=t.xi_s)
         return out

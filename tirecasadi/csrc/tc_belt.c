@@ -37,9 +37,20 @@ static void rule_size(int nx, int ny, int *mx, int *ms) {
 
 typedef struct {
   int nx, ny, nb, n, mx, ms, npts;
-  double *As, *Af, *LU, *r, *phi, *h, *ptx, *pty, *ptw, *chi, *d, *px, *ry, *hist;
+  double *A, *LU, *r, *pts, *chi, *sc, *H, *Wk, *T, *Z, *vphi, *vh, *d, *px, *ry, *hist;
   int *perm;
 } belt_ws;
+
+/* what is kept of each rule point (l, m), at pts + PT_SIZE (l ms + m): the structural 9 x 9 law
+ * G = wt M^T C M in the products P^(a) R^(b) (c = 3 b + a), the pressure's test and trial rows
+ * m0 = M[0, :] (phi) and mg = M^T g (dq/du), the weight wt = w_l w_m dA/(dxi ds) / W, x, y */
+#define PT_G 0
+#define PT_M0 81
+#define PT_MG 90
+#define PT_WT 99
+#define PT_X 100
+#define PT_Y 101
+#define PT_SIZE 102
 
 static size_t a8(size_t n) { return (n + 7) & ~(size_t)7; }
 
@@ -47,7 +58,7 @@ static size_t a8(size_t n) { return (n + 7) & ~(size_t)7; }
 static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
   belt_ws w;
   w.nx = nx, w.ny = ny;
-  const int nbm = 2 * nx * ny, n = nbm + 2;
+  const int nbm = 2 * nx * ny, n = nbm + 2, nyt = 2 * ny;
   rule_size(nx, ny, &w.mx, &w.ms);
   w.npts = w.mx * w.ms;
   size_t off = 0;
@@ -56,16 +67,18 @@ static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
     w.field = base ? base + off : NULL;        \
     off += a8((size_t)(count));                \
   } while (0)
-  TAKE(As, (size_t)n * n);
-  TAKE(Af, (size_t)n * n);
+  TAKE(A, (size_t)n * n);
   TAKE(LU, (size_t)n * n);
   TAKE(r, n);
-  TAKE(phi, (size_t)w.npts * nbm);
-  TAKE(h, (size_t)w.npts * nbm);
-  TAKE(ptx, w.npts);
-  TAKE(pty, w.npts);
-  TAKE(ptw, w.npts);
+  TAKE(pts, (size_t)w.npts * PT_SIZE);
   TAKE(chi, w.npts);
+  TAKE(sc, w.npts);
+  TAKE(H, (size_t)9 * nyt * nyt);
+  TAKE(Wk, (size_t)3 * nx * nyt * nyt);
+  TAKE(T, (size_t)9 * 3 * nyt);
+  TAKE(Z, (size_t)3 * nyt);
+  TAKE(vphi, nbm);
+  TAKE(vh, nbm);
   TAKE(d, (size_t)6 * nbm);
   TAKE(px, (size_t)w.mx * NPX + 2 * NPX);
   TAKE(ry, (size_t)w.ms * NRY);
@@ -88,6 +101,13 @@ static void basis_index(const belt_ws *w, int a, int *i, int *j) {
   const int blk = w->nx * w->ny, par = a >= blk, rem = a - par * blk;
   *i = rem / w->ny;
   *j = 2 * (rem % w->ny) + par;
+}
+
+/* the y-mode yk (< nyt: the even modes, then the odd) -> its Legendre index, and the basis
+ * function (i, yk) -> its unknown */
+static int ymode_j(const belt_ws *w, int yk) { return yk < w->ny ? 2 * yk : 2 * (yk - w->ny) + 1; }
+static int unknown(const belt_ws *w, int i, int yk) {
+  return yk < w->ny ? i * w->ny + yk : w->nx * w->ny + i * w->ny + (yk - w->ny);
 }
 
 /* derivatives d[a*6 + 0..5] (w, w_x, w_y, w_xx, w_yy, w_xy) of every basis function at a point:
@@ -114,13 +134,76 @@ static int point(const double *S, double xi, double s, double *pt, double *work)
   return tc__call(tcg_belt_point, in, 3, out, 1, work);
 }
 
-/* The assembly at a setup S (layout BELT_SETUP): the structural matrix As (bending, membrane),
- * the foundation's values at the rule's points (phi_a, h_a = dq/du_a), the constant rows r, all
- * rows divided by W (row (60) by W b).  Rows: the nb Galerkin rows, (56), (60). */
+#define XV(w, l, a, i) ((w)->px[(size_t)(l) * NPX + (a) * NXM + (i)])
+#define YV(w, m, b, yk) ((w)->ry[(size_t)(m) * NRY + (b) * NL + ymode_j((w), (yk))])
+
+/* out[unknown(i, yk)] += sum over the rule's points k of sc[k] e_k . pi_(i,yk)(k), e_k the 9 values
+ * at pts + off of point k and pi the products P^(a)_i R^(b)_yk: a vector of the weak form by sum
+ * factorisation (per line l the s sum first, then the xi one); points with sc[k] = 0 skipped */
+static void contract_vector(belt_ws *w, int nyt, int off, const double *sc, double *out) {
+  for (int l = 0; l < w->mx; ++l) {
+    double *T = w->T;   /* T[a][yk] */
+    memset(T, 0, sizeof(double) * 3 * (size_t)nyt);
+    for (int m = 0; m < w->ms; ++m) {
+      const int k = l * w->ms + m;
+      if (sc[k] == 0.0) continue;
+      const double *e = w->pts + (size_t)k * PT_SIZE + off;
+      for (int b = 0; b < 3; ++b)
+        for (int yk = 0; yk < nyt; ++yk) {
+          const double yv = sc[k] * YV(w, m, b, yk);
+          for (int a = 0; a < 3; ++a) T[a * nyt + yk] += e[3 * b + a] * yv;
+        }
+    }
+    for (int i = 0; i < w->nx; ++i)
+      for (int yk = 0; yk < nyt; ++yk) {
+        double acc = 0.0;
+        for (int a = 0; a < 3; ++a) acc += XV(w, l, a, i) * T[a * nyt + yk];
+        out[unknown(w, i, yk)] += acc;
+      }
+  }
+}
+
+/* phi_v and h_v = dq/du_v of every basis function at rule point k (for the active set's updates) */
+static void point_vectors(belt_ws *w, int k, int nyt, double *vphi, double *vh) {
+  const int l = k / w->ms, m = k % w->ms;
+  const double *pt = w->pts + (size_t)k * PT_SIZE;
+  for (int i = 0; i < w->nx; ++i)
+    for (int yk = 0; yk < nyt; ++yk) {
+      double f = 0.0, h = 0.0;
+      for (int b = 0; b < 3; ++b)
+        for (int a = 0; a < 3; ++a) {
+          const double pr = XV(w, l, a, i) * YV(w, m, b, yk);
+          f += pt[PT_M0 + 3 * b + a] * pr;
+          h += pt[PT_MG + 3 * b + a] * pr;
+        }
+      vphi[unknown(w, i, yk)] = f, vh[unknown(w, i, yk)] = h;
+    }
+}
+
+/* A += sign x (the foundation's part of point k): rows t = (-phi_v, 1, x/b), columns (h_w, K_m, K_m x) */
+static void foundation_point(belt_ws *w, int nb, int k, const double *S, double sign) {
+  const int N = w->n, nyt = nb / w->nx;
+  const double *pt = w->pts + (size_t)k * PT_SIZE;
+  const double Km = S[TC_BS_K_m], b = S[TC_BS_b], x = pt[PT_X], wt = sign * pt[PT_WT];
+  point_vectors(w, k, nyt, w->vphi, w->vh);
+  for (int rr = 0; rr < nb + 2; ++rr) {
+    const double t = rr < nb ? -w->vphi[rr] : (rr == nb ? 1.0 : x / b);
+    double *row = w->A + (size_t)(rr < nb ? rr : w->nb + (rr - nb)) * N;
+    const double f = wt * t;
+    for (int cc = 0; cc < nb; ++cc) row[cc] += f * w->vh[cc];
+    row[w->nb] += f * Km;
+    row[w->nb + 1] += f * Km * x;
+  }
+}
+
+/* The assembly at a setup S (layout BELT_SETUP): the point laws, then by sum factorisation the
+ * matrix A = structural (bending, membrane) + foundation (every point in contact) and the
+ * constant rows r, all rows divided by W (row (60) by W b).  Rows and columns: the nb Galerkin
+ * unknowns, then omega1, omega2 (at w->nb, w->nb + 1; rows (56), (60)). */
 static int assemble(belt_ws *w, const double *S, int nb, double *work) {
-  const int N = w->n;
-  const double W = S[TC_BS_W], b = S[TC_BS_b], p = S[TC_BS_p];
-  memset(w->As, 0, sizeof(double) * (size_t)N * N);
+  const int N = w->n, nyt = nb / w->nx;
+  const double W = S[TC_BS_W], b = S[TC_BS_b], p = S[TC_BS_p], Km = S[TC_BS_K_m];
+  memset(w->A, 0, sizeof(double) * (size_t)N * N);
   memset(w->r, 0, sizeof(double) * (size_t)N);
   const double *xs = TC_BELT_RULE_NODE + TC_BELT_RULE_START[w->mx], *xw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[w->mx];
   const double *ss = TC_BELT_RULE_NODE + TC_BELT_RULE_START[w->ms], *sw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[w->ms];
@@ -135,79 +218,151 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
     double *out[1] = {w->ry + (size_t)m * NRY};
     if (tc__call(tcg_belt_ry, in, 1, out, 1, work)) return 1;
   }
-  double pt[TC_N_BELT_POINT];
-  for (int l = 0; l < w->mx; ++l) {
-    const double *P = w->px + (size_t)l * NPX;
+  /* the point laws: G = wt M^T C M, m0, mg */
+  double kp[TC_N_BELT_POINT];
+  for (int l = 0; l < w->mx; ++l)
     for (int m = 0; m < w->ms; ++m) {
       const int k = l * w->ms + m;
-      if (point(S, xs[l], ss[m], pt, work)) return 1;
-      const double *M = pt + TC_BP_M_0_0, *Cu = pt + TC_BP_C_0_0, *g = pt + TC_BP_g_0;
-      const double wt = xw[l] * sw[m] * pt[TC_BP_jac] / W;
-      w->ptx[k] = pt[TC_BP_x];
-      w->pty[k] = pt[TC_BP_y];
-      w->ptw[k] = wt;
-      basis_derivatives(w, nb, M, P, w->ry + (size_t)m * NRY, w->d);
-      double C[36];
+      double *pt = w->pts + (size_t)k * PT_SIZE;
+      if (point(S, xs[l], ss[m], kp, work)) return 1;
+      const double *M = kp + TC_BP_M_0_0, *Cu = kp + TC_BP_C_0_0, *g = kp + TC_BP_g_0;
+      const double wt = xw[l] * sw[m] * kp[TC_BP_jac] / W;
+      double C[36], CM[54];
       for (int i = 0, u = 0; i < 6; ++i)
         for (int j = i; j < 6; ++j, ++u) C[i * 6 + j] = C[j * 6 + i] = Cu[u];
-      for (int a = 0; a < nb; ++a) {
-        const double *da = w->d + a * 6;
-        double Cd[6];
-        for (int i = 0; i < 6; ++i) {
+      for (int i = 0; i < 6; ++i)
+        for (int c = 0; c < 9; ++c) {
           double acc = 0.0;
-          for (int j = 0; j < 6; ++j) acc += C[i * 6 + j] * da[j];
-          Cd[i] = wt * acc;
+          for (int j = 0; j < 6; ++j) acc += C[i * 6 + j] * M[j * 9 + c];
+          CM[i * 9 + c] = acc;
         }
-        double *row = w->As + (size_t)a * N;
-        for (int bb = a; bb < nb; ++bb) {
-          const double *db = w->d + bb * 6;
-          row[bb] += Cd[0] * db[0] + Cd[1] * db[1] + Cd[2] * db[2] + Cd[3] * db[3] + Cd[4] * db[4] + Cd[5] * db[5];
+      for (int c = 0; c < 9; ++c) {
+        for (int c2 = 0; c2 < 9; ++c2) {
+          double acc = 0.0;
+          for (int i = 0; i < 6; ++i) acc += M[i * 9 + c] * CM[i * 9 + c2];
+          pt[PT_G + c * 9 + c2] = wt * acc;
         }
-        double hh = 0.0;
-        for (int i = 0; i < 6; ++i) hh += g[i] * da[i];
-        w->phi[(size_t)k * nb + a] = da[0];
-        w->h[(size_t)k * nb + a] = hh;
-        w->r[a] += wt * p * da[0];     /* + int int p v dA */
+        double mg = 0.0;
+        for (int i = 0; i < 6; ++i) mg += M[i * 9 + c] * g[i];
+        pt[PT_M0 + c] = M[c];
+        pt[PT_MG + c] = mg;
+      }
+      pt[PT_WT] = wt, pt[PT_X] = kp[TC_BP_x], pt[PT_Y] = kp[TC_BP_y];
+      w->chi[k] = 1.0;
+    }
+  /* the Galerkin block by sum factorisation: per line l, H[a][a'][yk][yk'] = sum_m sum_(b, b')
+   * G'[(a,b),(a',b')] R^(b)_yk R^(b')_yk', G' = G - wt m0 mg^T (the foundation: -phi_v h_w), then
+   * A[(i,yk),(i',yk')] += sum_(a,a') P^(a)_i P^(a')_i' H[a][a'][yk][yk'] */
+  const size_t ny2 = (size_t)nyt * nyt;
+  for (int l = 0; l < w->mx; ++l) {
+    memset(w->H, 0, sizeof(double) * 9 * ny2);
+    for (int m = 0; m < w->ms; ++m) {
+      const double *pt = w->pts + (size_t)(l * w->ms + m) * PT_SIZE;
+      double G[81];
+      for (int c = 0; c < 9; ++c)
+        for (int c2 = 0; c2 < 9; ++c2) G[c * 9 + c2] = pt[PT_G + c * 9 + c2] - pt[PT_WT] * pt[PT_M0 + c] * pt[PT_MG + c2];
+      for (int a = 0; a < 3; ++a)
+        for (int a2 = 0; a2 < 3; ++a2) {
+          /* T[b][yk'] = sum_b' G[(a,b),(a2,b')] R^(b')_yk' */
+          double *T = w->T;
+          for (int bb = 0; bb < 3; ++bb)
+            for (int yk2 = 0; yk2 < nyt; ++yk2) {
+              double acc = 0.0;
+              for (int b2 = 0; b2 < 3; ++b2) acc += G[(3 * bb + a) * 9 + 3 * b2 + a2] * YV(w, m, b2, yk2);
+              T[bb * nyt + yk2] = acc;
+            }
+          double *Hh = w->H + (size_t)(a * 3 + a2) * ny2;
+          for (int yk = 0; yk < nyt; ++yk) {
+            const double y0 = YV(w, m, 0, yk), y1 = YV(w, m, 1, yk), y2 = YV(w, m, 2, yk);
+            double *row = Hh + (size_t)yk * nyt;
+            for (int yk2 = 0; yk2 < nyt; ++yk2) row[yk2] += y0 * T[yk2] + y1 * T[nyt + yk2] + y2 * T[2 * nyt + yk2];
+          }
+        }
+    }
+    /* Wk[a][i'][yk][yk'] = sum_a' P^(a')_i' H[a][a'], then A += P^(a)_i Wk[a] */
+    for (int a = 0; a < 3; ++a)
+      for (int i2 = 0; i2 < w->nx; ++i2) {
+        double *Wa = w->Wk + ((size_t)a * w->nx + i2) * ny2;
+        const double p0 = XV(w, l, 0, i2), p1 = XV(w, l, 1, i2), p2 = XV(w, l, 2, i2);
+        const double *H0 = w->H + (size_t)(a * 3 + 0) * ny2, *H1 = w->H + (size_t)(a * 3 + 1) * ny2,
+                     *H2 = w->H + (size_t)(a * 3 + 2) * ny2;
+        for (size_t e = 0; e < ny2; ++e) Wa[e] = p0 * H0[e] + p1 * H1[e] + p2 * H2[e];
+      }
+    for (int i = 0; i < w->nx; ++i) {
+      const double q0 = XV(w, l, 0, i), q1 = XV(w, l, 1, i), q2 = XV(w, l, 2, i);
+      for (int i2 = 0; i2 < w->nx; ++i2) {
+        const double *W0 = w->Wk + ((size_t)0 * w->nx + i2) * ny2, *W1 = w->Wk + ((size_t)1 * w->nx + i2) * ny2,
+                     *W2 = w->Wk + ((size_t)2 * w->nx + i2) * ny2;
+        for (int yk = 0; yk < nyt; ++yk) {
+          double *Arow = w->A + (size_t)unknown(w, i, yk) * N;
+          for (int yk2 = 0; yk2 < nyt; ++yk2) {
+            const size_t e = (size_t)yk * nyt + yk2;
+            Arow[unknown(w, i2, yk2)] += q0 * W0[e] + q1 * W1[e] + q2 * W2[e];
+          }
+        }
       }
     }
   }
-  for (int a = 0; a < nb; ++a)          /* the structural part is symmetric */
-    for (int bb = 0; bb < a; ++bb) w->As[(size_t)a * N + bb] = w->As[(size_t)bb * N + a];
-  /* the edge springs' work (49)-(52): + int g_i v dy on x = -+b/2, the even modes only */
-  const double *P1 = w->px + (size_t)w->mx * NPX, *P2 = w->px + (size_t)(w->mx + 1) * NPX;
-  for (int a = 0; a < nb; ++a) {
-    int i, j;
-    basis_index(w, a, &i, &j);
-    if (j % 2) continue;
-    w->r[a] += (P1[i] * S[TC_BS_edge1_0 + j / 2] + P2[i] * S[TC_BS_edge2_0 + j / 2]) / W;
+  /* the omega columns, rows (56), (60) and the loads: each point's m0 or mg contracted */
+  const int o1 = w->nb, o2 = w->nb + 1;
+  double *col = w->vphi, *row = w->vh;
+  for (int pass = 0; pass < 2; ++pass) {       /* the omega1, omega2 columns; rows (56), (60) */
+    for (int k = 0; k < w->npts; ++k) {
+      const double *pt = w->pts + (size_t)k * PT_SIZE;
+      w->sc[k] = -pt[PT_WT] * Km * (pass ? pt[PT_X] : 1.0);
+    }
+    memset(col, 0, sizeof(double) * (size_t)w->nb);
+    contract_vector(w, nyt, PT_M0, w->sc, col);
+    for (int v = 0; v < nb; ++v) w->A[(size_t)v * N + (pass ? o2 : o1)] = col[v];
+    for (int k = 0; k < w->npts; ++k) {
+      const double *pt = w->pts + (size_t)k * PT_SIZE;
+      w->sc[k] = pt[PT_WT] * (pass ? pt[PT_X] / b : 1.0);
+    }
+    memset(row, 0, sizeof(double) * (size_t)w->nb);
+    contract_vector(w, nyt, PT_MG, w->sc, row);
+    for (int v = 0; v < nb; ++v) w->A[(size_t)(pass ? o2 : o1) * N + v] = row[v];
   }
-  w->r[w->nb] = -1.0;                               /* (56): int int q dA - W */
-  w->r[w->nb + 1] = S[TC_BS_M_ext] / (W * b);       /* (60): int int x q dA + M_ext */
+  for (int k = 0; k < w->npts; ++k) {
+    const double *pt = w->pts + (size_t)k * PT_SIZE;
+    const double wt = pt[PT_WT], x = pt[PT_X];
+    w->A[(size_t)o1 * N + o1] += wt * Km, w->A[(size_t)o1 * N + o2] += wt * Km * x;
+    w->A[(size_t)o2 * N + o1] += wt * Km * x / b, w->A[(size_t)o2 * N + o2] += wt * Km * x * x / b;
+    w->sc[k] = wt * p;
+  }
+  contract_vector(w, nyt, PT_M0, w->sc, w->r);  /* + int int p v dA */
+  /* the edge springs' work (49)-(52): + int g_i v dy on x = -+b/2, the even modes only */
+  for (int i = 0; i < w->nx; ++i)
+    for (int yk = 0; yk < w->ny; ++yk)
+      w->r[unknown(w, i, yk)] += (XV(w, w->mx, 0, i) * S[TC_BS_edge1_0 + yk] + XV(w, w->mx + 1, 0, i) * S[TC_BS_edge2_0 + yk]) / W;
+  w->r[o1] = -1.0;                                  /* (56): int int q dA - W */
+  w->r[o2] = S[TC_BS_M_ext] / (W * b);              /* (60): int int x q dA + M_ext */
   return 0;
 }
 
-/* q at rule point k from u (the linear law, before clipping) */
-static double point_q(const belt_ws *w, int nb, int k, const double *S, const double *u) {
-  const double *h = w->h + (size_t)k * nb;
-  double q = S[TC_BS_K_m] * (u[w->nb] + u[w->nb + 1] * w->ptx[k]);
-  for (int a = 0; a < nb; ++a) q += h[a] * u[a];
-  return q;
-}
-
-/* Af += sign * (the foundation's part of point k): rows t = (-phi_a, 1, x/b), columns h = (h_a, K_m, K_m x) */
-static void foundation_point(belt_ws *w, int nb, int k, const double *S, double sign) {
-  const int N = w->n;
-  const double Km = S[TC_BS_K_m], b = S[TC_BS_b], x = w->ptx[k], wt = sign * w->ptw[k];
-  const double *phi = w->phi + (size_t)k * nb, *h = w->h + (size_t)k * nb;
-  double hc[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
-  for (int a = 0; a < nb; ++a) hc[a] = h[a];
-  hc[nb] = Km, hc[nb + 1] = Km * x;
-  for (int rr = 0; rr < nb + 2; ++rr) {
-    const double t = rr < nb ? -phi[rr] : (rr == nb ? 1.0 : x / b);
-    double *row = w->Af + (size_t)(rr < nb ? rr : (rr == nb ? w->nb : w->nb + 1)) * N;
-    for (int cc = 0; cc < nb; ++cc) row[cc] += wt * t * hc[cc];
-    row[w->nb] += wt * t * hc[nb];
-    row[w->nb + 1] += wt * t * hc[nb + 1];
+/* q of the linear law at every rule point from u (sum factorised) into out[npts] */
+static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double *out) {
+  const int nyt = nb / w->nx;
+  const double Km = S[TC_BS_K_m];
+  for (int l = 0; l < w->mx; ++l) {
+    double *Z = w->Z;   /* Z[a][yk] = sum_i P^(a)_i u_(i,yk) */
+    for (int a = 0; a < 3; ++a)
+      for (int yk = 0; yk < nyt; ++yk) {
+        double acc = 0.0;
+        for (int i = 0; i < w->nx; ++i) acc += XV(w, l, a, i) * u[unknown(w, i, yk)];
+        Z[a * nyt + yk] = acc;
+      }
+    for (int m = 0; m < w->ms; ++m) {
+      const int k = l * w->ms + m;
+      const double *pt = w->pts + (size_t)k * PT_SIZE;
+      double q = Km * (u[w->nb] + u[w->nb + 1] * pt[PT_X]);
+      for (int b = 0; b < 3; ++b)
+        for (int a = 0; a < 3; ++a) {
+          double D = 0.0;
+          for (int yk = 0; yk < nyt; ++yk) D += Z[a * nyt + yk] * YV(w, m, b, yk);
+          q += pt[PT_MG + 3 * b + a] * D;
+        }
+      out[k] = q;
+    }
   }
 }
 
@@ -217,7 +372,7 @@ static uint64_t set_hash(const double *chi, int n) {
   return hsh;
 }
 
-/* (As + Af) u = -r over the solved unknowns (the first nb, then omega1, omega2 at w->nb, w->nb + 1) */
+/* A u = -r over the solved unknowns (the first nb, then omega1, omega2 at w->nb, w->nb + 1) */
 static int linear_solve(belt_ws *w, int nb, double *u) {
   const int n = nb + 2, N = w->n;
   double rhs[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
@@ -226,7 +381,7 @@ static int linear_solve(belt_ws *w, int nb, double *u) {
     rhs[i] = -w->r[I];
     for (int j = 0; j < n; ++j) {
       const int J = j < nb ? j : w->nb + (j - nb);
-      w->LU[(size_t)i * n + j] = w->As[(size_t)I * N + J] + w->Af[(size_t)I * N + J];
+      w->LU[(size_t)i * n + j] = w->A[(size_t)I * N + J];
     }
   }
   if (tc_dense_solve(n, w->LU, rhs, w->perm)) return 1;
@@ -237,7 +392,7 @@ static int linear_solve(belt_ws *w, int nb, double *u) {
   return 0;
 }
 
-/* inf-norm of the scaled rows (As + Af) u + r */
+/* inf-norm of the scaled rows A u + r */
 static double residual(const belt_ws *w, int nb, const double *u) {
   const int n = nb + 2, N = w->n;
   double m = 0.0;
@@ -246,7 +401,7 @@ static double residual(const belt_ws *w, int nb, const double *u) {
     double acc = w->r[I];
     for (int j = 0; j < n; ++j) {
       const int J = j < nb ? j : w->nb + (j - nb);
-      acc += (w->As[(size_t)I * N + J] + w->Af[(size_t)I * N + J]) * u[J];
+      acc += w->A[(size_t)I * N + J] * u[J];
     }
     if (!(fabs(acc) <= m)) m = fabs(acc);
   }
@@ -262,19 +417,15 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
   const int nb = odd ? w->nb : w->nb / 2;
   for (int a = 0; a < w->n; ++a) u[a] = 0.0;
   if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
-  memset(w->Af, 0, sizeof(double) * (size_t)w->n * w->n);
-  for (int k = 0; k < w->npts; ++k) {
-    w->chi[k] = 1.0;
-    foundation_point(w, nb, k, S, 1.0);
-  }
   int sweeps = 0, status = TC_NOT_CONVERGED, nh = 0;
   for (;;) {
     if (linear_solve(w, nb, u)) break;
     ++sweeps;
     if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; break; }
+    rule_q(w, nb, S, u, w->sc);
     int changed = 0;
     for (int k = 0; k < w->npts; ++k) {
-      const double on = point_q(w, nb, k, S, u) > 0.0 ? 1.0 : 0.0;
+      const double on = w->sc[k] > 0.0 ? 1.0 : 0.0;
       if (on != w->chi[k]) {
         foundation_point(w, nb, k, S, on - w->chi[k]);
         w->chi[k] = on;
@@ -289,15 +440,14 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
     ((uint64_t *)w->hist)[nh++ % HIST] = hsh;
     if (sweeps >= TC_BELT_ACTIVE_MAX) break;
   }
+  const double rn = status == TC_CONVERGED ? residual(w, nb, u) : INFINITY;
+  if (!(rn <= tol)) status = TC_NOT_CONVERGED;
   if (st) {
     st->active_sweeps = sweeps;
     int lifted = 0;
     for (int k = 0; k < w->npts; ++k) lifted += w->chi[k] == 0.0;
     st->lifted_points = lifted;
-    st->residual_norm = status == TC_CONVERGED ? residual(w, nb, u) : INFINITY;
-    if (!(st->residual_norm <= tol)) status = TC_NOT_CONVERGED;
-  } else if (status == TC_CONVERGED && !(residual(w, nb, u) <= tol)) {
-    status = TC_NOT_CONVERGED;
+    st->residual_norm = rn;
   }
   return status;
 }
