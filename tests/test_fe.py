@@ -7,8 +7,8 @@ quadrature, exact symmetry, closed forms (uniform pressure; a 1-D beam on a Wink
 foundation with free, line-loaded ends; a manufactured 2-D solution that exercises every term
 of the weak form, including the factor 4 of D_ss and both signs of the non-symmetric C_m V
 term), and the tensionless complementarity.  Tolerances are stated next to each check with
-their reason.  The last test compares with the Galerkin solution once
-``tirecasadi.Solution.belt_problem`` exists (skipped until then).
+their reason.  The last test compares the converged FE pressure with the Galerkin solution
+(``tc.solve(..., basis=tc.belt.DEFAULT_BASIS)``, its ``Solution.belt_problem``).
 """
 
 import math

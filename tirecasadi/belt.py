@@ -89,6 +89,12 @@ class BeltState:
         self._ok(st, "pressure")
         return q, wb
 
+    def grid(self, xi, s):
+        """The linear law's q (unclipped) and wbar on the tensor grid xi x s (rule coordinates)."""
+        st, q, wb = compiled.belt_grid(self.prep, self.op, self.basis, self.code, self.u, xi, s)
+        self._ok(st, "pressure grid")
+        return q, wb
+
     def moments(self, clip: bool | None = None):
         """int int q dA, int int x q dA, int int y q dA of the reported q (clip: of max(q, 0))."""
         code = check_foundation("tensionless") if clip else self.code

@@ -217,6 +217,8 @@ def clib() -> ctypes.CDLL:
         "tc_belt_pressure": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _I, _D]),
         "tc_belt_pressure_rule": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _D]),
         "tc_belt_moments": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
+        "tc_solve_belt_many": (_i, [_D, _i, _D, _i, _i, _i, _d, _i, _D, _D, _D, _I, _I, _D]),
+        "tc_belt_grid": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _i, _D, _D, _D, _D]),
         "tc_belt_setup": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
     }
     for name, (res, args) in sig.items():
@@ -447,6 +449,39 @@ def belt_pressure_rule(prepared, op, basis, foundation: int, u, xi, s):
     st = clib().tc_belt_pressure_rule(_p(prep), _p(o), nx, ny, foundation, _p(uu), xs.size, _p(xs), _p(sv), _p(q),
                                       _p(wb), _p(w))
     return st, q.reshape(xx.shape), wb.reshape(xx.shape)
+
+
+def solve_belt_many(prepared, ops, basis, foundation: int, tol: float, threads: int):
+    """tc_solve_belt_many over the rows of ops: (status, u, report, residual_norm, sweeps, status[]),
+    in chunks (Ctrl-C between them, as solve_many)."""
+    nx, ny = basis
+    prep = _vec(prepared, layout.N_PREPARED)
+    ops = np.ascontiguousarray(ops, dtype=float).reshape(-1, layout.N_OP)
+    n, nu = ops.shape[0], belt_unknowns(nx, ny)
+    u = np.full((n, nu), np.nan)
+    rep = np.full((n, layout.N_REPORT), np.nan)
+    rn, sw, st = np.zeros(n), np.zeros(n, dtype=np.intc), np.zeros(n, dtype=np.intc)
+    work = np.zeros(max(1, threads) * int(clib().tc_belt_work_size(nx, ny)))
+    chunk, status, D = 4096, 0, 8
+    for i in range(0, n, chunk):
+        m = min(chunk, n - i)
+        s_ = clib().tc_solve_belt_many(_p(prep), m, ops.ctypes.data + D * layout.N_OP * i, nx, ny, foundation, tol,
+                                       threads, u.ctypes.data + D * nu * i, rep.ctypes.data + D * layout.N_REPORT * i,
+                                       rn.ctypes.data + D * i, sw.ctypes.data + 4 * i, st.ctypes.data + 4 * i, _p(work))
+        status = max(status, s_)
+    return status, u, rep, rn, sw, st
+
+
+def belt_grid(prepared, op, basis, foundation: int, u, xi, s):
+    """(status, q unclipped, wbar) on the tensor grid xi x s (tc_belt_grid), arrays (len(xi), len(s))."""
+    nx, ny = basis
+    prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
+    xv, sv = _vec(xi), _vec(s)
+    q, wb = np.zeros((xv.size, sv.size)), np.zeros((xv.size, sv.size))
+    w = _belt_work(nx, ny)
+    st = clib().tc_belt_grid(_p(prep), _p(o), nx, ny, foundation, _p(uu), xv.size, _p(xv), sv.size, _p(sv), _p(q),
+                             _p(wb), _p(w))
+    return st, q, wb
 
 
 def belt_moments(prepared, op, basis, foundation: int, u):

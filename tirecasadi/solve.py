@@ -189,8 +189,7 @@ class Solution:
         if self.belt is not None:
             # the weak-form belt: its linear law on the same grid (tc_belt_pressure_rule)
             xs, ss, wx, ws = pressure_grid.axes(self.patch.width)
-            Q, _ = self.belt.rule_values(np.repeat(2 * xs[:, None] / self.patch.width, ss.size, 1),
-                                         np.repeat(ss[None, :], xs.size, 0))
+            Q, _ = self.belt.grid(np.clip(2 * xs / self.patch.width, -1.0, 1.0), ss)
             yb = self.patch.ybar(xs)
             dA = (wx * yb)[:, None] * ws[None, :]
             stats = (float(max(np.max(Q), 0.0)), float(np.sum(dA * (Q < 0))))
@@ -660,9 +659,11 @@ class Batch:
     residual_norm: np.ndarray
     iterations: np.ndarray
     reason: np.ndarray         # "" where converged, else why not
-    z: np.ndarray = field(repr=False)   # shape + (9,): the unknowns (layout Z), warm starts
+    z: np.ndarray = field(repr=False)   # shape + (9,): the unknowns (layout Z), warm starts; the belt's u
     tire: Tire | None = field(default=None, repr=False, compare=False)
     readings: dict | None = field(default=None, repr=False, compare=False)
+    basis: tuple | None = None          # the weak-form belt's basis (None: the paper's scheme)
+    foundation: str = "bilateral"
 
     FIELDS = ("theta0", "omega1", "omega2", "deflection", "camber_thrust", "buckling_ratio",
               "clipped_load_fraction", "ybar1", "ybar2", "converged", "residual_norm", "iterations", "reason")
@@ -674,6 +675,17 @@ class Batch:
         from . import functions, iso
         shape = self.load.shape
         ok = self.converged.ravel()
+        if self.basis is not None:
+            from . import belt
+            m = np.full((3, ok.size), np.nan)
+            ops = np.column_stack([self.load.ravel(), self.camber.ravel(), self.speed.ravel()])
+            u = self.z.reshape(ok.size, -1)
+            for i in np.flatnonzero(ok):
+                m[:, i] = belt.BeltState(self.tire, ops[i], self.basis, self.foundation, u[i], self.readings).moments()
+            W_q, M_q, Y_q = (v.reshape(shape) for v in m)
+            return iso.from_moments(np.where(self.converged, self.load, np.nan), self.camber, self.camber_thrust,
+                                    self.tire.a * self.theta0, np.where(self.converged, self.tire.b, np.nan),
+                                    W_q, M_q, Y_q)
         P = np.array([layout.param_vector(self.tire.vector(), op, self.readings)
                       for op in np.column_stack([self.load.ravel(), self.camber.ravel(), self.speed.ravel()])[ok]])
         m = np.full((3, ok.size), np.nan)
@@ -737,7 +749,8 @@ class Batch:
 
 def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",
                threads: int = 2, block: int = 16, torque_ends: int | None = None,
-               end_condition: str | None = None, pressure_map: bool = False, inclination=None) -> Batch:
+               end_condition: str | None = None, pressure_map: bool = False, inclination=None, basis=None,
+               foundation: str | None = None) -> Batch:
     """Batched compiled solves over broadcast arrays of load, camber, speed (C, both cores).
 
     Points are solved in the flattened (C) order in blocks of ``block``: each block starts
@@ -747,6 +760,8 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     Memory: 9 unknowns and the outputs per point.  torque_ends, end_condition: as in solve.
     pressure_map=True also fills clipped_load_fraction (about 5 us a point; NaN otherwise).
     Numbers in SI or pint quantities (arrays of them too); inclination: as in solve.
+    basis, foundation: the weak-form belt, as in solve (C tc_solve_belt_many; each point alone, so
+    block does not apply; clipped_load_fraction is then always filled).
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)
     if not isinstance(pressure_map, bool):
@@ -761,10 +776,20 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     W, al, V = W.ravel(), al.ravel(), V.ravel()
     prep = condensed.prepared(tire, formulation, readings)
     ops = np.column_stack([W, al, V])
-    _, z, rep, rn, it, st = compiled.solve_many(prep, ops, RESIDUAL_TOL, MAX_ITER, int(block), int(threads))
+    if basis is not None or foundation is not None:
+        from . import belt
+        if formulation != "consistent":
+            raise InputError("basis", "basis and foundation belong to the consistent formulation's weak form")
+        basis = belt.check_basis(belt.DEFAULT_BASIS if basis is None else basis)
+        foundation = "tensionless" if foundation is None else foundation
+        code = belt.check_foundation(foundation)
+        _, z, rep, rn, it, st = compiled.solve_belt_many(prep, ops, basis, code, RESIDUAL_TOL, int(threads))
+    else:
+        _, z, rep, rn, it, st = compiled.solve_many(prep, ops, RESIDUAL_TOL, MAX_ITER, int(block), int(threads))
     col = {k: rep[:, i] for i, k in enumerate(layout.REPORT_NAMES)}
     ok = st == compiled.CONVERGED
-    reason = np.where(ok, "", "Newton did not converge").astype(object)
+    reason = np.where(ok, "", "Newton did not converge" if basis is None else
+                      "the weak-form belt did not converge (a singular system or a cycling contact set)").astype(object)
     reason[st == compiled.BAD_INPUT] = "bad input"
     out_of_range = st == compiled.OUT_OF_RANGE
     no_root = out_of_range & np.isnan(col["theta0"])     # no root inside the envelope (tc_load_range)
@@ -779,11 +804,19 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
         return np.where(ok, a, np.nan).reshape(shape)
 
     clipped = np.full(W.shape, np.nan)
-    if pressure_map:
+    if basis is not None:
+        from . import belt
+        nx, ny = basis
         for i in np.flatnonzero(ok):
-            clipped[i] = compiled.clipped_load_fraction(prep, ops[i], z[i])[1]
-    ia = layout.REPORT_INDEX["a0"]
-    coeffs = np.where(ok[:, None], rep[:, ia: ia + 6], np.nan).reshape(shape + (6,))
+            clipped[i] = (1.0 if foundation == "tensionless" else
+                          belt.BeltState(tire, ops[i], basis, foundation, z[i], readings).moments(clip=True)[0] / W[i])
+        coeffs = np.where(ok[:, None], z[:, : 2 * nx * ny], np.nan).reshape(shape + (2, nx, ny))
+    else:
+        if pressure_map:
+            for i in np.flatnonzero(ok):
+                clipped[i] = compiled.clipped_load_fraction(prep, ops[i], z[i])[1]
+        ia = layout.REPORT_INDEX["a0"]
+        coeffs = np.where(ok[:, None], rep[:, ia: ia + 6], np.nan).reshape(shape + (6,))
     return Batch(load=W.reshape(shape), camber=al.reshape(shape), speed=V.reshape(shape),
                  theta0=out(col["theta0"]), omega1=out(col["omega1"]), omega2=out(col["omega2"]),
                  coefficients=coeffs, deflection=out(col["deflection"]),
@@ -792,4 +825,5 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
                  ybar1=out(col["ybar1"]), ybar2=out(col["ybar2"]),
                  converged=ok.reshape(shape), residual_norm=rn.reshape(shape),
                  iterations=it.reshape(shape).astype(int), reason=reason.reshape(shape),
-                 z=z.reshape(shape + (layout.N_Z,)), tire=tire, readings=readings)
+                 z=z.reshape(shape + (z.shape[1],)), tire=tire, readings=readings, basis=basis,
+                 foundation=foundation or "bilateral")

@@ -587,6 +587,58 @@ int tc_belt_pressure_rule(const double *prepared, const double *op, int nx, int 
   return TC_CONVERGED;
 }
 
+/* the linear law's q (unclipped) and wbar on the tensor grid xi[i] x s[j] (row-major n_xi x n_s):
+ * per line xi, Z[a][yk] = sum_i P^(a)_i u_(i,yk), then per point the chain M and g of the point
+ * kernel and D_c = sum_yk Z[a_c][yk] R^(b_c)_yk (no storage beyond the fixed work) */
+int tc_belt_grid(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u, int n_xi,
+                 const double *xi, int n_s, const double *s, double *q, double *wbar, double *work) {
+  double S[TC_N_BELT_SETUP];
+  if (n_xi < 0 || n_s < 0 || ((long long)n_xi * n_s > 0 && (!xi || !s || !q))) return TC_BAD_INPUT;
+  if (of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
+  for (int i = 0; i < n_xi; ++i)
+    if (!(fabs(xi[i]) <= 1.0)) return TC_BAD_INPUT;
+  for (int j = 0; j < n_s; ++j)
+    if (!(fabs(s[j]) <= 1.0)) return TC_BAD_INPUT;
+  belt_ws w;
+  w.nx = nx, w.ny = ny;
+  const int nb = 2 * nx * ny, nyt = 2 * ny;
+  const double Km = S[TC_BS_K_m];
+  double P[NPX], R[NRY], pt[TC_N_BELT_POINT], Z[3 * 2 * TC_BELT_NY_MAX];
+  for (int i = 0; i < n_xi; ++i) {
+    const double *in[1] = {&xi[i]};
+    double *out[1] = {P};
+    if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return TC_BAD_INPUT;
+    for (int a = 0; a < 3; ++a)
+      for (int yk = 0; yk < nyt; ++yk) {
+        double acc = 0.0;
+        for (int ii = 0; ii < nx; ++ii) acc += P[a * NXM + ii] * u[unknown(&w, ii, yk)];
+        Z[a * nyt + yk] = acc;
+      }
+    for (int j = 0; j < n_s; ++j) {
+      in[0] = &s[j], out[0] = R;
+      if (tc__call(tcg_belt_ry, in, 1, out, 1, work) || point(S, xi[i], s[j], pt, work)) return TC_BAD_INPUT;
+      double Dc[9];
+      for (int b = 0; b < 3; ++b)
+        for (int a = 0; a < 3; ++a) {
+          double acc = 0.0;
+          for (int yk = 0; yk < nyt; ++yk) acc += Z[a * nyt + yk] * R[b * NL + ymode_j(&w, yk)];
+          Dc[3 * b + a] = acc;
+        }
+      const double *M = pt + TC_BP_M_0_0, *g = pt + TC_BP_g_0;
+      double qq = Km * (u[nb] + u[nb + 1] * pt[TC_BP_x]), w0 = 0.0;
+      for (int r = 0; r < 6; ++r) {
+        double d = 0.0;
+        for (int c = 0; c < 9; ++c) d += M[r * 9 + c] * Dc[c];
+        qq += g[r] * d;
+        if (r == 0) w0 = d;
+      }
+      q[(size_t)i * n_s + j] = qq;
+      if (wbar) wbar[(size_t)i * n_s + j] = w0;
+    }
+  }
+  return TC_CONVERGED;
+}
+
 /* int int q dA, int int x q dA, int int y q dA [N, N m, N m] of the reported (clipped when
  * tensionless) q by the solve's own rule: the rows (56), (60) hold for these */
 int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
@@ -616,4 +668,48 @@ int tc_belt_setup(const double *prepared, const double *op, int nx, int ny, int 
                   double *setup, double *work) {
   if (!setup) return TC_BAD_INPUT;
   return of_belt(prepared, op, nx, ny, foundation, u, setup, work) ? TC_BAD_INPUT : TC_CONVERGED;
+}
+
+/* ------------------------------------------------------------------ batch */
+typedef struct {
+  int n_points, nx, ny, foundation, thread, n_threads;
+  const double *prep, *op;
+  double tol, *u, *report, *rn, *work;
+  int *sweeps, *status;
+} belt_batch_t;
+
+static void *belt_worker(void *arg) {
+  belt_batch_t *B = (belt_batch_t *)arg;
+  const int nu = TC_BELT_NU(B->nx, B->ny);
+  /* points interleaved over the threads: each is solved alone (no warm start), so the results
+   * do not depend on n_threads */
+  for (long long i = B->thread; i < B->n_points; i += B->n_threads) {
+    tc_belt_stats st;
+    double *rep = B->report + i * TC_N_REPORT;
+    for (int k = 0; k < TC_N_REPORT; ++k) rep[k] = NAN;
+    B->status[i] = tc_solve_belt(B->prep, B->op + i * TC_N_OP, B->nx, B->ny, B->foundation, B->u + i * nu, B->tol,
+                                 &st, rep, B->work);
+    if (B->status[i] != TC_CONVERGED && B->status[i] != TC_OUT_OF_RANGE)
+      for (int k = 0; k < TC_N_REPORT; ++k) rep[k] = NAN;
+    B->rn[i] = st.residual_norm;
+    B->sweeps[i] = st.active_sweeps;
+  }
+  return NULL;
+}
+
+int tc_solve_belt_many(const double *prepared, int n_points, const double *op, int nx, int ny, int foundation,
+                       double tol, int n_threads, double *u, double *report, double *residual_norm, int *sweeps,
+                       int *status, double *work) {
+  if (!tc__prepared_ok(prepared) || n_points < 0 || !tc_belt_basis_ok(nx, ny) || n_threads < 1 || n_threads > 64 ||
+      !(tol > 0.0) || (n_points > 0 && (!op || !u || !report || !residual_norm || !sweeps || !status || !work)))
+    return TC_BAD_INPUT;
+  const long long ws = tc_belt_work_size(nx, ny);
+  belt_batch_t B[64];
+  for (int t = 0; t < n_threads; ++t)
+    B[t] = (belt_batch_t){n_points, nx, ny, foundation, t, n_threads, prepared, op, tol, u, report, residual_norm,
+                          work + (size_t)t * (size_t)ws, sweeps, status};
+  tc__run_threads(belt_worker, B, sizeof B[0], n_threads);
+  for (int i = 0; i < n_points; ++i)
+    if (status[i] != TC_CONVERGED) return TC_NOT_CONVERGED;
+  return TC_CONVERGED;
 }

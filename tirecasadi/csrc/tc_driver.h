@@ -28,6 +28,8 @@ int tc__theta0_from_load(int form, const double *p, const double *slice, double 
 /* the envelope's load range at p's camber and speed; 0 ok */
 int tc__load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
                     double *work);
+/* worker(args + t * size) for t = 0..n-1 on up to 64 threads (the caller's one included) */
+void tc__run_threads(void *(*worker)(void *), void *args, size_t size, int n);
 /* a report inside the envelope (theta0 in [lo, hi], the short side long enough) */
 int tc__in_range(const double *report, double lo, double hi);
 

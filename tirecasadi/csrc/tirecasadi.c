@@ -189,7 +189,7 @@ int tc_ring_response_full(int formulation, const double *tire, double theta0, do
 
 /* worker(args + t * size) for t = 0..n-1: t >= 1 on pthreads (any that cannot start runs here),
  * t = 0 on the calling thread; returns when all are done */
-static void run_threads(void *(*worker)(void *), void *args, size_t size, int n) {
+void tc__run_threads(void *(*worker)(void *), void *args, size_t size, int n) {
   pthread_t th[64];
   int started = 0;
   for (int t = 1; t < n; ++t) {
@@ -288,7 +288,7 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
   build_t B[64];
   for (int t = 0; t < n_threads; ++t)
     B[t] = (build_t){formulation, t, n_threads, 0, tire, domain, vals, base + (size_t)t * prepare_thread_bytes()};
-  run_threads(build_worker, B, sizeof B[0], n_threads);
+  tc__run_threads(build_worker, B, sizeof B[0], n_threads);
   for (int t = 0; t < n_threads; ++t)
     if (B[t].failed) return TC_NOT_CONVERGED;
   /* coefficients by the discrete cosine transform of the node values */
@@ -741,7 +741,7 @@ int tc_solve_many(const double *prepared, int n_points, const double *op, double
   for (int t = 0; t < n_threads; ++t)
     B[t] = (batch_t){n_points, block, max_iter, t, n_threads, prepared, op, tol, z, report, residual_norm,
                      work + (long long)t * ws, iterations, status};
-  run_threads(batch_worker, B, sizeof B[0], n_threads);
+  tc__run_threads(batch_worker, B, sizeof B[0], n_threads);
   for (int i = 0; i < n_points; ++i)
     if (status[i] != TC_CONVERGED) return TC_NOT_CONVERGED;
   return TC_CONVERGED;

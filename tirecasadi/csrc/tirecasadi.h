@@ -198,9 +198,21 @@ int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, i
 /* the linear law's q (unclipped) and wbar at points of the rule's coordinates (xi = 2x/b, s = y/ybar) */
 int tc_belt_pressure_rule(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                           int n, const double *xi, const double *s, double *q, double *wbar, double *work);
+/* the linear law's q and wbar on the tensor grid xi[n_xi] x s[n_s] (row-major), e.g. the
+ * floating-up grid (Solution.lifted) */
+int tc_belt_grid(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u, int n_xi,
+                 const double *xi, int n_s, const double *s, double *q, double *wbar, double *work);
 /* int int q dA, int int x q dA, int int y q dA of the reported q by the solve's rule */
 int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                     double *moments, double *work);
+/* Batched belt solves of n_points operating points (op row-major n_points x TC_N_OP), points
+ * interleaved over n_threads threads (each solved alone: the results do not depend on n_threads).
+ * Outputs, n_points rows: u (TC_BELT_NU), report (TC_N_REPORT; NaN unless TC_CONVERGED or
+ * TC_OUT_OF_RANGE), residual_norm, the active set's sweeps, status (tc_solve_belt's).  work:
+ * n_threads * tc_belt_work_size(nx, ny) doubles.  Returns TC_CONVERGED if every point did. */
+int tc_solve_belt_many(const double *prepared, int n_points, const double *op, int nx, int ny, int foundation,
+                       double tol, int n_threads, double *u, double *report, double *residual_norm, int *sweeps,
+                       int *status, double *work);
 /* the setup vector (layout TC_BS_*) at u's theta0 */
 int tc_belt_setup(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                   double *setup, double *work);
