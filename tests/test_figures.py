@@ -118,7 +118,7 @@ def test_pressure_map_marks_travel_sides_and_lift(drawn):
     arrow = [a for a in ax.texts if a.get_text() == "direction of travel"][0]
     assert arrow.arrow_patch is not None
     assert arrow.xy[0] > arrow.xyann[0]          # points to +y, the leading edge (docs/model.md)
-    s = tc.solve(tc.load_tire(), 4000.0, 2 * figures.DEG, 10 / 3.6)
+    s = tc.solve(tc.load_tire(), 4000.0, 2 * figures.DEG, 10 / 3.6, **figures.CONVERGED)
     assert bool(s.lifted) == ("lifted" in text)
 
 

@@ -19,6 +19,9 @@ DEG = math.pi / 180
 LINE_X = (-0.015, -0.0415, 0.015, 0.0415)   # Figs 10, 11: the paper's lines and their mirrors [m]
 LINE_SPEEDS_KMH = (10.0, 60.0)              # Figs 10, 11 share y-limits over these speeds
 EDGE = 1 - 1e-9   # samples on |y| = ybar(x) moved inside by 1e-9: the model's inside test rounds there
+# the converged contact belt (docs/model.md, "The contact belt's weak form") draws Figs 10, 11 and the
+# map; the paper's scheme (67)-(70) is drawn beside it in Figs 10, 11
+CONVERGED = {"basis": tc.belt.DEFAULT_BASIS, "foundation": "tensionless"}
 
 
 def _plt():
@@ -167,9 +170,10 @@ def fig9_membrane_force(tire, path, load=4000.0, camber=1 * DEG, speed=0.0):
     return {"x": X, "y": Y, "N_y": N, "norm": norm}
 
 
-def _pressure_lines(tire, speed_kmh, load, camber, n=401):
-    """Eq (48) along y at the x of LINE_X: {x: (y, unclipped q)} [m, Pa] and the solution."""
-    s = tc.solve(tire, load, camber, speed_kmh / 3.6)
+def _pressure_lines(tire, speed_kmh, load, camber, n=401, model=None):
+    """Eq (48) along y at the x of LINE_X: {x: (y, unclipped q)} [m, Pa] and the solution, of the
+    converged belt (model None) or of model's solve arguments ({} for the paper's scheme)."""
+    s = tc.solve(tire, load, camber, speed_kmh / 3.6, **(CONVERGED if model is None else model))
     lines = {}
     for x in LINE_X:
         y = float(s.patch.ybar(x)) * np.linspace(-1, 1, n) * EDGE
@@ -214,6 +218,10 @@ def fig_pressure_lines(tire, path, speed_kmh, load=4000.0, camber=2 * DEG, numbe
         ax.plot(y * 1e3, q / 1e3, "-" if x < 0 else "--", color=color,
                 label=f"x = {x * 1e3:+.1f} mm, {_side_name(s.patch, x)}")
         _shade_lifted(ax, y * 1e3, q_model, color, f"x = {x * 1e3:+.1f} mm: lifted, model q < 0 (dotted)")
+    _, paper = _pressure_lines(tire, speed_kmh, load, camber, model={})
+    for k, (x, (y, q_model)) in enumerate(paper.items()):
+        ax.plot(y * 1e3, np.maximum(q_model, 0.0) / 1e3, "-.", color=f"C{k}", lw=0.8, alpha=0.6,
+                label="the paper's scheme (67)-(70), same lines" if k == 0 else None)
     ax.set_ylim(*pressure_line_limits(tire, load, camber, sorted({*LINE_SPEEDS_KMH, speed_kmh})))
     _finish_line_plot(fig, ax, path, "circumferential y [mm] (trailing -ybar, leading +ybar; travel +y)",
                       "contact pressure q [kPa] (reported: max(q, 0))",
@@ -265,7 +273,7 @@ def fig_pressure_map(tire, path, load=4000.0, camber=2 * DEG, speed=10 / 3.6):
     """Reported pressure (48) over the trapezoid (53), the floating-up region (q < 0) hatched."""
     plt = _plt()
     from matplotlib.patches import Patch as Swatch
-    s = tc.solve(tire, load, camber, speed)
+    s = tc.solve(tire, load, camber, speed, **CONVERGED)
     lf = s.lifted
     Q = s.pressure(lf.x, lf.y)
     fig, ax = plt.subplots(figsize=(7, 5.2))
@@ -277,10 +285,11 @@ def fig_pressure_map(tire, path, load=4000.0, camber=2 * DEG, speed=10 / 3.6):
             ax.contourf(Yk, Xk, lf.mask.astype(float), levels=[0.5, 1.5], colors="none", hatches=["xxx"])
         ax.contour(Yk, Xk, lf.mask.astype(float), levels=[0.5], colors="r", linewidths=1.2)
         ax.legend(handles=[Swatch(facecolor="none", edgecolor="r", hatch="xxx",
-                                  label=f"lifted: model q < 0, {lf.area * 1e4:.1f} cm$^2$")],
+                                  label=f"lifted: the belt leaves the road, {lf.area * 1e4:.2f} cm$^2$")],
                   loc="upper left", fontsize=8)
     _patch_axes(ax, s)
-    ax.set_title(f"pressure map, {_operating_point(tire, load, camber, speed * 3.6)}", fontsize=9)
+    ax.set_title(f"pressure map, {_operating_point(tire, load, camber, speed * 3.6)}\n"
+                 f"(the converged contact belt: weak form on the basis {s.basis}, tensionless tread)", fontsize=9)
     _save(fig, path)
     return {"x": lf.x, "y": lf.y, "q": Q, "lifted": lf.mask}
 
