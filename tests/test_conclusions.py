@@ -4,6 +4,7 @@ Where the model does not reproduce a claim, the test is a strict xfail with the
 reason (docs/model.md, "Conclusions"): it fails loudly if the model starts to
 reproduce it, and is never loosened to pass.
 """
+import dataclasses
 import math
 
 import numpy as np
@@ -146,3 +147,90 @@ def test_6_no_floating_up_of_the_front_centre_at_1_deg():
 @pytest.mark.parametrize("kmh", [10, 60])
 def test_6_floating_up_at_the_front_centre_at_2_deg(kmh):
     assert _front_centre_min(sol(4000.0, 2, kmh)) <= 0
+
+
+# ---------------------------------------------------------------- the converged contact belt
+# The same conclusions on the converged model (the weak form on the default basis with the
+# tensionless tread, docs/model.md "The contact belt's weak form"; docs/results.md, "Conclusions
+# on the converged belt").  1, 2 and 5 depend on theta0 (57) and the membrane forces alone, not
+# on the belt's deflection: they read the same on both models, and are re-evaluated here anyway.
+CONVERGED = {"basis": tc.belt.DEFAULT_BASIS, "foundation": "tensionless"}
+
+
+def conv(W=4000.0, camber=0.0, kmh=0.0, tire=TIRE):
+    return tc.solve(tire, W, camber * DEG, kmh / 3.6, **CONVERGED)
+
+
+def test_1_2_5_converged_as_the_paper_scheme():
+    for al, V in ((0, 0), (1, 0), (2, 60)):
+        a, b = conv(4000.0, al, V), sol(4000.0, al, V)
+        assert a.deflection == pytest.approx(b.deflection, rel=1e-12)
+        assert a.camber_thrust == pytest.approx(b.camber_thrust, rel=1e-12, abs=1e-12)
+        x = np.array([-0.999, 0.999]) * TIRE.b / 2
+        assert np.allclose(a.membrane_force_y(x, 0 * x), b.membrane_force_y(x, 0 * x), rtol=1e-12)
+
+
+def test_3_converged_crown_concave():
+    """Deep concave along the crown centre: 188 kPa at y = 0 against 243 kPa at 0.7 ybar (0 deg)."""
+    for camber in (0.0, 1.0, 2.0):
+        centre = _shape(conv(4000.0, camber, 0), 0.0)
+        assert centre[0] < 0.85 * min(centre[1:])
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "on the converged belt the sides are flat, not convex, at 0 deg (x = 0.9 b/2: 300.4 kPa at y = 0 against "
+    "301.2 kPa at 0.7 ybar); the paper scheme's shallow convex sides (test_3_pressure_shape at 0 deg) were its "
+    "single mode's shape; with camber side 1 is concave as on the paper scheme"))
+def test_3_converged_sides_convex():
+    s = conv(4000.0, 0.0, 0)
+    for x in (-0.9 * TIRE.b / 2, 0.9 * TIRE.b / 2):
+        side = _shape(s, x)
+        assert side[0] > side[1] and side[0] > side[2]
+
+
+def test_4_converged_trailing_edge_rises_with_speed():
+    """The centre of pressure moves to the trailing edge with speed: 0, -0.10, -0.30, -0.60 mm at
+    0, 10, 30, 60 km/h (2 deg); the damping term C_m V w_y couples the odd y-modes."""
+    s0 = conv(4000.0, 2, 0)
+    assert abs(s0.iso.center_of_pressure[0]) < 1e-9 * TIRE.b
+    yc = [conv(4000.0, 2, V).iso.center_of_pressure[0] for V in (10, 30, 60)]   # ISO X = paper y
+    assert yc[0] < 0 and yc[0] > yc[1] > yc[2]
+
+
+def test_6_converged_floating_up_with_camber():
+    """Floating-up takes place with camber, at V = 0 already: 0 / 0 / 0.16 cm^2 at 0 / 1 / 2 deg
+    (near the short side's contact ends); 0.24 cm^2 at 60 km/h (the speed enlarges it, unlike on the
+    paper scheme)."""
+    area = [conv(4000.0, al, 0).lifted.area for al in (0, 1, 2)]
+    assert area[0] == 0.0 and area[1] == 0.0 and area[2] > 0
+    assert conv(4000.0, 2, 60).lifted.area > 0
+
+
+def test_6_converged_no_floating_up_of_the_front_centre_at_1_deg():
+    for kmh in (10, 60):
+        assert _front_centre_min(conv(4000.0, 1, kmh)) > 0
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "the converged belt's front-side centre stays at 198 kPa (10 km/h) and 196 kPa (60 km/h) at 2 deg, "
+    "higher than on the paper scheme (144 kPa): its floating-up there appears only near the contact belt's "
+    "widthwise buckling load (test_6_converged_front_centre_lifts_only_near_buckling)"))
+@pytest.mark.parametrize("kmh", [10, 60])
+def test_6_converged_floating_up_at_the_front_centre_at_2_deg(kmh):
+    assert _front_centre_min(conv(4000.0, 2, kmh)) <= 0
+
+
+def test_6_converged_front_centre_lifts_only_near_buckling():
+    """Conclusion 6's front-centre lift needs h E_y near the contact belt's widthwise buckling load.
+    Fully restrained carcass (S_k = 1e10 N/m): the cords' netting value h E_y = 3.86e7 N/m keeps the
+    front centre at 186 kPa; cords 1.4 x thicker (A_c, h E_y = 5.40e7) lift it (-123 kPa); the
+    bilateral response grows without bound towards h E_y = 5.85e7 N/m (omega1 0.63 -> 2.06 mm from
+    3.86e7 to 5.79e7, sign change by 5.98e7: the buckling of the belt's compressed side 1).  Measured
+    threshold of the lift 5.24e7 N/m, 0.9 of that buckling load (bench: docs/results.md)."""
+    stiff = dataclasses.replace(TIRE, S_k=1e10)
+    bil = {"basis": tc.belt.DEFAULT_BASIS, "foundation": "bilateral"}
+    s1 = tc.solve(stiff, 4000.0, 2 * DEG, 10 / 3.6, **bil)
+    s2 = tc.solve(dataclasses.replace(stiff, A_c=1.4 * TIRE.A_c), 4000.0, 2 * DEG, 10 / 3.6, **bil)
+    assert _front_centre_min(s1) > 0 > _front_centre_min(s2)
+    s3 = tc.solve(dataclasses.replace(stiff, A_c=1.5 * TIRE.A_c), 4000.0, 2 * DEG, 10 / 3.6, **bil)
+    assert s3.omega1 > 3 * s1.omega1          # towards the buckling load the response runs away
