@@ -52,16 +52,29 @@ def timeit(fn, min_time=0.5, min_reps=3):
             return dt / reps
 
 
-def c_driver(points):
+def _run_c(source, points, args):
+    """Compile bench/<source> against the library, feed it the points, parse its JSON."""
     lib = ROOT / "tirecasadi" / "_lib"
     with tempfile.TemporaryDirectory() as tmp:
         exe = Path(tmp) / "bench"
         subprocess.run(["cc", "-O2", f"-I{ROOT / 'generated'}", f"-I{ROOT / 'tirecasadi' / 'csrc'}",
-                        str(ROOT / "bench" / "bench.c"), f"-L{lib}", "-ltirecasadi", f"-Wl,-rpath,{lib}",
+                        str(ROOT / "bench" / source), f"-L{lib}", "-ltirecasadi", f"-Wl,-rpath,{lib}",
                         "-lm", "-o", str(exe)], check=True)
         inp = "".join(f"{W} {a} {V}\n" for W, a, V in points)
-        out = subprocess.run([str(exe), "50"], input=inp, capture_output=True, text=True, check=True).stdout
+        out = subprocess.run([str(exe), *args], input=inp, capture_output=True, text=True, check=True).stdout
     return json.loads(out)
+
+
+def c_driver(points):
+    return _run_c("bench.c", points, ["50"])
+
+
+BELT_BASES = [(6, 1), (8, 3), (10, 4), (11, 6), (12, 5), (14, 6), (16, 8)]
+
+
+def c_belt(points, bases=BELT_BASES, reps=3):
+    """bench/bench_belt.c: the converged belt's cold C solve per basis, bilateral and tensionless."""
+    return _run_c("bench_belt.c", points, [str(reps)] + [str(v) for bs in bases for v in bs])
 
 
 def fmu_dostep_us(steps: int = 2000) -> float:
@@ -142,6 +155,17 @@ def main() -> int:
 
     res["fmu_dostep_us"] = fmu_dostep_us()
 
+    # the converged contact belt (docs/model.md, "The contact belt's weak form")
+    res["c_belt"] = c_belt(pts)
+    Wb, Ab, Vb = (np.array(c)[:4000] for c in (Wg, Ag, Vg))
+    t0 = time.perf_counter()
+    bb = tc.solve_many(tire, Wb, Ab, Vb, threads=2, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless")
+    dt = time.perf_counter() - t0
+    res["belt_solve_many_points_per_minute"] = Wb.size / dt * 60
+    res["belt_solve_many_converged"] = int(bb.converged.sum())
+    res["belt_python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, basis=tc.belt.DEFAULT_BASIS,
+                                                          foundation="tensionless")) * 1e6
+
     c_cold = res["c_driver"]["cold_us"]
     res["ratios"] = {
         "reference_over_compiled": res["reference_solve_us"] / c_cold,
@@ -202,6 +226,14 @@ def main() -> int:
         ("import tirecasadi", f"{res['import_tirecasadi_s'] * 1e3:.0f} ms", "", ""),
         ("FMU doStep (fmpy FMU2Slave)", f"{res['fmu_dostep_us']:.0f} us", "", "setReal + doStep, load ramp"),
     ]
+    default = list(tc.belt.DEFAULT_BASIS)
+    for e in res["c_belt"]["bases"]:
+        goal = "goal <= 30 us" if e["basis"] == default else ""
+        rows.append((f"belt {tuple(e['basis'])}, C cold, tensionless", f"{e['tensionless_us']:.0f} us", goal,
+                     f"bilateral {e['bilateral_us']:.0f} us; {e['sweeps_mean']:.2f} active-set sweeps"))
+    rows.append(("belt solve_many (2 cores, default basis)", f"{res['belt_solve_many_points_per_minute'] / 1e3:.0f} k/min",
+                 "goal >= 2 M/min", f"{res['belt_solve_many_converged']} of 4000 points converged"))
+    rows.append(("belt Python tc.solve, default basis", f"{res['belt_python_solve_us'] / 1e3:.2f} ms", "", ""))
     for r in rows:
         print(f"  {r[0]:<38} {r[1]:>12}  {r[2]:<20} {r[3]}")
     print(f"  (bench took {res['bench_s']:.0f} s; results in bench/results.json)")

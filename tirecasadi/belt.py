@@ -83,9 +83,9 @@ class BeltState:
         self._ok(st, "pressure")
         return q, inside
 
-    def rule_values(self, xi, s):
-        """The linear law's q (unclipped) and wbar at the rule's coordinates (xi, s)."""
-        st, q, wb = compiled.belt_pressure_rule(self.prep, self.op, self.basis, self.code, self.u, xi, s)
+    def values(self, x, y):
+        """The linear law's q (unclipped) and wbar at the points (x, y), 0 outside the patch."""
+        st, q, wb = compiled.belt_values(self.prep, self.op, self.basis, self.code, self.u, x, y)
         self._ok(st, "pressure")
         return q, wb
 

@@ -215,7 +215,7 @@ def clib() -> ctypes.CDLL:
         "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
         "tc_solve_belt": (_i, [_D, _D, _i, _i, _i, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
         "tc_belt_pressure": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _I, _D]),
-        "tc_belt_pressure_rule": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _D]),
+        "tc_belt_values": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _I, _D]),
         "tc_belt_moments": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
         "tc_solve_belt_many": (_i, [_D, _i, _D, _i, _i, _i, _d, _i, _D, _D, _D, _I, _I, _D]),
         "tc_belt_grid": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _i, _D, _D, _D, _D]),
@@ -438,16 +438,16 @@ def belt_pressure(prepared, op, basis, foundation: int, u, x, y):
     return st, q.reshape(xx.shape), inside.reshape(xx.shape).astype(bool)
 
 
-def belt_pressure_rule(prepared, op, basis, foundation: int, u, xi, s):
-    """(status, q unclipped, wbar) of tc_belt_pressure_rule at (xi, s) in the rule's coordinates."""
+def belt_values(prepared, op, basis, foundation: int, u, x, y):
+    """(status, q unclipped, wbar) of tc_belt_values at the points (x, y) (broadcast)."""
     nx, ny = basis
     prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
-    xx, ss = np.broadcast_arrays(np.asarray(xi, dtype=float), np.asarray(s, dtype=float))
-    xs, sv = _vec(xx.ravel()), _vec(ss.ravel())
+    xx, yy = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    xs, ys = _vec(xx.ravel()), _vec(yy.ravel())
     q, wb = np.zeros(xs.size), np.zeros(xs.size)
     w = _belt_work(nx, ny)
-    st = clib().tc_belt_pressure_rule(_p(prep), _p(o), nx, ny, foundation, _p(uu), xs.size, _p(xs), _p(sv), _p(q),
-                                      _p(wb), _p(w))
+    st = clib().tc_belt_values(_p(prep), _p(o), nx, ny, foundation, _p(uu), xs.size, _p(xs), _p(ys), _p(q), _p(wb),
+                               None, _p(w))
     return st, q.reshape(xx.shape), wb.reshape(xx.shape)
 
 

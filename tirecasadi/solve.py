@@ -136,16 +136,10 @@ class Solution:
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
         x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
         if self.belt is not None:
-            if clip or self.foundation == "bilateral":
-                q, _ = self.belt.pressure(x, y)
-                return np.maximum(q, 0.0) if clip else q
-            # the tensionless belt's linear law where it lifts off (q < 0: the gap's measure)
-            xi, s = 2 * x / self.patch.width, y / np.maximum(self.patch.ybar(x), 1e-300)
-            inside = self.patch.contains(x, y) & (np.abs(xi) <= 1) & (np.abs(s) <= 1)
-            q = np.zeros(x.shape)
-            if inside.any():
-                q[inside] = self.belt.rule_values(xi[inside], s[inside])[0]
-            return q
+            if clip:
+                return self.belt.pressure(x, y)[0]
+            # unclipped: the linear law (where a tensionless belt has lifted off, q < 0: the gap's measure)
+            return self.belt.values(x, y)[0]
         if self.q_model is not None:
             q = np.where(self.patch.contains(x, y), self.q_model(x, y), 0.0)
         else:
@@ -187,7 +181,7 @@ class Solution:
         area)) (tirecasadi/pressure_grid.py: tc_pressure_grid computes the last two)."""
         from . import pressure_grid
         if self.belt is not None:
-            # the weak-form belt: its linear law on the same grid (tc_belt_pressure_rule)
+            # the weak-form belt: its linear law on the same grid (tc_belt_grid)
             xs, ss, wx, ws = pressure_grid.axes(self.patch.width)
             Q, _ = self.belt.grid(np.clip(2 * xs / self.patch.width, -1.0, 1.0), ss)
             yb = self.patch.ybar(xs)
@@ -225,13 +219,7 @@ class Solution:
     def wbar(self, x, y):
         """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""
         if self.belt is not None:
-            x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
-            xi, s = 2 * x / self.patch.width, y / np.maximum(self.patch.ybar(x), 1e-300)
-            inside = self.patch.contains(x, y) & (np.abs(xi) <= 1) & (np.abs(s) <= 1)
-            w = np.zeros(x.shape)
-            if inside.any():
-                w[inside] = self.belt.rule_values(xi[inside], s[inside])[1]
-            return w
+            return self.belt.values(x, y)[1]
         w, inside = self._at_points("wbar", x, y)
         return np.where(inside, w, 0.0)
 

@@ -570,19 +570,25 @@ int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, i
   return TC_CONVERGED;
 }
 
-/* the unclipped linear law at points (xi, s) of the rule's coordinates (for the floating-up
- * region: q < 0 there is where a tensionless belt leaves the road) */
-int tc_belt_pressure_rule(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
-                          int n, const double *xi, const double *s, double *q, double *wbar, double *work) {
+/* the linear law's q (unclipped: where a tensionless belt has left the road it is < 0) and wbar
+ * at points (x, y), 0 outside the patch, and inside[i] (may be NULL) */
+int tc_belt_values(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                   int n, const double *x, const double *y, double *q, double *wbar, int *inside, double *work) {
   double S[TC_N_BELT_SETUP];
-  if (n < 0 || (n > 0 && (!xi || !s || !q))) return TC_BAD_INPUT;
+  if (n < 0 || (n > 0 && (!x || !y || !q))) return TC_BAD_INPUT;
   if (of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
   for (int i = 0; i < n; ++i)
-    if (!(fabs(xi[i]) <= 1.0) || !(fabs(s[i]) <= 1.0)) return TC_BAD_INPUT;
+    if (!isfinite(x[i]) || !isfinite(y[i])) return TC_BAD_INPUT;   /* before any q[i] is written */
   for (int i = 0; i < n; ++i) {
-    double wv[2];
-    if (q_at(S, nx, ny, u, xi[i], s[i], &q[i], wv, work)) return TC_BAD_INPUT;
+    double xs[2], wv[2] = {0.0, 0.0}, qi = 0.0;
+    const double *in[3] = {&x[i], &y[i], S};
+    double *out[1] = {xs};
+    if (tc__call(tcg_belt_coords, in, 3, out, 1, work)) return TC_BAD_INPUT;
+    const int in_i = fabs(xs[0]) <= 1.0 && fabs(xs[1]) <= 1.0;
+    if (in_i && q_at(S, nx, ny, u, xs[0], xs[1], &qi, wv, work)) return TC_BAD_INPUT;
+    q[i] = qi;
     if (wbar) wbar[i] = wv[0];
+    if (inside) inside[i] = in_i;
   }
   return TC_CONVERGED;
 }

@@ -195,9 +195,10 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
 /* the reported pressure [Pa] at points (x, y) (clipped at 0 when tensionless), 0 outside */
 int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                      int n, const double *x, const double *y, double *q, int *inside, double *work);
-/* the linear law's q (unclipped) and wbar at points of the rule's coordinates (xi = 2x/b, s = y/ybar) */
-int tc_belt_pressure_rule(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
-                          int n, const double *xi, const double *s, double *q, double *wbar, double *work);
+/* the linear law's q (unclipped: < 0 where a tensionless belt has left the road) and wbar (may be
+ * NULL) at points (x, y), 0 outside the patch; inside may be NULL */
+int tc_belt_values(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                   int n, const double *x, const double *y, double *q, double *wbar, int *inside, double *work);
 /* the linear law's q and wbar on the tensor grid xi[n_xi] x s[n_s] (row-major), e.g. the
  * floating-up grid (Solution.lifted) */
 int tc_belt_grid(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u, int n_xi,
