@@ -356,3 +356,25 @@ def test_bad_foundation_and_formulation():
         tc.solve(TIRE, 4000.0, formulation="paper", basis=(6, 1))
     with pytest.raises(tc.InputError, match="^backend"):
         tc.solve(TIRE, 4000.0, basis=(6, 1), backend="casadi")
+
+
+def test_out_of_envelope_is_refused_before_the_belt():
+    """A load whose patch has its short side below 5 % of the long one is an InputError naming
+    the load (the belt is not solved: its basis is ill-conditioned there)."""
+    with pytest.raises(tc.InputError, match="^load"):
+        tc.solve(TIRE, 1000.0, math.radians(4), V10, basis=(11, 6))
+
+
+@pytest.mark.xfail(strict=True, raises=tc.SolveError, reason=(
+    "at 5.5 deg the compressive N_y = N_y_bar + N_B x (39), (40) of side 1 (-3e5 N/m at its edge) makes the "
+    "lifted belt unstable and the tensionless contact set does not settle: a SolveError. Halving the "
+    "cords' section (A_c, h E_y) it converges with 32 cm^2 lifted. N_B is about 8x what the ring's moment "
+    "allows (issue 18)"))
+def test_tensionless_at_high_camber():
+    tc.solve(TIRE, 5044.7, math.radians(5.524), 2.06, basis=(11, 6), foundation="tensionless")
+
+
+def test_tensionless_at_high_camber_with_a_softer_belt():
+    soft = dataclasses.replace(TIRE, A_c=0.5 * TIRE.A_c)
+    s = tc.solve(soft, 5044.7, math.radians(5.524), 2.06, basis=(11, 6), foundation="tensionless")
+    assert s.lifted.area > 1e-3 and s.clipped_load_fraction == 1.0

@@ -42,9 +42,11 @@ SCRIPT = r"""
 import json, sys
 import tirecasadi as tc, tirecasadi.compiled as c
 theta0 = tc.solve(tc.load_tire(), 4000.0).theta0
+# the weak-form belt at the richest basis, from the wheel's library (no compiler at run time)
+belt = tc.solve(tc.load_tire(), 4000.0, 0.03, 10.0, basis=(tc.belt.NX_MAX, tc.belt.NY_MAX)).omega1
 lib = c.library_path()
 print(json.dumps({"file": tc.__file__, "checkout": c.is_checkout(), "lib": str(lib),
-                  "stamp_ok": c._recorded_digest(lib) == c._digest(), "theta0": repr(theta0),
+                  "stamp_ok": c._recorded_digest(lib) == c._digest(), "theta0": repr(theta0), "belt": repr(belt),
                   "editable": [m for m in sys.modules if "editable" in m]}))
 """
 
@@ -127,6 +129,7 @@ def test_wheel_carries_the_library_and_the_package_data(wheel, tmp_path):
 def test_installed_wheel_runs_without_compiler_and_writes_nothing(installed):
     import tirecasadi as tc
     expected = tc.solve(tc.load_tire(), 4000.0).theta0                # the checkout's library
+    expected_belt = tc.solve(tc.load_tire(), 4000.0, 0.03, 10.0, basis=(tc.belt.NX_MAX, tc.belt.NY_MAX)).omega1
     py, pkg, base = installed
     before = _snapshot(pkg)
     _chmod_tree(pkg, writable=False)
@@ -139,6 +142,7 @@ def test_installed_wheel_runs_without_compiler_and_writes_nothing(installed):
     assert Path(out["lib"]) == pkg / "_lib" / "libtirecasadi.so"
     assert out["stamp_ok"], "the wheel's recorded source hash differs from compiled._digest() of its sources"
     assert float(out["theta0"]) == expected, (out["theta0"], expected)
+    assert float(out["belt"]) == expected_belt, (out["belt"], expected_belt)
     assert not (base / "compiler_called").exists(), (base / "compiler_called").read_text()
     assert _snapshot(pkg) == before, "the installed package folder changed"
 

@@ -53,9 +53,9 @@ def solve(prep, op, basis, foundation: str, tol: float):
         point = {"load": float(op[0]), "camber": float(op[1]), "speed": float(op[2]), "basis": tuple(basis),
                  "foundation": foundation, "active-set sweeps": stats.active_sweeps}
         if stats.active_cycle:
-            raise SolveError("tensionless contact set (the contact set cycles: it came back to an earlier one)",
-                             math.inf, tol, point)
-        if stats.active_sweeps >= layout.CONSTANTS["BELT_ACTIVE_MAX"]:
+            raise SolveError("tensionless contact set (the damped semi-smooth Newton stalled: no step along "
+                             "its direction decreases the rows, the contact set cycles)", math.inf, tol, point)
+        if stats.active_sweeps >= layout.CONSTANTS["BELT_ACTIVE_MAX"] and not math.isfinite(stats.residual_norm):
             raise SolveError(f"tensionless contact set (it still changed after {stats.active_sweeps} sweeps)",
                              math.inf, tol, point)
         raise SolveError("contact belt weak form", stats.residual_norm, tol, point)

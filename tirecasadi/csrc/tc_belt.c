@@ -366,62 +366,118 @@ static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double 
   }
 }
 
+
+/* A u = -r over the solved unknowns (the first nb, then omega1, omega2 at w->nb, w->nb + 1), by LU
+ * with partial pivoting and two steps of iterative refinement (the residual in double, the
+ * correction from the same factors): the rows meet their tolerance down to conditions of ~1e14 */
+static int linear_solve(belt_ws *w, int nb, double *u) {
+  const int n = nb + 2, N = w->n;
+  double rhs[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
+#define MAP(i) ((i) < nb ? (i) : w->nb + ((i) - nb))
+  for (int i = 0; i < n; ++i) {
+    rhs[i] = -w->r[MAP(i)];
+    for (int j = 0; j < n; ++j) w->LU[(size_t)i * n + j] = w->A[(size_t)MAP(i) * N + MAP(j)];
+  }
+  if (tc_dense_factor(n, w->LU, w->perm) || tc_dense_lu_solve(n, w->LU, w->perm, rhs)) return 1;
+  for (int i = 0; i < n; ++i) {
+    if (!isfinite(rhs[i])) return 1;
+    u[MAP(i)] = rhs[i];
+  }
+  for (int step = 0; step < 2; ++step) {
+    for (int i = 0; i < n; ++i) {
+      double acc = w->r[MAP(i)];
+      const double *Arow = w->A + (size_t)MAP(i) * N;
+      for (int j = 0; j < n; ++j) acc += Arow[MAP(j)] * u[MAP(j)];
+      rhs[i] = -acc;
+    }
+    if (tc_dense_lu_solve(n, w->LU, w->perm, rhs)) return 1;
+    for (int i = 0; i < n; ++i) {
+      if (!isfinite(rhs[i])) return 1;
+      u[MAP(i)] += rhs[i];
+    }
+  }
+#undef MAP
+  return 0;
+}
+
+/* the rows' componentwise backward error max_i |(A u + r)_i| / (sum_j |A_ij u_j| + |r_i|): the residual
+ * relative to the terms that make it up (the scaled rows' absolute residual has a round-off floor of
+ * ~1e-16 times those terms, which are large where the basis is ill-conditioned: a short side of 5 % of
+ * the long one makes (ybar/c)^4 span 1e5) */
+static double residual(const belt_ws *w, int nb, const double *u) {
+  const int n = nb + 2, N = w->n;
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int I = i < nb ? i : w->nb + (i - nb);
+    double acc = w->r[I], mag = fabs(w->r[I]);
+    for (int j = 0; j < n; ++j) {
+      const int J = j < nb ? j : w->nb + (j - nb);
+      const double t = w->A[(size_t)I * N + J] * u[J];
+      acc += t, mag += fabs(t);
+    }
+    const double rel = mag > 0.0 ? fabs(acc) / mag : fabs(acc);
+    if (!(rel <= m)) m = rel;
+  }
+  return m;
+}
+
 static uint64_t set_hash(const double *chi, int n) {
   uint64_t hsh = 1469598103934665603ULL;
   for (int k = 0; k < n; ++k) hsh = (hsh ^ (uint64_t)(chi[k] != 0.0)) * 1099511628211ULL;
   return hsh;
 }
 
-/* A u = -r over the solved unknowns (the first nb, then omega1, omega2 at w->nb, w->nb + 1) */
-static int linear_solve(belt_ws *w, int nb, double *u) {
-  const int n = nb + 2, N = w->n;
-  double rhs[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
+/* F(v) = A v + r + sum over the points k whose contact state at v differs from chi of
+ * (chi_k(v) - chi_k) wt_k t_k q_k(v): the tensionless rows at v, exactly, with A assembled for chi;
+ * q (npts) is v's linear law at the points, out its rows (n, the solved unknowns' slots); returns
+ * the scaled rows' sum of squares (the merit function of the damped Newton) */
+static double tensionless_rows(belt_ws *w, int nb, const double *S, const double *v, const double *q, double *out) {
+  const int n = nb + 2, N = w->n, nyt = nb / w->nx;
+  const double b = S[TC_BS_b];
+#define MAP(i) ((i) < nb ? (i) : w->nb + ((i) - nb))
   for (int i = 0; i < n; ++i) {
-    const int I = i < nb ? i : w->nb + (i - nb);
-    rhs[i] = -w->r[I];
-    for (int j = 0; j < n; ++j) {
-      const int J = j < nb ? j : w->nb + (j - nb);
-      w->LU[(size_t)i * n + j] = w->A[(size_t)I * N + J];
-    }
+    double acc = w->r[MAP(i)];
+    const double *Arow = w->A + (size_t)MAP(i) * N;
+    for (int j = 0; j < n; ++j) acc += Arow[MAP(j)] * v[MAP(j)];
+    out[i] = acc;
   }
-  if (tc_dense_solve(n, w->LU, rhs, w->perm)) return 1;
-  for (int i = 0; i < n; ++i) {
-    if (!isfinite(rhs[i])) return 1;
-    u[i < nb ? i : w->nb + (i - nb)] = rhs[i];
+  for (int k = 0; k < w->npts; ++k) {
+    const double on = q[k] > 0.0 ? 1.0 : 0.0, sgn = on - w->chi[k];
+    if (sgn == 0.0) continue;
+    const double *pt = w->pts + (size_t)k * PT_SIZE, f = sgn * pt[PT_WT] * q[k];
+    point_vectors(w, k, nyt, w->vphi, w->vh);
+    for (int i = 0; i < nb; ++i) out[i] -= f * w->vphi[i];
+    out[nb] += f, out[nb + 1] += f * pt[PT_X] / b;
   }
-  return 0;
-}
-
-/* inf-norm of the scaled rows A u + r */
-static double residual(const belt_ws *w, int nb, const double *u) {
-  const int n = nb + 2, N = w->n;
   double m = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const int I = i < nb ? i : w->nb + (i - nb);
-    double acc = w->r[I];
-    for (int j = 0; j < n; ++j) {
-      const int J = j < nb ? j : w->nb + (j - nb);
-      acc += w->A[(size_t)I * N + J] * u[J];
-    }
-    if (!(fabs(acc) <= m)) m = fabs(acc);
-  }
-  return m;
+  for (int i = 0; i < n; ++i) m += out[i] * out[i];
+#undef MAP
+  return isfinite(m) ? m : INFINITY;
 }
 
-/* The belt at a setup: bilateral, one linear solve; tensionless, the active set on the rule's
- * points (a point is in contact where the linear law's q > 0) until it no longer changes.
- * Returns TC_CONVERGED, TC_NOT_CONVERGED (singular, non-finite, or the set cycles / does not
- * settle in TC_BELT_ACTIVE_MAX sweeps: stats->active_cycle says which). */
+/* The belt at a setup: bilateral, one linear solve.  Tensionless: q = max(linear law, 0) at the
+ * rule's points, a piecewise-linear system solved by a damped semi-smooth Newton method: at u, the
+ * contact set chi(u) = [q(u) > 0] gives the Newton matrix A(chi) (updated by the points that
+ * changed), the step goes to the solution of A(chi) u' = -r (the primal-dual active set's full
+ * step), taken whole until a contact set comes back (a cycle), then halved until the rows' |F|^2 falls by a factor 1 - 2e-4 t (Armijo on the merit
+ * 0.5 |F|^2, for which the Newton direction descends; F exact at the trial point, tensionless_rows).  Converged when a full step lands on a point whose contact set is the
+ * one it was computed with (then A u = -r exactly).  Without the damping term C_m V w_y these
+ * rows are the gradient of a convex energy (bending, membrane pre-stress, the tread's
+ * 0.5 K_m max(d, 0)^2, the load's work), so the damped method cannot cycle.  TC_NOT_CONVERGED:
+ * singular, non-finite, a step that does not decrease |F| (stats->active_cycle = 1), or more than
+ * TC_BELT_ACTIVE_MAX Newton steps. */
 static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, double *u, double tol,
                       tc_belt_stats *st, double *work) {
   const int nb = odd ? w->nb : w->nb / 2;
   for (int a = 0; a < w->n; ++a) u[a] = 0.0;
   if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
-  int sweeps = 0, status = TC_NOT_CONVERGED, nh = 0;
+  int sweeps = 0, status = TC_NOT_CONVERGED, stalled = 0, full = 1, damped = 0, nh = 0;
+  double *un = w->d, *F = w->d + w->nb + 2;     /* scratch: the Newton point, the rows */
+  if (linear_solve(w, nb, u)) goto done;         /* the bilateral solution: every point in contact */
+  ++sweeps;
+  if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; goto done; }
   for (;;) {
-    if (linear_solve(w, nb, u)) break;
-    ++sweeps;
-    if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; break; }
+    /* the contact set at u, and A for it */
     rule_q(w, nb, S, u, w->sc);
     int changed = 0;
     for (int k = 0; k < w->npts; ++k) {
@@ -432,18 +488,44 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
         changed = 1;
       }
     }
-    if (!changed) { status = TC_CONVERGED; break; }
-    const uint64_t hsh = set_hash(w->chi, w->npts);
-    int seen = 0;
-    for (int i = 0; i < nh && i < HIST; ++i) seen |= ((uint64_t *)w->hist)[i] == hsh;
-    if (seen) { if (st) st->active_cycle = 1; break; }
-    ((uint64_t *)w->hist)[nh++ % HIST] = hsh;
+    /* a full step onto a point whose contact set it was computed with: A(chi) u = -r, solved */
+    if (!changed && full) { status = TC_CONVERGED; break; }
     if (sweeps >= TC_BELT_ACTIVE_MAX) break;
+    if (!damped) {            /* full steps (the primal-dual active set) until a set comes back */
+      const uint64_t hsh = set_hash(w->chi, w->npts);
+      for (int i = 0; i < nh && i < HIST; ++i) damped |= ((uint64_t *)w->hist)[i] == hsh;
+      ((uint64_t *)w->hist)[nh++ % HIST] = hsh;
+      if (!damped) {
+        if (linear_solve(w, nb, u)) break;
+        ++sweeps;
+        full = 1;
+        continue;
+      }
+    }
+    const double f0 = tensionless_rows(w, nb, S, u, w->sc, F);
+    /* the Newton point: A(chi) un = -r */
+    for (int i = 0; i < w->n; ++i) un[i] = u[i];
+    if (linear_solve(w, nb, un)) break;
+    ++sweeps;
+    /* damping: the largest t = 1, 1/2, .. with |F(u + t (un - u))| <= (1 - 1e-4 t) |F(u)| */
+    double t = 1.0, ft = INFINITY;
+    double trial[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
+    for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
+      for (int i = 0; i < w->n; ++i) trial[i] = u[i] + t * (un[i] - u[i]);
+      rule_q(w, nb, S, trial, w->sc);
+      ft = tensionless_rows(w, nb, S, trial, w->sc, F);
+      if (ft <= (1.0 - 2e-4 * t) * f0 || ft <= 1e-6 * tol * tol) break;
+    }
+    if (!(ft <= (1.0 - 2e-4 * t) * f0) && !(ft <= 1e-6 * tol * tol)) { stalled = 1; break; }
+    for (int i = 0; i < w->n; ++i) u[i] = trial[i];
+    full = t == 1.0;
   }
+done:;
   const double rn = status == TC_CONVERGED ? residual(w, nb, u) : INFINITY;
   if (!(rn <= tol)) status = TC_NOT_CONVERGED;
   if (st) {
     st->active_sweeps = sweeps;
+    st->active_cycle = stalled;
     int lifted = 0;
     for (int k = 0; k < w->npts; ++k) lifted += w->chi[k] == 0.0;
     st->lifted_points = lifted;
@@ -493,23 +575,32 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
       return TC_OUT_OF_RANGE;
     return TC_NOT_CONVERGED;
   }
+  /* the report of the standard plane and theta0 (the quintic's slots a0..a5 are NaN): theta0's
+   * quantities first, so that a patch outside the envelope is refused before the belt is solved */
+  double own[TC_N_REPORT], Q[TC_N_RING_Q];
+  double *rep = report ? report : own;
+  const double a = prepared[TC_PREP_TIRE + TC_TIRE_a];
+  for (int k = 0; k < TC_N_Z; ++k) z[k] = 0.0;
+  z[TC_Z_theta0] = th;
+  if (tc__slice_response(slice, th, Q, NULL, work) || tc_report_q(form, prepared + TC_PREP_TIRE, op, z, Q, rep, work))
+    return TC_NOT_CONVERGED;
+  u[nu - 1] = th;
+  if (!tc__in_range(rep, table[TC_TD_theta_min], table[TC_TD_theta_max])) {
+    rep[TC_REPORT_omega1] = rep[TC_REPORT_omega2] = NAN;     /* the belt was not solved */
+    for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
+    return TC_OUT_OF_RANGE;
+  }
   if (setup_at(prepared, p, op[TC_OP_speed], th, S, work)) return TC_NOT_CONVERGED;
   belt_ws w;
   belt_layout(nx, ny, &w, work + tc_work_size());
   const int status = belt_solve(&w, S, foundation & ~TC_BELT_ODD, odd_modes(S, foundation), u, tol, stats, work);
   u[nu - 1] = th;
   if (status != TC_CONVERGED) return status;
-  /* the report of the standard plane and theta0 (the quintic's slots a0..a5 are NaN) */
-  double own[TC_N_REPORT], Q[TC_N_RING_Q];
-  double *rep = report ? report : own;
-  for (int k = 0; k < TC_N_Z; ++k) z[k] = 0.0;
-  z[TC_Z_omega1hat] = u[nu - 3] / prepared[TC_PREP_TIRE + TC_TIRE_a];
+  z[TC_Z_omega1hat] = u[nu - 3] / a;
   z[TC_Z_omega2] = u[nu - 2];
-  z[TC_Z_theta0] = th;
-  if (tc__slice_response(slice, th, Q, NULL, work) || tc_report_q(form, prepared + TC_PREP_TIRE, op, z, Q, rep, work))
-    return TC_NOT_CONVERGED;
+  if (tc_report_q(form, prepared + TC_PREP_TIRE, op, z, Q, rep, work)) return TC_NOT_CONVERGED;
   for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
-  return tc__in_range(rep, table[TC_TD_theta_min], table[TC_TD_theta_max]) ? TC_CONVERGED : TC_OUT_OF_RANGE;
+  return TC_CONVERGED;
 }
 
 /* the state of a belt solution u at op: p, the setup at u's theta0 */

@@ -184,12 +184,16 @@ typedef struct {
   int active_sweeps;     /* linear solves of the active set (1 for bilateral) */
   int lifted_points;     /* rule points out of contact at the end */
   int active_cycle;      /* 1 if the active set came back to an earlier one (refused) */
-  double residual_norm;  /* inf-norm of the scaled weak-form rows at the returned u */
+  double residual_norm;  /* the weak-form rows' componentwise backward error at the returned u:
+                            max_i |(A u + r)_i| / (sum_j |A_ij u_j| + |r_i|) (~1e-15 when solved) */
 } tc_belt_stats;
 int tc_belt_basis_ok(int nx, int ny);
 long long tc_belt_work_size(int nx, int ny);
-/* report as tc_solve's (the quintic's a0..a5 are NaN); TC_NOT_CONVERGED with
- * stats->active_cycle = 1 when the contact set cycles */
+/* report as tc_solve's (the quintic's a0..a5 are NaN).  TC_OUT_OF_RANGE: theta0 (57) gives a patch
+ * outside the envelope (the report has theta0's quantities, omega NaN; the belt is not solved).
+ * TC_NOT_CONVERGED with stats->active_cycle = 1 when the tensionless contact set cycles and the
+ * damped steps stall (found at cambers above ~4.5 deg, where the compressive N_y of (39) makes the
+ * lifted belt unstable: docs/model.md) */
 int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int foundation, double *u, double tol,
                   tc_belt_stats *stats, double *report, double *work);
 /* the reported pressure [Pa] at points (x, y) (clipped at 0 when tensionless), 0 outside */
