@@ -218,6 +218,7 @@ def clib() -> ctypes.CDLL:
         "tc_belt_values": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _I, _D]),
         "tc_belt_moments": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
         "tc_solve_belt_many": (_i, [_D, _i, _D, _i, _i, _i, _d, _i, _D, _D, _D, _I, _I, _D]),
+        "tc_belt_pressure_grid": (_i, [_D, _D, _i, _i, _i, _D, _D, _D, _D, _D]),
         "tc_belt_grid": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _i, _D, _D, _D, _D]),
         "tc_belt_setup": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
     }
@@ -470,6 +471,17 @@ def solve_belt_many(prepared, ops, basis, foundation: int, tol: float, threads: 
                                        rn.ctypes.data + D * i, sw.ctypes.data + 4 * i, st.ctypes.data + 4 * i, _p(work))
         status = max(status, s_)
     return status, u, rep, rn, sw, st
+
+
+def belt_pressure_grid(prepared, op, basis, foundation: int, u, grid, with_q: bool = False):
+    """(status, out [TC_GRID_*], q on the grid or None) of tc_belt_pressure_grid; grid: grid_memory()."""
+    nx, ny = basis
+    prep, o, uu = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(u, belt_unknowns(nx, ny))
+    n = layout.CONSTANTS["GRID_N"]
+    out, w = np.zeros(layout.SIZES["GRID_OUT"]), _belt_work(nx, ny)
+    Q = np.zeros((n, n)) if with_q else None
+    st = clib().tc_belt_pressure_grid(_p(prep), _p(o), nx, ny, foundation, _p(uu), _p(grid), _p(out), _p(Q), _p(w))
+    return st, out, Q
 
 
 def belt_grid(prepared, op, basis, foundation: int, u, xi, s):

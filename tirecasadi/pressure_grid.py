@@ -50,6 +50,19 @@ class PressureGrid:
         self.full_grid_points += int(out[_OUT["full_grid"]])
         return (float(out[_OUT["peak_pressure"]]), float(out[_OUT["lifted_area"]])), Q
 
+    def evaluate_belt(self, prep, op, basis, foundation_code: int, u, with_q: bool = True):
+        """The same for a weak-form belt solution u of the prepared tire prep (its readings)
+        (tc_belt_pressure_grid): q is the belt's linear law."""
+        from . import compiled
+        memory = getattr(self._local, "memory", None)
+        if memory is None:
+            memory = self._local.memory = self._memory(self._tol)
+        st, out, Q = compiled.belt_pressure_grid(prep, np.asarray(op, float), basis, foundation_code, u, memory,
+                                                 with_q)
+        if st != 0:
+            raise ValueError(f"tc_belt_pressure_grid returned status {st}")
+        return (float(out[_OUT["peak_pressure"]]), float(out[_OUT["lifted_area"]])), Q
+
     def __call__(self, load, camber, speed, z):
         """(peak pressure [Pa], lifted area [m^2]) at a converged point."""
         return self.evaluate(load, camber, speed, z, with_q=False)[0]

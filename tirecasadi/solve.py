@@ -181,12 +181,12 @@ class Solution:
         area)) (tirecasadi/pressure_grid.py: tc_pressure_grid computes the last two)."""
         from . import pressure_grid
         if self.belt is not None:
-            # the weak-form belt: its linear law on the same grid (tc_belt_grid)
-            xs, ss, wx, ws = pressure_grid.axes(self.patch.width)
-            Q, _ = self.belt.grid(np.clip(2 * xs / self.patch.width, -1.0, 1.0), ss)
+            # the weak-form belt: its linear law on the same grid (tc_belt_pressure_grid)
+            g = pressure_grid.for_tire(self.tire, self.formulation)
+            stats, Q = g.evaluate_belt(self.belt.prep, self.belt.op, self.basis, self.belt.code, self.belt.u)
+            xs, ss, wx, ws = g.xs, g.ss, g.wx, g.ws
             yb = self.patch.ybar(xs)
             dA = (wx * yb)[:, None] * ws[None, :]
-            stats = (float(max(np.max(Q), 0.0)), float(np.sum(dA * (Q < 0))))
             return Q, np.repeat(xs[:, None], ss.size, 1), yb[:, None] * ss[None, :], dA, stats
         try:
             g = pressure_grid.for_tire(self.tire, self.formulation) if self.z.size else None

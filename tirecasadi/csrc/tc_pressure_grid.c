@@ -126,6 +126,25 @@ VECTOR_CLONES static void interpolated(const double *restrict A, const double *r
   }
 }
 
+/* one row i of q on the grid: the running peak, the lifted area (the row's x weight times its
+ * lifted s weight, row area factor ybar dx), Q's row if asked */
+static void grid_row(const double *fq, int i, const double *ws, double row_dA, double *peak, double *area, double *Q) {
+  double lifted = 0.0;
+  for (int j = 0; j < N; ++j) {
+    *peak = fmax(*peak, fq[j]);
+    lifted += fq[j] < 0.0 ? ws[j] : 0.0;
+  }
+  if (Q) memcpy(Q + (size_t)i * N, fq, sizeof(double) * N);
+  *area += (i == 0 || i == N - 1 ? 0.5 : 1.0) * row_dA * lifted;
+}
+
+static int grid_out(double peak, double area, int full, double *out) {
+  out[TC_GRID_peak_pressure] = peak > 0.0 ? peak : 0.0;
+  out[TC_GRID_lifted_area] = area;
+  out[TC_GRID_full_grid] = full;
+  return isfinite(peak) && isfinite(area) ? TC_CONVERGED : TC_BAD_INPUT;
+}
+
 int tc_pressure_grid(const double *prepared, const double *op, const double *z, double *grid, double *out,
                      double *Q, double *work) {
   if (!prepared || !op || !z || !grid || !out || !work || grid[G_MAGIC] != GRID_MAGIC) return TC_BAD_INPUT;
@@ -181,22 +200,35 @@ int tc_pressure_grid(const double *prepared, const double *op, const double *z, 
       peak = fmax(peak, grid[G_M + i]);
       area += (i == 0 || i == N - 1 ? 0.5 : 1.0) * dx * yb[i] * grid[G_L + i];
     }
-  } else { /* the whole grid, row by row */
-    double *fx = grid + G_FX, *fy = grid + G_FY, *fq = grid + G_FQ;
-    for (int i = 0; i < N; ++i) {
-      double lifted = 0.0;
-      for (int j = 0; j < N; ++j) fx[j] = 0.5 * b * t[i], fy[j] = yb[i] * t[j];
-      if ((st = tc_pressure(prepared, op, z, N, fx, fy, fq, NULL, work)) != TC_CONVERGED) return st;
-      for (int j = 0; j < N; ++j) {
-        peak = fmax(peak, fq[j]);
-        lifted += fq[j] < 0.0 ? ws[j] : 0.0;
-      }
-      if (Q) memcpy(Q + (size_t)i * N, fq, sizeof(double) * N);
-      area += (i == 0 || i == N - 1 ? 0.5 : 1.0) * dx * yb[i] * lifted;
-    }
+    return grid_out(peak, area, 0, out);
   }
-  out[TC_GRID_peak_pressure] = peak > 0.0 ? peak : 0.0;
-  out[TC_GRID_lifted_area] = area;
-  out[TC_GRID_full_grid] = !ok;
-  return isfinite(peak) && isfinite(area) ? TC_CONVERGED : TC_BAD_INPUT;
+  /* the whole grid, row by row */
+  double *fx = grid + G_FX, *fy = grid + G_FY, *fq = grid + G_FQ;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) fx[j] = 0.5 * b * t[i], fy[j] = yb[i] * t[j];
+    if ((st = tc_pressure(prepared, op, z, N, fx, fy, fq, NULL, work)) != TC_CONVERGED) return st;
+    grid_row(fq, i, ws, dx * yb[i], &peak, &area, Q);
+  }
+  return grid_out(peak, area, 1, out);
+}
+
+/* The same grid for the contact belt's weak form (tc_solve_belt): its linear law (the belt has left
+ * the road where it is < 0) row by row by tc_belt_grid at the grid's normalised coordinates; the
+ * patch's ybar from the belt's setup (c, tan_beta). */
+int tc_belt_pressure_grid(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                          double *grid, double *out, double *Q, double *work) {
+  if (!prepared || !op || !u || !grid || !out || !work || grid[G_MAGIC] != GRID_MAGIC) return TC_BAD_INPUT;
+  double S[TC_N_BELT_SETUP];
+  int st = tc_belt_setup(prepared, op, nx, ny, foundation, u, S, work);
+  if (st != TC_CONVERGED) return st;
+  const double b = S[TC_BS_b], y1 = S[TC_BS_c] + 0.5 * b * S[TC_BS_tan_beta], y2 = S[TC_BS_c] - 0.5 * b * S[TC_BS_tan_beta];
+  const double *t = grid + G_T, dx = b / (N - 1);
+  double ws[N], peak = -INFINITY, area = 0.0, *fq = grid + G_FQ;
+  for (int i = 0; i < N; ++i) ws[i] = i == 0 || i == N - 1 ? 1.0 / (N - 1) : 2.0 / (N - 1);
+  for (int i = 0; i < N; ++i) {
+    if ((st = tc_belt_grid(prepared, op, nx, ny, foundation, u, 1, t + i, N, t, fq, NULL, work)) != TC_CONVERGED)
+      return st;
+    grid_row(fq, i, ws, dx * (0.5 * (y1 + y2) + 0.5 * (y2 - y1) * t[i]), &peak, &area, Q);
+  }
+  return grid_out(peak, area, 1, out);
 }

@@ -218,6 +218,10 @@ int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, in
 int tc_solve_belt_many(const double *prepared, int n_points, const double *op, int nx, int ny, int foundation,
                        double tol, int n_threads, double *u, double *report, double *residual_norm, int *sweeps,
                        int *status, double *work);
+/* the floating-up grid of tc_pressure_grid for a belt solution: out[TC_GRID_*] (peak pressure,
+ * lifted area: where the linear law < 0, full_grid 1), Q (NULL or TC_GRID_N^2) the law on it */
+int tc_belt_pressure_grid(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                          double *grid, double *out, double *Q, double *work);
 /* the setup vector (layout TC_BS_*) at u's theta0 */
 int tc_belt_setup(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                   double *setup, double *work);
