@@ -21,6 +21,17 @@ rows = f'''| C driver, cold solve (default guess) | {cd['cold_us']:.1f} µs | �
 | `import tirecasadi` | {r['import_tirecasadi_s']*1e3:.0f} ms | | |
 | FMU `doStep` (fmpy, setReal + doStep) | {r.get('fmu_dostep_us', float('nan')):.0f} µs | | |
 '''
+# the converged contact belt (issue 17): cold C solves per basis, the batch, the Python call
+_default = r["belt_default_basis"] if "belt_default_basis" in r else [11, 6]
+for e in r.get("c_belt", {}).get("bases", []):
+    goal = "≤ 30 µs" if e["basis"] == _default else ""
+    verdict = m(e["tensionless_us"] <= 30) if goal else ""
+    rows += (f"| belt {tuple(e['basis'])}, C cold, tensionless (bilateral) | {e['tensionless_us']:.0f} µs "
+             f"({e['bilateral_us']:.0f} µs) | {goal} | {verdict} {e['sweeps_mean']:.2f} active-set sweeps |\n")
+if "belt_solve_many_points_per_minute" in r:
+    rows += (f"| belt `tc.solve_many`, default basis, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
+             f"≥ 2 M/min | {m(r['belt_solve_many_points_per_minute'] >= 2e6)} |\n")
+    rows += f"| belt Python `tc.solve`, default basis | {r['belt_python_solve_us']/1e3:.2f} ms | | |\n"
 p=ROOT / 'bench' / 'README.md'
 s=open(p).read()
 i=s.index('| C driver, cold solve (default guess)'); j=s.index('\n\nTimings on this shared')

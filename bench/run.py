@@ -157,6 +157,7 @@ def main() -> int:
 
     # the converged contact belt (docs/model.md, "The contact belt's weak form")
     res["c_belt"] = c_belt(pts)
+    res["belt_default_basis"] = list(tc.belt.DEFAULT_BASIS)
     Wb, Ab, Vb = (np.array(c)[:4000] for c in (Wg, Ag, Vg))
     t0 = time.perf_counter()
     bb = tc.solve_many(tire, Wb, Ab, Vb, threads=2, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless")
