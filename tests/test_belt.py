@@ -378,3 +378,23 @@ def test_tensionless_at_high_camber_with_a_softer_belt():
     soft = dataclasses.replace(TIRE, A_c=0.5 * TIRE.A_c)
     s = tc.solve(soft, 5044.7, math.radians(5.524), 2.06, basis=(11, 6), foundation="tensionless")
     assert s.lifted.area > 1e-3 and s.clipped_load_fraction == 1.0
+
+
+def test_c_api_refuses_what_it_cannot_solve():
+    """tc_solve_belt: a prepared tire of the paper formulation, a basis outside the range, a bad
+    foundation code or a non-finite operating point is TC_BAD_INPUT, with u not written."""
+    import ctypes
+    lib = compiled.clib()
+    paper = condensed.prepared(TIRE, "paper")
+    prep = condensed.prepared(TIRE, "consistent")
+    work = np.zeros(int(lib.tc_belt_work_size(8, 3)))
+    assert lib.tc_belt_work_size(17, 3) == -1 and lib.tc_belt_work_size(8, 9) == -1 and lib.tc_belt_work_size(0, 1) == -1
+    st = compiled.BeltStats()
+    for pr, op, nx, ny, f in ((paper, [4000.0, 0.0, 0.0], 8, 3, 0), (prep, [4000.0, 0.0, 0.0], 8, 9, 0),
+                              (prep, [4000.0, 0.0, 0.0], 8, 3, 2), (prep, [np.nan, 0.0, 0.0], 8, 3, 0),
+                              (prep, [4000.0, 0.0, -1.0], 8, 3, 1)):
+        u = np.full(2 * 8 * 9 + 3, 7.0)
+        o = np.array(op)
+        s = lib.tc_solve_belt(pr.ctypes.data, o.ctypes.data, nx, ny, f, u.ctypes.data, 1e-10, ctypes.byref(st),
+                              None, work.ctypes.data)
+        assert s == compiled.BAD_INPUT and np.all(u == 7.0)
