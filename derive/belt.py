@@ -40,7 +40,7 @@ from .ring import Gen
 # ---------------------------------------------------------------- sizes
 NX_MAX = 16      # Legendre modes across the belt (P_0 .. P_15)
 NY_MAX = 8       # even modes along y (L_0, L_2, .. L_14), and as many odd ones (L_1 .. L_15)
-NL = 2 * NY_MAX  # Legendre polynomials L_0 .. L_11 along y
+NL = 2 * NY_MAX  # Legendre polynomials L_0 .. L_15 along y
 
 
 def rule_points(nx: int, ny: int) -> tuple[int, int]:

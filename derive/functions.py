@@ -279,11 +279,11 @@ class Model:
         side2 = half * cx.sidewall_integrals(y2, zeta, a, *law)[0]
         x_area = -tanb * b**3 / 6     # int int x dA over the trapezoid (32), (53)
         # (60) without the pressure's moment: -p int int x dA + (b/2)(S_1 - S_2) + n_T T
-        M_ext = -p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * T
+        M_60 = -p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * T
         E1 = [half * e for e in bx.belt_edge(y1, zeta, a, *law, c)]
         E2 = [half * e for e in bx.belt_edge(y2, zeta, a, *law, c)]
         return ca.vertcat(b, c, tanb, prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"], N_x, N_y, N_B, GA_H,
-                          prm["rho"] * V**2, prm["K_m"], prm["C_m"] * V, p, W, M_ext, *E1, *E2)
+                          prm["rho"] * V**2, prm["K_m"], prm["C_m"] * V, p, W, M_60, *E1, *E2)
 
     def belt_point_rows(self, xi, s, S):
         """The point kernel (layout BELT_POINT): the chain matrix and the weak form's law at (xi, s)."""

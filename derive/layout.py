@@ -116,11 +116,12 @@ FORMULATIONS = ("consistent", "paper")
 # The contact belt's weak form (consistent formulation; derive/belt.py, docs/model.md "The contact
 # belt's weak form"): what one solve's assembly needs at theta0, computed once by the belt_setup
 # Function from the parameters and the ring's seam Q.  edge1_k, edge2_k: the edge springs' work on
-# the even y-mode L_2k at x = -+b/2 (without P_i(-+1)); M_ext: the constant part of row (60).
+# the even y-mode L_2k at x = -+b/2 (without P_i(-+1)); M_60: the constant part of row (60),
+# -p int int x dA + (b/2)(S_1 - S_2) + n_T T.
 BELT_NX_MAX = 16     # Legendre modes across the belt
 BELT_NY_MAX = 8      # even modes along y (as many odd ones with the C_m V term)
 BELT_SETUP = (["b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2",
-               "K_m", "C_mV", "p", "W", "M_ext"]
+               "K_m", "C_mV", "p", "W", "M_60"]
               + [f"edge1_{k}" for k in range(BELT_NY_MAX)] + [f"edge2_{k}" for k in range(BELT_NY_MAX)])
 # The point kernel's outputs (belt_point): the chain matrix M (6 x 9), the energy's Hessian C
 # (upper triangle of 6 x 6), g = dq/d(w, w_x, w_y, w_xx, w_yy, w_xy), the point's x, y, dA/(dxi ds).

@@ -251,7 +251,7 @@ def test_tensionless_pressure_is_nonnegative_and_carries_the_load():
     X, Y = _grid_points(ten, 61)
     q = ten.pressure(X, Y)
     assert q.min() >= 0.0
-    assert ten.clipped_load_fraction == 1.0
+    assert abs(ten.clipped_load_fraction - 1.0) < 1e-12     # (56) by the solve's rule: round-off
     law = ten.pressure(X, Y, clip=False)
     assert np.all(law[q == 0] <= 0) and np.all(law[q > 0] > 0)
     W_q, _, _ = _gauss_moments(ten)
@@ -366,7 +366,7 @@ def test_out_of_envelope_is_refused_before_the_belt():
 
 
 @pytest.mark.xfail(strict=True, raises=tc.SolveError, reason=(
-    "at 5.5 deg the compressive N_y = N_y_bar + N_B x (39), (40) of side 1 (-3e5 N/m at its edge) makes the "
+    "at 5.5 deg the compressive N_y = N_y_bar + N_B x (39), (40) of side 1 (-3.7e5 N/m at its edge) makes the "
     "lifted belt unstable and the tensionless contact set does not settle: a SolveError. Halving the "
     "cords' section (A_c, h E_y) it converges with 32 cm^2 lifted. N_B is about 8x what the ring's moment "
     "allows (issue 18)"))
@@ -377,7 +377,7 @@ def test_tensionless_at_high_camber():
 def test_tensionless_at_high_camber_with_a_softer_belt():
     soft = dataclasses.replace(TIRE, A_c=0.5 * TIRE.A_c)
     s = tc.solve(soft, 5044.7, math.radians(5.524), 2.06, basis=(11, 6), foundation="tensionless")
-    assert s.lifted.area > 1e-3 and s.clipped_load_fraction == 1.0
+    assert s.lifted.area > 1e-3 and abs(s.clipped_load_fraction - 1.0) < 1e-12
 
 
 def test_c_api_refuses_what_it_cannot_solve():

@@ -250,29 +250,31 @@ def test_fe_bad_input():
 def test_fe_matches_galerkin():
     """The Galerkin solution (the default basis) against the converged FE pressure on a grid inside
     the patch: max |q_galerkin - q_fe| <= 0.01 p, for 0 / 2 deg camber, 10 / 60 km/h, both
-    foundations (measured: 0.05 % at 0 deg, 0.25 % at 2 deg, 0.43 % at 60 km/h; 0.18 % with
-    (16, 8)).  The grid stays 5 % inside the patch: at the corners, where the clamped sides meet
+    foundations, and at 4 deg tensionless with 15.6 cm^2 lifted (measured: 0.05 % at 0 deg, 0.25 %
+    at 2 deg, 0.43 % at 60 km/h, 0.74 % at 4 deg; 0.18 % at 2 deg with (16, 8)).  The grid stays 5 % inside the patch: at the corners, where the clamped sides meet
     the free edges, the FE converges slowly (its corner singularity)."""
     import tirecasadi as tc
     tire = tc.load_tire()
     failures = []
-    for camber, speed in ((0.0, 10 / 3.6), (math.radians(2), 10 / 3.6),
-                          (math.radians(2), 60 / 3.6)):
-        for found in ("bilateral", "tensionless"):
-            sol = tc.solve(tire, 4000.0, camber, speed, basis=tc.belt.DEFAULT_BASIS, foundation=found)
-            prm = sol.belt_problem()
-            X, Y = grid(prm, 21, 21, shrink=0.95)
-            ref = fe.converged_pressure(prm, X, Y, found, levels=(1, 2, 3))
-            assert ref["err"] < 0.002 * prm["p"], (camber, speed, found, ref["err"])
-            diff = np.max(np.abs(np.asarray(sol.pressure(X, Y, clip=found == "tensionless")) - ref["q"]))
-            if diff > 0.01 * prm["p"]:
-                # diagnostics: the Galerkin pressure's own rows (56), (60) by the independent rule
-                xg, yg, wg = gauss_patch(prm)
-                qg = np.asarray(sol.pressure(xg, yg))
-                _, xmom = fe.patch_integrals(fe._check_prm(prm))
-                r60 = np.sum(xg * qg * wg) - prm["p"] * xmom + prm["M_ext"]
-                failures.append(f"camber {camber:.4f} V {speed:.2f} {found}: max|dq| = "
-                                f"{diff / prm['p']:.4f} p; Galerkin row (56) residual "
-                                f"{np.sum(qg * wg) - prm['W']:.3g} N, row (60) residual {r60:.3g} N m "
-                                f"(p int x dA = {prm['p'] * xmom:.3g} N m)")
+    cases = [(c, v, f) for c, v in ((0.0, 10 / 3.6), (math.radians(2), 10 / 3.6), (math.radians(2), 60 / 3.6))
+             for f in ("bilateral", "tensionless")]
+    # 4 deg: the tensionless belt lifts 15.6 cm^2, a real contact line for the active set (0.74 % of p)
+    cases.append((math.radians(4), 10 / 3.6, "tensionless"))
+    for camber, speed, found in cases:
+        sol = tc.solve(tire, 4000.0, camber, speed, basis=tc.belt.DEFAULT_BASIS, foundation=found)
+        prm = sol.belt_problem()
+        X, Y = grid(prm, 21, 21, shrink=0.95)
+        ref = fe.converged_pressure(prm, X, Y, found, levels=(1, 2, 3))
+        assert ref["err"] < 0.002 * prm["p"], (camber, speed, found, ref["err"])
+        diff = np.max(np.abs(np.asarray(sol.pressure(X, Y, clip=found == "tensionless")) - ref["q"]))
+        if diff > 0.01 * prm["p"]:
+            # diagnostics: the Galerkin pressure's own rows (56), (60) by the independent rule
+            xg, yg, wg = gauss_patch(prm)
+            qg = np.asarray(sol.pressure(xg, yg))
+            _, xmom = fe.patch_integrals(fe._check_prm(prm))
+            r60 = np.sum(xg * qg * wg) - prm["p"] * xmom + prm["M_ext"]
+            failures.append(f"camber {camber:.4f} V {speed:.2f} {found}: max|dq| = "
+                            f"{diff / prm['p']:.4f} p; Galerkin row (56) residual "
+                            f"{np.sum(qg * wg) - prm['W']:.3g} N, row (60) residual {r60:.3g} N m "
+                            f"(p int x dA = {prm['p'] * xmom:.3g} N m)")
     assert not failures, "\n".join(failures)

@@ -234,10 +234,10 @@ class Solution:
         S = self.belt.setup()
         t = self.tire
         keys = ("b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "K_m", "p",
-                "W", "M_ext")
+                "W")
         out = {k: S[k] for k in keys}
-        # the setup's M_ext also holds -p int int x dA (= p tan(beta) b^3/6, (32), (53))
-        out["M_ext"] = S["M_ext"] - S["p"] * S["tan_beta"] * S["b"] ** 3 / 6
+        # the setup's M_60 also holds -p int int x dA (= p tan(beta) b^3/6, (32), (53))
+        out["M_ext"] = S["M_60"] - S["p"] * S["tan_beta"] * S["b"] ** 3 / 6
         out.update(a=t.a, rho=t.rho, V=self.speed, C_m=t.C_m, cos_alpha=math.cos(self.camber),
                    zeta=self.ring_end.zeta, K_r0=t.K_r0, kappa_r=t.kappa_r, xi_s=t.xi_s)
         return out
@@ -508,7 +508,7 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
     r = dict(zip(layout.REPORT_NAMES, (float(v) for v in report)))
     patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
     state = belt.BeltState(tire, op, basis, foundation, u, readings)
-    clipped = 1.0 if foundation == "tensionless" else float(state.moments(clip=True)[0]) / load
+    clipped = float(state.moments(clip=True)[0]) / load       # 1 to round-off where tensionless
     if foundation == "bilateral":
         _warn_pressure_map(clipped, load, camber, speed)
     return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
@@ -796,8 +796,7 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
         from . import belt
         nx, ny = basis
         for i in np.flatnonzero(ok):
-            clipped[i] = (1.0 if foundation == "tensionless" else
-                          belt.BeltState(tire, ops[i], basis, foundation, z[i], readings).moments(clip=True)[0] / W[i])
+            clipped[i] = belt.BeltState(tire, ops[i], basis, foundation, z[i], readings).moments(clip=True)[0] / W[i]
         coeffs = np.where(ok[:, None], z[:, : 2 * nx * ny], np.nan).reshape(shape + (2, nx, ny))
     else:
         if pressure_map:

@@ -335,7 +335,7 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
     for (int yk = 0; yk < w->ny; ++yk)
       w->r[unknown(w, i, yk)] += (XV(w, w->mx, 0, i) * S[TC_BS_edge1_0 + yk] + XV(w, w->mx + 1, 0, i) * S[TC_BS_edge2_0 + yk]) / W;
   w->r[o1] = -1.0;                                  /* (56): int int q dA - W */
-  w->r[o2] = S[TC_BS_M_ext] / (W * b);              /* (60): int int x q dA + M_ext */
+  w->r[o2] = S[TC_BS_M_60] / (W * b);               /* (60): int int x q dA + M_60 */
   return 0;
 }
 
