@@ -341,6 +341,10 @@ def test_solution_reports_the_basis():
     sol = tc.solve(TIRE, 4000.0, foundation="tensionless")
     assert sol.basis == tc.belt.DEFAULT_BASIS
     assert tc.solve(TIRE, 4000.0).basis is None       # the paper's scheme
+    named = tc.solve(TIRE, 4000.0, 0.02, 5.0, basis="paper")
+    assert named.basis is None and np.array_equal(named.z, tc.solve(TIRE, 4000.0, 0.02, 5.0).z)
+    with pytest.raises(tc.InputError, match="^foundation"):
+        tc.solve(TIRE, 4000.0, basis="paper", foundation="tensionless")
 
 
 @pytest.mark.parametrize("basis", [(0, 1), (17, 1), (4, 9), (4, 0), (1.5, 2), "ab", (True, 2), (3,), 5])

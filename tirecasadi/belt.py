@@ -24,6 +24,9 @@ DEFAULT_BASIS = (11, 6)
 
 def check_basis(basis) -> tuple[int, int]:
     """A pair (n_x, n_y) of integers with 1 <= n_x <= NX_MAX, 1 <= n_y <= NY_MAX, else InputError('basis')."""
+    if isinstance(basis, str):
+        raise InputError("basis", f"must be a pair (n_x, n_y) of positive integers or 'paper' (the paper's "
+                         f"scheme, in tc.solve), got {basis!r}")
     try:
         nx, ny = basis
     except (TypeError, ValueError):

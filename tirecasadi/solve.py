@@ -403,14 +403,19 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     formulation's contact belt as a weak form on an enrichable basis (docs/model.md, "The contact
     belt's weak form"; n_x Legendre modes across, n_y even modes along the patch and as many odd
     ones when the tread's damping acts); either one given selects it, the other then takes
-    belt.DEFAULT_BASIS or "tensionless".  Without them, the paper's scheme (67)-(70).
+    belt.DEFAULT_BASIS or "tensionless".  Without them, or with ``basis="paper"``, the paper's
+    scheme (67)-(70) on its quintic.
     Raises SolveError (never an unconverged result), InputError naming a bad argument.
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)
     n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
     readings = inputs.check_readings(formulation, torque_ends, end_condition)
     load, camber, speed = float(load), float(camber), float(speed)
-    if basis is not None or foundation is not None:
+    if isinstance(basis, str) and basis == "paper":
+        # the paper's scheme (67)-(70) on its quintic, asked for by name (the default without basis)
+        if foundation not in (None, "bilateral"):
+            raise InputError("foundation", "the paper's scheme has the bilateral tread foundation of (48)")
+    elif basis is not None or foundation is not None:
         return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0)
     if backend == "reference":
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
@@ -764,6 +769,10 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     W, al, V = W.ravel(), al.ravel(), V.ravel()
     prep = condensed.prepared(tire, formulation, readings)
     ops = np.column_stack([W, al, V])
+    if isinstance(basis, str) and basis == "paper":
+        if foundation not in (None, "bilateral"):
+            raise InputError("foundation", "the paper's scheme has the bilateral tread foundation of (48)")
+        basis = foundation = None
     if basis is not None or foundation is not None:
         from . import belt
         if formulation != "consistent":
