@@ -48,11 +48,11 @@ def tire():
     return tc.load_tire()
 
 
-def expected(tire, Fz, gamma, V) -> dict:
-    """The FMU's outputs from tc.solve at the same inputs (ISO axes)."""
+def expected(tire, Fz, gamma, V, **belt) -> dict:
+    """The FMU's outputs from tc.solve at the same inputs (ISO axes); belt: basis/foundation."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", tc.PressureMapWarning)   # the FMU reports it as clipped_load_fraction
-        s = tc.solve(tire, float(Fz), inclination=float(gamma), speed=float(V))
+        s = tc.solve(tire, float(Fz), inclination=float(gamma), speed=float(V), **belt)
     v = s.iso
     return {"deflection": s.deflection, "Fy": v.Fy, "Mx": v.Mx, "contact_length": v.contact_length,
             "contact_width": v.contact_width, "contact_area": v.contact_area, "cop_x": v.center_of_pressure[0],
@@ -194,6 +194,28 @@ def test_ramp_matches_solve(fmu_path, tire):
     assert res["Fz"][0] == 2000.0 and res["Fz"][-1] == 6000.0 and res["gamma"][-1] == np.radians(2.0)
     assert np.ptp(res["Mx"]) > 50                                # the sweep moved
     assert res["lifted_area"][0] > 0 and res["lifted_area"][50] == 0     # floats up at |gamma| = 2 deg, not at 0
+
+
+def test_converged_belt_fmu_matches_solve(tmp_path, tire):
+    """build_fmu(basis=, foundation=): the FMU solves the converged contact belt (tc_solve_belt,
+    tc_belt_moments, tc_belt_pressure_grid) and its outputs are tc.solve's with the same basis, to
+    the same RTOL; outside the envelope a warning with held outputs."""
+    belt = {"basis": (8, 3), "foundation": "tensionless"}
+    path = build_fmu(tmp_path / "belt.fmu", **belt)
+    assert "weak form on basis (8, 3), tensionless" in read_model_description(str(path)).description
+    s = Slave(path, tmp_path)
+    try:
+        s.init(Fz=4000.0, gamma=math.radians(-2.0), V=10.0)
+        for k, (Fz, g, V) in enumerate([(4000.0, -2.0, 10.0), (5500.0, 3.0, 30.0), (3000.0, 0.0, 0.0)]):
+            s.set(Fz=Fz, gamma=math.radians(g), V=V)
+            assert s.step(k * 1e-3, 1e-3) == 0 and s.status == 0
+            want = expected(tire, Fz, math.radians(g), V, **belt)
+            assert_close(s.get(*want), want, natural_scale(Fz, tire.b))
+        assert abs(s.get("clipped_load_fraction")["clipped_load_fraction"] - 1.0) < 1e-12
+        s.set(Fz=800.0, gamma=math.radians(-4.0), V=10.0)
+        assert s.step(3e-3, 1e-3) == 1 and s.status == 3
+    finally:
+        s.close()
 
 
 def test_direct_feedthrough_in_co_simulation(fmu_path, tmp_path, tire):
@@ -488,3 +510,20 @@ def test_cli_writes_an_fmu(tmp_path):
                        text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert validate_fmu(str(out)) == []
+
+
+def test_cli_fmu_of_the_converged_belt(tmp_path):
+    """`tirecasadi fmu --basis NX,NY [--foundation F]` builds the weak-form belt's FMU; a bad
+    basis is one line naming it, exit 2."""
+    import subprocess
+    import sys
+    out = tmp_path / "belt.fmu"
+    cmd = [sys.executable, "-m", "tirecasadi.cli", "fmu", "--out", str(out)]
+    r = subprocess.run(cmd + ["--basis", "8,3", "--foundation", "bilateral"], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert validate_fmu(str(out)) == []
+    assert "basis (8, 3), bilateral" in read_model_description(str(out)).description
+    for bad in ("17,2", "a,b"):
+        r = subprocess.run(cmd + ["--basis", bad], capture_output=True, text=True, timeout=120)
+        assert r.returncode == 2 and "basis" in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr

@@ -402,11 +402,23 @@ def cmd_tire_calibrate(args) -> int:
     return 0 if r.success else EXIT_SOLVE
 
 
+def _basis(text):
+    """--basis: "NX,NY" (the weak-form belt), "paper", or None."""
+    if text is None or text == "paper":
+        return text
+    try:
+        nx, ny = (int(v) for v in text.split(","))
+    except ValueError:
+        raise CLIError(f"--basis: expected NX,NY (two integers, e.g. 11,6) or 'paper', got {text!r}") from None
+    return nx, ny
+
+
 def cmd_fmu(args) -> int:
     """Write an FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver (tirecasadi.fmu.build_fmu; docs/fmu.md)."""
     from . import fmu
     try:
-        path = fmu.build_fmu(args.out, _tire(args.tire), model_identifier=args.model_identifier)
+        path = fmu.build_fmu(args.out, _tire(args.tire), model_identifier=args.model_identifier,
+                             basis=_basis(args.basis), foundation=args.foundation)
     except fmu.FMUBuildError as e:          # no C compiler, not Linux x86-64, compilation failed
         raise CLIError(f"fmu: {e}", EXIT_IO) from None
     except OSError as e:
@@ -566,6 +578,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="tire parameter file, TOML (default: the built-in 175SR14 at 0.18 MPa)")
     p.add_argument("--model-identifier", dest="model_identifier", default="tirecasadi", metavar="ID",
                    help="the FMU's modelIdentifier, a C identifier (default: tirecasadi)")
+    p.add_argument("--basis", default=None, metavar="NX,NY",
+                   help="solve the converged contact belt, the weak form on this basis (e.g. 11,6; "
+                   "docs/model.md), instead of the paper's scheme (default)")
+    p.add_argument("--foundation", default=None, choices=["tensionless", "bilateral"],
+                   help="the weak-form belt's tread foundation (default with --basis: tensionless)")
     p.set_defaults(func=cmd_fmu)
     return ap
 

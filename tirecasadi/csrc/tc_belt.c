@@ -558,6 +558,8 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
                   tc_belt_stats *stats, double *report, double *work) {
   if (stats) memset(stats, 0, sizeof *stats), stats->residual_norm = INFINITY;
   if (!u || !(tol > 0.0) || !belt_args(prepared, op, nx, ny, foundation, work)) return TC_BAD_INPUT;
+  if (report)
+    for (int k = 0; k < TC_N_REPORT; ++k) report[k] = NAN;
   const double *table = prepared + TC_PREP_TABLE;
   if (op[TC_OP_speed] > table[TC_TD_speed_max]) return TC_OUT_OF_RANGE;
   const int form = (int)prepared[TC_PREP_FORMULATION];

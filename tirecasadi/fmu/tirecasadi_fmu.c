@@ -7,7 +7,8 @@
  * a direct feedthrough.  They are computed when asked for after an input changed (fmi2Get*,
  * fmi2DoStep, fmi2NewDiscreteStates, fmi2CompletedIntegratorStep): the steady contact solved
  * with tc_solve, warm-started from the last converged z, and from its report and the
- * model's pressure q:
+ * model's pressure q (built with a basis, FMU_BELT_NX > 0: the converged contact belt, tc_solve_belt,
+ * tc_belt_moments, tc_belt_pressure_grid):
  *   Mx, centre of pressure: the closed-form moments of q (tc_pressure_moments)
  *     (exact: q is a polynomial of degree 9 in x and 4 in y/ybar);
  *   peak pressure, lifted area: on Solution.peak_pressure's and Solution.lifted's grid
@@ -78,9 +79,12 @@ typedef struct {
   int dirty;               /* inputs or parameters set since the outputs were computed */
   int have_z;
   double z[TC_N_Z];        /* the last converged solution: the next warm start */
+#if FMU_BELT_NX > 0
+  double u[TC_BELT_NU(FMU_BELT_NX, FMU_BELT_NY)]; /* the weak-form belt's unknowns (tc_solve_belt) */
+#endif
   const char *logged_fmt;  /* the message template of the last logged evaluation warning (warn_eval) */
   int lifted;              /* the last step's clipped map carried more than (1 + TC_CLIP_WARN) W */
-  double *work;            /* tc_work_size() doubles */
+  double *work;            /* tc_work_size() doubles (tc_belt_work_size with the weak-form belt) */
   double *grid;            /* tc_grid_size() doubles: the floating-up grid (tc_grid_init) */
   double prep_start[TC_N_PREPARED]; /* the resource table (the start values' tire) */
   double prep[TC_N_PREPARED];       /* the prepared tire in use */
@@ -140,12 +144,25 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
   const double cc = a * rep[TC_REPORT_theta0];
   /* moments int int q, int int x q, int int y q (paper frame), in closed form */
   double mom[3], grid[TC_N_GRID_OUT], clipped = NAN;
+#if FMU_BELT_NX > 0
+  /* the weak-form belt: moments of the reported q by the solve's rule, the one floating-up grid */
+  (void)z;
+  double mclip[3];
+  if (tc_belt_moments(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, c->u, mom, c->work) != TC_CONVERGED ||
+      tc_belt_moments(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, TC_FOUNDATION_TENSIONLESS, c->u, mclip, c->work) !=
+          TC_CONVERGED ||
+      tc_belt_pressure_grid(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, c->u, c->grid, grid, NULL,
+                            c->work) != TC_CONVERGED)
+    return 1;
+  clipped = mclip[0] / op[TC_OP_load];
+#else
   if (tc_pressure_moments(c->prep, op, z, mom, c->work) != TC_CONVERGED) return 1;
   if (tc_pressure_grid(c->prep, op, z, c->grid, grid, NULL, c->work) != TC_CONVERGED) return 1;
   if (grid[TC_GRID_full_grid])
     info(c, "peak pressure: q is not the expected polynomial on the grid; all %d points were evaluated",
          TC_GRID_N * TC_GRID_N);
   if (tc_clipped_load_fraction(c->prep, op, z, &clipped, c->work) != TC_CONVERGED) return 1;
+#endif
   const double W = mom[0], M = mom[1], Y = mom[2];
 
   out[FMU_OUT_deflection] = rep[TC_REPORT_deflection];
@@ -232,6 +249,22 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
   tc_stats stats = {0, INFINITY};
   int st = TC_NOT_CONVERGED;
   const int warm = c->have_z, continued = op[TC_OP_camber] != 0.0;
+#if FMU_BELT_NX > 0
+  /* the weak-form belt: theta0 from (57), then the belt (no start, no continuation) */
+  tc_belt_stats bst;
+  st = tc_solve_belt(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, c->u, TC_RESIDUAL_TOL, &bst, rep,
+                     c->work);
+  stats.residual_norm = bst.residual_norm;
+  (void)warm, (void)continued;
+  for (int k = 0; k < TC_N_Z; ++k) z[k] = 0.0;
+  if (st == TC_NOT_CONVERGED) {   /* tc_load_range tells whether the load has a root in the envelope */
+    double range[2] = {NAN, NAN};
+    if (tc_load_range(c->prep, op, range, c->work) == TC_CONVERGED && (Fz < range[0] || Fz > range[1])) {
+      st = TC_OUT_OF_RANGE;
+      rep[TC_REPORT_theta0] = NAN;
+    }
+  }
+#else
   if (warm) {
     memcpy(z, c->z, sizeof z);
     st = tc_solve(c->prep, op, z, TC_WARM, TC_RESIDUAL_TOL, TC_MAX_ITER, &stats, rep, c->work);
@@ -246,6 +279,7 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
       if (st != TC_CONVERGED && st != TC_OUT_OF_RANGE) break;
     }
   }
+#endif
   if (st == TC_CONVERGED || (st == TC_OUT_OF_RANGE && isfinite(rep[TC_REPORT_theta0]))) { /* a root: the next warm start */
     memcpy(c->z, z, sizeof z);
     c->have_z = 1;
@@ -473,7 +507,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   c->name = functions->allocateMemory(strlen(name) + 1, 1);
   if (c->name) strcpy(c->name, name);
   c->state = ST_INSTANTIATED;
+#if FMU_BELT_NX > 0
+  const long long nw = tc_belt_work_size(FMU_BELT_NX, FMU_BELT_NY);
+#else
   const long long nw = tc_work_size();
+#endif
   c->work = nw > 0 ? functions->allocateMemory((size_t)nw, sizeof(double)) : NULL;
   c->grid = functions->allocateMemory((size_t)tc_grid_size(), sizeof(double));
   int bad = !c->name || !c->work || !c->grid;
