@@ -79,6 +79,36 @@ def check_point(tire, W, al, V, *, reference=False) -> str:
     return "converged"
 
 
+def check_belt_point(tire, W, al, V, foundation) -> str:
+    """The converged contact belt at one point: its outcome, or AssertionError on a silent wrong
+    answer: the rows' backward error, the load and moment balance by the solve's rule (exact:
+    1e-9 W), q >= 0 where tensionless, the mirror in camber (omega2 odd, 1e-8 of its size: the
+    rows' conditioning), the same point through solve_many."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", PressureMapWarning)
+            s = tc.solve(tire, W, al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
+    except InputError as e:
+        return f"{type(e).__name__}:{e.argument}"
+    except SolveError:
+        return "SolveError"
+    assert s.converged and s.residual_norm <= 1e-10, (W, al, V, s.residual_norm)
+    m0, m1, _ = s.belt.moments()
+    assert abs(m0 - W) <= 1e-9 * W, (W, al, V, m0)
+    prm = s.belt_problem()
+    x_area = -prm["tan_beta"] * prm["b"] ** 3 / 6
+    assert abs(m1 - prm["p"] * x_area + prm["M_ext"]) <= 1e-9 * W * tire.b, (W, al, V)
+    q = s.pressure(s.lifted.x[::8, ::8], s.lifted.y[::8, ::8] * (1 - 1e-12))
+    assert np.all(np.isfinite(q)) and (foundation == "bilateral" or q.min() >= 0.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", PressureMapWarning)
+        m = tc.solve(tire, W, -al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
+        b = tc.solve_many(tire, np.array([W]), al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
+    assert abs(m.omega2 + s.omega2) <= 1e-8 * max(abs(s.omega2), 1e-6), (W, al, V, m.omega2, s.omega2)
+    assert b.converged[0] and np.array_equal(b.z[0], s.belt.u), (W, al, V)
+    return "converged"
+
+
 def _approx(v, rel):
     import pytest
     return pytest.approx(v, rel=rel)

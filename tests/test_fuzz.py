@@ -19,3 +19,25 @@ def test_fuzz_points_tires_and_bad_arguments():
     assert sum(v for k, v in pts.items() if k.startswith(("InputError", "SpeedError"))) > 0.1 * N_POINTS
     assert out["bad_arguments"].get("accepted", 0) == 2          # camber = 0 and speed = 0 are valid
     assert sum(out["tires"].values()) == N_TIRES
+
+
+def test_fuzz_converged_belt():
+    """The converged contact belt (weak form, default basis) over random points of the default tire
+    and beyond its envelope, both foundations: every outcome is converged with its invariants or
+    a typed error (tests/fuzzing.py, check_belt_point).  The tensionless SolveErrors sit above
+    ~4.5 deg (docs/model.md, "The tensionless foundation")."""
+    import math
+    import numpy as np
+    import tirecasadi as tc
+    rng = np.random.default_rng(17)
+    tire = tc.load_tire()
+    vmax = tc.speed_max(tire)
+    out = {}
+    for _ in range(N_POINTS // 5):
+        W, al, V = fuzzing.random_point(rng, vmax)
+        for f in ("tensionless", "bilateral"):
+            r = fuzzing.check_belt_point(tire, W, al, V, f)
+            out[r] = out.get(r, 0) + 1
+            if r == "SolveError":
+                assert abs(al) > math.radians(4.0), (W, al, V, f)
+    assert out.get("converged", 0) > 0.25 * (2 * (N_POINTS // 5)), out
