@@ -26,6 +26,23 @@ def worked_example(tire) -> None:
                   f"{s.residual_norm:8.1e}")
 
 
+def converged_belt(tire) -> None:
+    """The contact belt's weak form (docs/model.md) beside the paper's scheme, W = 4 kN."""
+    basis = tc.belt.DEFAULT_BASIS
+    print(f"\nThe converged contact belt (weak form, basis {basis}, tensionless tread) beside the paper's scheme, "
+          f"W = 4 kN: q [kPa] at the crown, the front-centre (x = -41.5 mm) and the front edge (x = -b/2), y = 0")
+    print(f"{'camber':>6} {'V':>5}  {'crown':>13} {'front-centre':>13} {'edge':>13} {'lifted cm^2':>13}")
+    x = np.array([0.0, -0.0415, -tire.b / 2])
+    for camber_deg, speed_kmh in ((0.0, 10.0), (2.0, 10.0), (2.0, 60.0)):
+        op = (4000.0, math.radians(camber_deg), speed_kmh / 3.6)
+        w = tc.solve(tire, *op, basis=basis, foundation="tensionless")
+        p = tc.solve(tire, *op, basis="paper")
+        qw, qp = w.pressure(x, 0 * x) / 1e3, p.pressure(x, 0 * x) / 1e3
+        cells = " ".join(f"{a:6.0f} ({b:4.0f})" for a, b in zip(qw, qp))
+        print(f"{camber_deg:6.0f} {speed_kmh:5.0f}  {cells} {w.lifted.area * 1e4:6.2f} ({p.lifted.area * 1e4:4.2f})")
+    print("(in brackets: the paper's scheme (67)-(70); docs/results.md, 'Convergence of the contact belt')")
+
+
 def free_belt(tire) -> None:
     print(f"\nContact-free belt ring alone (eqs 1-24), camber 1 deg, 10 km/h, {DEFAULT_NODES} intervals")
     print(f"{'theta0':>8} {'c=a*theta0':>10} {'zeta':>9} {'F':>9} {'T':>9} {'M':>9} {'|r|':>9}")
@@ -44,6 +61,7 @@ def main() -> int:
           f"both shoulders touch at 2 deg from {tc.min_load_both_shoulders(tire, math.radians(2)):.0f} N, "
           f"the model's envelope starts at {tc.min_load(tire, math.radians(2)):.0f} N")
     worked_example(tire)
+    converged_belt(tire)
     free_belt(tire)
     return 0
 
