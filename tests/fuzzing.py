@@ -42,12 +42,13 @@ def random_point(rng, vmax):
 
 
 def check_point(tire, W, al, V, *, reference=False) -> str:
-    """Solve one point; return its outcome ('converged' or 'ErrorType:argument'); raise
-    AssertionError on a silent wrong answer."""
+    """Solve one point with the paper's scheme (its Newton: warm starts, the backends); return its
+    outcome ('converged' or 'ErrorType:argument'); raise AssertionError on a silent wrong answer.
+    check_belt_point does the same for the converged belt, the consistent formulation's default."""
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", PressureMapWarning)
-            s = tc.solve(tire, W, al, V)
+            s = tc.solve(tire, W, al, V, basis="paper")
     except InputError as e:
         return f"{type(e).__name__}:{e.argument}"
     except SolveError:
@@ -58,22 +59,22 @@ def check_point(tire, W, al, V, *, reference=False) -> str:
     # mirror symmetry in camber (tolerance: the solver's, over the rows' conditioning)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", PressureMapWarning)
-        m = tc.solve(tire, W, -al, V)
+        m = tc.solve(tire, W, -al, V, basis="paper")
         assert abs(m.theta0 - s.theta0) <= 1e-10 * s.theta0, (W, al, V)
         assert abs(m.omega2 + s.omega2) <= 1e-8 * max(abs(s.omega2), 1e-6), (W, al, V, m.omega2, s.omega2)
         # a warm start from the default load's answer at the same camber and speed
         try:
-            far = tc.solve(tire, 4000.0, al, V)
+            far = tc.solve(tire, 4000.0, al, V, basis="paper")
         except InputError:
             far = None
         if far is not None:
-            w = tc.solve(tire, W, al, V, z0=far.z)
+            w = tc.solve(tire, W, al, V, z0=far.z, basis="paper")
             assert np.allclose(w.z, s.z, rtol=1e-8, atol=1e-10), (W, al, V, np.max(np.abs(w.z - s.z)))
     assert np.all(np.isfinite(s.coefficients)) and math.isfinite(s.buckling_ratio)
     if reference:
         n = 240
-        c = tc.solve(tire, W, al, V, ring="full", nodes=n)
-        r = tc.solve(tire, W, al, V, backend="reference", ring="full", nodes=n)
+        c = tc.solve(tire, W, al, V, ring="full", nodes=n, basis="paper")
+        r = tc.solve(tire, W, al, V, backend="reference", ring="full", nodes=n, basis="paper")
         for q in ("theta0", "omega1", "deflection"):
             assert getattr(c, q) == _approx(getattr(r, q), 1e-6), (q, W, al, V)
     return "converged"

@@ -479,3 +479,30 @@ def test_bare_load_is_noted_once():
     assert r.stderr.count("is read as") == 1
     r = run("solve", "--load", "4 kN")
     assert "read as" not in r.stderr
+
+
+def test_solve_and_sweep_on_the_converged_belt(tmp_path):
+    """--basis NX,NY [--foundation F] solves the converged contact belt in `solve` and `sweep` (the
+    sweep batched in C); the JSON names the scheme; the sweep's columns are tc.solve's."""
+    import json
+    import math
+
+    import tirecasadi as tc
+    out = tmp_path / "s.json"
+    r = run("solve", "--load", "4kN", "--camber", "2deg", "--speed", "10km/h", "--basis", "8,3", "--json", str(out))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(out.read_text())
+    assert doc["basis"] == [8, 3] and doc["foundation"] == "tensionless"
+    assert min(min(row) for row in doc["pressure_grid"]["pressure_Pa"]) >= 0.0
+    csv_out = tmp_path / "s.csv"
+    r = run("sweep", "--load", "3kN:4kN:1kN", "--camber", "2deg", "--speed", "10km/h", "--basis", "8,3",
+            "--foundation", "bilateral", "--out", str(csv_out), "--quiet")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(csv_out.open()))
+    s = tc.solve(tc.load_tire(), 4000.0, math.radians(2), 10 / 3.6, basis=(8, 3), foundation="bilateral")
+    row = rows[1]
+    assert float(row["omega1_m"]) == pytest.approx(s.omega1, rel=1e-12)
+    assert float(row["peak_pressure_Pa"]) == pytest.approx(s.peak_pressure, rel=1e-12)
+    assert float(row["lifted_area_m2"]) == pytest.approx(s.lifted.area, rel=1e-12, abs=1e-15)
+    r = run("solve", "--load", "4kN", "--basis", "8,3", "--backend", "casadi")
+    assert r.returncode == 2 and "backend" in r.stderr and len(r.stderr.strip().splitlines()) == 1

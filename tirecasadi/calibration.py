@@ -50,7 +50,9 @@ class CalibrationResult:
 def metrics(tire: Tire, load: float) -> dict:
     """vertical_stiffness W/delta [N/m] and contact_length 2c [m] at the load, 0 deg, 0 km/h."""
     from .solve import solve
-    s = solve(tire, load, 0.0, 0.0, ring="full", nodes=layout.TABLE_NODES, extrapolate=True)
+    # theta0 (57) and the deflection (28) do not depend on the contact belt: the paper's scheme, with
+    # the full ring (the reference of the table's accuracy)
+    s = solve(tire, load, 0.0, 0.0, ring="full", nodes=layout.TABLE_NODES, extrapolate=True, basis="paper")
     return {"vertical_stiffness": load / s.deflection, "contact_length": 2 * s.patch.c}
 
 

@@ -116,7 +116,8 @@ def scalars(sol) -> dict:
         "formulation": sol.formulation, "backend": sol.backend,
         "converged": sol.converged, "residual_norm": sol.residual_norm, "iterations": sol.iterations,
         "theta0_rad": sol.theta0, "omega1_m": sol.omega1, "omega2_rad": sol.omega2,
-        "a0..a5_SI": [float(v) for v in sol.coefficients],
+        "basis": "paper" if sol.basis is None else list(sol.basis), "foundation": sol.foundation,
+        "coefficients_SI": np.asarray(sol.coefficients, float).tolist(),
         "deflection_m": sol.deflection, "camber_thrust_N": sol.camber_thrust,
         "ybar1_m": sol.patch.ybar1, "ybar2_m": sol.patch.ybar2, "width_m": sol.patch.width,
         "beta_rad": sol.patch.beta, "patch_area_m2": sol.patch.area,
@@ -167,10 +168,12 @@ def cmd_solve(args) -> int:
     import tirecasadi as tc
     tire = _tire(args.tire)
     load, camber, speed = (quantity(getattr(args, k), k) for k in ("load", "camber", "speed"))
-    sol = tc.solve(tire, load, camber, speed, formulation=args.formulation, backend=args.backend)
+    sol = tc.solve(tire, load, camber, speed, formulation=args.formulation, backend=args.backend,
+                   basis=_basis(args.basis), foundation=args.foundation)
     sc = scalars(sol)
     print(f"tirecasadi solve: {tire.label}, W = {load:.6g} N, camber = {math.degrees(camber):.4g} deg, "
-          f"V = {speed * 3.6:.4g} km/h ({args.formulation}, {args.backend})")
+          f"V = {speed * 3.6:.4g} km/h ({args.formulation}, {args.backend}, "
+          f"{'the paper scheme' if sol.basis is None else f'the converged belt {sol.basis}, {sol.foundation}'})")
     for label, key, unit, f, fmt in SUMMARY:
         val = sc[key] * f if fmt != "d" else int(sc[key])
         print(f"  {label:<28} {val:{fmt}} {unit}")
@@ -251,12 +254,13 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
     """The compiled batched path (tc.solve_many): one call per (camber, speed) load sweep; peak
     pressure and lifted area per converged point after the batch (tirecasadi/pressure_grid.py)."""
     import tirecasadi as tc
-    from . import pressure_grid
+    from . import condensed, pressure_grid
     stats = None
     for al in cambers:
         for V in speeds:
             try:
-                b = tc.solve_many(tire, np.array(loads), al, V, formulation=args.formulation, pressure_map=True)
+                b = tc.solve_many(tire, np.array(loads), al, V, formulation=args.formulation, pressure_map=True,
+                                  basis=_basis(args.basis), foundation=args.foundation)
             except tc.InputError as e:      # the whole load sweep at this camber and speed
                 for W in loads:
                     yield {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": False, "error": str(e)}
@@ -272,7 +276,12 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                                    ("clipped_load_fraction", b.clipped_load_fraction)):
                         row[f] = float(arr[i])
                     stats = stats or pressure_grid.for_tire(tire, args.formulation)
-                    row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(W, al, V, b.z[i])
+                    if b.basis is None:
+                        row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(W, al, V, b.z[i])
+                    else:     # the converged belt: the same grid (tc_belt_pressure_grid)
+                        code = tc.belt.check_foundation(b.foundation)
+                        (row["peak_pressure_Pa"], row["lifted_area_m2"]), _ = stats.evaluate_belt(
+                            condensed.prepared(tire, args.formulation), (W, al, V), b.basis, code, b.z[i], False)
                 yield row
 
 
@@ -285,7 +294,8 @@ def _sweep_rows_serial(tire, args, cambers, speeds, loads):
             for W in loads:
                 row = {"load_N": W, "camber_rad": al, "speed_m_s": V}
                 try:
-                    sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z_prev)
+                    sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z_prev,
+                                   basis=_basis(args.basis), foundation=args.foundation)
                     sc = scalars(sol)
                     row.update({f: sc[f] for f in SWEEP_FIELDS if f in sc})
                     row["error"] = ""
@@ -402,6 +412,11 @@ def cmd_tire_calibrate(args) -> int:
     return 0 if r.success else EXIT_SOLVE
 
 
+def _default_basis():
+    from .belt import DEFAULT_BASIS
+    return DEFAULT_BASIS
+
+
 def _basis(text):
     """--basis: "NX,NY" (the weak-form belt), "paper", or None."""
     if text is None or text == "paper":
@@ -480,7 +495,14 @@ def build_parser() -> argparse.ArgumentParser:
                        "paper: the paper's printed simplifications (docs/model.md, Formulations)")
         p.add_argument("--backend", default="compiled", choices=["compiled", "casadi", "reference"],
                        help="compiled (default): the generated C library" + batched + "; casadi: the same "
-                       "CasADi Functions in process; reference: the independent NumPy/SciPy oracle (slow)")
+                       "CasADi Functions in process; reference: the independent NumPy/SciPy oracle (slow); "
+                       "casadi and reference solve the paper's scheme only")
+        p.add_argument("--basis", default=None, metavar="NX,NY",
+                       help="the contact belt: the converged weak form on this basis (e.g. "
+                       + ",".join(map(str, _default_basis())) + ", the default basis; docs/model.md), or "
+                       "'paper' for the paper's scheme (67)-(70), the default")
+        p.add_argument("--foundation", default=None, choices=["tensionless", "bilateral"],
+                       help="the converged belt's tread foundation (selects it; default with --basis: tensionless)")
 
     p = sub.add_parser("solve", help="solve one operating point and print its scalars", formatter_class=fmt,
                        description="Solve one operating point (load, camber, speed) and print the scalars "

@@ -489,12 +489,16 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
     basis = belt.check_basis(belt.DEFAULT_BASIS if basis is None else basis)
     foundation = "tensionless" if foundation is None else foundation
     belt.check_foundation(foundation)
+    hint = " (without basis, or with basis='paper', the paper's scheme (67)-(70) runs there)"
     if backend != "compiled":
-        raise InputError("backend", "the weak-form belt runs in the compiled library (backend='compiled')")
+        raise InputError("backend", "the converged contact belt runs in the compiled library (backend='compiled')"
+                         + hint)
     if ring != "table":
-        raise InputError("ring", "the weak-form belt takes the ring's response from the table (ring='table')")
+        raise InputError("ring", "the converged contact belt takes the ring's response from the table "
+                         "(ring='table')" + hint)
     if z0 is not None:
-        raise InputError("z0", "the weak-form belt needs no start (theta0 from (57), then a linear solve)")
+        raise InputError("z0", "the converged contact belt needs no start (theta0 from (57), then a linear solve)"
+                         + hint)
     prep = condensed.prepared(tire, formulation, readings)
     op = np.array([load, camber, speed])
     st, u, stats, report = belt.solve(prep, op, basis, foundation, RESIDUAL_TOL)
@@ -769,11 +773,12 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     W, al, V = W.ravel(), al.ravel(), V.ravel()
     prep = condensed.prepared(tire, formulation, readings)
     ops = np.column_stack([W, al, V])
-    if isinstance(basis, str) and basis == "paper":
+    paper = isinstance(basis, str) and basis == "paper"
+    if paper:
         if foundation not in (None, "bilateral"):
             raise InputError("foundation", "the paper's scheme has the bilateral tread foundation of (48)")
         basis = foundation = None
-    if basis is not None or foundation is not None:
+    if not paper and (basis is not None or foundation is not None):
         from . import belt
         if formulation != "consistent":
             raise InputError("basis", "basis and foundation belong to the consistent formulation's weak form")
