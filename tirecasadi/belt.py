@@ -48,6 +48,26 @@ def check_foundation(foundation) -> int:
     return FOUNDATIONS.index(foundation)
 
 
+def choose(formulation: str, basis, foundation):
+    """The contact belt a solve asks for: None for the paper's scheme (67)-(70) (no basis and no
+    foundation, or basis "paper" with at most the bilateral foundation), else the weak form's
+    (basis, foundation), checked, with the defaults DEFAULT_BASIS and "tensionless".  The one rule
+    of tc.solve, solve_many and build_fmu; InputError naming the argument."""
+    if isinstance(basis, str) and basis == "paper":
+        if foundation not in (None, "bilateral"):
+            raise InputError("foundation", "the paper's scheme has the bilateral tread foundation of (48)")
+        return None
+    if basis is None and foundation is None:
+        return None
+    if formulation != "consistent":
+        raise InputError("basis", "the paper formulation is the print's scheme (67)-(70) on its quintic; "
+                         "basis and foundation belong to the consistent formulation's weak form")
+    basis = check_basis(DEFAULT_BASIS if basis is None else basis)
+    foundation = "tensionless" if foundation is None else foundation
+    check_foundation(foundation)
+    return basis, foundation
+
+
 def solve(prep, op, basis, foundation: str, tol: float):
     """(u, stats, report) of the belt at op; SolveError (contact set cycling, not converged)."""
     code = check_foundation(foundation)

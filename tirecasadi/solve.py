@@ -411,12 +411,10 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
     readings = inputs.check_readings(formulation, torque_ends, end_condition)
     load, camber, speed = float(load), float(camber), float(speed)
-    if isinstance(basis, str) and basis == "paper":
-        # the paper's scheme (67)-(70) on its quintic, asked for by name (the default without basis)
-        if foundation not in (None, "bilateral"):
-            raise InputError("foundation", "the paper's scheme has the bilateral tread foundation of (48)")
-    elif basis is not None or foundation is not None:
-        return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0)
+    from . import belt
+    chosen = belt.choose(formulation, basis, foundation)
+    if chosen is not None:
+        return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0)
     if backend == "reference":
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
     run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
@@ -481,14 +479,9 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
 
 
 def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0):
-    """The weak-form contact belt (tirecasadi/belt.py, tc_solve_belt)."""
+    """The weak-form contact belt (tirecasadi/belt.py, tc_solve_belt) on a basis and foundation
+    that belt.choose checked."""
     from . import belt
-    if formulation != "consistent":
-        raise InputError("basis", "the paper formulation is the print's scheme (67)-(70) on its quintic; "
-                         "basis and foundation belong to the consistent formulation's weak form")
-    basis = belt.check_basis(belt.DEFAULT_BASIS if basis is None else basis)
-    foundation = "tensionless" if foundation is None else foundation
-    belt.check_foundation(foundation)
     hint = " (without basis, or with basis='paper', the paper's scheme (67)-(70) runs there)"
     if backend != "compiled":
         raise InputError("backend", "the converged contact belt runs in the compiled library (backend='compiled')"
@@ -773,17 +766,10 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     W, al, V = W.ravel(), al.ravel(), V.ravel()
     prep = condensed.prepared(tire, formulation, readings)
     ops = np.column_stack([W, al, V])
-    paper = isinstance(basis, str) and basis == "paper"
-    if paper:
-        if foundation not in (None, "bilateral"):
-            raise InputError("foundation", "the paper's scheme has the bilateral tread foundation of (48)")
-        basis = foundation = None
-    if not paper and (basis is not None or foundation is not None):
-        from . import belt
-        if formulation != "consistent":
-            raise InputError("basis", "basis and foundation belong to the consistent formulation's weak form")
-        basis = belt.check_basis(belt.DEFAULT_BASIS if basis is None else basis)
-        foundation = "tensionless" if foundation is None else foundation
+    from . import belt
+    chosen = belt.choose(formulation, basis, foundation)
+    basis, foundation = chosen if chosen is not None else (None, None)
+    if chosen is not None:
         code = belt.check_foundation(foundation)
         _, z, rep, rn, it, st = compiled.solve_belt_many(prep, ops, basis, code, RESIDUAL_TOL, int(threads))
     else:

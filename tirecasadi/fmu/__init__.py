@@ -311,14 +311,9 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
                             f"{sys.platform} {platform.machine()}")
     tire = load_tire() if tire is None else tire
     inputs.check_tire(tire)
-    belt_cfg = None
-    if isinstance(basis, str) and basis == "paper":
-        basis = None
-    if basis is not None or foundation is not None:
-        from .. import belt as _belt
-        bs = _belt.check_basis(_belt.DEFAULT_BASIS if basis is None else basis)
-        fnd = "tensionless" if foundation is None else foundation
-        belt_cfg = (bs, _belt.check_foundation(fnd), fnd)
+    from .. import belt as _belt
+    chosen = _belt.choose(FORMULATION, basis, foundation)
+    belt_cfg = None if chosen is None else (chosen[0], _belt.check_foundation(chosen[1]), chosen[1])
     prep = np.ascontiguousarray(condensed.prepared(tire, FORMULATION), dtype="<f8")
     if prep.shape != (layout.N_PREPARED,):
         raise FMUBuildError(f"prepared tire of {prep.size} values, expected {layout.N_PREPARED}")
