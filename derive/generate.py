@@ -57,8 +57,12 @@ def write_layout(outdir: Path) -> None:
 def write_belt_rules(outdir: Path) -> None:
     """generated/tirecasadi_belt_rules.h: the Gauss-Legendre rules of the belt's weak form."""
     rules = [(n, [repr(float(v)) for v in xs], [repr(float(v)) for v in ws]) for n, (xs, ws) in belt.rules().items()]
+    # the rule's size per basis, belt.rule_points, as the affine macros the C uses (checked affine)
+    (x0, s0), (x1, _), (_, s1) = belt.rule_points(0, 0), belt.rule_points(1, 0), belt.rule_points(0, 1)
+    assert all(belt.rule_points(i, j) == (x0 + (x1 - x0) * i, s0 + (s1 - s0) * j) for i in range(17) for j in range(9))
     (outdir / "tirecasadi_belt_rules.h").write_text(_env().get_template("belt_rules.h.j2").render(
-        rules=rules, n_max=max(rules)[0], total=sum(r[0] for r in rules)))
+        rules=rules, n_max=max(rules)[0], total=sum(r[0] for r in rules),
+        x_slope=x1 - x0, x_off=x0, s_slope=s1 - s0, s_off=s0))
 
 
 def write_expr_module(outdir: Path, filename: str, source: str, title: str, gens) -> Path:

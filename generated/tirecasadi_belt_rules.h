@@ -7,6 +7,11 @@
 
 #define TC_BELT_RULE_MAX 21
 
+/* the rule's points across and along for basis (nx, ny): derive/belt.py rule_points, exact for the
+ * weak form's polynomial integrands */
+#define TC_BELT_RULE_X(nx) (1 * (nx) + 4)
+#define TC_BELT_RULE_S(ny) (2 * (ny) + 5)
+
 static const int TC_BELT_RULE_START[TC_BELT_RULE_MAX + 1] = {
     0,
     0,

@@ -29,10 +29,10 @@
 int tc_belt_basis_ok(int nx, int ny) { return nx >= 1 && nx <= NXM && ny >= 1 && ny <= TC_BELT_NY_MAX; }
 
 /* Gauss-Legendre points (across, along) of basis (nx, ny): exact for the weak form's polynomial
- * integrands (degree 2 nx + 7 in xi, 4 ny + 8 in s; derive/belt.py rule_points) */
+ * integrands (derive/belt.py rule_points, generated into tirecasadi_belt_rules.h) */
 static void rule_size(int nx, int ny, int *mx, int *ms) {
-  *mx = nx + 4;
-  *ms = 2 * ny + 5;
+  *mx = TC_BELT_RULE_X(nx);
+  *ms = TC_BELT_RULE_S(ny);
 }
 
 typedef struct {
@@ -96,13 +96,6 @@ long long tc_belt_work_size(int nx, int ny) {
   return tc_work_size() + (long long)belt_layout(nx, ny, NULL, NULL);
 }
 
-/* basis function a: parity par, across i, along k -> Legendre L_j, j = 2k + par */
-static void basis_index(const belt_ws *w, int a, int *i, int *j) {
-  const int blk = w->nx * w->ny, par = a >= blk, rem = a - par * blk;
-  *i = rem / w->ny;
-  *j = 2 * (rem % w->ny) + par;
-}
-
 /* the y-mode yk (< nyt: the even modes, then the odd) -> its Legendre index, and the basis
  * function (i, yk) -> its unknown */
 static int ymode_j(const belt_ws *w, int yk) { return yk < w->ny ? 2 * yk : 2 * (yk - w->ny) + 1; }
@@ -110,22 +103,28 @@ static int unknown(const belt_ws *w, int i, int yk) {
   return yk < w->ny ? i * w->ny + yk : w->nx * w->ny + i * w->ny + (yk - w->ny);
 }
 
-/* derivatives d[a*6 + 0..5] (w, w_x, w_y, w_xx, w_yy, w_xy) of every basis function at a point:
- * M (row-major 6 x 9, product c = 3 b + a of P^(a) R^(b)) times the products */
-static void basis_derivatives(const belt_ws *w, int nb, const double *M, const double *P, const double *R,
-                              double *d) {
-  for (int a = 0; a < nb; ++a) {
-    int i, j;
-    basis_index(w, a, &i, &j);
-    double pr[9];
-    for (int bb = 0; bb < 3; ++bb)
-      for (int aa = 0; aa < 3; ++aa) pr[3 * bb + aa] = P[aa * NXM + i] * R[bb * NL + j];
-    for (int row = 0; row < 6; ++row) {
+/* the slot in u (and in A's rows and columns) of solved unknown i: the first nb, then omega1, omega2 */
+static int slot(const belt_ws *w, int nb, int i) { return i < nb ? i : w->nb + (i - nb); }
+
+/* Z[a][yk] = sum_i P^(a)_i u_(i, yk): u's modes along y on one line xi (P: tcg_belt_px's values) */
+static void line_modes(const belt_ws *w, int nyt, const double *P, const double *u, double *Z) {
+  for (int a = 0; a < 3; ++a)
+    for (int yk = 0; yk < nyt; ++yk) {
       double acc = 0.0;
-      for (int c = 0; c < 9; ++c) acc += M[row * 9 + c] * pr[c];
-      d[a * 6 + row] = acc;
+      for (int i = 0; i < w->nx; ++i) acc += P[a * NXM + i] * u[unknown(w, i, yk)];
+      Z[a * nyt + yk] = acc;
     }
-  }
+}
+
+/* D[3 b + a] = sum_yk Z[a][yk] R^(b)_yk: u's coefficients of the products P^(a) R^(b) at one point of
+ * the line (R: tcg_belt_ry's values); the chain matrix M then gives u's derivatives, M D */
+static void point_products(const belt_ws *w, int nyt, const double *Z, const double *R, double *D) {
+  for (int b = 0; b < 3; ++b)
+    for (int a = 0; a < 3; ++a) {
+      double acc = 0.0;
+      for (int yk = 0; yk < nyt; ++yk) acc += Z[a * nyt + yk] * R[b * NL + ymode_j(w, yk)];
+      D[3 * b + a] = acc;
+    }
 }
 
 static int point(const double *S, double xi, double s, double *pt, double *work) {
@@ -188,7 +187,7 @@ static void foundation_point(belt_ws *w, int nb, int k, const double *S, double 
   point_vectors(w, k, nyt, w->vphi, w->vh);
   for (int rr = 0; rr < nb + 2; ++rr) {
     const double t = rr < nb ? -w->vphi[rr] : (rr == nb ? 1.0 : x / b);
-    double *row = w->A + (size_t)(rr < nb ? rr : w->nb + (rr - nb)) * N;
+    double *row = w->A + (size_t)slot(w, nb, rr) * N;
     const double f = wt * t;
     for (int cc = 0; cc < nb; ++cc) row[cc] += f * w->vh[cc];
     row[w->nb] += f * Km;
@@ -344,28 +343,33 @@ static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double 
   const int nyt = nb / w->nx;
   const double Km = S[TC_BS_K_m];
   for (int l = 0; l < w->mx; ++l) {
-    double *Z = w->Z;   /* Z[a][yk] = sum_i P^(a)_i u_(i,yk) */
-    for (int a = 0; a < 3; ++a)
-      for (int yk = 0; yk < nyt; ++yk) {
-        double acc = 0.0;
-        for (int i = 0; i < w->nx; ++i) acc += XV(w, l, a, i) * u[unknown(w, i, yk)];
-        Z[a * nyt + yk] = acc;
-      }
+    line_modes(w, nyt, w->px + (size_t)l * NPX, u, w->Z);
     for (int m = 0; m < w->ms; ++m) {
       const int k = l * w->ms + m;
       const double *pt = w->pts + (size_t)k * PT_SIZE;
-      double q = Km * (u[w->nb] + u[w->nb + 1] * pt[PT_X]);
-      for (int b = 0; b < 3; ++b)
-        for (int a = 0; a < 3; ++a) {
-          double D = 0.0;
-          for (int yk = 0; yk < nyt; ++yk) D += Z[a * nyt + yk] * YV(w, m, b, yk);
-          q += pt[PT_MG + 3 * b + a] * D;
-        }
+      double D[9], q = Km * (u[w->nb] + u[w->nb + 1] * pt[PT_X]);
+      point_products(w, nyt, w->Z, w->ry + (size_t)m * NRY, D);
+      for (int c = 0; c < 9; ++c) q += pt[PT_MG + c] * D[c];
       out[k] = q;
     }
   }
 }
 
+/* out[i] = (A v + r)_i over the solved unknowns i < nb + 2; mag[i] (may be NULL) = sum_j |A_ij v_j| + |r_i| */
+static void rows_at(const belt_ws *w, int nb, const double *v, double *out, double *mag) {
+  const int n = nb + 2, N = w->n;
+  for (int i = 0; i < n; ++i) {
+    const int I = slot(w, nb, i);
+    const double *Arow = w->A + (size_t)I * N;
+    double acc = w->r[I], m = fabs(w->r[I]);
+    for (int j = 0; j < n; ++j) {
+      const double t = Arow[slot(w, nb, j)] * v[slot(w, nb, j)];
+      acc += t, m += fabs(t);
+    }
+    out[i] = acc;
+    if (mag) mag[i] = m;
+  }
+}
 
 /* A u = -r over the solved unknowns (the first nb, then omega1, omega2 at w->nb, w->nb + 1), by LU
  * with partial pivoting and two steps of iterative refinement (the residual in double, the
@@ -373,30 +377,22 @@ static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double 
 static int linear_solve(belt_ws *w, int nb, double *u) {
   const int n = nb + 2, N = w->n;
   double rhs[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
-#define MAP(i) ((i) < nb ? (i) : w->nb + ((i) - nb))
   for (int i = 0; i < n; ++i) {
-    rhs[i] = -w->r[MAP(i)];
-    for (int j = 0; j < n; ++j) w->LU[(size_t)i * n + j] = w->A[(size_t)MAP(i) * N + MAP(j)];
+    rhs[i] = -w->r[slot(w, nb, i)];
+    for (int j = 0; j < n; ++j) w->LU[(size_t)i * n + j] = w->A[(size_t)slot(w, nb, i) * N + slot(w, nb, j)];
   }
-  if (tc_dense_factor(n, w->LU, w->perm) || tc_dense_lu_solve(n, w->LU, w->perm, rhs)) return 1;
-  for (int i = 0; i < n; ++i) {
-    if (!isfinite(rhs[i])) return 1;
-    u[MAP(i)] = rhs[i];
-  }
-  for (int step = 0; step < 2; ++step) {
-    for (int i = 0; i < n; ++i) {
-      double acc = w->r[MAP(i)];
-      const double *Arow = w->A + (size_t)MAP(i) * N;
-      for (int j = 0; j < n; ++j) acc += Arow[MAP(j)] * u[MAP(j)];
-      rhs[i] = -acc;
+  if (tc_dense_factor(n, w->LU, w->perm)) return 1;
+  for (int step = 0; step < 3; ++step) {   /* the solve, then two corrections from the rows' residual */
+    if (step) {
+      rows_at(w, nb, u, rhs, NULL);
+      for (int i = 0; i < n; ++i) rhs[i] = -rhs[i];
     }
     if (tc_dense_lu_solve(n, w->LU, w->perm, rhs)) return 1;
     for (int i = 0; i < n; ++i) {
       if (!isfinite(rhs[i])) return 1;
-      u[MAP(i)] += rhs[i];
+      u[slot(w, nb, i)] = (step ? u[slot(w, nb, i)] : 0.0) + rhs[i];
     }
   }
-#undef MAP
   return 0;
 }
 
@@ -405,17 +401,10 @@ static int linear_solve(belt_ws *w, int nb, double *u) {
  * ~1e-16 times those terms, which are large where the basis is ill-conditioned: a short side of 5 % of
  * the long one makes (ybar/c)^4 span 1e5) */
 static double residual(const belt_ws *w, int nb, const double *u) {
-  const int n = nb + 2, N = w->n;
-  double m = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const int I = i < nb ? i : w->nb + (i - nb);
-    double acc = w->r[I], mag = fabs(w->r[I]);
-    for (int j = 0; j < n; ++j) {
-      const int J = j < nb ? j : w->nb + (j - nb);
-      const double t = w->A[(size_t)I * N + J] * u[J];
-      acc += t, mag += fabs(t);
-    }
-    const double rel = mag > 0.0 ? fabs(acc) / mag : fabs(acc);
+  double res[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2], mag[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2], m = 0.0;
+  rows_at(w, nb, u, res, mag);
+  for (int i = 0; i < nb + 2; ++i) {
+    const double rel = mag[i] > 0.0 ? fabs(res[i]) / mag[i] : fabs(res[i]);
     if (!(rel <= m)) m = rel;
   }
   return m;
@@ -432,15 +421,9 @@ static uint64_t set_hash(const double *chi, int n) {
  * q (npts) is v's linear law at the points, out its rows (n, the solved unknowns' slots); returns
  * the scaled rows' sum of squares (the merit function of the damped Newton) */
 static double tensionless_rows(belt_ws *w, int nb, const double *S, const double *v, const double *q, double *out) {
-  const int n = nb + 2, N = w->n, nyt = nb / w->nx;
+  const int n = nb + 2, nyt = nb / w->nx;
   const double b = S[TC_BS_b];
-#define MAP(i) ((i) < nb ? (i) : w->nb + ((i) - nb))
-  for (int i = 0; i < n; ++i) {
-    double acc = w->r[MAP(i)];
-    const double *Arow = w->A + (size_t)MAP(i) * N;
-    for (int j = 0; j < n; ++j) acc += Arow[MAP(j)] * v[MAP(j)];
-    out[i] = acc;
-  }
+  rows_at(w, nb, v, out, NULL);
   for (int k = 0; k < w->npts; ++k) {
     const double on = q[k] > 0.0 ? 1.0 : 0.0, sgn = on - w->chi[k];
     if (sgn == 0.0) continue;
@@ -451,7 +434,6 @@ static double tensionless_rows(belt_ws *w, int nb, const double *S, const double
   }
   double m = 0.0;
   for (int i = 0; i < n; ++i) m += out[i] * out[i];
-#undef MAP
   return isfinite(m) ? m : INFINITY;
 }
 
@@ -616,27 +598,40 @@ static int of_belt(const double *prepared, const double *op, int nx, int ny, int
   return setup_at(prepared, p, op[TC_OP_speed], u[nu - 1], S, work);
 }
 
-/* the linear law's q at (xi, s) from u, and w, w_y */
-static int q_at(const double *S, int nx, int ny, const double *u, double xi, double s, double *q, double *wv,
-                double *work) {
+/* The linear law's q and wbar of u at the points (xi[i], s[j]) of a tensor grid (row-major n_xi x
+ * n_s; wbar may be NULL), and the point kernel's x, y and dA/(dxi ds) there (xyj, 3 a point, may be
+ * NULL): per line, u's modes along y (line_modes), per point the products' coefficients
+ * (point_products), the chain M and the law g of the point kernel. */
+static int law_grid(const double *S, int nx, int ny, const double *u, int n_xi, const double *xi, int n_s,
+                    const double *s, double *q, double *wbar, double *xyj, double *work) {
   belt_ws w;
   w.nx = nx, w.ny = ny;
-  const int nb = 2 * nx * ny;
-  double P[NPX], R[NRY], pt[TC_N_BELT_POINT], d[6 * TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX];
-  const double *in[1] = {&xi};
-  double *out[1] = {P};
-  if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return 1;
-  in[0] = &s, out[0] = R;
-  if (tc__call(tcg_belt_ry, in, 1, out, 1, work) || point(S, xi, s, pt, work)) return 1;
-  basis_derivatives(&w, nb, pt + TC_BP_M_0_0, P, R, d);
-  double acc[6] = {0};
-  for (int a = 0; a < nb; ++a)
-    for (int i = 0; i < 6; ++i) acc[i] += u[a] * d[a * 6 + i];
-  const double *g = pt + TC_BP_g_0;
-  double qq = S[TC_BS_K_m] * (u[nb] + u[nb + 1] * pt[TC_BP_x]);
-  for (int i = 0; i < 6; ++i) qq += g[i] * acc[i];
-  *q = qq;
-  if (wv) wv[0] = acc[0], wv[1] = acc[2];
+  const int nb = 2 * nx * ny, nyt = 2 * ny;
+  double P[NPX], R[NRY], pt[TC_N_BELT_POINT], Z[3 * 2 * TC_BELT_NY_MAX];
+  for (int i = 0; i < n_xi; ++i) {
+    const double *in[1] = {&xi[i]};
+    double *out[1] = {P};
+    if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return 1;
+    line_modes(&w, nyt, P, u, Z);
+    for (int j = 0; j < n_s; ++j) {
+      in[0] = &s[j], out[0] = R;
+      if (tc__call(tcg_belt_ry, in, 1, out, 1, work) || point(S, xi[i], s[j], pt, work)) return 1;
+      double D[9];
+      point_products(&w, nyt, Z, R, D);
+      const double *M = pt + TC_BP_M_0_0, *g = pt + TC_BP_g_0;
+      double qq = S[TC_BS_K_m] * (u[nb] + u[nb + 1] * pt[TC_BP_x]), w0 = 0.0;
+      for (int r = 0; r < 6; ++r) {
+        double d = 0.0;
+        for (int c = 0; c < 9; ++c) d += M[r * 9 + c] * D[c];
+        qq += g[r] * d;
+        if (r == 0) w0 = d;
+      }
+      const size_t k = (size_t)i * n_s + j;
+      q[k] = qq;
+      if (wbar) wbar[k] = w0;
+      if (xyj) xyj[3 * k] = pt[TC_BP_x], xyj[3 * k + 1] = pt[TC_BP_y], xyj[3 * k + 2] = pt[TC_BP_jac];
+    }
+  }
   return 0;
 }
 
@@ -655,7 +650,7 @@ int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, i
     if (tc__call(tcg_belt_coords, in, 3, out, 1, work)) return TC_BAD_INPUT;
     const int in_i = fabs(xs[0]) <= 1.0 && fabs(xs[1]) <= 1.0;
     double qi = 0.0;
-    if (in_i && q_at(S, nx, ny, u, xs[0], xs[1], &qi, NULL, work)) return TC_BAD_INPUT;
+    if (in_i && law_grid(S, nx, ny, u, 1, &xs[0], 1, &xs[1], &qi, NULL, NULL, work)) return TC_BAD_INPUT;
     if (tensionless && qi < 0.0) qi = 0.0;
     q[i] = in_i ? qi : 0.0;
     if (inside) inside[i] = in_i;
@@ -673,14 +668,14 @@ int tc_belt_values(const double *prepared, const double *op, int nx, int ny, int
   for (int i = 0; i < n; ++i)
     if (!isfinite(x[i]) || !isfinite(y[i])) return TC_BAD_INPUT;   /* before any q[i] is written */
   for (int i = 0; i < n; ++i) {
-    double xs[2], wv[2] = {0.0, 0.0}, qi = 0.0;
+    double xs[2], wi = 0.0, qi = 0.0;
     const double *in[3] = {&x[i], &y[i], S};
     double *out[1] = {xs};
     if (tc__call(tcg_belt_coords, in, 3, out, 1, work)) return TC_BAD_INPUT;
     const int in_i = fabs(xs[0]) <= 1.0 && fabs(xs[1]) <= 1.0;
-    if (in_i && q_at(S, nx, ny, u, xs[0], xs[1], &qi, wv, work)) return TC_BAD_INPUT;
+    if (in_i && law_grid(S, nx, ny, u, 1, &xs[0], 1, &xs[1], &qi, &wi, NULL, work)) return TC_BAD_INPUT;
     q[i] = qi;
-    if (wbar) wbar[i] = wv[0];
+    if (wbar) wbar[i] = wi;
     if (inside) inside[i] = in_i;
   }
   return TC_CONVERGED;
@@ -698,44 +693,7 @@ int tc_belt_grid(const double *prepared, const double *op, int nx, int ny, int f
     if (!(fabs(xi[i]) <= 1.0)) return TC_BAD_INPUT;
   for (int j = 0; j < n_s; ++j)
     if (!(fabs(s[j]) <= 1.0)) return TC_BAD_INPUT;
-  belt_ws w;
-  w.nx = nx, w.ny = ny;
-  const int nb = 2 * nx * ny, nyt = 2 * ny;
-  const double Km = S[TC_BS_K_m];
-  double P[NPX], R[NRY], pt[TC_N_BELT_POINT], Z[3 * 2 * TC_BELT_NY_MAX];
-  for (int i = 0; i < n_xi; ++i) {
-    const double *in[1] = {&xi[i]};
-    double *out[1] = {P};
-    if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return TC_BAD_INPUT;
-    for (int a = 0; a < 3; ++a)
-      for (int yk = 0; yk < nyt; ++yk) {
-        double acc = 0.0;
-        for (int ii = 0; ii < nx; ++ii) acc += P[a * NXM + ii] * u[unknown(&w, ii, yk)];
-        Z[a * nyt + yk] = acc;
-      }
-    for (int j = 0; j < n_s; ++j) {
-      in[0] = &s[j], out[0] = R;
-      if (tc__call(tcg_belt_ry, in, 1, out, 1, work) || point(S, xi[i], s[j], pt, work)) return TC_BAD_INPUT;
-      double Dc[9];
-      for (int b = 0; b < 3; ++b)
-        for (int a = 0; a < 3; ++a) {
-          double acc = 0.0;
-          for (int yk = 0; yk < nyt; ++yk) acc += Z[a * nyt + yk] * R[b * NL + ymode_j(&w, yk)];
-          Dc[3 * b + a] = acc;
-        }
-      const double *M = pt + TC_BP_M_0_0, *g = pt + TC_BP_g_0;
-      double qq = Km * (u[nb] + u[nb + 1] * pt[TC_BP_x]), w0 = 0.0;
-      for (int r = 0; r < 6; ++r) {
-        double d = 0.0;
-        for (int c = 0; c < 9; ++c) d += M[r * 9 + c] * Dc[c];
-        qq += g[r] * d;
-        if (r == 0) w0 = d;
-      }
-      q[(size_t)i * n_s + j] = qq;
-      if (wbar) wbar[(size_t)i * n_s + j] = w0;
-    }
-  }
-  return TC_CONVERGED;
+  return law_grid(S, nx, ny, u, n_xi, xi, n_s, s, q, wbar, NULL, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 /* int int q dA, int int x q dA, int int y q dA [N, N m, N m] of the reported (clipped when
@@ -749,14 +707,13 @@ int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, in
   const double *xs = TC_BELT_RULE_NODE + TC_BELT_RULE_START[mx], *xw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[mx];
   const double *ss = TC_BELT_RULE_NODE + TC_BELT_RULE_START[ms], *sw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[ms];
   const int tensionless = (foundation & ~TC_BELT_ODD) == TC_FOUNDATION_TENSIONLESS;
-  double m0 = 0.0, m1 = 0.0, m2 = 0.0, pt[TC_N_BELT_POINT];
+  double m0 = 0.0, m1 = 0.0, m2 = 0.0, q[TC_BELT_RULE_MAX * TC_BELT_RULE_MAX], xyj[3 * TC_BELT_RULE_MAX * TC_BELT_RULE_MAX];
+  if (law_grid(S, nx, ny, u, mx, xs, ms, ss, q, NULL, xyj, work)) return TC_BAD_INPUT;
   for (int l = 0; l < mx; ++l)
     for (int m = 0; m < ms; ++m) {
-      double q;
-      if (q_at(S, nx, ny, u, xs[l], ss[m], &q, NULL, work) || point(S, xs[l], ss[m], pt, work)) return TC_BAD_INPUT;
-      if (tensionless && q < 0.0) q = 0.0;
-      const double wt = xw[l] * sw[m] * pt[TC_BP_jac];
-      m0 += wt * q, m1 += wt * pt[TC_BP_x] * q, m2 += wt * pt[TC_BP_y] * q;
+      const int k = l * ms + m;
+      const double qk = tensionless && q[k] < 0.0 ? 0.0 : q[k], wt = xw[l] * sw[m] * xyj[3 * k + 2];
+      m0 += wt * qk, m1 += wt * xyj[3 * k] * qk, m2 += wt * xyj[3 * k + 1] * qk;
     }
   moments[0] = m0, moments[1] = m1, moments[2] = m2;
   return TC_CONVERGED;
