@@ -6,13 +6,37 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "tc_linalg.h"
 #include "tirecasadi.h"
 #include "tirecasadi_default_tire.h"
+
+/* the floor of a cold solve of basis (nx, ny): one dense LU of its matrix, n = nx ny + 2 unknowns
+ * standing (even modes, omega1, omega2) or 2 nx ny + 2 rolling (the odd modes too), on a
+ * diagonally dominant matrix (no pivoting beyond the diagonal), the library's own tc_dense_factor */
+static double lu_floor_us(int n, int reps);
 
 static double now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static double lu_floor_us(int n, int reps) {
+  double *A = malloc(sizeof(double) * n * n), *B = malloc(sizeof(double) * n * n);
+  int *perm = malloc(sizeof(int) * n);
+  unsigned r = 12345u;
+  for (int i = 0; i < n * n; ++i) {
+    r = r * 1103515245u + 12345u;
+    A[i] = (double)(r >> 8) / (double)(1u << 24) + (i % (n + 1) == 0 ? n : 0.0);
+  }
+  const double t0 = now();
+  for (int k = 0; k < reps; ++k) {
+    for (int i = 0; i < n * n; ++i) B[i] = A[i];
+    if (tc_dense_factor(n, B, perm)) return -1.0;
+  }
+  const double us = (now() - t0) / reps * 1e6;
+  free(A), free(B), free(perm);
+  return us;
 }
 
 int main(int argc, char **argv) {
@@ -44,8 +68,9 @@ int main(int argc, char **argv) {
       us[f] = (now() - t0) / ((double)reps * n) * 1e6;
     }
     printf("%s{\"basis\": [%d, %d], \"bilateral_us\": %.2f, \"tensionless_us\": %.2f, \"sweeps_mean\": %.3f, "
-           "\"fails\": %d, \"work_doubles\": %lld}", k > 2 ? ", " : "", nx, ny, us[0], us[1], (double)sweeps / n, fails,
-           tc_belt_work_size(nx, ny));
+           "\"fails\": %d, \"work_doubles\": %lld, \"lu_standing_us\": %.2f, \"lu_rolling_us\": %.2f}",
+           k > 2 ? ", " : "", nx, ny, us[0], us[1], (double)sweeps / n, fails, tc_belt_work_size(nx, ny),
+           lu_floor_us(nx * ny + 2, 200), lu_floor_us(2 * nx * ny + 2, 50));
     free(work);
     free(u);
   }

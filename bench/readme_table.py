@@ -27,7 +27,9 @@ for e in r.get("c_belt", {}).get("bases", []):
     goal = "≤ 30 µs" if e["basis"] == _default else ""
     verdict = m(e["tensionless_us"] <= 30) if goal else ""
     rows += (f"| belt {tuple(e['basis'])}, C cold, tensionless (bilateral) | {e['tensionless_us']:.0f} µs "
-             f"({e['bilateral_us']:.0f} µs) | {goal} | {verdict} {e['sweeps_mean']:.2f} active-set sweeps |\n")
+             f"({e['bilateral_us']:.0f} µs) | {goal} | {verdict} {e['sweeps_mean']:.2f} active-set sweeps"
+             + (f"; one LU of its matrix alone: {e['lu_standing_us']:.0f} µs standing, {e['lu_rolling_us']:.0f} µs rolling"
+                if "lu_standing_us" in e else "") + " |\n")
 if "belt_solve_many_points_per_minute" in r:
     rows += (f"| belt `tc.solve_many`, default basis, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
              f"≥ 2 M/min | {m(r['belt_solve_many_points_per_minute'] >= 2e6)} |\n")

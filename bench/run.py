@@ -232,7 +232,8 @@ def main() -> int:
     for e in res["c_belt"]["bases"]:
         goal = "goal <= 30 us" if e["basis"] == default else ""
         rows.append((f"belt {tuple(e['basis'])}, C cold, tensionless", f"{e['tensionless_us']:.0f} us", goal,
-                     f"bilateral {e['bilateral_us']:.0f} us; {e['sweeps_mean']:.2f} active-set sweeps"))
+                     f"bilateral {e['bilateral_us']:.0f} us; {e['sweeps_mean']:.2f} active-set sweeps; "
+                     f"one LU of its matrix {e['lu_standing_us']:.0f} us standing, {e['lu_rolling_us']:.0f} us rolling"))
     rows.append(("belt solve_many (2 cores, default basis)", f"{res['belt_solve_many_points_per_minute'] / 1e3:.0f} k/min",
                  "goal >= 2 M/min", f"{res['belt_solve_many_converged']} of 4000 points converged"))
     rows.append(("belt Python tc.solve, default basis", f"{res['belt_python_solve_us'] / 1e3:.2f} ms", "", ""))
