@@ -29,6 +29,8 @@ DIMENSIONS = {
     # kinematics
     "theta": ONE, "theta0": ONE, "h": ONE, "alpha": ONE,
     "v": L, "w": L, "u": L, "phi": ONE, "Z": L, "zeta": L,
+    # the junction of the ring and the contact belt (12), (13): end rotation, end moment
+    "rot_end": ONE, "m_end": FORCE * L,
 }
 
 

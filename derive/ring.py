@@ -39,6 +39,8 @@ N_x, N_y = sp.symbols("N_x N_y", real=True)
 Gamma_e = sp.Symbol("Gamma_e", real=True)
 theta0, alpha, h = sp.symbols("theta0 alpha h", real=True)
 zeta = sp.Symbol("zeta", real=True)
+# the junction's end rotation [rad] and end moment [N m] of the in-plane ring at theta0, (12), (13)
+rot_end, m_end = sp.symbols("rot_end m_end", real=True)
 Omega = V / a  # rotation speed of the belt, Omega = V / a (section 2)
 
 alpha1, alpha2, alpha3 = sp.symbols("alpha1 alpha2 alpha3", real=True)
@@ -280,14 +282,18 @@ def zeta_expr():
 
 
 def bc_inplane(horizontal):
-    """Eqs (12)-(14) at the contact end theta0 (grid spans [theta0, pi]).
+    """Eqs (12)-(14) at the contact end theta0 (grid spans [theta0, pi]), with the junction's end
+    rotation rot_end and end moment m_end (docs/model.md, "The contact belt's ends"; both 0 give
+    the paper's rows).
 
-    (12) belt rotation: v'' + v = -a theta0   (the contact belt is flat)
-    (13) moment:        w'' + w = v''' + v' = 0
+    (12) belt rotation: v'' + v = -a theta0 + a rot_end: the ring's tangent angle
+         theta0 + (v'' + v)/a (w inward, w = v') equals the contact belt's end slope rot_end
+         (the paper's flat end: rot_end = 0)
+    (13) moment:        D_x (w'' + w)/a^2 = m_end, w'' + w = v''' + v' (the paper: m_end = 0)
     (14) horizontal displacement of the end: v cos(theta0) - v' sin(theta0) = horizontal
     """
-    r12 = (fd(2, 1, v_) + v_[0] + a * theta0) * h**2
-    r13 = (fd(3, 2, v_) + fd(1, 1, v_)) * 2 * h**3
+    r12 = (fd(2, 1, v_) + v_[0] + a * theta0 - a * rot_end) * h**2
+    r13 = (fd(3, 2, v_) + fd(1, 1, v_) - a**2 * m_end / D_x) * 2 * h**3
     r14 = (v_[0] * sp.cos(theta0) - fd(1, 1, v_) * sp.sin(theta0) - horizontal) * 2 * h
     return tuple(sp.expand(r) for r in (r12, r13, r14))
 
@@ -448,9 +454,9 @@ def functions():
         Gen("outofplane_rows", "Eqs (15)-(17): difference forms of (4) times h^4 and (6) times h^2.",
             uargs + pargs + [delta1, delta2, delta3, delta4, gamma1, gamma2, h], [r4, r6], ["r15a", "r15b"]),
         Gen("bc_inplane_consistent", "Eqs (12)-(14), (14) with the exact a(theta0 - sin theta0).",
-            v5 + [a, theta0, h], list(bc_inplane(horizontal_exact())), ["r12", "r13", "r14"]),
+            v5 + [a, theta0, h, rot_end, m_end, D_x], list(bc_inplane(horizontal_exact())), ["r12", "r13", "r14"]),
         Gen("bc_inplane_paper", "Eqs (12)-(14) as printed (j dtheta -> theta0).",
-            v5 + [a, theta0, h], list(bc_inplane(horizontal_printed())), ["r12", "r13", "r14"]),
+            v5 + [a, theta0, h, rot_end, m_end, D_x], list(bc_inplane(horizontal_printed())), ["r12", "r13", "r14"]),
         Gen("contact_end_zeta", "Eq (28): elastic displacement zeta of the contact end [m].",
             [v_[-1], v_[0], v_[1], theta0, h], [zeta_expr()], ["zeta"]),
         Gen("bc_outofplane_common", "Eqs (20), (21) at the contact end.",

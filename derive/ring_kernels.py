@@ -119,14 +119,16 @@ def inplane_interior(formulation):
 
 
 def inplane_end(formulation):
-    """Eqs (12)-(14) at the contact end over v_(-2..2), with gradients; and zeta (28)."""
+    """Eqs (12)-(14) at the contact end over v_(-2..2) and the junction's (rot_end, m_end), with
+    gradients in all seven (the last two: the ring's response to the contact belt's end)."""
     v = [R.v_[k] for k in range(-2, 3)]
+    wrt = v + [R.rot_end, R.m_end]
     horiz = R.horizontal_exact() if formulation == "consistent" else R.horizontal_printed()
     rows = [_h(r / R.a) for r in R.bc_inplane(horiz)]
-    outs = rows + _jac(rows, v) + [d_theta0(r) for r in rows]
+    outs = rows + _jac(rows, wrt) + [d_theta0(r) for r in rows]
     return Kernel(f"ring_ip_end_{formulation}", "Eqs (12)-(14) at the contact end (divided by a): "
-               "rows, d/dv_(-2..2) (row-major 3 x 5), d/dtheta0.", v, outs,
-               [f"r{i}" for i in (12, 13, 14)] + [f"J{i}{j}" for i in range(3) for j in range(5)]
+               "rows, d/d(v_(-2..2), rot_end, m_end) (row-major 3 x 7), d/dtheta0.", wrt, outs,
+               [f"r{i}" for i in (12, 13, 14)] + [f"J{i}{j}" for i in range(3) for j in range(7)]
                + [f"dr{i}_dtheta0" for i in range(3)], n_rows=3)
 
 

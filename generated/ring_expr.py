@@ -141,26 +141,27 @@ def outofplane_rows(u_m2, u_m1, u_0, u_p1, u_p2, phi_m1, phi_0, phi_p1, delta1, 
     t5 = 2*phi_0
     return (delta2*t2*u_0 + delta4*phi_0*t2 + phi_m1*t3 + phi_p1*t3 - t1*t4 + t1*u_m1 + t1*u_p1 - t3*t5 + 6*u_0 - 4*u_m1 + u_m2 - 4*u_p1 + u_p2, gamma1*phi_m1 + gamma1*phi_p1 - gamma1*t5 + gamma2*phi_0*t0 - t4 + u_m1 + u_p1,)
 
-def bc_inplane_consistent(v_m2, v_m1, v_0, v_p1, v_p2, a, theta0, h):
+def bc_inplane_consistent(v_m2, v_m1, v_0, v_p1, v_p2, a, theta0, h, rot_end, m_end, D_x):
     """Eqs (12)-(14), (14) with the exact a(theta0 - sin theta0).
 
     Returns (r12, r13, r14).
     """
     t0 = 2*v_0
     t1 = h**2
-    t2 = a*theta0
+    t2 = a*t1
     t3 = sin(theta0)
-    t4 = 2*h
-    return (-t0 + t1*t2 + t1*v_0 + v_m1 + v_p1, -t1*v_m1 + t1*v_p1 + 2*v_m1 - v_m2 - 2*v_p1 + v_p2, a*t3*t4 + h*t0*cos(theta0) - t2*t4 + t3*v_m1 - t3*v_p1,)
+    t4 = 2*a*h
+    return (-rot_end*t2 - t0 + t1*v_0 + t2*theta0 + v_m1 + v_p1, -t1*v_m1 + t1*v_p1 + 2*v_m1 - v_m2 - 2*v_p1 + v_p2 - 2*a**2*h**3*m_end/D_x, h*t0*cos(theta0) + t3*t4 + t3*v_m1 - t3*v_p1 - t4*theta0,)
 
-def bc_inplane_paper(v_m2, v_m1, v_0, v_p1, v_p2, a, theta0, h):
+def bc_inplane_paper(v_m2, v_m1, v_0, v_p1, v_p2, a, theta0, h, rot_end, m_end, D_x):
     """Eqs (12)-(14) as printed (j dtheta -> theta0).
 
     Returns (r12, r13, r14).
     """
     t0 = h**2
-    t1 = sin(theta0)
-    return (a*t0*theta0 + t0*v_0 - 2*v_0 + v_m1 + v_p1, -t0*v_m1 + t0*v_p1 + 2*v_m1 - v_m2 - 2*v_p1 + v_p2, -1/3*a*h*theta0**3 + 2*h*v_0*cos(theta0) + t1*v_m1 - t1*v_p1,)
+    t1 = a*t0
+    t2 = sin(theta0)
+    return (-rot_end*t1 + t0*v_0 + t1*theta0 - 2*v_0 + v_m1 + v_p1, -t0*v_m1 + t0*v_p1 + 2*v_m1 - v_m2 - 2*v_p1 + v_p2 - 2*a**2*h**3*m_end/D_x, -1/3*a*h*theta0**3 + 2*h*v_0*cos(theta0) + t2*v_m1 - t2*v_p1,)
 
 def contact_end_zeta(v_m1, v_0, v_p1, theta0, h):
     """Eq (28): elastic displacement zeta of the contact end [m].

@@ -14,12 +14,12 @@ from math import pi  # noqa: F401
 RING_COEF = ("a", "b", "theta0", "n_nodes", "h", "V", "alpha1", "alpha2_0", "alpha3", "c_r", "delta1", "delta2", "delta3", "delta4", "K_r0", "kappa_r", "xi_s", "D_x", "D_z", "Gamma", "I", "K_s", "Gamma_e",)
 RING_COEF_CONSISTENT_OUT = ("a", "b", "theta0", "n_nodes", "h", "V", "alpha1", "alpha2_0", "alpha3", "c_r", "delta1", "delta2", "delta3", "delta4", "K_r0", "kappa_r", "xi_s", "D_x", "D_z", "Gamma", "I", "K_s", "Gamma_e",)
 RING_IP_ROW_CONSISTENT_OUT = ("r", "dr_dv0", "dr_dv1", "dr_dv2", "dr_dv3", "dr_dv4", "dr_dv5", "dr_dv6", "dr_dtheta0",)
-RING_IP_END_CONSISTENT_OUT = ("r12", "r13", "r14", "J00", "J01", "J02", "J03", "J04", "J10", "J11", "J12", "J13", "J14", "J20", "J21", "J22", "J23", "J24", "dr0_dtheta0", "dr1_dtheta0", "dr2_dtheta0",)
+RING_IP_END_CONSISTENT_OUT = ("r12", "r13", "r14", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "dr0_dtheta0", "dr1_dtheta0", "dr2_dtheta0",)
 RING_OOP_ROW_CONSISTENT_OUT = ("r15a", "r15b", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "dr15a_dtheta0", "dr15b_dtheta0",)
 RING_END_CONSISTENT_OUT = ("zeta", "F", "T", "M", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "J27", "J28", "J29", "J30", "J31", "J32", "J33", "J34", "J35", "J36", "J37", "J38", "J39", "dzeta_dtheta0", "dF_dtheta0", "dT_dtheta0", "dM_dtheta0",)
 RING_COEF_PAPER_OUT = ("a", "b", "theta0", "n_nodes", "h", "V", "alpha1", "alpha2_0", "alpha3", "c_r", "delta1", "delta2", "delta3", "delta4", "K_r0", "kappa_r", "xi_s", "D_x", "D_z", "Gamma", "I", "K_s", "Gamma_e",)
 RING_IP_ROW_PAPER_OUT = ("r", "dr_dv0", "dr_dv1", "dr_dv2", "dr_dv3", "dr_dv4", "dr_dv5", "dr_dv6", "dr_dtheta0",)
-RING_IP_END_PAPER_OUT = ("r12", "r13", "r14", "J00", "J01", "J02", "J03", "J04", "J10", "J11", "J12", "J13", "J14", "J20", "J21", "J22", "J23", "J24", "dr0_dtheta0", "dr1_dtheta0", "dr2_dtheta0",)
+RING_IP_END_PAPER_OUT = ("r12", "r13", "r14", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "dr0_dtheta0", "dr1_dtheta0", "dr2_dtheta0",)
 RING_OOP_ROW_PAPER_OUT = ("r15a", "r15b", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "dr15a_dtheta0", "dr15b_dtheta0",)
 RING_END_PAPER_OUT = ("zeta", "F", "T", "M", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "J27", "J28", "J29", "J30", "J31", "J32", "J33", "J34", "J35", "J36", "J37", "J38", "J39", "dzeta_dtheta0", "dF_dtheta0", "dT_dtheta0", "dM_dtheta0",)
 RING_OOP_END_CONTINUITY_OUT = ("r20", "r21", "r22", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J010", "J011", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "J110", "J111", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "J27", "J28", "J29", "J210", "J211", "dr20_dtheta0", "dr21_dtheta0", "dr22_dtheta0",)
@@ -138,32 +138,39 @@ def ring_ip_row_consistent(s, c):
 
 
 def ring_ip_end_consistent(s, c):
-    """Eqs (12)-(14) at the contact end (divided by a): rows, d/dv_(-2..2) (row-major 3 x 5), d/dtheta0."""
+    """Eqs (12)-(14) at the contact end (divided by a): rows, d/d(v_(-2..2), rot_end, m_end) (row-major 3 x 7), d/dtheta0."""
     v_m2 = s[0]
     v_m1 = s[1]
     v_0 = s[2]
     v_p1 = s[3]
     v_p2 = s[4]
+    rot_end = s[5]
+    m_end = s[6]
     a = c[0]
     theta0 = c[2]
     n_nodes = c[3]
     h = c[4]
+    D_x = c[17]
     t0 = 1/a
     t1 = 2*v_0
     t2 = h**2
     t3 = a*theta0
-    t4 = sin(theta0)
-    t5 = 2*h
-    t6 = a*t4
-    t7 = cos(theta0)
-    t8 = h*t1
-    t9 = t0*(t2 - 2)
-    t10 = t0*t4
-    t11 = t0*t5
-    t12 = 1/n_nodes
-    t13 = 2*t12
-    t14 = a*t5
-    return (t0*(-t1 + t2*t3 + t2*v_0 + v_m1 + v_p1), -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2), t0*(-t3*t5 + t4*v_m1 - t4*v_p1 + t5*t6 + t7*t8), 0, t0, t9, t0, 0, -t0, -t9, 0, t9, t0, 0, t10, t11*t7, -t10, 0, h*(h - t0*t13*(t3 + v_0)), t11*t12*(v_m1 - v_p1), -t0*(t13*(-t3 + t6 + t7*v_0) - t14*t7 + t14 + t4*t8 - t7*v_m1 + t7*v_p1),)
+    t4 = a*rot_end
+    t5 = 1/D_x
+    t6 = 2*h**3*t5
+    t7 = a**2*m_end
+    t8 = sin(theta0)
+    t9 = 2*h
+    t10 = a*t8
+    t11 = cos(theta0)
+    t12 = h*t1
+    t13 = t0*(t2 - 2)
+    t14 = t0*t8
+    t15 = t0*t9
+    t16 = 1/n_nodes
+    t17 = 2*t16
+    t18 = a*t9
+    return (t0*(-t1 + t2*t3 - t2*t4 + t2*v_0 + v_m1 + v_p1), -t0*(t2*v_m1 - t2*v_p1 + t6*t7 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2), t0*(t10*t9 + t11*t12 - t3*t9 + t8*v_m1 - t8*v_p1), 0, t0, t13, t0, 0, -t2, 0, -t0, -t13, 0, t13, t0, 0, -a*t6, 0, t14, t11*t15, -t14, 0, 0, 0, h*(h - t0*t17*(t3 - t4 + v_0)), t15*t16*(3*h*t5*t7 + v_m1 - v_p1), -t0*(-t11*t18 - t11*v_m1 + t11*v_p1 + t12*t8 + t17*(t10 + t11*v_0 - t3) + t18),)
 
 
 def ring_oop_row_consistent(s, c):
@@ -391,30 +398,37 @@ def ring_ip_row_paper(s, c):
 
 
 def ring_ip_end_paper(s, c):
-    """Eqs (12)-(14) at the contact end (divided by a): rows, d/dv_(-2..2) (row-major 3 x 5), d/dtheta0."""
+    """Eqs (12)-(14) at the contact end (divided by a): rows, d/d(v_(-2..2), rot_end, m_end) (row-major 3 x 7), d/dtheta0."""
     v_m2 = s[0]
     v_m1 = s[1]
     v_0 = s[2]
     v_p1 = s[3]
     v_p2 = s[4]
+    rot_end = s[5]
+    m_end = s[6]
     a = c[0]
     theta0 = c[2]
     n_nodes = c[3]
     h = c[4]
+    D_x = c[17]
     t0 = 1/a
     t1 = 2*v_0
     t2 = h**2
     t3 = a*theta0
-    t4 = sin(theta0)
-    t5 = cos(theta0)
-    t6 = h*t5
-    t7 = a*theta0**3
-    t8 = t0*(t2 - 2)
-    t9 = t0*t4
-    t10 = 2*t0
-    t11 = 1/n_nodes
-    t12 = t10*t11
-    return (t0*(-t1 + t2*t3 + t2*v_0 + v_m1 + v_p1), -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2), -t0*((1/3)*h*t7 - t1*t6 - t4*v_m1 + t4*v_p1), 0, t0, t8, t0, 0, -t0, -t8, 0, t8, t0, 0, t9, t10*t6, -t9, 0, h*(h - t12*(t3 + v_0)), h*t12*(v_m1 - v_p1), t0*(-a*h*theta0**2 - h*t1*t4 + (1/3)*t11*(-6*t5*v_0 + t7) + t5*v_m1 - t5*v_p1),)
+    t4 = a*rot_end
+    t5 = 1/D_x
+    t6 = 2*h**3*t5
+    t7 = a**2*m_end
+    t8 = sin(theta0)
+    t9 = cos(theta0)
+    t10 = h*t9
+    t11 = a*theta0**3
+    t12 = t0*(t2 - 2)
+    t13 = t0*t8
+    t14 = 2*t0
+    t15 = 1/n_nodes
+    t16 = t14*t15
+    return (t0*(-t1 + t2*t3 - t2*t4 + t2*v_0 + v_m1 + v_p1), -t0*(t2*v_m1 - t2*v_p1 + t6*t7 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2), -t0*((1/3)*h*t11 - t1*t10 - t8*v_m1 + t8*v_p1), 0, t0, t12, t0, 0, -t2, 0, -t0, -t12, 0, t12, t0, 0, -a*t6, 0, t13, t10*t14, -t13, 0, 0, 0, h*(h - t16*(t3 - t4 + v_0)), h*t16*(3*h*t5*t7 + v_m1 - v_p1), t0*(-a*h*theta0**2 - h*t1*t8 + (1/3)*t15*(t11 - 6*t9*v_0) + t9*v_m1 - t9*v_p1),)
 
 
 def ring_oop_row_paper(s, c):

@@ -249,57 +249,70 @@ void tc_kv_ring_ip_row_consistent(const long double *s, const long double *c, lo
   out[0] = (alpha3*((h)*(h)*(h)*(h)*(h)*(h))*v_0 + 6*t0*v_0 + t0*v_m2 + t0*v_p2 - t10*t11 + t10*t9 + t11*t7 - t2*t4 + t2*v_m1 + t2*v_p1 - t3*v_m1 - t3*v_p1 - t4*t5 - t6*t9 + t6 + t7 - 20*v_0 + 15*v_m1 - 6*v_m2 + v_m3 + 15*v_p1 - 6*v_p2 + v_p3)/a;
 }
 
-/* Eqs (12)-(14) at the contact end (divided by a): rows, d/dv_(-2..2) (row-major 3 x 5), d/dtheta0.
- * s[5]: v_m2, v_m1, v_0, v_p1, v_p2; c[23]: RING_COEF
- * out[21]: r12, r13, r14, J00, J01, J02, J03, J04, J10, J11, J12, J13, J14, J20, J21, J22, J23, J24, dr0_dtheta0, dr1_dtheta0, dr2_dtheta0 */
+/* Eqs (12)-(14) at the contact end (divided by a): rows, d/d(v_(-2..2), rot_end, m_end) (row-major 3 x 7), d/dtheta0.
+ * s[7]: v_m2, v_m1, v_0, v_p1, v_p2, rot_end, m_end; c[23]: RING_COEF
+ * out[27]: r12, r13, r14, J00, J01, J02, J03, J04, J05, J06, J10, J11, J12, J13, J14, J15, J16, J20, J21, J22, J23, J24, J25, J26, dr0_dtheta0, dr1_dtheta0, dr2_dtheta0 */
 void tc_k_ring_ip_end_consistent(const double *s, const double *c, double *out) {
   const double v_m2 = s[0];
   const double v_m1 = s[1];
   const double v_0 = s[2];
   const double v_p1 = s[3];
   const double v_p2 = s[4];
+  const double rot_end = s[5];
+  const double m_end = s[6];
   const double a = c[0];
   const double theta0 = c[2];
   const double n_nodes = c[3];
   const double h = c[4];
+  const double D_x = c[17];
   (void)s;
   (void)c;
   const double t0 = (1.0/(a));
   const double t1 = 2*v_0;
   const double t2 = ((h)*(h));
   const double t3 = a*theta0;
-  const double t4 = sin(theta0);
-  const double t5 = 2*h;
-  const double t6 = a*t4;
-  const double t7 = cos(theta0);
-  const double t8 = h*t1;
-  const double t9 = t0*(t2 - 2);
-  const double t10 = t0*t4;
-  const double t11 = t0*t5;
-  const double t12 = (1.0/(n_nodes));
-  const double t13 = 2*t12;
-  const double t14 = a*t5;
-  out[0] = t0*(-t1 + t2*t3 + t2*v_0 + v_m1 + v_p1);
-  out[1] = -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2);
-  out[2] = t0*(-t3*t5 + t4*v_m1 - t4*v_p1 + t5*t6 + t7*t8);
+  const double t4 = a*rot_end;
+  const double t5 = (1.0/(D_x));
+  const double t6 = 2*((h)*(h)*(h))*t5;
+  const double t7 = ((a)*(a))*m_end;
+  const double t8 = sin(theta0);
+  const double t9 = 2*h;
+  const double t10 = a*t8;
+  const double t11 = cos(theta0);
+  const double t12 = h*t1;
+  const double t13 = t0*(t2 - 2);
+  const double t14 = t0*t8;
+  const double t15 = t0*t9;
+  const double t16 = (1.0/(n_nodes));
+  const double t17 = 2*t16;
+  const double t18 = a*t9;
+  out[0] = t0*(-t1 + t2*t3 - t2*t4 + t2*v_0 + v_m1 + v_p1);
+  out[1] = -t0*(t2*v_m1 - t2*v_p1 + t6*t7 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2);
+  out[2] = t0*(t10*t9 + t11*t12 - t3*t9 + t8*v_m1 - t8*v_p1);
   out[3] = 0;
   out[4] = t0;
-  out[5] = t9;
+  out[5] = t13;
   out[6] = t0;
   out[7] = 0;
-  out[8] = -t0;
-  out[9] = -t9;
-  out[10] = 0;
-  out[11] = t9;
-  out[12] = t0;
-  out[13] = 0;
-  out[14] = t10;
-  out[15] = t11*t7;
-  out[16] = -t10;
+  out[8] = -t2;
+  out[9] = 0;
+  out[10] = -t0;
+  out[11] = -t13;
+  out[12] = 0;
+  out[13] = t13;
+  out[14] = t0;
+  out[15] = 0;
+  out[16] = -a*t6;
   out[17] = 0;
-  out[18] = h*(h - t0*t13*(t3 + v_0));
-  out[19] = t11*t12*(v_m1 - v_p1);
-  out[20] = -t0*(t13*(-t3 + t6 + t7*v_0) - t14*t7 + t14 + t4*t8 - t7*v_m1 + t7*v_p1);
+  out[18] = t14;
+  out[19] = t11*t15;
+  out[20] = -t14;
+  out[21] = 0;
+  out[22] = 0;
+  out[23] = 0;
+  out[24] = h*(h - t0*t17*(t3 - t4 + v_0));
+  out[25] = t15*t16*(3*h*t5*t7 + v_m1 - v_p1);
+  out[26] = -t0*(-t11*t18 - t11*v_m1 + t11*v_p1 + t12*t8 + t17*(t10 + t11*v_0 - t3) + t18);
 }
 
 /* the first 3 outputs of tc_k_ring_ip_end_consistent in long double */
@@ -309,20 +322,23 @@ void tc_kv_ring_ip_end_consistent(const long double *s, const long double *c, lo
   const long double v_0 = s[2];
   const long double v_p1 = s[3];
   const long double v_p2 = s[4];
+  const long double rot_end = s[5];
+  const long double m_end = s[6];
   const long double a = c[0];
   const long double theta0 = c[2];
   const long double h = c[4];
+  const long double D_x = c[17];
   (void)s;
   (void)c;
   const long double t0 = (1.0L/(a));
   const long double t1 = 2*v_0;
   const long double t2 = ((h)*(h));
-  const long double t3 = a*theta0;
+  const long double t3 = a*t2;
   const long double t4 = sinl(theta0);
-  const long double t5 = 2*h;
-  out[0] = t0*(-t1 + t2*t3 + t2*v_0 + v_m1 + v_p1);
-  out[1] = -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2);
-  out[2] = t0*(a*t4*t5 + h*t1*cosl(theta0) - t3*t5 + t4*v_m1 - t4*v_p1);
+  const long double t5 = 2*a*h;
+  out[0] = t0*(-rot_end*t3 - t1 + t2*v_0 + t3*theta0 + v_m1 + v_p1);
+  out[1] = -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2 + 2*((a)*(a))*((h)*(h)*(h))*m_end/D_x);
+  out[2] = t0*(h*t1*cosl(theta0) + t4*t5 + t4*v_m1 - t4*v_p1 - t5*theta0);
 }
 
 /* Eqs (15), (16) at a node (divided by a): rows, d/d(u_(k-2..k+2), phi_(k-1..k+1), v_(k-1), v_(k+1)) (row-major 2 x 10), d/dtheta0.
@@ -831,55 +847,68 @@ void tc_kv_ring_ip_row_paper(const long double *s, const long double *c, long do
   out[0] = (alpha3*((h)*(h)*(h)*(h)*(h)*(h))*v_0 + 6*t0*v_0 + t0*v_m2 + t0*v_p2 - t1*v_m1 - t1*v_p1 + 2*t2*v_0 - t2*v_m1 - t2*v_p1 - 20*v_0 + 15*v_m1 - 6*v_m2 + v_m3 + 15*v_p1 - 6*v_p2 + v_p3)/a;
 }
 
-/* Eqs (12)-(14) at the contact end (divided by a): rows, d/dv_(-2..2) (row-major 3 x 5), d/dtheta0.
- * s[5]: v_m2, v_m1, v_0, v_p1, v_p2; c[23]: RING_COEF
- * out[21]: r12, r13, r14, J00, J01, J02, J03, J04, J10, J11, J12, J13, J14, J20, J21, J22, J23, J24, dr0_dtheta0, dr1_dtheta0, dr2_dtheta0 */
+/* Eqs (12)-(14) at the contact end (divided by a): rows, d/d(v_(-2..2), rot_end, m_end) (row-major 3 x 7), d/dtheta0.
+ * s[7]: v_m2, v_m1, v_0, v_p1, v_p2, rot_end, m_end; c[23]: RING_COEF
+ * out[27]: r12, r13, r14, J00, J01, J02, J03, J04, J05, J06, J10, J11, J12, J13, J14, J15, J16, J20, J21, J22, J23, J24, J25, J26, dr0_dtheta0, dr1_dtheta0, dr2_dtheta0 */
 void tc_k_ring_ip_end_paper(const double *s, const double *c, double *out) {
   const double v_m2 = s[0];
   const double v_m1 = s[1];
   const double v_0 = s[2];
   const double v_p1 = s[3];
   const double v_p2 = s[4];
+  const double rot_end = s[5];
+  const double m_end = s[6];
   const double a = c[0];
   const double theta0 = c[2];
   const double n_nodes = c[3];
   const double h = c[4];
+  const double D_x = c[17];
   (void)s;
   (void)c;
   const double t0 = (1.0/(a));
   const double t1 = 2*v_0;
   const double t2 = ((h)*(h));
   const double t3 = a*theta0;
-  const double t4 = sin(theta0);
-  const double t5 = cos(theta0);
-  const double t6 = h*t5;
-  const double t7 = a*((theta0)*(theta0)*(theta0));
-  const double t8 = t0*(t2 - 2);
-  const double t9 = t0*t4;
-  const double t10 = 2*t0;
-  const double t11 = (1.0/(n_nodes));
-  const double t12 = t10*t11;
-  out[0] = t0*(-t1 + t2*t3 + t2*v_0 + v_m1 + v_p1);
-  out[1] = -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2);
-  out[2] = -t0*((1.0/3.0)*h*t7 - t1*t6 - t4*v_m1 + t4*v_p1);
+  const double t4 = a*rot_end;
+  const double t5 = (1.0/(D_x));
+  const double t6 = 2*((h)*(h)*(h))*t5;
+  const double t7 = ((a)*(a))*m_end;
+  const double t8 = sin(theta0);
+  const double t9 = cos(theta0);
+  const double t10 = h*t9;
+  const double t11 = a*((theta0)*(theta0)*(theta0));
+  const double t12 = t0*(t2 - 2);
+  const double t13 = t0*t8;
+  const double t14 = 2*t0;
+  const double t15 = (1.0/(n_nodes));
+  const double t16 = t14*t15;
+  out[0] = t0*(-t1 + t2*t3 - t2*t4 + t2*v_0 + v_m1 + v_p1);
+  out[1] = -t0*(t2*v_m1 - t2*v_p1 + t6*t7 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2);
+  out[2] = -t0*((1.0/3.0)*h*t11 - t1*t10 - t8*v_m1 + t8*v_p1);
   out[3] = 0;
   out[4] = t0;
-  out[5] = t8;
+  out[5] = t12;
   out[6] = t0;
   out[7] = 0;
-  out[8] = -t0;
-  out[9] = -t8;
-  out[10] = 0;
-  out[11] = t8;
-  out[12] = t0;
-  out[13] = 0;
-  out[14] = t9;
-  out[15] = t10*t6;
-  out[16] = -t9;
+  out[8] = -t2;
+  out[9] = 0;
+  out[10] = -t0;
+  out[11] = -t12;
+  out[12] = 0;
+  out[13] = t12;
+  out[14] = t0;
+  out[15] = 0;
+  out[16] = -a*t6;
   out[17] = 0;
-  out[18] = h*(h - t12*(t3 + v_0));
-  out[19] = h*t12*(v_m1 - v_p1);
-  out[20] = t0*(-a*h*((theta0)*(theta0)) - h*t1*t4 + (1.0/3.0)*t11*(-6*t5*v_0 + t7) + t5*v_m1 - t5*v_p1);
+  out[18] = t13;
+  out[19] = t10*t14;
+  out[20] = -t13;
+  out[21] = 0;
+  out[22] = 0;
+  out[23] = 0;
+  out[24] = h*(h - t16*(t3 - t4 + v_0));
+  out[25] = h*t16*(3*h*t5*t7 + v_m1 - v_p1);
+  out[26] = t0*(-a*h*((theta0)*(theta0)) - h*t1*t8 + (1.0/3.0)*t15*(t11 - 6*t9*v_0) + t9*v_m1 - t9*v_p1);
 }
 
 /* the first 3 outputs of tc_k_ring_ip_end_paper in long double */
@@ -889,18 +918,22 @@ void tc_kv_ring_ip_end_paper(const long double *s, const long double *c, long do
   const long double v_0 = s[2];
   const long double v_p1 = s[3];
   const long double v_p2 = s[4];
+  const long double rot_end = s[5];
+  const long double m_end = s[6];
   const long double a = c[0];
   const long double theta0 = c[2];
   const long double h = c[4];
+  const long double D_x = c[17];
   (void)s;
   (void)c;
   const long double t0 = (1.0L/(a));
   const long double t1 = 2*v_0;
   const long double t2 = ((h)*(h));
-  const long double t3 = sinl(theta0);
-  out[0] = t0*(a*t2*theta0 - t1 + t2*v_0 + v_m1 + v_p1);
-  out[1] = -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2);
-  out[2] = -t0*((1.0L/3.0L)*a*h*((theta0)*(theta0)*(theta0)) - h*t1*cosl(theta0) - t3*v_m1 + t3*v_p1);
+  const long double t3 = a*t2;
+  const long double t4 = sinl(theta0);
+  out[0] = t0*(-rot_end*t3 - t1 + t2*v_0 + t3*theta0 + v_m1 + v_p1);
+  out[1] = -t0*(t2*v_m1 - t2*v_p1 - 2*v_m1 + v_m2 + 2*v_p1 - v_p2 + 2*((a)*(a))*((h)*(h)*(h))*m_end/D_x);
+  out[2] = -t0*((1.0L/3.0L)*a*h*((theta0)*(theta0)*(theta0)) - h*t1*cosl(theta0) - t4*v_m1 + t4*v_p1);
 }
 
 /* Eqs (15), (16) at a node (divided by a): rows, d/d(u_(k-2..k+2), phi_(k-1..k+1), v_(k-1), v_(k+1)) (row-major 2 x 10), d/dtheta0.

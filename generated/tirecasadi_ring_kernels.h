@@ -45,13 +45,13 @@ void tc_kv_ring_coef_consistent(const long double *s, const long double *c, long
 void tc_k_ring_ip_row_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_row_consistent(const long double *s, const long double *c, long double *out);
 
-#define TC_K_RING_IP_END_CONSISTENT_NS 5
-#define TC_K_RING_IP_END_CONSISTENT_NOUT 21
+#define TC_K_RING_IP_END_CONSISTENT_NS 7
+#define TC_K_RING_IP_END_CONSISTENT_NOUT 27
 #define TC_K_RING_IP_END_CONSISTENT_NROWS 3
-/* out: values [0, 3), Jacobian row-major 3 x 5 from _J, d/dtheta0 from _DT */
+/* out: values [0, 3), Jacobian row-major 3 x 7 from _J, d/dtheta0 from _DT */
 #define TC_K_RING_IP_END_CONSISTENT_J 3
-#define TC_K_RING_IP_END_CONSISTENT_NJ 5
-#define TC_K_RING_IP_END_CONSISTENT_DT 18
+#define TC_K_RING_IP_END_CONSISTENT_NJ 7
+#define TC_K_RING_IP_END_CONSISTENT_DT 24
 void tc_k_ring_ip_end_consistent(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_end_consistent(const long double *s, const long double *c, long double *out);
 
@@ -91,13 +91,13 @@ void tc_kv_ring_coef_paper(const long double *s, const long double *c, long doub
 void tc_k_ring_ip_row_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_row_paper(const long double *s, const long double *c, long double *out);
 
-#define TC_K_RING_IP_END_PAPER_NS 5
-#define TC_K_RING_IP_END_PAPER_NOUT 21
+#define TC_K_RING_IP_END_PAPER_NS 7
+#define TC_K_RING_IP_END_PAPER_NOUT 27
 #define TC_K_RING_IP_END_PAPER_NROWS 3
-/* out: values [0, 3), Jacobian row-major 3 x 5 from _J, d/dtheta0 from _DT */
+/* out: values [0, 3), Jacobian row-major 3 x 7 from _J, d/dtheta0 from _DT */
 #define TC_K_RING_IP_END_PAPER_J 3
-#define TC_K_RING_IP_END_PAPER_NJ 5
-#define TC_K_RING_IP_END_PAPER_DT 18
+#define TC_K_RING_IP_END_PAPER_NJ 7
+#define TC_K_RING_IP_END_PAPER_DT 24
 void tc_k_ring_ip_end_paper(const double *s, const double *c, double *out);
 void tc_kv_ring_ip_end_paper(const long double *s, const long double *c, long double *out);
 

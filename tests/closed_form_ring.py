@@ -104,7 +104,9 @@ class OutOfPlane:
         return _out(theta, (_mode(self.s, x, k, False) / self.scale) @ (self.r * self.coef))
 
 
-def inplane(A1, A2, A3, theta0, horizontal=None) -> InPlane:
+def inplane(A1, A2, A3, theta0, horizontal=None, rot=0.0, moment=0.0) -> InPlane:
+    """(1) on [theta0, pi] (a = 1) with (12) v'' + v = -theta0 + rot, (13) v''' + v' = moment
+    (the junction's end rotation [rad], and end moment in units of D_x/a), (14), symmetry at pi."""
     t0 = float(theta0)
     H = t0 - np.sin(t0) if horizontal is None else float(horizontal)
     _, s = _roots3([1.0, A1, A2, A3])
@@ -112,7 +114,7 @@ def inplane(A1, A2, A3, theta0, horizontal=None) -> InPlane:
     scale = np.exp(np.abs(s.real) * abs(x0[0]))
     f = [(_mode(s, x0, k, True) / scale)[0] for k in range(4)]
     M = np.array([f[2] + f[0], f[3] + f[1], f[0] * np.cos(t0) - f[1] * np.sin(t0)])
-    sol = InPlane(s=s, coef=_solve(M, [-t0, 0.0, H]), scale=scale, theta0=t0)
+    sol = InPlane(s=s, coef=_solve(M, [-t0 + rot, moment, H]), scale=scale, theta0=t0)
     v0, v1 = sol.v(t0), sol.v(t0, 1)
     sol.zeta = float(v0 * np.sin(t0) + v1 * np.cos(t0))
     return sol

@@ -44,7 +44,13 @@ def test_nu_lambda_gamma_eq17():
 
 
 def test_inplane_bcs_eq12_to_14():
-    r12, r13, r14 = r.bc_inplane(r.horizontal_printed())
+    rows = r.bc_inplane(r.horizontal_printed())
+    # the junction's end rotation and end moment (docs/model.md, "The contact belt's ends"): (12)
+    # v'' + v = -a theta0 + a rot_end times h^2, (13) w'' + w = a^2 m_end/D_x times 2 h^3
+    assert eq(sp.diff(rows[0], r.rot_end), -a * h**2) and eq(sp.diff(rows[1], r.m_end), -2 * h**3 * a**2 / r.D_x)
+    assert all(eq(sp.diff(q, r.rot_end, 2), 0) and eq(sp.diff(q, r.m_end, 2), 0) for q in rows)   # linear
+    assert eq(sp.diff(rows[2], r.rot_end), 0) and eq(sp.diff(rows[2], r.m_end), 0)              # (14): none
+    r12, r13, r14 = (q.subs({r.rot_end: 0, r.m_end: 0}) for q in rows)                         # the paper's
     assert eq(r12, v[1] + (-2 + h**2) * v[0] + v[-1] + a * th0 * h**2)        # (12): = -j a dth^3
     assert eq(r13, v[2] - (2 - h**2) * v[1] + (2 - h**2) * v[-1] - v[-2])      # (13)
     lhs14 = -v[1] * sp.sin(th0) + 2 * h * v[0] * sp.cos(th0) + v[-1] * sp.sin(th0)

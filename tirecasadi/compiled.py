@@ -210,7 +210,7 @@ def clib() -> ctypes.CDLL:
         "tc_solve_full": (_i, [_i, _D, _D, _i, _i, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _V]),
         "tc_ring_response_full": (_i, [_i, _D, _d, _d, _i, _i, _D, _D, _V]),
         "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
-        "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
+        "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
         "tc_critical_speed": (_d, [_i, _D]),
         "tc_belt_basis_ok": (_i, [_i, _i]),
         "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
@@ -537,17 +537,22 @@ def solve_full(formulation: int, tire, op, n: int, levels: int, z0=None, tol=1e-
     return status, z, st.residual_norm, st.iterations, Q
 
 
-def ring_solve(formulation: int, tire, theta0: float, speed: float, n: int, camber: float, v0=None):
-    """(status, x, Q, dQ, info) of tc_ring_solve; x: v_-3..v_(n-1), u_-2..u_n, phi_-1..phi_n (SI)."""
+def ring_solve(formulation: int, tire, theta0: float, speed: float, n: int, camber: float, v0=None,
+               end=(0.0, 0.0), end_tangents: bool = False):
+    """(status, x, Q, dQ, info) of tc_ring_solve; x: v_-3..v_(n-1), u_-2..u_n, phi_-1..phi_n (SI).
+    end: the junction's (end rotation [rad], end moment [N m]) of (12), (13); with end_tangents the
+    result has a sixth entry, dQe (2 x N_Q: d Q/d end[0], d Q/d end[1] at fixed theta0)."""
     lib = clib()
     t = _vec(tire, layout.N_TIRE)
+    e = np.array(end, dtype=float)
     v = np.zeros(n + 3) if v0 is None else np.array(v0, dtype=float)
     Q, dQ, x = np.zeros(layout.N_Q), np.zeros(layout.N_Q), np.zeros(3 * n + 8)
+    dQe = np.zeros((2, layout.N_Q))
     info = RingInfo()
     work = ctypes.create_string_buffer(max(lib.tc_ring_work_bytes(n), 16))
-    st = lib.tc_ring_solve(formulation, _p(t), theta0, speed, n, _p(v), _p(Q), _p(dQ), camber, _p(x),
-                           ctypes.byref(info), work)
-    return st, x, Q, dQ, info
+    st = lib.tc_ring_solve(formulation, _p(t), theta0, speed, n, _p(e), _p(v), _p(Q), _p(dQ),
+                           _p(dQe) if end_tangents else None, camber, _p(x), ctypes.byref(info), work)
+    return (st, x, Q, dQ, info, dQe) if end_tangents else (st, x, Q, dQ, info)
 
 
 def main(argv=None) -> int:

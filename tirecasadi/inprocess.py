@@ -65,7 +65,7 @@ def ring_functions(n: int, formulation: str, end_condition: str | None = None) -
     fe = end_condition or layout.READINGS[f]["end_condition"]
     coef = _kernel(f"ring_coef_{f}", layout.N_TIRE + 3, N_COEF, coef=False)
     ip_row = _kernel(f"ring_ip_row_{f}", 7, 1).map(n)
-    ip_end = _kernel(f"ring_ip_end_{f}", 5, 3)
+    ip_end = _kernel(f"ring_ip_end_{f}", 7, 3)    # v_(-2..2), then the paper's junction (rot_end, m_end) = 0
     oop_row = _kernel(f"ring_oop_row_{f}", 10, 2).map(n + 1)
     oop_end = _kernel(f"ring_oop_end_{fe}", 14, 3)
     end = _kernel(f"ring_end_{f}", 10, 4)
@@ -74,7 +74,7 @@ def ring_functions(n: int, formulation: str, end_condition: str | None = None) -
     v = ca.MX.sym("v", n + 3)
     ve = _v_ext(v, n)
     S = ca.vertcat(*[_rows(ve, j, n) for j in range(7)])          # v_(k-3+j), k = 0..n-1
-    r_ip = ca.vertcat(ip_end(ve[1:6], c), ip_row(S, ca.repmat(c, 1, n)).T)
+    r_ip = ca.vertcat(ip_end(ca.vertcat(ve[1:6], 0, 0), c), ip_row(S, ca.repmat(c, 1, n)).T)
     inplane = ca.Function("inplane", [v, c], [r_ip])
 
     nw = 2 * n + 5

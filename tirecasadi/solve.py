@@ -593,7 +593,8 @@ def load_at_deflection(tire, deflection, camber=0.0, speed=0.0, *, formulation: 
         lo, hi = compiled.load_range(prep, [1.0, float(camber), float(speed)])[1]
         with warnings.catch_warnings():          # the range's ends, for the message only
             warnings.simplefilter("ignore", PressureMapWarning)
-            d = [solve(tire, w, camber, speed, formulation=formulation).deflection for w in (lo * (1 + 1e-9), hi)]
+            # just inside both ends: the range's own ends sit on theta0_min, theta0_max to round-off
+            d = [solve(tire, w, camber, speed, formulation=formulation).deflection for w in (lo * (1 + 1e-9), hi * (1 - 1e-9))]
         raise InputError("deflection", f"{deflection:.6g} m is outside the model's range [{d[0]:.6g}, {d[1]:.6g}] m "
                          f"at camber {math.degrees(camber):.3g} deg, speed {speed:.6g} m/s (loads {lo:.0f} to {hi:.0f} N)")
     if st != compiled.CONVERGED:

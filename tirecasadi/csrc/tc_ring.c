@@ -103,8 +103,8 @@ static int col_phi(int k, int n) {
 
 typedef struct {
   int n, nv, nw;
-  ld c[TC_RING_N_COEF], *v, *rv, *xa, *xt, *r;
-  double cd[TC_RING_N_COEF], *vd, *dv, *dvdt, *abv, *abw, *xad, *xtd, *t1, *zsm;
+  ld c[TC_RING_N_COEF], *v, *rv, *xa, *xt, *r, end[2];
+  double cd[TC_RING_N_COEF], *vd, *dv, *dvdt, *abv, *abw, *xad, *xtd, *t1, *zsm, *dve, *dre, end_d[2];
   int *ipv, *ipw;
 } ws_t;
 
@@ -132,6 +132,8 @@ static size_t layout_ws(int n, ws_t *w, char *base) {
   TAKE(xtd, double, nw);
   TAKE(t1, double, nw);
   TAKE(zsm, double, nw);
+  TAKE(dve, double, nv);
+  TAKE(dre, double, 2 * (size_t)nv);
   TAKE(ipv, int, nv);
   TAKE(ipw, int, nw);
 #undef TAKE
@@ -159,6 +161,7 @@ static ld inplane_rows(const kernels_t *K, ws_t *w, ld *r) {
   ld s[7], out[3], rn = 0.0L;
   int cols[7], sg[7];
   gather_v(w, -2, 5, s, NULL, cols, sg);
+  s[5] = w->end[0], s[6] = w->end[1];   /* the junction's (rot_end, m_end) */
   K->ip_end_v(s, w->c, out);
   for (int i = 0; i < 3; ++i) { r[i] = out[i]; if (fabsl(out[i]) > rn) rn = fabsl(out[i]); }
   for (int k = 0; k < w->n; ++k) {
@@ -170,14 +173,20 @@ static ld inplane_rows(const kernels_t *K, ws_t *w, ld *r) {
   return rn;
 }
 
-/* banded Jacobian (double) into abv; drdt (if not NULL) gets d rows/d theta0 */
-static void inplane_jacobian(const kernels_t *K, ws_t *w, double *drdt) {
+/* banded Jacobian (double) into abv; drdt (if not NULL) gets d rows/d theta0, drde (if not NULL)
+ * d rows/d rot_end then d rows/d m_end (2 nv: nonzero in the end rows only) */
+static void inplane_jacobian(const kernels_t *K, ws_t *w, double *drdt, double *drde) {
   ld sl[7];
   double s[7], out[TC_K_RING_IP_END_CONSISTENT_NOUT];  /* >= the row kernel's */
   int cols[7], sg[7];
   memset(w->abv, 0, sizeof(double) * (size_t)LD_V * w->nv);
   gather_v(w, -2, 5, sl, s, cols, sg);
+  s[5] = w->end_d[0], s[6] = w->end_d[1];
   K->ip_end(s, w->cd, out);
+  if (drde) {
+    memset(drde, 0, sizeof(double) * 2 * (size_t)w->nv);
+    for (int i = 0; i < 3; ++i) drde[i] = out[IPE_J + IPE_NJ * i + 5], drde[w->nv + i] = out[IPE_J + IPE_NJ * i + 6];
+  }
   for (int i = 0; i < 3; ++i) {
     if (drdt) drdt[i] = out[IPE_DT + i];
     for (int j = 0; j < 5; ++j)
@@ -248,8 +257,8 @@ static ld oop_rows(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft, ld *r
 /* The banded matrix B of the (linear) out-of-plane rows into abw (if assemble), and/or the
  * total derivative of the rows along theta0 at x (drdt: d/dtheta0 + d/dv . dvdt, plus the
  * moving h of int_u).  *bord = d r22/d int_u: int_u couples row 2 to every u (paper's (22)). */
-static void oop_jacobian(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft, int assemble,
-                         double *drdt, double *bord) {
+static void oop_jacobian_dir(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft, int assemble,
+                             double *drdt, double *bord, const double *dvdir, int explicit_theta0) {
   oop_stencil st;
   double s[14], out[TC_K_RING_OOP_END_CONTINUITY_NOUT > TC_K_RING_OOP_ROW_CONSISTENT_NOUT ?
              TC_K_RING_OOP_END_CONTINUITY_NOUT : TC_K_RING_OOP_ROW_CONSISTENT_NOUT];
@@ -266,9 +275,9 @@ static void oop_jacobian(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft,
       for (int j = 0; j < 3; ++j) tc_gb_add(w->abw, LD_W, KL_W, KU_W, i, st.cp[j], J[5 + j]);
     }
     if (drdt) {
-      drdt[i] = out[OPE_DT + i] + J[11] * s[11] * (-1.0 / n) / w->cd[TC_RC_h];   /* dh/dtheta0 = -1/n */
+      drdt[i] = explicit_theta0 ? out[OPE_DT + i] + J[11] * s[11] * (-1.0 / n) / w->cd[TC_RC_h] : 0.0; /* dh/dtheta0 = -1/n */
       for (int j = 0; j < 3; ++j)
-        if (st.cv[j] >= 0) drdt[i] += J[8 + j] * st.sv[j] * w->dvdt[st.cv[j]];
+        if (st.cv[j] >= 0) drdt[i] += J[8 + j] * st.sv[j] * dvdir[st.cv[j]];
     }
   }
   for (int k = 0; k <= n; ++k) {
@@ -283,12 +292,18 @@ static void oop_jacobian(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft,
         for (int j = 0; j < 3; ++j) tc_gb_add(w->abw, LD_W, KL_W, KU_W, row, st.cp[j], J[5 + j]);
       }
       if (drdt) {
-        drdt[row] = out[OPR_DT + i];
+        drdt[row] = explicit_theta0 ? out[OPR_DT + i] : 0.0;
         for (int j = 0; j < 2; ++j)
-          if (st.cv[j] >= 0) drdt[row] += J[8 + j] * st.sv[j] * w->dvdt[st.cv[j]];
+          if (st.cv[j] >= 0) drdt[row] += J[8 + j] * st.sv[j] * dvdir[st.cv[j]];
       }
     }
   }
+}
+
+/* the matrix B and/or the total derivative of the rows along theta0 (the direction dv/dtheta0) */
+static void oop_jacobian(const kernels_t *K, ws_t *w, const ld *x, ld fa, ld ft, int assemble,
+                         double *drdt, double *bord) {
+  oop_jacobian_dir(K, w, x, fa, ft, assemble, drdt, bord, w->dvdt, 1);
 }
 
 /* Solve (B + e_2 bord w^T) y = rhs in place, B factored in abw/ipw, w = trapezoid weights of
@@ -334,9 +349,10 @@ static int oop_solve(const kernels_t *K, ws_t *w, ld *x, ld fa, ld ft, double bo
   return best <= 1e4L * LDBL_EPSILON ? 0 : 1;
 }
 
-/* (zeta, F, T, M) of one out-of-plane solution x (long double values); dq += the total
- * derivative along theta0 when dx (d x/d theta0) is given */
-static void end_values(const kernels_t *K, ws_t *w, const ld *x, const double *dx, ld *q, double *dq) {
+/* (zeta, F, T, M) of one out-of-plane solution x (long double values); dq = the derivative along
+ * a direction when dx (d x along it) is given: v moves by dvdir, theta0 by 1 if explicit_theta0 */
+static void end_values_dir(const kernels_t *K, ws_t *w, const ld *x, const double *dx, ld *q, double *dq,
+                           const double *dvdir, int explicit_theta0) {
   const int n = w->n;
   ld s[10];
   double sd[10], ds[10], out[TC_K_RING_END_CONSISTENT_NOUT];
@@ -344,7 +360,7 @@ static void end_values(const kernels_t *K, ws_t *w, const ld *x, const double *d
   for (int j = 0; j < 5; ++j) {
     int c = col_v(j - 2, n, &sg);
     s[j] = c < 0 ? 0.0L : sg * w->v[c];
-    ds[j] = c < 0 ? 0.0 : sg * w->dvdt[c];
+    ds[j] = c < 0 ? 0.0 : sg * dvdir[c];
   }
   const int cx[5] = {col_u(-1, n), col_u(1, n), col_phi(-1, n), col_phi(0, n), col_phi(1, n)};
   for (int j = 0; j < 5; ++j) { s[5 + j] = x[cx[j]]; ds[5 + j] = dx ? dx[cx[j]] : 0.0; }
@@ -353,15 +369,33 @@ static void end_values(const kernels_t *K, ws_t *w, const ld *x, const double *d
   for (int j = 0; j < 10; ++j) sd[j] = (double)s[j];
   K->end(sd, w->cd, out);
   for (int i = 0; i < 4; ++i) {
-    dq[i] = out[END_DT + i];
+    dq[i] = explicit_theta0 ? out[END_DT + i] : 0.0;
     for (int j = 0; j < END_NJ; ++j) dq[i] += out[END_J + END_NJ * i + j] * ds[j];
   }
 }
 
-int tc_ring_solve(int formulation, const double *tire, double theta0, double speed, int n,
-                  double *v, double *Q, double *dQ, double camber, double *x, tc_ring_info *info,
+static void end_values(const kernels_t *K, ws_t *w, const ld *x, const double *dx, ld *q, double *dq) {
+  end_values_dir(K, w, x, dx, q, dq, w->dvdt, 1);
+}
+
+/* Q's derivative along (dv, dxa, dxt): the four end values of each forcing, in TC_RQ_* order */
+static void q_of(const ld *qa, const ld *qt, const double *dqa, const double *dqt, double *Q, double *dQ) {
+  if (Q) {
+    Q[TC_RQ_zeta] = (double)qa[0], Q[TC_RQ_F] = (double)qa[1];
+    Q[TC_RQ_T_alpha] = (double)qa[2], Q[TC_RQ_T_tan] = (double)qt[2];
+    Q[TC_RQ_M_alpha] = (double)qa[3], Q[TC_RQ_M_tan] = (double)qt[3];
+  }
+  if (dQ) {
+    dQ[TC_RQ_zeta] = dqa[0], dQ[TC_RQ_F] = dqa[1];
+    dQ[TC_RQ_T_alpha] = dqa[2], dQ[TC_RQ_T_tan] = dqt[2];
+    dQ[TC_RQ_M_alpha] = dqa[3], dQ[TC_RQ_M_tan] = dqt[3];
+  }
+}
+
+int tc_ring_solve(int formulation, const double *tire, double theta0, double speed, int n, const double *end,
+                  double *v, double *Q, double *dQ, double *dQe, double camber, double *x, tc_ring_info *info,
                   void *work) {
-  if (!variant_ok(formulation) || !tire || !v || !Q || !work ||
+  if (!variant_ok(formulation) || !tire || !v || !Q || !work || (end && !(isfinite(end[0]) && isfinite(end[1]))) ||
       n < 8 || n > 1000000 || !(theta0 > 0.0) || !(theta0 < 3.0) || !(speed >= 0.0) ||
       !isfinite(speed) || !isfinite(camber))
     return 2;
@@ -383,6 +417,7 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
     if (!isfinite(v[i])) return 2;
     w.v[i] = v[i];
   }
+  for (int i = 0; i < 2; ++i) w.end[i] = end ? end[i] : 0.0, w.end_d[i] = end ? end[i] : 0.0;
   if (info) { info->iterations = 0; info->residual_norm = INFINITY; info->oop_residual = INFINITY; }
   /* in-plane Newton to the long-double floor of the rows (rows / a: O(|v|/a) terms that
    * cancel); converged at 1e4 eps_ld (~1e-15), the floor is ~1e-19 */
@@ -393,7 +428,7 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
     if (!(rn < INFINITY)) break;
     if (rn <= 1e2L * LDBL_EPSILON) { status = 0; break; }
     if (it >= MAX_ITER) { status = rn <= rtol ? 0 : 1; break; }
-    inplane_jacobian(K, &w, NULL);
+    inplane_jacobian(K, &w, NULL, NULL);
     if (tc_gb_factor(w.nv, KL_V, KU_V, w.abv, LD_V, w.ipv)) break;
     for (int i = 0; i < w.nv; ++i) w.dv[i] = -(double)w.rv[i];
     if (tc_gb_solve(w.nv, KL_V, KU_V, w.abv, LD_V, w.ipv, 1, w.dv, w.nv)) break;
@@ -419,7 +454,7 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
 
   /* d v/d theta0 = -J^-1 d rows/d theta0, J at the solution */
   for (int i = 0; i < w.nv; ++i) w.vd[i] = (double)w.v[i];
-  inplane_jacobian(K, &w, w.dvdt);
+  inplane_jacobian(K, &w, w.dvdt, dQe ? w.dre : NULL);
   if (tc_gb_factor(w.nv, KL_V, KU_V, w.abv, LD_V, w.ipv)) return 1;
   for (int i = 0; i < w.nv; ++i) w.dvdt[i] = -w.dvdt[i];
   if (tc_gb_solve(w.nv, KL_V, KU_V, w.abv, LD_V, w.ipv, 1, w.dvdt, w.nv)) return 1;
@@ -435,6 +470,23 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
   if (info) info->oop_residual = (double)(rwa > rwt ? rwa : rwt);
   ld qa[4], qt[4];
   double dqa[4], dqt[4];
+  if (dQe) {
+    /* d Q/d(rot_end, m_end) at fixed theta0: dv = -J^-1 d rows/d e (J factored in abv at the
+     * solution), the forcings' (u, phi) along dv (B x' = -(d rows/d v) dv, B factored in abw),
+     * then the end values along (dv, x') */
+    for (int e = 0; e < 2; ++e) {
+      for (int i = 0; i < w.nv; ++i) w.dve[i] = -w.dre[(size_t)e * w.nv + i];
+      if (tc_gb_solve(w.nv, KL_V, KU_V, w.abv, LD_V, w.ipv, 1, w.dve, w.nv)) return 1;
+      oop_jacobian_dir(K, &w, w.xa, 1.0L, 0.0L, 0, w.xad, &bord, w.dve, 0);
+      oop_jacobian_dir(K, &w, w.xt, 0.0L, 1.0L, 0, w.xtd, &bord, w.dve, 0);
+      for (int i = 0; i < w.nw; ++i) { w.xad[i] = -w.xad[i]; w.xtd[i] = -w.xtd[i]; }
+      if (solve_w(&w, bord, w.xad) || solve_w(&w, bord, w.xtd)) return 1;
+      ld qe[4];
+      end_values_dir(K, &w, w.xa, w.xad, qe, dqa, w.dve, 0);
+      end_values_dir(K, &w, w.xt, w.xtd, qe, dqt, w.dve, 0);
+      q_of(NULL, NULL, dqa, dqt, NULL, dQe + (size_t)e * TC_N_RING_Q);
+    }
+  }
   if (dQ) {
     /* d x_f/d theta0 = -B^-1 (total d rows/d theta0 at x_f) */
     oop_jacobian(K, &w, w.xa, 1.0L, 0.0L, 0, w.xad, &bord);
@@ -444,20 +496,7 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
   }
   end_values(K, &w, w.xa, dQ ? w.xad : NULL, qa, dQ ? dqa : NULL);
   end_values(K, &w, w.xt, dQ ? w.xtd : NULL, qt, dQ ? dqt : NULL);
-  Q[TC_RQ_zeta] = (double)qa[0];
-  Q[TC_RQ_F] = (double)qa[1];
-  Q[TC_RQ_T_alpha] = (double)qa[2];
-  Q[TC_RQ_T_tan] = (double)qt[2];
-  Q[TC_RQ_M_alpha] = (double)qa[3];
-  Q[TC_RQ_M_tan] = (double)qt[3];
-  if (dQ) {
-    dQ[TC_RQ_zeta] = dqa[0];
-    dQ[TC_RQ_F] = dqa[1];
-    dQ[TC_RQ_T_alpha] = dqa[2];
-    dQ[TC_RQ_T_tan] = dqt[2];
-    dQ[TC_RQ_M_alpha] = dqa[3];
-    dQ[TC_RQ_M_tan] = dqt[3];
-  }
+  q_of(qa, qt, dqa, dqt, Q, dQ);
   if (x) {
     const ld fa = camber, ft = tanl((ld)camber);
     for (int i = 0; i < w.nv; ++i) x[i] = (double)w.v[i];

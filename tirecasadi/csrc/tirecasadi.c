@@ -166,13 +166,13 @@ static int ring_full(int formulation, const double *tire, double theta0, double 
                      double *Q, double *dQ) {
   double q[3][TC_N_RING_Q], dq[3][TC_N_RING_Q];
   for (int L = 0; L < f->levels; ++L) {
-    int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, f->v[L], q[L], dQ ? dq[L] : NULL,
-                           0.0, NULL, NULL, f->ring);
+    int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
+                           NULL, 0.0, NULL, NULL, f->ring);
     if (st) {
       /* a warm start that fails (e.g. after a large Newton step in theta0): retry cold */
       memset(f->v[L], 0, sizeof(double) * (size_t)((f->n << L) + 3));
-      st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, f->v[L], q[L], dQ ? dq[L] : NULL,
-                         0.0, NULL, NULL, f->ring);
+      st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
+                         NULL, 0.0, NULL, NULL, f->ring);
       if (st) return st;
     }
   }
