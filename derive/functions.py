@@ -408,16 +408,18 @@ class Model:
         # speed-major storage: c_qij at off + (q nv + j) nt + i, an nt x nv block per quantity
         # (a matrix product in the generated C: compact; the driver caches the slice per speed)
         u = [ca.mtimes(ca.reshape(table[off + q * nt * nv: off + (q + 1) * nt * nv], nt, nv), Tv)
-             for q in range(len(layout.RING_Q))]
+             for q in range(len(layout.TABLE_Q))]
         return ca.vertcat(ca.sqrt(table[0]), ca.sqrt(table[1]), *u)
 
-    def ring_table_theta_rows(self, theta0, sl):
+    def ring_table_theta_rows(self, theta0, sl, quantities=None):
         """Q(theta0) = sum_i u_qi T_i(s_theta), s_theta affine in sqrt(theta0) over
-        [sqrt(theta_min), sqrt(theta_max)] (T and M have a branch point at theta0 = 0)."""
+        [sqrt(theta_min), sqrt(theta_max)] (T and M have a branch point at theta0 = 0).
+        quantities: the TABLE_Q indices (default the seam's RING_Q, the first ones)."""
         nt = layout.TABLE_N_THETA
         lo, hi = sl[0], sl[1]
         Tt = self.chebyshev((2 * ca.sqrt(theta0) - lo - hi) / (hi - lo), nt)
-        return ca.vertcat(*[ca.dot(Tt, sl[2 + q * nt: 2 + (q + 1) * nt]) for q in range(len(layout.RING_Q))])
+        qs = range(len(layout.RING_Q)) if quantities is None else quantities
+        return ca.vertcat(*[ca.dot(Tt, sl[2 + q * nt: 2 + (q + 1) * nt]) for q in qs])
 
     # ---------------------------------------------------------------- Functions
     def functions(self) -> dict:
@@ -464,6 +466,11 @@ class Model:
         speed_fn = ca.Function("ring_table_speed", [Vm, tab], [self.ring_table_speed_rows(Vm, tab)],
                                ["speed", "table"], ["slice"])
         out["ring_table_theta"], out["ring_table_speed"] = theta, speed_fn
+        nq = len(layout.RING_Q)
+        out["ring_table_junction"] = ca.Function(
+            "ring_table_junction", [th, sl],
+            [self.ring_table_theta_rows(th, sl, range(nq, nq + len(layout.RING_JUNCTION)))], ["theta0", "slice"],
+            ["QJ"])
         Qt, dQt = theta(thm, speed_fn(Vm, tab))
         out["ring_table"] = ca.Function("ring_table", [thm, Vm, tab], [Qt, dQt],
                                         ["theta0", "speed", "table"], ["Q", "dQ_dtheta0"])
@@ -514,7 +521,8 @@ class Model:
         ks.append(ca.Function("tcg_deflection_row", [th, P, sl], [d, ca.jacobian(d, th)],
                               ["theta0", "p", "slice"], ["delta", "ddelta_dtheta0"], {"cse": True}))
         for name in ("report_consistent", "report_paper", "pressure", "pressure_fractions", "pressure_moments",
-                     "initial_guess", "ring_table_speed", "ring_table_theta", "short_side_theta0", "tire_derived"):
+                     "initial_guess", "ring_table_speed", "ring_table_theta", "ring_table_junction", "short_side_theta0",
+                     "tire_derived"):
             f = fns[name]
             args = f.mx_in()
             ks.append(ca.Function(f"tcg_{name}", args, f.call(args), f.name_in(), f.name_out()))

@@ -115,6 +115,11 @@ ROWS = ["r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60"]
 RING_Q = [("zeta", "m"), ("F", "N"), ("T_alpha", "N m"), ("T_tan", "N m"), ("M_alpha", "N m"),
           ("M_tan", "N m")]
 RING_END = [("zeta", "m"), ("F", "N"), ("T", "N m"), ("M", "N m")]
+# The ring's response to the junction with the contact belt (docs/model.md, "The contact belt's
+# ends"): the tangents of (zeta, F) in the end rotation rot [rad] and the end moment m [N m] of
+# (12), (13) at (0, 0), for the consistent junction.  Tabulated with RING_Q (TABLE_Q).
+RING_JUNCTION = [("zeta_rot", "m"), ("F_rot", "N"), ("zeta_mom", "m/(N m)"), ("F_mom", "1/m")]
+TABLE_Q = RING_Q + RING_JUNCTION
 
 # Outputs of a solution (the report Function), SI.
 REPORT = [("theta0", "rad"), ("omega1", "m"), ("omega2", "rad"),
@@ -161,6 +166,12 @@ CONSTANTS = {
     "THETA0_MIN": 0.02,          # table domain in theta0 [rad]
     "THETA0_MIN_SHEAR": 0.12,    # ... paper formulation with (22): its response has a pole near 0.08
     "TABLE_CHECK_TOL": 1e-5,     # tc_prepare's check of the fit between the nodes (relative)
+    "TABLE_CHECK_TOL_JUNCTION": 1e-4,  # ... of the RING_JUNCTION columns: their nodes carry the
+                                 # tangent solve's noise, cond(J) eps_double ~ 1-3.5e-6 per node
+                                 # (measured over two tires), which the 24 x 32 interpolant's
+                                 # Lebesgue constant (~6) and the check's own solve double; they
+                                 # multiply the junction's rotation (~0.05) and moment (~1 N m),
+                                 # so 1e-4 of them is ~1e-5 of F
     "THETA0_MAX": 0.5,           # c = a theta0 up to ~150 mm, beyond any passenger-tire patch
     "CAMBER_MAX": math.radians(6.0),     # 6 deg (math.radians(6) itself is accepted)
     "CRITICAL_SPEED_MIN": 20.0,  # a tire whose standing-wave onset V_c [m/s] is lower is refused
@@ -185,15 +196,16 @@ CONSTANTS = {
 
 def sizes() -> dict:
     """Named sizes (also the C macros TC_N_<NAME>)."""
-    n_coef = len(RING_Q) * TABLE_N_THETA * TABLE_N_SPEED
+    n_coef = len(TABLE_Q) * TABLE_N_THETA * TABLE_N_SPEED
     table = len(TABLE_DOMAIN) + n_coef
     return {"TIRE": len(TIRE), "OP": len(OP), "READING": len(READING),
             "PARAMS": len(TIRE) + len(OP) + len(READING), "Z": len(Z),
-            "RING_Q": len(RING_Q), "RING_END": len(RING_END), "REPORT": len(REPORT), "GRID_OUT": len(GRID_OUT),
+            "RING_Q": len(RING_Q), "RING_JUNCTION": len(RING_JUNCTION), "TABLE_Q": len(TABLE_Q),
+            "RING_END": len(RING_END), "REPORT": len(REPORT), "GRID_OUT": len(GRID_OUT),
             "TABLE_THETA": TABLE_N_THETA, "TABLE_SPEED": TABLE_N_SPEED,
             "TABLE_COEF": n_coef, "TABLE_DOMAIN": len(TABLE_DOMAIN), "TABLE": table,
-            # the table at one speed: sqrt(theta_min), sqrt(theta_max), then Q's coefficients in theta
-            "TABLE_SLICE": 2 + len(RING_Q) * TABLE_N_THETA,
+            # the table at one speed: sqrt(theta_min), sqrt(theta_max), then the TABLE_Q coefficients in theta
+            "TABLE_SLICE": 2 + len(TABLE_Q) * TABLE_N_THETA,
             # a prepared tire: formulation code, tire parameters, table
             "PREPARED": 1 + len(TIRE) + table,
             "BELT_SETUP": len(BELT_SETUP), "BELT_POINT": len(BELT_POINT), "BELT_Q": len(BELT_Q), "DERIVED": len(DERIVED),
@@ -204,7 +216,8 @@ def groups() -> dict:
     """Named index groups: prefix -> names (C macros TC_<PREFIX>_<NAME>)."""
     return {"TIRE": list(TIRE_NAMES), "OP": [o[0] for o in OP], "READING": [r[0] for r in READING],
             "Z": [z[0] for z in Z],
-            "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RE": [q[0] for q in RING_END],
+            "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RJ": [q[0] for q in RING_JUNCTION],
+            "TQ": [q[0] for q in TABLE_Q], "RE": [q[0] for q in RING_END],
             "REPORT": [r[0] for r in REPORT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
             "BS": BELT_SETUP, "BP": BELT_POINT, "BQ": BELT_Q, "DERIVED": list(DERIVED),
             "END": [e.upper() for e in END_CONDITIONS], "FOUNDATION": [f.upper() for f in FOUNDATIONS]}

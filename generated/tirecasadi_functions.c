@@ -61,6 +61,8 @@ extern "C" {
 #define casadi_f30 CASADI_PREFIX(f30)
 #define casadi_f31 CASADI_PREFIX(f31)
 #define casadi_f32 CASADI_PREFIX(f32)
+#define casadi_f33 CASADI_PREFIX(f33)
+#define casadi_f34 CASADI_PREFIX(f34)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
@@ -81,6 +83,7 @@ extern "C" {
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s17 CASADI_PREFIX(s17)
+#define casadi_s18 CASADI_PREFIX(s18)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -175,19 +178,20 @@ static const casadi_int casadi_s1[3] = {35, 1, 1};
 static const casadi_int casadi_s2[3] = {6, 1, 1};
 static const casadi_int casadi_s3[3] = {9, 9, 1};
 static const casadi_int casadi_s4[3] = {9, 6, 1};
-static const casadi_int casadi_s5[3] = {146, 1, 1};
+static const casadi_int casadi_s5[3] = {242, 1, 1};
 static const casadi_int casadi_s6[3] = {9, 8, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {20, 1, 1};
 static const casadi_int casadi_s9[3] = {3, 1, 1};
-static const casadi_int casadi_s10[3] = {4611, 1, 1};
-static const casadi_int casadi_s11[3] = {31, 1, 1};
-static const casadi_int casadi_s12[3] = {5, 1, 1};
-static const casadi_int casadi_s13[3] = {33, 1, 1};
-static const casadi_int casadi_s14[3] = {84, 1, 1};
-static const casadi_int casadi_s15[3] = {2, 1, 1};
-static const casadi_int casadi_s16[3] = {19, 1, 1};
-static const casadi_int casadi_s17[3] = {48, 1, 1};
+static const casadi_int casadi_s10[3] = {7683, 1, 1};
+static const casadi_int casadi_s11[3] = {4, 1, 1};
+static const casadi_int casadi_s12[3] = {31, 1, 1};
+static const casadi_int casadi_s13[3] = {5, 1, 1};
+static const casadi_int casadi_s14[3] = {33, 1, 1};
+static const casadi_int casadi_s15[3] = {84, 1, 1};
+static const casadi_int casadi_s16[3] = {2, 1, 1};
+static const casadi_int casadi_s17[3] = {19, 1, 1};
+static const casadi_int casadi_s18[3] = {48, 1, 1};
 
 static const casadi_real casadi_c0[24] = 
   {-9.9518721999702131e-01, -9.7472855597130947e-01, -9.3827455200273280e-01, -8.8641552700440107e-01, -8.2000198597390295e-01, -7.4012419157855436e-01, -6.4809365193697555e-01, -5.4542147138883956e-01,
@@ -198,7 +202,7 @@ static const casadi_real casadi_c1[24] =
   1.1550566805372560e-01, 1.2167047292780339e-01, 1.2583745634682830e-01, 1.2793819534675216e-01, 1.2793819534675216e-01, 1.2583745634682830e-01, 1.2167047292780339e-01, 1.1550566805372560e-01,
   1.0744427011596563e-01, 9.7618652104113884e-02, 8.6190161531953274e-02, 7.3346481411080300e-02, 5.9298584915436783e-02, 4.4277438817419808e-02, 2.8531388628933663e-02, 1.2341229799987200e-02};
 
-static const casadi_real casadi_zeros[4611] = 
+static const casadi_real casadi_zeros[7683] = 
   {0.};
 
 /* tcg_contact_full_consistent:(z[9],p[35],Q[6])->(r[9],dr_dz[9x9],dr_dQ[9x6]) */
@@ -6927,7 +6931,7 @@ int tcg_contact_full_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
   return 0;
 }
 
-/* tcg_contact_lin_consistent:(z[9],p[35],slice[146])->(r[9],dr_dz_but_theta0[9x8]) */
+/* tcg_contact_lin_consistent:(z[9],p[35],slice[242])->(r[9],dr_dz_but_theta0[9x8]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -10948,7 +10952,7 @@ int tcg_contact_lin_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* tcg_load_row_consistent:(theta0,p[35],slice[146])->(e57,de57_dtheta0) */
+/* tcg_load_row_consistent:(theta0,p[35],slice[242])->(e57,de57_dtheta0) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -17718,7 +17722,7 @@ int tcg_contact_full_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, ca
   return 0;
 }
 
-/* tcg_contact_lin_paper:(z[9],p[35],slice[146])->(r[9],dr_dz_but_theta0[9x8]) */
+/* tcg_contact_lin_paper:(z[9],p[35],slice[242])->(r[9],dr_dz_but_theta0[9x8]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -21317,7 +21321,7 @@ int tcg_contact_lin_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, cas
   return 0;
 }
 
-/* tcg_load_row_paper:(theta0,p[35],slice[146])->(e57,de57_dtheta0) */
+/* tcg_load_row_paper:(theta0,p[35],slice[242])->(e57,de57_dtheta0) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -21884,7 +21888,7 @@ int tcg_load_row_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi
   return 0;
 }
 
-/* tcg_deflection_row:(theta0,p[35],slice[146])->(delta,ddelta_dtheta0) */
+/* tcg_deflection_row:(theta0,p[35],slice[242])->(delta,ddelta_dtheta0) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -25549,7 +25553,7 @@ int tcg_initial_guess_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_
   return 0;
 }
 
-/* tcg_ring_table_speed:(speed,table[4611])->(slice[146]) */
+/* tcg_ring_table_speed:(speed,table[7683])->(slice[242]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real *rr, w01, *w02=w+24, w04, w05, w06, w07, w08, w09, w10, w11, w12;
   casadi_real w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24;
@@ -25857,6 +25861,42 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
   /* #137: output[0][7] = @2 */
   if (res[0]) casadi_copy(w02, 24, res[0]+122);
+  /* #138: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #139: @3 = @0[4611:5379] */
+  wr03 = wr00+4611;
+  /* #140: @3 = reshape(@3) */
+  /* #141: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #142: output[0][8] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+146);
+  /* #143: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #144: @3 = @0[5379:6147] */
+  wr03 = wr00+5379;
+  /* #145: @3 = reshape(@3) */
+  /* #146: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #147: output[0][9] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+170);
+  /* #148: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #149: @3 = @0[6147:6915] */
+  wr03 = wr00+6147;
+  /* #150: @3 = reshape(@3) */
+  /* #151: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #152: output[0][10] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+194);
+  /* #153: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #154: @3 = @0[6915:7683] */
+  wr03 = wr00+6915;
+  /* #155: @3 = reshape(@3) */
+  /* #156: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #157: output[0][11] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+218);
   return 0;
 }
 
@@ -25933,7 +25973,7 @@ int tcg_ring_table_speed_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-/* ring_table_theta:(theta0,slice[146])->(Q[6],dQ_dtheta0[6]) */
+/* ring_table_theta:(theta0,slice[242])->(Q[6],dQ_dtheta0[6]) */
 static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -26845,7 +26885,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* tcg_ring_table_theta:(theta0,slice[146])->(Q[6],dQ_dtheta0[6]) */
+/* tcg_ring_table_theta:(theta0,slice[242])->(Q[6],dQ_dtheta0[6]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, w0, *w2=w+186, *w3=w+192;
   const casadi_real **arg1=arg+2, *wr1;
@@ -26941,8 +26981,467 @@ int tcg_ring_table_theta_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-/* short_side_theta0:(p[35],ratio)->(theta0) */
+/* ring_table_junction:(theta0,slice[242])->(QJ[4]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24;
+  a00=arg[1]? arg[1][146] : 0;
+  a01=arg[0]? arg[0][0] : 0;
+  a01=sqrt(a01);
+  a01=(2.*a01);
+  a02=arg[1]? arg[1][0] : 0;
+  a01=(a01-a02);
+  a03=arg[1]? arg[1][1] : 0;
+  a01=(a01-a03);
+  a03=(a03-a02);
+  a01=(a01/a03);
+  a03=arg[1]? arg[1][147] : 0;
+  a03=(a01*a03);
+  a00=(a00+a03);
+  a03=(2.*a01);
+  a03=(a03*a01);
+  a02=1.;
+  a03=(a03-a02);
+  a02=arg[1]? arg[1][148] : 0;
+  a02=(a03*a02);
+  a00=(a00+a02);
+  a02=(2.*a01);
+  a02=(a02*a03);
+  a02=(a02-a01);
+  a04=arg[1]? arg[1][149] : 0;
+  a04=(a02*a04);
+  a00=(a00+a04);
+  a04=(2.*a01);
+  a04=(a04*a02);
+  a04=(a04-a03);
+  a05=arg[1]? arg[1][150] : 0;
+  a05=(a04*a05);
+  a00=(a00+a05);
+  a05=(2.*a01);
+  a05=(a05*a04);
+  a05=(a05-a02);
+  a06=arg[1]? arg[1][151] : 0;
+  a06=(a05*a06);
+  a00=(a00+a06);
+  a06=(2.*a01);
+  a06=(a06*a05);
+  a06=(a06-a04);
+  a07=arg[1]? arg[1][152] : 0;
+  a07=(a06*a07);
+  a00=(a00+a07);
+  a07=(2.*a01);
+  a07=(a07*a06);
+  a07=(a07-a05);
+  a08=arg[1]? arg[1][153] : 0;
+  a08=(a07*a08);
+  a00=(a00+a08);
+  a08=(2.*a01);
+  a08=(a08*a07);
+  a08=(a08-a06);
+  a09=arg[1]? arg[1][154] : 0;
+  a09=(a08*a09);
+  a00=(a00+a09);
+  a09=(2.*a01);
+  a09=(a09*a08);
+  a09=(a09-a07);
+  a10=arg[1]? arg[1][155] : 0;
+  a10=(a09*a10);
+  a00=(a00+a10);
+  a10=(2.*a01);
+  a10=(a10*a09);
+  a10=(a10-a08);
+  a11=arg[1]? arg[1][156] : 0;
+  a11=(a10*a11);
+  a00=(a00+a11);
+  a11=(2.*a01);
+  a11=(a11*a10);
+  a11=(a11-a09);
+  a12=arg[1]? arg[1][157] : 0;
+  a12=(a11*a12);
+  a00=(a00+a12);
+  a12=(2.*a01);
+  a12=(a12*a11);
+  a12=(a12-a10);
+  a13=arg[1]? arg[1][158] : 0;
+  a13=(a12*a13);
+  a00=(a00+a13);
+  a13=(2.*a01);
+  a13=(a13*a12);
+  a13=(a13-a11);
+  a14=arg[1]? arg[1][159] : 0;
+  a14=(a13*a14);
+  a00=(a00+a14);
+  a14=(2.*a01);
+  a14=(a14*a13);
+  a14=(a14-a12);
+  a15=arg[1]? arg[1][160] : 0;
+  a15=(a14*a15);
+  a00=(a00+a15);
+  a15=(2.*a01);
+  a15=(a15*a14);
+  a15=(a15-a13);
+  a16=arg[1]? arg[1][161] : 0;
+  a16=(a15*a16);
+  a00=(a00+a16);
+  a16=(2.*a01);
+  a16=(a16*a15);
+  a16=(a16-a14);
+  a17=arg[1]? arg[1][162] : 0;
+  a17=(a16*a17);
+  a00=(a00+a17);
+  a17=(2.*a01);
+  a17=(a17*a16);
+  a17=(a17-a15);
+  a18=arg[1]? arg[1][163] : 0;
+  a18=(a17*a18);
+  a00=(a00+a18);
+  a18=(2.*a01);
+  a18=(a18*a17);
+  a18=(a18-a16);
+  a19=arg[1]? arg[1][164] : 0;
+  a19=(a18*a19);
+  a00=(a00+a19);
+  a19=(2.*a01);
+  a19=(a19*a18);
+  a19=(a19-a17);
+  a20=arg[1]? arg[1][165] : 0;
+  a20=(a19*a20);
+  a00=(a00+a20);
+  a20=(2.*a01);
+  a20=(a20*a19);
+  a20=(a20-a18);
+  a21=arg[1]? arg[1][166] : 0;
+  a21=(a20*a21);
+  a00=(a00+a21);
+  a21=(2.*a01);
+  a21=(a21*a20);
+  a21=(a21-a19);
+  a22=arg[1]? arg[1][167] : 0;
+  a22=(a21*a22);
+  a00=(a00+a22);
+  a22=(2.*a01);
+  a22=(a22*a21);
+  a22=(a22-a20);
+  a23=arg[1]? arg[1][168] : 0;
+  a23=(a22*a23);
+  a00=(a00+a23);
+  a23=(2.*a01);
+  a23=(a23*a22);
+  a23=(a23-a21);
+  a24=arg[1]? arg[1][169] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[1]? arg[1][170] : 0;
+  a24=arg[1]? arg[1][171] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][172] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][173] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][174] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][175] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][176] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][177] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][178] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][179] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][180] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][181] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][182] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][183] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][184] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][185] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][186] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][187] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][188] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][189] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][190] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][191] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][192] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][193] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][1]=a00;
+  a00=arg[1]? arg[1][194] : 0;
+  a24=arg[1]? arg[1][195] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][196] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][197] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][198] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][199] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][200] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][201] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][202] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][203] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][204] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][205] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][206] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][207] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][208] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][209] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][210] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][211] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][212] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][213] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][214] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][215] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][216] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][217] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=arg[1]? arg[1][218] : 0;
+  a24=arg[1]? arg[1][219] : 0;
+  a01=(a01*a24);
+  a00=(a00+a01);
+  a01=arg[1]? arg[1][220] : 0;
+  a03=(a03*a01);
+  a00=(a00+a03);
+  a03=arg[1]? arg[1][221] : 0;
+  a02=(a02*a03);
+  a00=(a00+a02);
+  a02=arg[1]? arg[1][222] : 0;
+  a04=(a04*a02);
+  a00=(a00+a04);
+  a04=arg[1]? arg[1][223] : 0;
+  a05=(a05*a04);
+  a00=(a00+a05);
+  a05=arg[1]? arg[1][224] : 0;
+  a06=(a06*a05);
+  a00=(a00+a06);
+  a06=arg[1]? arg[1][225] : 0;
+  a07=(a07*a06);
+  a00=(a00+a07);
+  a07=arg[1]? arg[1][226] : 0;
+  a08=(a08*a07);
+  a00=(a00+a08);
+  a08=arg[1]? arg[1][227] : 0;
+  a09=(a09*a08);
+  a00=(a00+a09);
+  a09=arg[1]? arg[1][228] : 0;
+  a10=(a10*a09);
+  a00=(a00+a10);
+  a10=arg[1]? arg[1][229] : 0;
+  a11=(a11*a10);
+  a00=(a00+a11);
+  a11=arg[1]? arg[1][230] : 0;
+  a12=(a12*a11);
+  a00=(a00+a12);
+  a12=arg[1]? arg[1][231] : 0;
+  a13=(a13*a12);
+  a00=(a00+a13);
+  a13=arg[1]? arg[1][232] : 0;
+  a14=(a14*a13);
+  a00=(a00+a14);
+  a14=arg[1]? arg[1][233] : 0;
+  a15=(a15*a14);
+  a00=(a00+a15);
+  a15=arg[1]? arg[1][234] : 0;
+  a16=(a16*a15);
+  a00=(a00+a16);
+  a16=arg[1]? arg[1][235] : 0;
+  a17=(a17*a16);
+  a00=(a00+a17);
+  a17=arg[1]? arg[1][236] : 0;
+  a18=(a18*a17);
+  a00=(a00+a18);
+  a18=arg[1]? arg[1][237] : 0;
+  a19=(a19*a18);
+  a00=(a00+a19);
+  a19=arg[1]? arg[1][238] : 0;
+  a20=(a20*a19);
+  a00=(a00+a20);
+  a20=arg[1]? arg[1][239] : 0;
+  a21=(a21*a20);
+  a00=(a00+a21);
+  a21=arg[1]? arg[1][240] : 0;
+  a22=(a22*a21);
+  a00=(a00+a22);
+  a22=arg[1]? arg[1][241] : 0;
+  a23=(a23*a22);
+  a00=(a00+a23);
+  if (res[0]!=0) res[0][3]=a00;
+  return 0;
+}
+
+/* tcg_ring_table_junction:(theta0,slice[242])->(QJ[4]) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w0, *w2=w+25;
+  const casadi_real **arg1=arg+2, *wr1;
+  /* #0: @0 = input[0][0] */
+  w0 = arg[0] ? arg[0][0] : 0;
+  /* #1: @1 = input[1][0] */
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = ring_table_junction(@0, @1) */
+  arg1[0]=(&w0);
+  arg1[1]=wr1;
+  res1[0]=w2;
+  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+  /* #3: output[0][0] = @2 */
+  casadi_copy(w2, 4, res[0]);
+  return 0;
+}
+
+int tcg_ring_table_junction(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f23(arg, res, iw, w, mem);
+}
+
+int tcg_ring_table_junction_checkout(void) {
+  return 0;
+}
+
+void tcg_ring_table_junction_release(int mem) {
+}
+
+void tcg_ring_table_junction_incref(void) {
+}
+
+void tcg_ring_table_junction_decref(void) {
+}
+
+casadi_int tcg_ring_table_junction_n_in(void) { return 2;}
+
+casadi_int tcg_ring_table_junction_n_out(void) { return 1;}
+
+casadi_real tcg_ring_table_junction_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* tcg_ring_table_junction_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta0";
+    case 1: return "slice";
+    default: return 0;
+  }
+}
+
+const char* tcg_ring_table_junction_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "QJ";
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_ring_table_junction_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* tcg_ring_table_junction_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    default: return 0;
+  }
+}
+
+int tcg_ring_table_junction_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 29;
+  return 0;
+}
+
+int tcg_ring_table_junction_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 29*sizeof(casadi_real);
+  return 0;
+}
+
+/* short_side_theta0:(p[35],ratio)->(theta0) */
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][1] : 0;
   a1=2.;
@@ -26965,7 +27464,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* tcg_short_side_theta0:(p[35],ratio)->(theta0) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w1, w2;
   const casadi_real **arg1=arg+2, *wr0;
   /* #0: @0 = input[0][0] */
@@ -26976,14 +27475,14 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=wr0;
   arg1[1]=(&w1);
   res1[0]=(&w2);
-  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
   /* #3: output[0][0] = @2 */
   if (res[0]) res[0][0] = w2;
   return 0;
 }
 
 int tcg_short_side_theta0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 int tcg_short_side_theta0_checkout(void) {
@@ -27056,7 +27555,7 @@ int tcg_short_side_theta0_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, cas
 }
 
 /* tire_derived:(tire[31],override[5])->(derived[31]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33;
@@ -27279,7 +27778,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* tcg_tire_derived:(tire[31],override[5])->(derived[31]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w1=w+34, *w2=w+39;
   const casadi_real **arg1=arg+2, *wr0;
   /* #0: @0 = input[0][0] */
@@ -27290,14 +27789,14 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=wr0;
   arg1[1]=w1;
   res1[0]=w2;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
   /* #3: output[0][0] = @2 */
   casadi_copy(w2, 31, res[0]);
   return 0;
 }
 
 int tcg_tire_derived(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 int tcg_tire_derived_checkout(void) {
@@ -27340,15 +27839,15 @@ const char* tcg_tire_derived_name_out(casadi_int i) {
 
 const casadi_int* tcg_tire_derived_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s13;
     default: return 0;
   }
 }
 
 const casadi_int* tcg_tire_derived_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
+    case 0: return casadi_s12;
     default: return 0;
   }
 }
@@ -27369,8 +27868,8 @@ int tcg_tire_derived_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_i
   return 0;
 }
 
-/* tcg_belt_setup:(theta0,p[35],slice[146])->(setup[33]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* tcg_belt_setup:(theta0,p[35],slice[242])->(setup[33]) */
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -28549,7 +29048,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_belt_setup(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 int tcg_belt_setup_checkout(void) {
@@ -28602,7 +29101,7 @@ const casadi_int* tcg_belt_setup_sparsity_in(casadi_int i) {
 
 const casadi_int* tcg_belt_setup_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
+    case 0: return casadi_s14;
     default: return 0;
   }
 }
@@ -28624,7 +29123,7 @@ int tcg_belt_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int
 }
 
 /* tcg_belt_point:(xi,s,setup[33])->(point[84]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=6.2500000000000000e-02;
@@ -28810,7 +29309,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_belt_point(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f28(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 int tcg_belt_point_checkout(void) {
@@ -28856,14 +29355,14 @@ const casadi_int* tcg_belt_point_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s7;
     case 1: return casadi_s7;
-    case 2: return casadi_s13;
+    case 2: return casadi_s14;
     default: return 0;
   }
 }
 
 const casadi_int* tcg_belt_point_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s15;
     default: return 0;
   }
 }
@@ -28885,7 +29384,7 @@ int tcg_belt_point_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int
 }
 
 /* tcg_belt_coords:(x,y,setup[33])->(xi_s[2]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[0]? arg[0][0] : 0;
   a1=(2.*a0);
@@ -28903,7 +29402,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_belt_coords(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 int tcg_belt_coords_checkout(void) {
@@ -28949,14 +29448,14 @@ const casadi_int* tcg_belt_coords_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s7;
     case 1: return casadi_s7;
-    case 2: return casadi_s13;
+    case 2: return casadi_s14;
     default: return 0;
   }
 }
 
 const casadi_int* tcg_belt_coords_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s16;
     default: return 0;
   }
 }
@@ -28978,7 +29477,7 @@ int tcg_belt_coords_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_in
 }
 
 /* tcg_belt_q:(xi,s,setup[33])->(q_rows[19]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
   a0=arg[2]? arg[2][12] : 0;
   a1=6.2500000000000000e-02;
@@ -29032,7 +29531,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_belt_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f32(arg, res, iw, w, mem);
 }
 
 int tcg_belt_q_checkout(void) {
@@ -29078,14 +29577,14 @@ const casadi_int* tcg_belt_q_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s7;
     case 1: return casadi_s7;
-    case 2: return casadi_s13;
+    case 2: return casadi_s14;
     default: return 0;
   }
 }
 
 const casadi_int* tcg_belt_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
+    case 0: return casadi_s17;
     default: return 0;
   }
 }
@@ -29107,7 +29606,7 @@ int tcg_belt_q_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz
 }
 
 /* tcg_belt_px:(xi)->(P[48]) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30;
@@ -29308,7 +29807,7 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_belt_px(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 int tcg_belt_px_checkout(void) {
@@ -29357,7 +29856,7 @@ const casadi_int* tcg_belt_px_sparsity_in(casadi_int i) {
 
 const casadi_int* tcg_belt_px_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
+    case 0: return casadi_s18;
     default: return 0;
   }
 }
@@ -29379,7 +29878,7 @@ int tcg_belt_px_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *s
 }
 
 /* tcg_belt_ry:(s)->(R[48]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -29737,7 +30236,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 int tcg_belt_ry(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f32(arg, res, iw, w, mem);
+  return casadi_f34(arg, res, iw, w, mem);
 }
 
 int tcg_belt_ry_checkout(void) {
@@ -29786,7 +30285,7 @@ const casadi_int* tcg_belt_ry_sparsity_in(casadi_int i) {
 
 const casadi_int* tcg_belt_ry_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
+    case 0: return casadi_s18;
     default: return 0;
   }
 }

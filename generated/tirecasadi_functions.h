@@ -288,6 +288,24 @@ int tcg_ring_table_theta_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
 #define tcg_ring_table_theta_SZ_RES 4
 #define tcg_ring_table_theta_SZ_IW 0
 #define tcg_ring_table_theta_SZ_W 198
+int tcg_ring_table_junction(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int tcg_ring_table_junction_checkout(void);
+void tcg_ring_table_junction_release(int mem);
+void tcg_ring_table_junction_incref(void);
+void tcg_ring_table_junction_decref(void);
+casadi_int tcg_ring_table_junction_n_in(void);
+casadi_int tcg_ring_table_junction_n_out(void);
+casadi_real tcg_ring_table_junction_default_in(casadi_int i);
+const char* tcg_ring_table_junction_name_in(casadi_int i);
+const char* tcg_ring_table_junction_name_out(casadi_int i);
+const casadi_int* tcg_ring_table_junction_sparsity_in(casadi_int i);
+const casadi_int* tcg_ring_table_junction_sparsity_out(casadi_int i);
+int tcg_ring_table_junction_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int tcg_ring_table_junction_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define tcg_ring_table_junction_SZ_ARG 4
+#define tcg_ring_table_junction_SZ_RES 2
+#define tcg_ring_table_junction_SZ_IW 0
+#define tcg_ring_table_junction_SZ_W 29
 int tcg_short_side_theta0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int tcg_short_side_theta0_checkout(void);
 void tcg_short_side_theta0_release(int mem);

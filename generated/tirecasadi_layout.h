@@ -10,16 +10,18 @@
 #define TC_N_PARAMS 35
 #define TC_N_Z 9
 #define TC_N_RING_Q 6
+#define TC_N_RING_JUNCTION 4
+#define TC_N_TABLE_Q 10
 #define TC_N_RING_END 4
 #define TC_N_REPORT 20
 #define TC_N_GRID_OUT 3
 #define TC_N_TABLE_THETA 24
 #define TC_N_TABLE_SPEED 32
-#define TC_N_TABLE_COEF 4608
+#define TC_N_TABLE_COEF 7680
 #define TC_N_TABLE_DOMAIN 3
-#define TC_N_TABLE 4611
-#define TC_N_TABLE_SLICE 146
-#define TC_N_PREPARED 4643
+#define TC_N_TABLE 7683
+#define TC_N_TABLE_SLICE 242
+#define TC_N_PREPARED 7715
 #define TC_N_BELT_SETUP 33
 #define TC_N_BELT_POINT 84
 #define TC_N_BELT_Q 19
@@ -32,6 +34,7 @@
 #define TC_THETA0_MIN 0.02
 #define TC_THETA0_MIN_SHEAR 0.12
 #define TC_TABLE_CHECK_TOL 1e-05
+#define TC_TABLE_CHECK_TOL_JUNCTION 0.0001
 #define TC_THETA0_MAX 0.5
 #define TC_CAMBER_MAX 0.10471975511965978
 #define TC_CRITICAL_SPEED_MIN 20.0
@@ -132,6 +135,24 @@
 #define TC_RQ_T_tan 3
 #define TC_RQ_M_alpha 4
 #define TC_RQ_M_tan 5
+
+/* RJ indices */
+#define TC_RJ_zeta_rot 0
+#define TC_RJ_F_rot 1
+#define TC_RJ_zeta_mom 2
+#define TC_RJ_F_mom 3
+
+/* TQ indices */
+#define TC_TQ_zeta 0
+#define TC_TQ_F 1
+#define TC_TQ_T_alpha 2
+#define TC_TQ_T_tan 3
+#define TC_TQ_M_alpha 4
+#define TC_TQ_M_tan 5
+#define TC_TQ_zeta_rot 6
+#define TC_TQ_F_rot 7
+#define TC_TQ_zeta_mom 8
+#define TC_TQ_F_mom 9
 
 /* RE indices */
 #define TC_RE_zeta 0
@@ -338,6 +359,8 @@
 #define TC_Z_NAMES { "ahat0", "ahat1", "ahat2", "ahat3", "ahat4", "ahat5", "omega1hat", "omega2", "theta0" }
 #define TC_ROW_NAMES { "r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60" }
 #define TC_RQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan" }
+#define TC_RJ_NAMES { "zeta_rot", "F_rot", "zeta_mom", "F_mom" }
+#define TC_TQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan", "zeta_rot", "F_rot", "zeta_mom", "F_mom" }
 #define TC_RE_NAMES { "zeta", "F", "T", "M" }
 #define TC_REPORT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness" }
 #define TC_GRID_NAMES { "peak_pressure", "lifted_area", "full_grid" }

@@ -205,3 +205,38 @@ def test_speed_limit_is_the_table_domain():
     tc.solve(TIRE, 4000.0, 1 * DEG, VMAX)
     with pytest.raises(tc.SpeedError):
         tc.solve(TIRE, 4000.0, 1 * DEG, 1.0001 * VMAX)
+
+
+def _full_junction(th, V):
+    """The full ring's junction tangents (layout RING_JUNCTION), extrapolated as the table's nodes."""
+    q = []
+    for L in range(LEVELS):
+        out = compiled.ring_solve(layout.FORMULATION_CODE["consistent"], TIRE.vector(), th, V, N0 << L, 0.0,
+                                  end=(0.0, 0.0), end_tangents=True)
+        assert out[0] == 0
+        dQe = out[5]
+        q.append(np.array([dQe[0][0], dQe[0][1], dQe[1][0], dQe[1][1]]))   # zeta, F by rot, then by m
+    return (64 * q[2] - 20 * q[1] + q[0]) / 45
+
+
+def test_junction_columns_against_the_full_ring():
+    """The table's junction columns (d(zeta, F)/d(end rotation, end moment), docs/model.md "The
+    contact belt's ends") at off-node points against the full ring's tangents made as the nodes
+    are: within 1e-5 of each column's scale (tc_prepare's own check).  The tangents come from one
+    double solve with the ring's factored Jacobian, ~1e-6 at the table's 480 intervals (cond ~ n^6;
+    tc_ring.c tangent_solve), which the extrapolation's weights amplify ~2x: measured <= 3e-6.
+    A coefficient off by 1e-4 of its column's scale is caught."""
+    rng = np.random.default_rng(11)
+    pts = [(rng.uniform(LO, HI), rng.uniform(0, VMAX)) for _ in range(8)] + [(LO * 1.02, 0.0), (HI * 0.98, VMAX * 0.95)]
+    table = lambda prep, th, V: compiled.ring_junction(prep, th, V)[1]   # noqa: E731
+    sc = np.max([np.abs(table(PREP, th, V)) for th in np.linspace(LO, HI, 15) for V in np.linspace(0, VMAX, 5)],
+                axis=0)
+    ref = [_full_junction(th, V) for th, V in pts]
+    err = np.max([np.abs(table(PREP, th, V) - r) / sc for (th, V), r in zip(pts, ref)], axis=0)
+    assert np.all(err <= 1e-5), dict(zip(["zeta_rot", "F_rot", "zeta_mom", "F_mom"], err))
+    bad = PREP.copy()
+    q = len(layout.RING_Q_NAMES) + 1                                       # F_rot
+    off = layout.PREP_TABLE + len(layout.TABLE_DOMAIN_NAMES)
+    bad[off + (q * layout.SIZES["TABLE_SPEED"] + 1) * layout.SIZES["TABLE_THETA"] + 2] += 1e-4 * sc[1]
+    err_bad = np.max([np.abs(table(bad, th, V) - r) / sc for (th, V), r in zip(pts, ref)], axis=0)
+    assert err_bad[1] > 1e-5

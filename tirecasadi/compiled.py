@@ -193,6 +193,7 @@ def clib() -> ctypes.CDLL:
         "tc_prepare_from_table": (_i, [_i, _D, _D, _D]),
         "tc_tire_derived": (_i, [_D, _I, _D, _D]),
         "tc_ring_response": (_i, [_D, _d, _d, _D, _D, _D]),
+        "tc_ring_junction": (_i, [_D, _d, _d, _D, _D]),
         "tc_initial_guess": (_i, [_D, _D, _D, _D]),
         "tc_solve": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
         "tc_report": (_i, [_D, _D, _D, _D, _D]),
@@ -287,6 +288,14 @@ def ring_response(prepared, theta0: float, speed: float):
     Q, dQ, w = np.zeros(layout.N_Q), np.zeros(layout.N_Q), _work()
     st = clib().tc_ring_response(_p(prep), theta0, speed, _p(Q), _p(dQ), _p(w))
     return st, Q, dQ
+
+
+def ring_junction(prepared, theta0: float, speed: float):
+    """(status, QJ) of tc_ring_junction: the table's RING_JUNCTION tangents at (theta0, speed)."""
+    prep = _vec(prepared, layout.N_PREPARED)
+    QJ, w = np.zeros(layout.SIZES["RING_JUNCTION"]), _work()
+    st = clib().tc_ring_junction(_p(prep), theta0, speed, _p(QJ), _p(w))
+    return st, QJ
 
 
 def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False):

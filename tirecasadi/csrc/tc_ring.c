@@ -201,6 +201,18 @@ static void inplane_jacobian(const kernels_t *K, ws_t *w, double *drdt, double *
   }
 }
 
+/* dv solving J dv = -dre (a tangent of the in-plane solution) with the double J factored in abv
+ * at the solution: good to ~cond(J) eps_double, 2e-7 at 400 intervals and ~1e-6 at the table's
+ * 480 (the stencil (9) has cond ~ n^6; measured against central differences of the long-double
+ * solves).  Refinement does not help: the residual J dv is only as accurate as a difference of
+ * long-double rows (~5e-7 of it), which the same condition amplifies (tried: 1e-3 worse).  The
+ * tangents multiply the junction's small rotation and moment, so that is ~1e-4 N of F. */
+static int tangent_solve(const kernels_t *K, ws_t *w, const double *dre, double *dv) {
+  (void)K;
+  for (int i = 0; i < w->nv; ++i) dv[i] = -dre[i];
+  return tc_gb_solve(w->nv, KL_V, KU_V, w->abv, LD_V, w->ipv, 1, dv, w->nv) != 0;
+}
+
 /* ---------------------------------------------------------------- out-of-plane rows */
 typedef struct {
   ld s[14];
@@ -475,8 +487,7 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
      * solution), the forcings' (u, phi) along dv (B x' = -(d rows/d v) dv, B factored in abw),
      * then the end values along (dv, x') */
     for (int e = 0; e < 2; ++e) {
-      for (int i = 0; i < w.nv; ++i) w.dve[i] = -w.dre[(size_t)e * w.nv + i];
-      if (tc_gb_solve(w.nv, KL_V, KU_V, w.abv, LD_V, w.ipv, 1, w.dve, w.nv)) return 1;
+      if (tangent_solve(K, &w, w.dre + (size_t)e * w.nv, w.dve)) return 1;
       oop_jacobian_dir(K, &w, w.xa, 1.0L, 0.0L, 0, w.xad, &bord, w.dve, 0);
       oop_jacobian_dir(K, &w, w.xt, 0.0L, 1.0L, 0, w.xtd, &bord, w.dve, 0);
       for (int i = 0; i < w.nw; ++i) { w.xad[i] = -w.xad[i]; w.xtd[i] = -w.xtd[i]; }

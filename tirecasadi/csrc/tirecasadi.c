@@ -26,7 +26,8 @@ static const cwork WORKS[] = {
     tcg_load_row_consistent_work, tcg_load_row_paper_work,
     tcg_report_consistent_work, tcg_report_paper_work, tcg_pressure_work, tcg_pressure_fractions_work,
     tcg_pressure_moments_work,
-    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_short_side_theta0_work,
+    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_ring_table_junction_work,
+    tcg_short_side_theta0_work,
     tcg_deflection_row_work, tcg_belt_setup_work, tcg_belt_point_work, tcg_belt_coords_work, tcg_belt_px_work,
     tcg_belt_ry_work, tcg_belt_q_work, tcg_tire_derived_work};
 #define NF ((int)(sizeof WORKS / sizeof WORKS[0]))
@@ -126,8 +127,8 @@ int tc_prepare_from_table(int formulation, const double *tire, const double *tab
 }
 
 /* Richardson extrapolation over levels of n, 2n, 4n intervals (error c2 h^2 + c4 h^4 + ...) */
-static void richardson(int levels, const double q[3][TC_N_RING_Q], double *out) {
-  for (int i = 0; i < TC_N_RING_Q; ++i) {
+static void richardson(int levels, const double q[3][TC_N_TABLE_Q], double *out, int n) {
+  for (int i = 0; i < n; ++i) {
     if (levels == 1) out[i] = q[0][i];
     else if (levels == 2) out[i] = (4.0 * q[1][i] - q[0][i]) / 3.0;
     else out[i] = (64.0 * q[2][i] - 20.0 * q[1][i] + q[0][i]) / 45.0;
@@ -162,23 +163,35 @@ long long tc_full_work_bytes(int n, int levels) {
   return (long long)(full_offset() + full_layout(n, levels, NULL, NULL) + 16);
 }
 
-static int ring_full(int formulation, const double *tire, double theta0, double speed, full_ws *f,
-                     double *Q, double *dQ) {
-  double q[3][TC_N_RING_Q], dq[3][TC_N_RING_Q];
+/* Q (TC_N_RING_Q) and dQ/dtheta0 (may be NULL) of the full ring, Richardson-extrapolated; with QJ
+ * (may be NULL) the junction's tangents too (layout RING_JUNCTION: d(zeta, F)/d(rot, m) at 0) */
+static int ring_full_junction(int formulation, const double *tire, double theta0, double speed, full_ws *f,
+                              double *Q, double *dQ, double *QJ) {
+  double q[3][TC_N_TABLE_Q], dq[3][TC_N_TABLE_Q], qe[2 * TC_N_RING_Q], qj[3][TC_N_TABLE_Q];
   for (int L = 0; L < f->levels; ++L) {
     int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                           NULL, 0.0, NULL, NULL, f->ring);
+                           QJ ? qe : NULL, 0.0, NULL, NULL, f->ring);
     if (st) {
       /* a warm start that fails (e.g. after a large Newton step in theta0): retry cold */
       memset(f->v[L], 0, sizeof(double) * (size_t)((f->n << L) + 3));
       st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                         NULL, 0.0, NULL, NULL, f->ring);
+                         QJ ? qe : NULL, 0.0, NULL, NULL, f->ring);
       if (st) return st;
     }
+    if (QJ) {
+      qj[L][TC_RJ_zeta_rot] = qe[TC_RQ_zeta], qj[L][TC_RJ_F_rot] = qe[TC_RQ_F];
+      qj[L][TC_RJ_zeta_mom] = qe[TC_N_RING_Q + TC_RQ_zeta], qj[L][TC_RJ_F_mom] = qe[TC_N_RING_Q + TC_RQ_F];
+    }
   }
-  richardson(f->levels, (const double(*)[TC_N_RING_Q])q, Q);
-  if (dQ) richardson(f->levels, (const double(*)[TC_N_RING_Q])dq, dQ);
+  richardson(f->levels, (const double(*)[TC_N_TABLE_Q])q, Q, TC_N_RING_Q);
+  if (dQ) richardson(f->levels, (const double(*)[TC_N_TABLE_Q])dq, dQ, TC_N_RING_Q);
+  if (QJ) richardson(f->levels, (const double(*)[TC_N_TABLE_Q])qj, QJ, TC_N_RING_JUNCTION);
   return 0;
+}
+
+static int ring_full(int formulation, const double *tire, double theta0, double speed, full_ws *f,
+                     double *Q, double *dQ) {
+  return ring_full_junction(formulation, tire, theta0, speed, f, Q, dQ, NULL);
 }
 
 int tc_ring_response_full(int formulation, const double *tire, double theta0, double speed, int n,
@@ -224,7 +237,7 @@ static size_t prepare_thread_bytes(void) {
 
 long long tc_prepare_work_bytes(int n_threads) {
   if (n_threads < 1 || n_threads > 64) return -1;
-  return (long long)(a16(sizeof(double) * TC_N_RING_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED) +
+  return (long long)(a16(sizeof(double) * TC_N_TABLE_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED) +
                      (size_t)n_threads * prepare_thread_bytes() + 16);
 }
 
@@ -241,9 +254,9 @@ static void *build_worker(void *arg) {
     for (int i = 0; i < TC_N_TABLE_THETA; ++i) {
       const double sq = 0.5 * (lo + hi) + 0.5 * (hi - lo) * node(i, TC_N_TABLE_THETA);
       const double th = sq * sq;
-      double Q[TC_N_RING_Q];
-      if (ring_full(B->formulation, B->tire, th, V, &f, Q, NULL)) { B->failed = 1; return NULL; }
-      for (int q = 0; q < TC_N_RING_Q; ++q)
+      double Q[TC_N_TABLE_Q];
+      if (ring_full_junction(B->formulation, B->tire, th, V, &f, Q, NULL, Q + TC_N_RING_Q)) { B->failed = 1; return NULL; }
+      for (int q = 0; q < TC_N_TABLE_Q; ++q)
         B->values[(q * TC_N_TABLE_THETA + i) * TC_N_TABLE_SPEED + j] = Q[q];
     }
   }
@@ -258,8 +271,8 @@ static int table_check(const double *prepared, char *thread_work) {
   const double *d = prepared + TC_PREP_TABLE;
   const double lo = sqrt(d[TC_TD_theta_min]), hi = sqrt(d[TC_TD_theta_max]);
   const int form = (int)prepared[TC_PREP_FORMULATION];
-  double scale[TC_N_RING_Q] = {0};
-  for (int q = 0; q < TC_N_RING_Q; ++q)
+  double scale[TC_N_TABLE_Q] = {0};
+  for (int q = 0; q < TC_N_TABLE_Q; ++q)
     for (int k = 0; k < TC_N_TABLE_THETA * TC_N_TABLE_SPEED; ++k) {
       const double c = fabs(d[TC_N_TABLE - TC_N_TABLE_COEF + q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED + k]);
       if (c > scale[q]) scale[q] = c;
@@ -271,12 +284,14 @@ static int table_check(const double *prepared, char *thread_work) {
   static const double at[5][2] = {{0.03, 0.11}, {0.19, 0.67}, {0.41, 0.29}, {0.63, 0.93}, {0.87, 0.52}};
   for (int c = 0; c < 5; ++c) {
     const double sq = lo + (hi - lo) * at[c][0], th = sq * sq, V = d[TC_TD_speed_max] * at[c][1];
-    double Qf[TC_N_RING_Q], Qt[TC_N_RING_Q];
+    double Qf[TC_N_TABLE_Q], Qt[TC_N_TABLE_Q];
     for (int L = 0; L < f.levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((f.n << L) + 3));
-    if (ring_full(form, prepared + TC_PREP_TIRE, th, V, &f, Qf, NULL)) return 1;
+    if (ring_full_junction(form, prepared + TC_PREP_TIRE, th, V, &f, Qf, NULL, Qf + TC_N_RING_Q)) return 1;
     if (tc_ring_response(prepared, th, V, Qt, NULL, fw) != TC_CONVERGED) return 1;
-    for (int q = 0; q < TC_N_RING_Q; ++q)
-      if (!(fabs(Qt[q] - Qf[q]) <= TC_TABLE_CHECK_TOL * scale[q])) return 1;
+    if (tc_ring_junction(prepared, th, V, Qt + TC_N_RING_Q, fw) != TC_CONVERGED) return 1;
+    for (int q = 0; q < TC_N_TABLE_Q; ++q)
+      if (!(fabs(Qt[q] - Qf[q]) <= (q < TC_N_RING_Q ? TC_TABLE_CHECK_TOL : TC_TABLE_CHECK_TOL_JUNCTION) * scale[q]))
+        return 1;
   }
   return 0;
 }
@@ -290,7 +305,7 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
     return TC_BAD_INPUT;
   char *base = (char *)work;
   double *vals = (double *)(void *)base;
-  base += a16(sizeof(double) * TC_N_RING_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED);
+  base += a16(sizeof(double) * TC_N_TABLE_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED);
   build_t B[64];
   for (int t = 0; t < n_threads; ++t)
     B[t] = (build_t){formulation, t, n_threads, 0, tire, domain, vals, base + (size_t)t * prepare_thread_bytes()};
@@ -303,7 +318,7 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
   double *table = prepared + TC_PREP_TABLE;
   memcpy(table, domain, sizeof(double) * TC_N_TABLE_DOMAIN);
   const int NT = TC_N_TABLE_THETA, NV = TC_N_TABLE_SPEED;
-  for (int q = 0; q < TC_N_RING_Q; ++q)
+  for (int q = 0; q < TC_N_TABLE_Q; ++q)
     for (int k = 0; k < NT; ++k)
       for (int l = 0; l < NV; ++l) {
         double s = 0.0;
@@ -348,6 +363,15 @@ int tc__slice_response(const double *slice, double theta0, double *Q, double *dQ
   const double *in[2] = {&theta0, slice};
   double *out[2] = {Q, dQ ? dQ : dq};
   return tc__call(tcg_ring_table_theta, in, 2, out, 2, work);
+}
+
+int tc_ring_junction(const double *prepared, double theta0, double speed, double *QJ, double *work) {
+  if (!tc__prepared_ok(prepared) || !QJ || !work || !isfinite(theta0) || !isfinite(speed)) return TC_BAD_INPUT;
+  double slice[TC_N_TABLE_SLICE];
+  if (tc__table_slice(prepared, speed, slice, work)) return TC_BAD_INPUT;
+  const double *in[2] = {&theta0, slice};
+  double *out[1] = {QJ};
+  return tc__call(tcg_ring_table_junction, in, 2, out, 1, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 int tc_ring_response(const double *prepared, double theta0, double speed, double *Q, double *dQ,

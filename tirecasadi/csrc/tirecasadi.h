@@ -73,6 +73,10 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
  * tirecasadi_default_tire.h): copies formulation, tire and table into prepared */
 int tc_prepare_from_table(int formulation, const double *tire, const double *table, double *prepared);
 
+/* The ring's response to the junction from the table: QJ[TC_N_RING_JUNCTION] (layout RING_JUNCTION,
+ * d(zeta, F)/d(end rotation, end moment) of (12), (13); docs/model.md, "The contact belt's ends"). */
+int tc_ring_junction(const double *prepared, double theta0, double speed, double *QJ, double *work);
+
 /* The seam from the table: Q[TC_N_RING_Q] and dQ/dtheta0 (may be NULL) at (theta0, speed). */
 int tc_ring_response(const double *prepared, double theta0, double speed, double *Q, double *dQ,
                      double *work);
