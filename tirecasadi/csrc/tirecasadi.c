@@ -170,12 +170,12 @@ static int ring_full_junction(int formulation, const double *tire, double theta0
   double q[3][TC_N_TABLE_Q], dq[3][TC_N_TABLE_Q], qe[2 * TC_N_RING_Q], qj[3][TC_N_TABLE_Q];
   for (int L = 0; L < f->levels; ++L) {
     int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                           QJ ? qe : NULL, 0.0, NULL, NULL, f->ring);
+                           QJ ? qe : NULL, 0, 0.0, NULL, NULL, f->ring);
     if (st) {
       /* a warm start that fails (e.g. after a large Newton step in theta0): retry cold */
       memset(f->v[L], 0, sizeof(double) * (size_t)((f->n << L) + 3));
       st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                         QJ ? qe : NULL, 0.0, NULL, NULL, f->ring);
+                         QJ ? qe : NULL, 0, 0.0, NULL, NULL, f->ring);
       if (st) return st;
     }
     if (QJ) {
