@@ -1,6 +1,6 @@
 """The consistent junction in one dimension: the contact belt's ends with zero tread compression.
 
-    python bench/contact_ends_junction.py     (~1 min; writes bench/contact_ends_junction.json)
+    python bench/contact_ends_junction.py     (~20 s; writes bench/contact_ends_junction.json)
 
 The 1-D (wheel-plane, 0 deg, V = 0) version of the junction derived in docs/model.md ("The contact
 belt's ends", *Not built yet*), solved with the project's own free ring (`compiled.ring_solve`,
@@ -27,8 +27,15 @@ tc.solve at 0 deg, and the unilateral ring of bench/contact_ends_1d.json.
 
 Discretisation: the strip by second-order central differences on N intervals (ghost nodes: even
 at y = 0, the moment condition at y = c), its integrals by the trapezoidal rule; the ring at
-n = 400 and 800 intervals with Richardson (its h^2 term).  Refinement N = 2000 -> 8000 is printed
-and stored (the stated error).
+n = 400 and 800 intervals with Richardson (its h^2 term).  The stated error: N = 250 and 500 (each
+with 2N for Richardson), both from the same cold start, printed and stored.  (N = 1000 does not
+converge from a cold start: the fourth difference's condition ~ N^4 puts the rows' noise above the
+Newton's 2e-7 W; at 500 it is ~3e-8 W.)
+
+Shared with the unilateral ring of bench/contact_ends_1d.py, and so not validated by the agreement
+of the two: the strip's tension N_y b (the ring's own axial force at theta0 is 30-57 % lower; with
+it theta0 moves by -1.6 to -2 %, the peak by +2 to +6 %, F by -10 to -18 %, the end moment at 4 kN
+from 0.26 to 0.49 N m: an independent review's numbers).
 """
 from __future__ import annotations
 
@@ -189,14 +196,13 @@ def main() -> int:
     out = {"notes": __doc__.split("\n\n")[1].strip()[:400], "loads": {}}
     uni = json.loads((ROOT / "bench" / "contact_ends_1d.json").read_text())["loads"]
     conv = {}
-    x = None
-    for N in (250, 500, 1000):
-        r, x = consistent(4000.0, N, x)
+    for N in (250, 500):                 # each from the same cold start
+        r, _ = consistent(4000.0, N, None)
         conv[N] = {k: r[k] for k in ("theta0", "rot", "m", "delta", "peak", "q_centre", "half_rise")}
-    rel = {k: abs(conv[500][k] - conv[1000][k]) / abs(conv[1000][k]) for k in conv[1000]}
-    out["convergence_4kN"] = {"by_N": {str(k): v for k, v in conv.items()}, "relative_500_vs_1000": rel}
-    print("refinement at 4 kN (N = 250, 500, 1000, each with 2N for Richardson):")
-    for k in conv[1000]:
+    rel = {k: abs(conv[250][k] - conv[500][k]) / abs(conv[500][k]) for k in conv[500]}
+    out["convergence_4kN"] = {"by_N": {str(k): v for k, v in conv.items()}, "relative_250_vs_500": rel}
+    print("refinement at 4 kN (N = 250, 500, each with 2N for Richardson, cold starts):")
+    for k in conv[500]:
         print(f"  {k:10s} " + "  ".join(f"{conv[N][k]:.7g}" for N in conv))
     print(f"{'W':>6} {'model':<22} {'theta0':>8} {'c mm':>7} {'delta mm':>9} {'peak kPa':>9} {'q end kPa':>9} "
           f"{'F N':>7} {'rot deg':>8} {'m N m':>7}")
