@@ -207,8 +207,7 @@ static void inplane_jacobian(const kernels_t *K, ws_t *w, double *drdt, double *
  * solves).  Refinement does not help: the residual J dv is only as accurate as a difference of
  * long-double rows (~5e-7 of it), which the same condition amplifies (tried: 1e-3 worse).  The
  * tangents multiply the junction's small rotation and moment, so that is ~1e-4 N of F. */
-static int tangent_solve(const kernels_t *K, ws_t *w, const double *dre, double *dv) {
-  (void)K;
+static int tangent_solve(ws_t *w, const double *dre, double *dv) {
   for (int i = 0; i < w->nv; ++i) dv[i] = -dre[i];
   return tc_gb_solve(w->nv, KL_V, KU_V, w->abv, LD_V, w->ipv, 1, dv, w->nv) != 0;
 }
@@ -489,7 +488,7 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
      * then the end values along (dv, x'); without oop_tangents only zeta and F (they depend on v
      * alone), T and M NaN */
     for (int e = 0; e < 2; ++e) {
-      if (tangent_solve(K, &w, w.dre + (size_t)e * w.nv, w.dve)) return 1;
+      if (tangent_solve(&w, w.dre + (size_t)e * w.nv, w.dve)) return 1;
       if (!oop_tangents) {
         ld qe[4];
         memset(w.xad, 0, sizeof(double) * (size_t)w.nw);
