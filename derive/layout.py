@@ -172,6 +172,10 @@ CONSTANTS = {
                                  # Lebesgue constant (~6) and the check's own solve double; they
                                  # multiply the junction's rotation (~0.05) and moment (~1 N m),
                                  # so 1e-4 of them is ~1e-5 of F
+    "TABLE_JUNCTION_THETA": 14,  # the RING_JUNCTION columns keep their first 14 x 12 coefficients
+    "TABLE_JUNCTION_SPEED": 12,  # (in sqrt(theta0) x V^2): beyond them the default tire's fall to the
+                                 # tangent solve's noise plateau, 2-3e-7 of the scale, by order
+                                 # ~12 in theta0 and ~9 in V^2 (measured); the rest is noise
     "THETA0_MAX": 0.5,           # c = a theta0 up to ~150 mm, beyond any passenger-tire patch
     "CAMBER_MAX": math.radians(6.0),     # 6 deg (math.radians(6) itself is accepted)
     "CRITICAL_SPEED_MIN": 20.0,  # a tire whose standing-wave onset V_c [m/s] is lower is refused

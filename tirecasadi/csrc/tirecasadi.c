@@ -331,6 +331,8 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
         s *= (2.0 / NT) * (2.0 / NV);
         if (k == 0) s *= 0.5;
         if (l == 0) s *= 0.5;
+        /* the junction tangents' tails are their solve's noise (layout TABLE_JUNCTION_*) */
+        if (q >= TC_N_RING_Q && (k >= TC_TABLE_JUNCTION_THETA || l >= TC_TABLE_JUNCTION_SPEED)) s = 0.0;
         table[TC_TABLE_COEF(q, k, l)] = s;
       }
   if (!prepared_valid(prepared)) return TC_BAD_INPUT;
