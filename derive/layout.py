@@ -116,9 +116,11 @@ RING_Q = [("zeta", "m"), ("F", "N"), ("T_alpha", "N m"), ("T_tan", "N m"), ("M_a
           ("M_tan", "N m")]
 RING_END = [("zeta", "m"), ("F", "N"), ("T", "N m"), ("M", "N m")]
 # The ring's response to the junction with the contact belt (docs/model.md, "The contact belt's
-# ends"): the tangents of (zeta, F) in the end rotation rot [rad] and the end moment m [N m] of
-# (12), (13) at (0, 0), for the consistent junction.  Tabulated with RING_Q (TABLE_Q).
-RING_JUNCTION = [("zeta_rot", "m"), ("F_rot", "N"), ("zeta_mom", "m/(N m)"), ("F_mom", "1/m")]
+# ends"): the tangents of the seam's Q in the end rotation rot [rad] (suffix _rot) and the end
+# moment m [N m] (suffix _mom) of (12), (13) at (0, 0), for the consistent junction (T and M move
+# with them through v).  Tabulated with RING_Q (TABLE_Q).
+RING_JUNCTION = ([(q + "_rot", u) for q, u in RING_Q]
+                 + [(q + "_mom", {"m": "m/(N m)", "N": "1/m", "N m": "1"}[u]) for q, u in RING_Q])
 TABLE_Q = RING_Q + RING_JUNCTION
 
 # Outputs of a solution (the report Function), SI.

@@ -178,13 +178,13 @@ static const casadi_int casadi_s1[3] = {35, 1, 1};
 static const casadi_int casadi_s2[3] = {6, 1, 1};
 static const casadi_int casadi_s3[3] = {9, 9, 1};
 static const casadi_int casadi_s4[3] = {9, 6, 1};
-static const casadi_int casadi_s5[3] = {242, 1, 1};
+static const casadi_int casadi_s5[3] = {434, 1, 1};
 static const casadi_int casadi_s6[3] = {9, 8, 1};
 static const casadi_int casadi_s7[3] = {1, 1, 1};
 static const casadi_int casadi_s8[3] = {20, 1, 1};
 static const casadi_int casadi_s9[3] = {3, 1, 1};
-static const casadi_int casadi_s10[3] = {7683, 1, 1};
-static const casadi_int casadi_s11[3] = {4, 1, 1};
+static const casadi_int casadi_s10[3] = {13827, 1, 1};
+static const casadi_int casadi_s11[3] = {12, 1, 1};
 static const casadi_int casadi_s12[3] = {31, 1, 1};
 static const casadi_int casadi_s13[3] = {5, 1, 1};
 static const casadi_int casadi_s14[3] = {33, 1, 1};
@@ -202,7 +202,7 @@ static const casadi_real casadi_c1[24] =
   1.1550566805372560e-01, 1.2167047292780339e-01, 1.2583745634682830e-01, 1.2793819534675216e-01, 1.2793819534675216e-01, 1.2583745634682830e-01, 1.2167047292780339e-01, 1.1550566805372560e-01,
   1.0744427011596563e-01, 9.7618652104113884e-02, 8.6190161531953274e-02, 7.3346481411080300e-02, 5.9298584915436783e-02, 4.4277438817419808e-02, 2.8531388628933663e-02, 1.2341229799987200e-02};
 
-static const casadi_real casadi_zeros[7683] = 
+static const casadi_real casadi_zeros[13827] = 
   {0.};
 
 /* tcg_contact_full_consistent:(z[9],p[35],Q[6])->(r[9],dr_dz[9x9],dr_dQ[9x6]) */
@@ -6931,7 +6931,7 @@ int tcg_contact_full_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
   return 0;
 }
 
-/* tcg_contact_lin_consistent:(z[9],p[35],slice[242])->(r[9],dr_dz_but_theta0[9x8]) */
+/* tcg_contact_lin_consistent:(z[9],p[35],slice[434])->(r[9],dr_dz_but_theta0[9x8]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -10952,7 +10952,7 @@ int tcg_contact_lin_consistent_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* tcg_load_row_consistent:(theta0,p[35],slice[242])->(e57,de57_dtheta0) */
+/* tcg_load_row_consistent:(theta0,p[35],slice[434])->(e57,de57_dtheta0) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -17722,7 +17722,7 @@ int tcg_contact_full_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, ca
   return 0;
 }
 
-/* tcg_contact_lin_paper:(z[9],p[35],slice[242])->(r[9],dr_dz_but_theta0[9x8]) */
+/* tcg_contact_lin_paper:(z[9],p[35],slice[434])->(r[9],dr_dz_but_theta0[9x8]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -21321,7 +21321,7 @@ int tcg_contact_lin_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, cas
   return 0;
 }
 
-/* tcg_load_row_paper:(theta0,p[35],slice[242])->(e57,de57_dtheta0) */
+/* tcg_load_row_paper:(theta0,p[35],slice[434])->(e57,de57_dtheta0) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -21888,7 +21888,7 @@ int tcg_load_row_paper_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi
   return 0;
 }
 
-/* tcg_deflection_row:(theta0,p[35],slice[242])->(delta,ddelta_dtheta0) */
+/* tcg_deflection_row:(theta0,p[35],slice[434])->(delta,ddelta_dtheta0) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -25553,7 +25553,7 @@ int tcg_initial_guess_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_
   return 0;
 }
 
-/* tcg_ring_table_speed:(speed,table[7683])->(slice[242]) */
+/* tcg_ring_table_speed:(speed,table[13827])->(slice[434]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real *rr, w01, *w02=w+24, w04, w05, w06, w07, w08, w09, w10, w11, w12;
   casadi_real w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24;
@@ -25897,6 +25897,78 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
   /* #157: output[0][11] = @2 */
   if (res[0]) casadi_copy(w02, 24, res[0]+218);
+  /* #158: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #159: @3 = @0[7683:8451] */
+  wr03 = wr00+7683;
+  /* #160: @3 = reshape(@3) */
+  /* #161: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #162: output[0][12] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+242);
+  /* #163: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #164: @3 = @0[8451:9219] */
+  wr03 = wr00+8451;
+  /* #165: @3 = reshape(@3) */
+  /* #166: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #167: output[0][13] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+266);
+  /* #168: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #169: @3 = @0[9219:9987] */
+  wr03 = wr00+9219;
+  /* #170: @3 = reshape(@3) */
+  /* #171: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #172: output[0][14] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+290);
+  /* #173: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #174: @3 = @0[9987:10755] */
+  wr03 = wr00+9987;
+  /* #175: @3 = reshape(@3) */
+  /* #176: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #177: output[0][15] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+314);
+  /* #178: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #179: @3 = @0[10755:11523] */
+  wr03 = wr00+10755;
+  /* #180: @3 = reshape(@3) */
+  /* #181: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #182: output[0][16] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+338);
+  /* #183: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #184: @3 = @0[11523:12291] */
+  wr03 = wr00+11523;
+  /* #185: @3 = reshape(@3) */
+  /* #186: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #187: output[0][17] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+362);
+  /* #188: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #189: @3 = @0[12291:13059] */
+  wr03 = wr00+12291;
+  /* #190: @3 = reshape(@3) */
+  /* #191: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #192: output[0][18] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+386);
+  /* #193: @2 = zeros(24x1) */
+  casadi_clear(w02, 24);
+  /* #194: @3 = @0[13059:13827] */
+  wr03 = wr00+13059;
+  /* #195: @3 = reshape(@3) */
+  /* #196: @2 = mac(@3,@35,@2) */
+  casadi_mtimes_dense(wr03, 24, 32, w35, 1, w02, 0);
+  /* #197: output[0][19] = @2 */
+  if (res[0]) casadi_copy(w02, 24, res[0]+410);
   return 0;
 }
 
@@ -25973,7 +26045,7 @@ int tcg_ring_table_speed_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-/* ring_table_theta:(theta0,slice[242])->(Q[6],dQ_dtheta0[6]) */
+/* ring_table_theta:(theta0,slice[434])->(Q[6],dQ_dtheta0[6]) */
 static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -26885,7 +26957,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* tcg_ring_table_theta:(theta0,slice[242])->(Q[6],dQ_dtheta0[6]) */
+/* tcg_ring_table_theta:(theta0,slice[434])->(Q[6],dQ_dtheta0[6]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, w0, *w2=w+186, *w3=w+192;
   const casadi_real **arg1=arg+2, *wr1;
@@ -26981,7 +27053,7 @@ int tcg_ring_table_theta_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-/* ring_table_junction:(theta0,slice[242])->(QJ[4]) */
+/* ring_table_junction:(theta0,slice[434])->(QJ[12]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -27277,79 +27349,647 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][2]=a00;
   a00=arg[1]? arg[1][218] : 0;
   a24=arg[1]? arg[1][219] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][220] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][221] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][222] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][223] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][224] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][225] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][226] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][227] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][228] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][229] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][230] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][231] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][232] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][233] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][234] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][235] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][236] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][237] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][238] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][239] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][240] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][241] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=arg[1]? arg[1][242] : 0;
+  a24=arg[1]? arg[1][243] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][244] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][245] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][246] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][247] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][248] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][249] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][250] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][251] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][252] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][253] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][254] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][255] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][256] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][257] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][258] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][259] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][260] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][261] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][262] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][263] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][264] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][265] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][4]=a00;
+  a00=arg[1]? arg[1][266] : 0;
+  a24=arg[1]? arg[1][267] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][268] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][269] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][270] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][271] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][272] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][273] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][274] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][275] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][276] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][277] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][278] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][279] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][280] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][281] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][282] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][283] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][284] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][285] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][286] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][287] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][288] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][289] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][5]=a00;
+  a00=arg[1]? arg[1][290] : 0;
+  a24=arg[1]? arg[1][291] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][292] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][293] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][294] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][295] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][296] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][297] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][298] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][299] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][300] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][301] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][302] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][303] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][304] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][305] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][306] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][307] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][308] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][309] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][310] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][311] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][312] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][313] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][6]=a00;
+  a00=arg[1]? arg[1][314] : 0;
+  a24=arg[1]? arg[1][315] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][316] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][317] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][318] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][319] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][320] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][321] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][322] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][323] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][324] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][325] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][326] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][327] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][328] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][329] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][330] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][331] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][332] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][333] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][334] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][335] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][336] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][337] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][7]=a00;
+  a00=arg[1]? arg[1][338] : 0;
+  a24=arg[1]? arg[1][339] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][340] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][341] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][342] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][343] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][344] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][345] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][346] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][347] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][348] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][349] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][350] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][351] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][352] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][353] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][354] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][355] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][356] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][357] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][358] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][359] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][360] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][361] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][8]=a00;
+  a00=arg[1]? arg[1][362] : 0;
+  a24=arg[1]? arg[1][363] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][364] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][365] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][366] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][367] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][368] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][369] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][370] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][371] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][372] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][373] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][374] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][375] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][376] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][377] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][378] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][379] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][380] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][381] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][382] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][383] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][384] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][385] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][9]=a00;
+  a00=arg[1]? arg[1][386] : 0;
+  a24=arg[1]? arg[1][387] : 0;
+  a24=(a01*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][388] : 0;
+  a24=(a03*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][389] : 0;
+  a24=(a02*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][390] : 0;
+  a24=(a04*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][391] : 0;
+  a24=(a05*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][392] : 0;
+  a24=(a06*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][393] : 0;
+  a24=(a07*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][394] : 0;
+  a24=(a08*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][395] : 0;
+  a24=(a09*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][396] : 0;
+  a24=(a10*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][397] : 0;
+  a24=(a11*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][398] : 0;
+  a24=(a12*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][399] : 0;
+  a24=(a13*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][400] : 0;
+  a24=(a14*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][401] : 0;
+  a24=(a15*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][402] : 0;
+  a24=(a16*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][403] : 0;
+  a24=(a17*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][404] : 0;
+  a24=(a18*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][405] : 0;
+  a24=(a19*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][406] : 0;
+  a24=(a20*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][407] : 0;
+  a24=(a21*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][408] : 0;
+  a24=(a22*a24);
+  a00=(a00+a24);
+  a24=arg[1]? arg[1][409] : 0;
+  a24=(a23*a24);
+  a00=(a00+a24);
+  if (res[0]!=0) res[0][10]=a00;
+  a00=arg[1]? arg[1][410] : 0;
+  a24=arg[1]? arg[1][411] : 0;
   a01=(a01*a24);
   a00=(a00+a01);
-  a01=arg[1]? arg[1][220] : 0;
+  a01=arg[1]? arg[1][412] : 0;
   a03=(a03*a01);
   a00=(a00+a03);
-  a03=arg[1]? arg[1][221] : 0;
+  a03=arg[1]? arg[1][413] : 0;
   a02=(a02*a03);
   a00=(a00+a02);
-  a02=arg[1]? arg[1][222] : 0;
+  a02=arg[1]? arg[1][414] : 0;
   a04=(a04*a02);
   a00=(a00+a04);
-  a04=arg[1]? arg[1][223] : 0;
+  a04=arg[1]? arg[1][415] : 0;
   a05=(a05*a04);
   a00=(a00+a05);
-  a05=arg[1]? arg[1][224] : 0;
+  a05=arg[1]? arg[1][416] : 0;
   a06=(a06*a05);
   a00=(a00+a06);
-  a06=arg[1]? arg[1][225] : 0;
+  a06=arg[1]? arg[1][417] : 0;
   a07=(a07*a06);
   a00=(a00+a07);
-  a07=arg[1]? arg[1][226] : 0;
+  a07=arg[1]? arg[1][418] : 0;
   a08=(a08*a07);
   a00=(a00+a08);
-  a08=arg[1]? arg[1][227] : 0;
+  a08=arg[1]? arg[1][419] : 0;
   a09=(a09*a08);
   a00=(a00+a09);
-  a09=arg[1]? arg[1][228] : 0;
+  a09=arg[1]? arg[1][420] : 0;
   a10=(a10*a09);
   a00=(a00+a10);
-  a10=arg[1]? arg[1][229] : 0;
+  a10=arg[1]? arg[1][421] : 0;
   a11=(a11*a10);
   a00=(a00+a11);
-  a11=arg[1]? arg[1][230] : 0;
+  a11=arg[1]? arg[1][422] : 0;
   a12=(a12*a11);
   a00=(a00+a12);
-  a12=arg[1]? arg[1][231] : 0;
+  a12=arg[1]? arg[1][423] : 0;
   a13=(a13*a12);
   a00=(a00+a13);
-  a13=arg[1]? arg[1][232] : 0;
+  a13=arg[1]? arg[1][424] : 0;
   a14=(a14*a13);
   a00=(a00+a14);
-  a14=arg[1]? arg[1][233] : 0;
+  a14=arg[1]? arg[1][425] : 0;
   a15=(a15*a14);
   a00=(a00+a15);
-  a15=arg[1]? arg[1][234] : 0;
+  a15=arg[1]? arg[1][426] : 0;
   a16=(a16*a15);
   a00=(a00+a16);
-  a16=arg[1]? arg[1][235] : 0;
+  a16=arg[1]? arg[1][427] : 0;
   a17=(a17*a16);
   a00=(a00+a17);
-  a17=arg[1]? arg[1][236] : 0;
+  a17=arg[1]? arg[1][428] : 0;
   a18=(a18*a17);
   a00=(a00+a18);
-  a18=arg[1]? arg[1][237] : 0;
+  a18=arg[1]? arg[1][429] : 0;
   a19=(a19*a18);
   a00=(a00+a19);
-  a19=arg[1]? arg[1][238] : 0;
+  a19=arg[1]? arg[1][430] : 0;
   a20=(a20*a19);
   a00=(a00+a20);
-  a20=arg[1]? arg[1][239] : 0;
+  a20=arg[1]? arg[1][431] : 0;
   a21=(a21*a20);
   a00=(a00+a21);
-  a21=arg[1]? arg[1][240] : 0;
+  a21=arg[1]? arg[1][432] : 0;
   a22=(a22*a21);
   a00=(a00+a22);
-  a22=arg[1]? arg[1][241] : 0;
+  a22=arg[1]? arg[1][433] : 0;
   a23=(a23*a22);
   a00=(a00+a23);
-  if (res[0]!=0) res[0][3]=a00;
+  if (res[0]!=0) res[0][11]=a00;
   return 0;
 }
 
-/* tcg_ring_table_junction:(theta0,slice[242])->(QJ[4]) */
+/* tcg_ring_table_junction:(theta0,slice[434])->(QJ[12]) */
 static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w0, *w2=w+25;
   const casadi_real **arg1=arg+2, *wr1;
@@ -27363,7 +28003,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=w2;
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
   /* #3: output[0][0] = @2 */
-  casadi_copy(w2, 4, res[0]);
+  casadi_copy(w2, 12, res[0]);
   return 0;
 }
 
@@ -27428,7 +28068,7 @@ int tcg_ring_table_junction_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 29;
+  if (sz_w) *sz_w = 37;
   return 0;
 }
 
@@ -27436,7 +28076,7 @@ int tcg_ring_table_junction_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, c
   if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 29*sizeof(casadi_real);
+  if (sz_w) *sz_w = 37*sizeof(casadi_real);
   return 0;
 }
 
@@ -27868,7 +28508,7 @@ int tcg_tire_derived_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_i
   return 0;
 }
 
-/* tcg_belt_setup:(theta0,p[35],slice[242])->(setup[33]) */
+/* tcg_belt_setup:(theta0,p[35],slice[434])->(setup[33]) */
 static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;

@@ -305,7 +305,7 @@ int tcg_ring_table_junction_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, c
 #define tcg_ring_table_junction_SZ_ARG 4
 #define tcg_ring_table_junction_SZ_RES 2
 #define tcg_ring_table_junction_SZ_IW 0
-#define tcg_ring_table_junction_SZ_W 29
+#define tcg_ring_table_junction_SZ_W 37
 int tcg_short_side_theta0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int tcg_short_side_theta0_checkout(void);
 void tcg_short_side_theta0_release(int mem);

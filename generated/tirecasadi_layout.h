@@ -10,18 +10,18 @@
 #define TC_N_PARAMS 35
 #define TC_N_Z 9
 #define TC_N_RING_Q 6
-#define TC_N_RING_JUNCTION 4
-#define TC_N_TABLE_Q 10
+#define TC_N_RING_JUNCTION 12
+#define TC_N_TABLE_Q 18
 #define TC_N_RING_END 4
 #define TC_N_REPORT 20
 #define TC_N_GRID_OUT 3
 #define TC_N_TABLE_THETA 24
 #define TC_N_TABLE_SPEED 32
-#define TC_N_TABLE_COEF 7680
+#define TC_N_TABLE_COEF 13824
 #define TC_N_TABLE_DOMAIN 3
-#define TC_N_TABLE 7683
-#define TC_N_TABLE_SLICE 242
-#define TC_N_PREPARED 7715
+#define TC_N_TABLE 13827
+#define TC_N_TABLE_SLICE 434
+#define TC_N_PREPARED 13859
 #define TC_N_BELT_SETUP 33
 #define TC_N_BELT_POINT 84
 #define TC_N_BELT_Q 19
@@ -141,8 +141,16 @@
 /* RJ indices */
 #define TC_RJ_zeta_rot 0
 #define TC_RJ_F_rot 1
-#define TC_RJ_zeta_mom 2
-#define TC_RJ_F_mom 3
+#define TC_RJ_T_alpha_rot 2
+#define TC_RJ_T_tan_rot 3
+#define TC_RJ_M_alpha_rot 4
+#define TC_RJ_M_tan_rot 5
+#define TC_RJ_zeta_mom 6
+#define TC_RJ_F_mom 7
+#define TC_RJ_T_alpha_mom 8
+#define TC_RJ_T_tan_mom 9
+#define TC_RJ_M_alpha_mom 10
+#define TC_RJ_M_tan_mom 11
 
 /* TQ indices */
 #define TC_TQ_zeta 0
@@ -153,8 +161,16 @@
 #define TC_TQ_M_tan 5
 #define TC_TQ_zeta_rot 6
 #define TC_TQ_F_rot 7
-#define TC_TQ_zeta_mom 8
-#define TC_TQ_F_mom 9
+#define TC_TQ_T_alpha_rot 8
+#define TC_TQ_T_tan_rot 9
+#define TC_TQ_M_alpha_rot 10
+#define TC_TQ_M_tan_rot 11
+#define TC_TQ_zeta_mom 12
+#define TC_TQ_F_mom 13
+#define TC_TQ_T_alpha_mom 14
+#define TC_TQ_T_tan_mom 15
+#define TC_TQ_M_alpha_mom 16
+#define TC_TQ_M_tan_mom 17
 
 /* RE indices */
 #define TC_RE_zeta 0
@@ -361,8 +377,8 @@
 #define TC_Z_NAMES { "ahat0", "ahat1", "ahat2", "ahat3", "ahat4", "ahat5", "omega1hat", "omega2", "theta0" }
 #define TC_ROW_NAMES { "r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60" }
 #define TC_RQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan" }
-#define TC_RJ_NAMES { "zeta_rot", "F_rot", "zeta_mom", "F_mom" }
-#define TC_TQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan", "zeta_rot", "F_rot", "zeta_mom", "F_mom" }
+#define TC_RJ_NAMES { "zeta_rot", "F_rot", "T_alpha_rot", "T_tan_rot", "M_alpha_rot", "M_tan_rot", "zeta_mom", "F_mom", "T_alpha_mom", "T_tan_mom", "M_alpha_mom", "M_tan_mom" }
+#define TC_TQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan", "zeta_rot", "F_rot", "T_alpha_rot", "T_tan_rot", "M_alpha_rot", "M_tan_rot", "zeta_mom", "F_mom", "T_alpha_mom", "T_tan_mom", "M_alpha_mom", "M_tan_mom" }
 #define TC_RE_NAMES { "zeta", "F", "T", "M" }
 #define TC_REPORT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness" }
 #define TC_GRID_NAMES { "peak_pressure", "lifted_area", "full_grid" }

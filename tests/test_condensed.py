@@ -207,6 +207,9 @@ def test_speed_limit_is_the_table_domain():
         tc.solve(TIRE, 4000.0, 1 * DEG, 1.0001 * VMAX)
 
 
+JUNCTION_NAMES = [n + "_rot" for n in layout.RING_Q_NAMES] + [n + "_mom" for n in layout.RING_Q_NAMES]
+
+
 def _full_junction(th, V):
     """The full ring's junction tangents (layout RING_JUNCTION), extrapolated as the table's nodes."""
     q = []
@@ -214,14 +217,14 @@ def _full_junction(th, V):
         out = compiled.ring_solve(layout.FORMULATION_CODE["consistent"], TIRE.vector(), th, V, N0 << L, 0.0,
                                   end=(0.0, 0.0), end_tangents=True)
         assert out[0] == 0
-        dQe = out[5]
-        q.append(np.array([dQe[0][0], dQe[0][1], dQe[1][0], dQe[1][1]]))   # zeta, F by rot, then by m
+        q.append(out[5].ravel())                     # Q's tangents by rot, then by m (layout RING_JUNCTION)
     return (64 * q[2] - 20 * q[1] + q[0]) / 45
 
 
 def test_junction_columns_against_the_full_ring():
     """The table's junction columns (d(zeta, F)/d(end rotation, end moment), docs/model.md "The
-    contact belt's ends") at off-node points against the full ring's tangents made as the nodes
+    contact belt's ends": Q's tangents in the end rotation and the end moment) at off-node points
+    against the full ring's tangents made as the nodes
     are: within 1e-5 of each column's scale (tc_prepare's own check).  The tangents come from one
     double solve with the ring's factored Jacobian, ~1e-6 at the table's 480 intervals (cond ~ n^6;
     tc_ring.c tangent_solve), which the extrapolation's weights amplify ~2x: measured <= 3e-6.
@@ -233,10 +236,12 @@ def test_junction_columns_against_the_full_ring():
                 axis=0)
     ref = [_full_junction(th, V) for th, V in pts]
     err = np.max([np.abs(table(PREP, th, V) - r) / sc for (th, V), r in zip(pts, ref)], axis=0)
-    assert np.all(err <= 1e-5), dict(zip(["zeta_rot", "F_rot", "zeta_mom", "F_mom"], err))
+    assert np.all(err <= 1e-5), dict(zip(JUNCTION_NAMES, err))
     bad = PREP.copy()
     q = len(layout.RING_Q_NAMES) + 1                                       # F_rot
     off = layout.PREP_TABLE + len(layout.TABLE_DOMAIN_NAMES)
     bad[off + (q * layout.SIZES["TABLE_SPEED"] + 1) * layout.SIZES["TABLE_THETA"] + 2] += 1e-4 * sc[1]
     err_bad = np.max([np.abs(table(bad, th, V) - r) / sc for (th, V), r in zip(pts, ref)], axis=0)
-    assert err_bad[1] > 1e-5
+    assert err_bad[1] > 1e-5 and np.all(np.delete(err_bad, 1) <= 1e-5)
+    # the junction is the consistent formulation's: a paper-formulation table has none to give
+    assert compiled.ring_junction(condensed.prepared(TIRE, "paper"), 0.2, 0.0)[0] == compiled.BAD_INPUT

@@ -170,18 +170,19 @@ static int ring_full_junction(int formulation, const double *tire, double theta0
   double q[3][TC_N_TABLE_Q], dq[3][TC_N_TABLE_Q], qe[2 * TC_N_RING_Q], qj[3][TC_N_TABLE_Q];
   for (int L = 0; L < f->levels; ++L) {
     int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                           QJ ? qe : NULL, 0, 0.0, NULL, NULL, f->ring);
+                           QJ ? qe : NULL, 1, 0.0, NULL, NULL, f->ring);
     if (st) {
       /* a warm start that fails (e.g. after a large Newton step in theta0): retry cold */
       memset(f->v[L], 0, sizeof(double) * (size_t)((f->n << L) + 3));
       st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                         QJ ? qe : NULL, 0, 0.0, NULL, NULL, f->ring);
+                         QJ ? qe : NULL, 1, 0.0, NULL, NULL, f->ring);
       if (st) return st;
     }
-    if (QJ) {
-      qj[L][TC_RJ_zeta_rot] = qe[TC_RQ_zeta], qj[L][TC_RJ_F_rot] = qe[TC_RQ_F];
-      qj[L][TC_RJ_zeta_mom] = qe[TC_N_RING_Q + TC_RQ_zeta], qj[L][TC_RJ_F_mom] = qe[TC_N_RING_Q + TC_RQ_F];
-    }
+    if (QJ)   /* layout RING_JUNCTION: Q's tangents by rot, then by m (tc_ring_solve's dQe order) */
+      for (int k = 0; k < TC_N_RING_JUNCTION; ++k) qj[L][k] = qe[k];
+#if TC_N_RING_JUNCTION != 2 * TC_N_RING_Q || TC_RJ_zeta_mom != TC_N_RING_Q
+#error "RING_JUNCTION is Q's tangents by the end rotation, then by the end moment"
+#endif
   }
   richardson(f->levels, (const double(*)[TC_N_TABLE_Q])q, Q, TC_N_RING_Q);
   if (dQ) richardson(f->levels, (const double(*)[TC_N_TABLE_Q])dq, dQ, TC_N_RING_Q);
@@ -255,7 +256,14 @@ static void *build_worker(void *arg) {
       const double sq = 0.5 * (lo + hi) + 0.5 * (hi - lo) * node(i, TC_N_TABLE_THETA);
       const double th = sq * sq;
       double Q[TC_N_TABLE_Q];
-      if (ring_full_junction(B->formulation, B->tire, th, V, &f, Q, NULL, Q + TC_N_RING_Q)) { B->failed = 1; return NULL; }
+      /* the junction is the consistent formulation's: the paper's keeps (12), (13) at (0, 0), and its
+       * junction columns are 0 (tc_ring_junction refuses them) */
+      const int junction = (B->formulation & TC_VARIANT_BASE) == TC_CONSISTENT;
+      for (int k = 0; k < TC_N_RING_JUNCTION; ++k) Q[TC_N_RING_Q + k] = 0.0;
+      if (ring_full_junction(B->formulation, B->tire, th, V, &f, Q, NULL, junction ? Q + TC_N_RING_Q : NULL)) {
+        B->failed = 1;
+        return NULL;
+      }
       for (int q = 0; q < TC_N_TABLE_Q; ++q)
         B->values[(q * TC_N_TABLE_THETA + i) * TC_N_TABLE_SPEED + j] = Q[q];
     }
@@ -286,10 +294,12 @@ static int table_check(const double *prepared, char *thread_work) {
     const double sq = lo + (hi - lo) * at[c][0], th = sq * sq, V = d[TC_TD_speed_max] * at[c][1];
     double Qf[TC_N_TABLE_Q], Qt[TC_N_TABLE_Q];
     for (int L = 0; L < f.levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((f.n << L) + 3));
-    if (ring_full_junction(form, prepared + TC_PREP_TIRE, th, V, &f, Qf, NULL, Qf + TC_N_RING_Q)) return 1;
+    const int junction = (form & TC_VARIANT_BASE) == TC_CONSISTENT;
+    if (ring_full_junction(form, prepared + TC_PREP_TIRE, th, V, &f, Qf, NULL, junction ? Qf + TC_N_RING_Q : NULL))
+      return 1;
     if (tc_ring_response(prepared, th, V, Qt, NULL, fw) != TC_CONVERGED) return 1;
-    if (tc_ring_junction(prepared, th, V, Qt + TC_N_RING_Q, fw) != TC_CONVERGED) return 1;
-    for (int q = 0; q < TC_N_TABLE_Q; ++q)
+    if (junction && tc_ring_junction(prepared, th, V, Qt + TC_N_RING_Q, fw) != TC_CONVERGED) return 1;
+    for (int q = 0; q < (junction ? TC_N_TABLE_Q : TC_N_RING_Q); ++q)
       if (!(fabs(Qt[q] - Qf[q]) <= (q < TC_N_RING_Q ? TC_TABLE_CHECK_TOL : TC_TABLE_CHECK_TOL_JUNCTION) * scale[q]))
         return 1;
   }
@@ -369,6 +379,7 @@ int tc__slice_response(const double *slice, double theta0, double *Q, double *dQ
 
 int tc_ring_junction(const double *prepared, double theta0, double speed, double *QJ, double *work) {
   if (!tc__prepared_ok(prepared) || !QJ || !work || !isfinite(theta0) || !isfinite(speed)) return TC_BAD_INPUT;
+  if (((int)prepared[TC_PREP_FORMULATION] & TC_VARIANT_BASE) != TC_CONSISTENT) return TC_BAD_INPUT;
   double slice[TC_N_TABLE_SLICE];
   if (tc__table_slice(prepared, speed, slice, work)) return TC_BAD_INPUT;
   const double *in[2] = {&theta0, slice};

@@ -74,7 +74,8 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
 int tc_prepare_from_table(int formulation, const double *tire, const double *table, double *prepared);
 
 /* The ring's response to the junction from the table: QJ[TC_N_RING_JUNCTION] (layout RING_JUNCTION,
- * d(zeta, F)/d(end rotation, end moment) of (12), (13); docs/model.md, "The contact belt's ends"). */
+ * the seam's Q's tangents in the end rotation, then the end moment, of (12), (13); docs/model.md,
+ * "The contact belt's ends").  The consistent formulation's only: TC_BAD_INPUT for a paper one. */
 int tc_ring_junction(const double *prepared, double theta0, double speed, double *QJ, double *work);
 
 /* The seam from the table: Q[TC_N_RING_Q] and dQ/dtheta0 (may be NULL) at (theta0, speed). */
