@@ -211,7 +211,7 @@ def clib() -> ctypes.CDLL:
         "tc_solve_full": (_i, [_i, _D, _D, _i, _i, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _V]),
         "tc_ring_response_full": (_i, [_i, _D, _d, _d, _i, _i, _D, _D, _V]),
         "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
-        "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _i, _d, _D, ctypes.POINTER(RingInfo), _V]),
+        "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
         "tc_critical_speed": (_d, [_i, _D]),
         "tc_belt_basis_ok": (_i, [_i, _i]),
         "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
@@ -560,7 +560,7 @@ def ring_solve(formulation: int, tire, theta0: float, speed: float, n: int, camb
     info = RingInfo()
     work = ctypes.create_string_buffer(max(lib.tc_ring_work_bytes(n), 16))
     st = lib.tc_ring_solve(formulation, _p(t), theta0, speed, n, _p(e), _p(v), _p(Q), _p(dQ),
-                           _p(dQe) if end_tangents else None, 1, camber, _p(x), ctypes.byref(info), work)
+                           _p(dQe) if end_tangents else None, camber, _p(x), ctypes.byref(info), work)
     return (st, x, Q, dQ, info, dQe) if end_tangents else (st, x, Q, dQ, info)
 
 

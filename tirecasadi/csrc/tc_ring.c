@@ -404,8 +404,7 @@ static void q_of(const ld *qa, const ld *qt, const double *dqa, const double *dq
 }
 
 int tc_ring_solve(int formulation, const double *tire, double theta0, double speed, int n, const double *end,
-                  double *v, double *Q, double *dQ, double *dQe, int oop_tangents, double camber, double *x,
-                  tc_ring_info *info,
+                  double *v, double *Q, double *dQ, double *dQe, double camber, double *x, tc_ring_info *info,
                   void *work) {
   if (!variant_ok(formulation) || !tire || !v || !Q || !work || (end && !(isfinite(end[0]) && isfinite(end[1]))) ||
       n < 8 || n > 1000000 || !(theta0 > 0.0) || !(theta0 < 3.0) || !(speed >= 0.0) ||
@@ -485,19 +484,9 @@ int tc_ring_solve(int formulation, const double *tire, double theta0, double spe
   if (dQe) {
     /* d Q/d(rot_end, m_end) at fixed theta0: dv = -J^-1 d rows/d e (J factored in abv at the
      * solution), the forcings' (u, phi) along dv (B x' = -(d rows/d v) dv, B factored in abw),
-     * then the end values along (dv, x'); without oop_tangents only zeta and F (they depend on v
-     * alone), T and M NaN */
+     * then the end values along (dv, x') */
     for (int e = 0; e < 2; ++e) {
       if (tangent_solve(&w, w.dre + (size_t)e * w.nv, w.dve)) return 1;
-      if (!oop_tangents) {
-        ld qe[4];
-        memset(w.xad, 0, sizeof(double) * (size_t)w.nw);
-        end_values_dir(K, &w, w.xa, w.xad, qe, dqa, w.dve, 0);
-        for (int i = 0; i < 4; ++i) dqt[i] = dqa[i];
-        dqa[2] = dqa[3] = dqt[2] = dqt[3] = NAN;
-        q_of(NULL, NULL, dqa, dqt, NULL, dQe + (size_t)e * TC_N_RING_Q);
-        continue;
-      }
       oop_jacobian_dir(K, &w, w.xa, 1.0L, 0.0L, 0, w.xad, &bord, w.dve, 0);
       oop_jacobian_dir(K, &w, w.xt, 0.0L, 1.0L, 0, w.xtd, &bord, w.dve, 0);
       for (int i = 0; i < w.nw; ++i) { w.xad[i] = -w.xad[i]; w.xtd[i] = -w.xtd[i]; }

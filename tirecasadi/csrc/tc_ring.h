@@ -33,14 +33,12 @@ typedef struct {
  * v (length n + 3: v_-3 .. v_(n-1) [m]) holds the Newton start on entry (zeros for a cold start)
  * and the in-plane solution on return.  Q[TC_N_RING_Q], dQ[TC_N_RING_Q] (d/dtheta0; may be NULL)
  * and dQe[2 TC_N_RING_Q] (d Q/d end[0], then d Q/d end[1], at fixed theta0; may be NULL) are
- * outputs; without oop_tangents dQe has zeta and F only (T and M NaN: the out-of-plane tangent
- * solves are skipped, as the table, which tabulates zeta and F, needs).
+ * outputs.
  * If x is not NULL it receives the whole solution at camber `camber` in the order
  * v_-3..v_(n-1), u_-2..u_n, phi_-1..phi_n (3n + 8 values, metres and radians).
  * Returns 0 converged, 1 not converged, 2 bad input. */
 int tc_ring_solve(int formulation, const double *tire, double theta0, double speed, int n, const double *end,
-                  double *v, double *Q, double *dQ, double *dQe, int oop_tangents, double camber, double *x,
-                  tc_ring_info *info,
+                  double *v, double *Q, double *dQ, double *dQe, double camber, double *x, tc_ring_info *info,
                   void *work);
 
 /* The standing-wave onset of (1) for the tire [m/s] (INFINITY if none, NAN for bad input). */

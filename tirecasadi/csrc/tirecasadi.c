@@ -126,6 +126,10 @@ int tc_prepare_from_table(int formulation, const double *tire, const double *tab
   return prepared_valid(prepared) ? TC_CONVERGED : TC_BAD_INPUT;
 }
 
+/* the junction of the ring and the contact belt (its RING_JUNCTION columns) is the consistent
+ * formulation's: the paper's keeps (12), (13) at (0, 0) */
+static int has_junction(int formulation) { return (formulation & TC_VARIANT_BASE) == TC_CONSISTENT; }
+
 /* Richardson extrapolation over levels of n, 2n, 4n intervals (error c2 h^2 + c4 h^4 + ...) */
 static void richardson(int levels, const double q[3][TC_N_TABLE_Q], double *out, int n) {
   for (int i = 0; i < n; ++i) {
@@ -164,25 +168,24 @@ long long tc_full_work_bytes(int n, int levels) {
 }
 
 /* Q (TC_N_RING_Q) and dQ/dtheta0 (may be NULL) of the full ring, Richardson-extrapolated; with QJ
- * (may be NULL) the junction's tangents too (layout RING_JUNCTION: d(zeta, F)/d(rot, m) at 0) */
+ * (may be NULL) the junction's tangents too (layout RING_JUNCTION: Q's tangents by the end
+ * rotation, then by the end moment, at (0, 0): tc_ring_solve's dQe, in the same order) */
+#if TC_N_RING_JUNCTION != 2 * TC_N_RING_Q || TC_RJ_zeta_mom != TC_N_RING_Q
+#error "RING_JUNCTION is Q's tangents by the end rotation, then by the end moment"
+#endif
 static int ring_full_junction(int formulation, const double *tire, double theta0, double speed, full_ws *f,
                               double *Q, double *dQ, double *QJ) {
-  double q[3][TC_N_TABLE_Q], dq[3][TC_N_TABLE_Q], qe[2 * TC_N_RING_Q], qj[3][TC_N_TABLE_Q];
+  double q[3][TC_N_TABLE_Q], dq[3][TC_N_TABLE_Q], qj[3][TC_N_TABLE_Q];
   for (int L = 0; L < f->levels; ++L) {
     int st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                           QJ ? qe : NULL, 1, 0.0, NULL, NULL, f->ring);
+                           QJ ? qj[L] : NULL, 0.0, NULL, NULL, f->ring);
     if (st) {
       /* a warm start that fails (e.g. after a large Newton step in theta0): retry cold */
       memset(f->v[L], 0, sizeof(double) * (size_t)((f->n << L) + 3));
       st = tc_ring_solve(formulation, tire, theta0, speed, f->n << L, NULL, f->v[L], q[L], dQ ? dq[L] : NULL,
-                         QJ ? qe : NULL, 1, 0.0, NULL, NULL, f->ring);
+                         QJ ? qj[L] : NULL, 0.0, NULL, NULL, f->ring);
       if (st) return st;
     }
-    if (QJ)   /* layout RING_JUNCTION: Q's tangents by rot, then by m (tc_ring_solve's dQe order) */
-      for (int k = 0; k < TC_N_RING_JUNCTION; ++k) qj[L][k] = qe[k];
-#if TC_N_RING_JUNCTION != 2 * TC_N_RING_Q || TC_RJ_zeta_mom != TC_N_RING_Q
-#error "RING_JUNCTION is Q's tangents by the end rotation, then by the end moment"
-#endif
   }
   richardson(f->levels, (const double(*)[TC_N_TABLE_Q])q, Q, TC_N_RING_Q);
   if (dQ) richardson(f->levels, (const double(*)[TC_N_TABLE_Q])dq, dQ, TC_N_RING_Q);
@@ -258,7 +261,7 @@ static void *build_worker(void *arg) {
       double Q[TC_N_TABLE_Q];
       /* the junction is the consistent formulation's: the paper's keeps (12), (13) at (0, 0), and its
        * junction columns are 0 (tc_ring_junction refuses them) */
-      const int junction = (B->formulation & TC_VARIANT_BASE) == TC_CONSISTENT;
+      const int junction = has_junction(B->formulation);
       for (int k = 0; k < TC_N_RING_JUNCTION; ++k) Q[TC_N_RING_Q + k] = 0.0;
       if (ring_full_junction(B->formulation, B->tire, th, V, &f, Q, NULL, junction ? Q + TC_N_RING_Q : NULL)) {
         B->failed = 1;
@@ -294,7 +297,7 @@ static int table_check(const double *prepared, char *thread_work) {
     const double sq = lo + (hi - lo) * at[c][0], th = sq * sq, V = d[TC_TD_speed_max] * at[c][1];
     double Qf[TC_N_TABLE_Q], Qt[TC_N_TABLE_Q];
     for (int L = 0; L < f.levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((f.n << L) + 3));
-    const int junction = (form & TC_VARIANT_BASE) == TC_CONSISTENT;
+    const int junction = has_junction(form);
     if (ring_full_junction(form, prepared + TC_PREP_TIRE, th, V, &f, Qf, NULL, junction ? Qf + TC_N_RING_Q : NULL))
       return 1;
     if (tc_ring_response(prepared, th, V, Qt, NULL, fw) != TC_CONVERGED) return 1;
@@ -379,7 +382,7 @@ int tc__slice_response(const double *slice, double theta0, double *Q, double *dQ
 
 int tc_ring_junction(const double *prepared, double theta0, double speed, double *QJ, double *work) {
   if (!tc__prepared_ok(prepared) || !QJ || !work || !isfinite(theta0) || !isfinite(speed)) return TC_BAD_INPUT;
-  if (((int)prepared[TC_PREP_FORMULATION] & TC_VARIANT_BASE) != TC_CONSISTENT) return TC_BAD_INPUT;
+  if (!has_junction((int)prepared[TC_PREP_FORMULATION])) return TC_BAD_INPUT;
   double slice[TC_N_TABLE_SLICE];
   if (tc__table_slice(prepared, speed, slice, work)) return TC_BAD_INPUT;
   const double *in[2] = {&theta0, slice};
