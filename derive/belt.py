@@ -115,6 +115,17 @@ def chain_matrix():
     return sp.Matrix(rows)
 
 
+def end_mode():
+    """The junction's end-slope mode (docs/model.md, "The contact belt's ends"): Phi = (y^2 - ybar^2)/(2 ybar)
+    = ybar (s^2 - 1)/2, zero on the ends y = +-ybar(x) with the slope dPhi/dy = +-1 there, uniform
+    across the width (the ring's rigid end section turns by the end slope as one).  Its six
+    derivatives (w, w_x, w_y, w_xx, w_yy, w_xy) at (xi, s), by the same chain rule as the basis."""
+    Phi = (y**2 - ybar_of(x) ** 2) / (2 * ybar_of(x))
+    ders = [Phi, sp.diff(Phi, x), sp.diff(Phi, y), sp.diff(Phi, x, 2), sp.diff(Phi, y, 2), sp.diff(Phi, x, y)]
+    sub = {x: b * xi / 2}
+    return [sp.factor(sp.cancel(e.subs(y, ybar_of(x) * s).subs(sub))) for e in ders]
+
+
 # ---------------------------------------------------------------- the energy and the virtual work
 def energy_density():
     """U_b + U_N at a point, a quadratic form in the derivatives (w, w_x, .., w_xy) (x: the point's x)."""
@@ -212,6 +223,8 @@ def functions():
             "row-major), dq/d(w..w_xy) g, the point's x and dA/(dxi ds).", [xi, s] + geo + mat,
             [C[i, j] for i, j in iu] + g + [xx, yy, jac],
             [f"C_{i}_{j}" for i, j in iu] + [f"g_{k}" for k in range(6)] + ["x", "y", "jac"]),
+        Gen("belt_end", "The junction's end-slope mode Phi = (y^2 - ybar^2)/(2 ybar): (w, w_x, w_y, w_xx, w_yy, "
+            "w_xy) at (xi, s).", [xi, s] + geo, end_mode(), [f"end_{k}" for k in range(6)]),
         Gen("belt_coords", "The rule's coordinates of (x, y): xi = 2x/b, s = y/ybar(x) (32), (53).", [x, y] + geo,
             [2 * x / b, y / ybar_of(x)], ["xi", "s"]),
         edge_gen(),
@@ -229,11 +242,17 @@ def edge_gen():
     nodes, weights = gauss_legendre(EDGE_POINTS)
     Rrow = y_shapes()[0]
     E = [0] * NY_MAX
+    E_end = S0 = 0
     for sj, wj in zip(nodes, weights):
         fj = fxi.subs(xi_sym, (ybar_i**2 - (ybar_i * sj) ** 2) / (2 * a) + zeta)
         for k in range(NY_MAX):
             E[k] += wj * fj * Rrow[2 * k].subs(s, sj)
+        E_end += wj * fj * (sj**2 - 1) / 2
+        S0 += wj * fj
     scale = (ybar_i / c) ** 4 * ybar_i
     return Gen("belt_edge", f"Eqs (49)-(52) as boundary work: E_k = (ybar_i/c)^4 ybar_i int K_r(xi) xi R_2k(s) ds, "
-               f"k < {NY_MAX}; {EDGE_POINTS}-point Gauss-Legendre.", [ybar_i, zeta, a, K_r0, kappa_r, xi_s, c],
-               [scale * e for e in E], [f"E_{k}" for k in range(NY_MAX)])
+               f"k < {NY_MAX}, on the junction's end mode E_end = ybar_i^2 int K_r(xi) xi (s^2 - 1)/2 ds, and "
+               f"the edge's force S0 = ybar_i int K_r(xi) xi ds (as sidewall_integrals' S0, on the same nodes); "
+               f"{EDGE_POINTS}-point Gauss-Legendre.", [ybar_i, zeta, a, K_r0, kappa_r, xi_s, c],
+               [scale * e for e in E] + [ybar_i**2 * E_end, ybar_i * S0],
+               [f"E_{k}" for k in range(NY_MAX)] + ["E_end", "S0"])

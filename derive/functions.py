@@ -55,6 +55,19 @@ def ring_end(Q, camber):
             camber * Q[iq["M_alpha"]] + ca.tan(camber) * Q[iq["M_tan"]])
 
 
+def ring_end_junction(Q, camber, rot, mom, psi):
+    """(zeta, F, T, M) at the contact end with the consistent junction (docs/model.md, "The contact
+    belt's ends"): the seam's Q at the end rotation rot and end moment mom of (12), (13), linear in
+    both from the table's tangents (layout RING_JUNCTION: Q's tangents by rot, then by mom), and
+    the end section tilted against the road by psi, phi(theta0) = -(alpha - psi) in (20): the
+    twist part of T and M (T_alpha, M_alpha) at alpha - psi, the lateral part (21) at tan(alpha)."""
+    nq = len(layout.RING_Q)
+    iq = {n: i for i, n in enumerate(q[0] for q in layout.RING_Q)}
+    Qj = [Q[k] + Q[nq + k] * rot + Q[2 * nq + k] * mom for k in range(nq)]
+    return (Qj[iq["zeta"]], Qj[iq["F"]], (camber - psi) * Qj[iq["T_alpha"]] + ca.tan(camber) * Qj[iq["T_tan"]],
+            (camber - psi) * Qj[iq["M_alpha"]] + ca.tan(camber) * Qj[iq["M_tan"]])
+
+
 class Model:
     """The Functions of both formulations over the generated expression modules."""
 
@@ -308,37 +321,84 @@ class Model:
         return ca.vertcat(*out)
 
     # ---------------------------------------------------------------- the belt's weak form
-    def belt_setup_rows(self, theta0, P, Q):
-        """What the weak form's assembly needs at theta0 (layout BELT_SETUP; consistent formulation):
-        the patch (27), (53), the plate's stiffnesses, the membrane forces (36)-(44), the tread
-        (48), the edge springs' work (49)-(52) on the even y-modes and the constant part of (60)."""
+    def belt_setup_rows(self, theta0, end, junction, P, Q):
+        """What the weak form's assembly needs (layout BELT_SETUP; consistent formulation) and the
+        junction's report (layout REPORT), at theta0.  Q: the table's TABLE_Q at theta0.
+
+        junction = 0, the clamped ends (62): the patch (27), (53), the ring's end at the paper's (12),
+        (13) (end unused: pass 0).  junction = 1, the consistent junction (docs/model.md, "The contact
+        belt's ends"): the belt is the rectangle |y| <= a theta0 between the ring's end sections
+        (tan_beta = 0 in the basis' map; the tensionless foundation finds where it leaves the road),
+        the ring's response at end = (s, m, psi), the end slope, the end moment and the end
+        section's tilt against the road (ring_end_junction), and beside the clamped setup's:
+        end_const = -2 b D_yy / a, the flattened belt's natural curvature 1/a in the end mode's row
+        (the bending energy of (w_yy - 1/a)); edge1_end, edge2_end, the edge springs' work on the end
+        mode; T_psi, the coefficient of psi in (60) (n_T dT/dpsi, the end's twist alpha - psi);
+        sigma, the side the wheel leans to (the tilt mode turns about that side's edge, which the end
+        section keeps on the road); up57, the upward load of (57) with the junction: the rectangle
+        under p, the springs, the ring's 2 F at (s, m) and the tension's vertical part
+        -2 (N_y - rho V^2) b s at both ends.  The sidewall springs' compression: side i's edge lies
+        (x_i + sigma b/2)(sin(alpha) - psi) further from its rim than the leaning side's (the rim
+        tilted by alpha, the end section by psi against the road).
+        The report: omega1 = omega2 = 0 (the tread is uncompressed at the ends: no rigid plane), the
+        quintic's slots 0 (the C entry sets them NaN), delta (28) at the leaning side's end a theta0,
+        and the patch's kinematic sides ybar_i = a theta0 - (x_i + sigma b/2) psi / s (each fibre meets
+        the road where the end section's tilt is taken up by the end slope), from which beta and the
+        brush's Q_x (35) and cornering stiffness."""
         cx, rx, bx = self.cx, self.rx, self.bx
         prm = self._prm(P)
         a, b, p = prm["a"], prm["b"], prm["p"]
         W, al, V = prm["load"], prm["camber"], prm["speed"]
-        zeta, _, T, M = ring_end(Q, al)
+        j = junction
+        sigma = ca.if_else(al < 0, -1, 1)
+        _, c0, y10, y20, tb0 = cx.patch_geometry(a, b, theta0, al)
+        Y = a * theta0
+        s_end, m_end, psi = j * end[0], j * end[1], j * end[2]
+        # the junction's kinematic patch (its report) and the basis' map (the rectangle)
+        tbk = psi / ca.if_else(s_end > 0, s_end, 1)
+        ck = Y - ca.fabs(tbk) * b / 2
+        c, y1, y2, tanb = (ca.if_else(j, v, u) for u, v in ((c0, ck), (y10, ck + tbk * b / 2), (y20, ck - tbk * b / 2),
+                                                            (tb0, tbk)))
+        c_map, tb_map = ca.if_else(j, Y, c0), ca.if_else(j, 0, tb0)
+        zeta, F, T, M = ring_end_junction(Q, al, s_end, m_end, psi)
         N_x, N_y = rx.membrane_prestress(p, prm["r_C"], prm["r_D"], prm["phi_D"], b)
-        _, c, y1, y2, tanb = cx.patch_geometry(a, b, theta0, al)
-        GA_H = self.membrane_shear_amplitude(prm, theta0, y1, y2, "consistent", M)
+        GA_H = self.membrane_shear_amplitude(prm, c / a, y1, y2, "consistent", M)
+        A = -GA_H * prm["H"] / prm["G"]
         N_B = self.bending_membrane_force(prm, "consistent", M)
         law = (prm["K_r0"], prm["kappa_r"], prm["xi_s"])
         half = 0.5 * ca.cos(al)       # (72): half the radial spring force, along the road normal
-        side1 = half * cx.sidewall_integrals(y1, zeta, a, *law)[0]
-        side2 = half * cx.sidewall_integrals(y2, zeta, a, *law)[0]
-        x_area = -tanb * b**3 / 6     # int int x dA over the trapezoid (32), (53)
-        # (60) without the pressure's moment: -p int int x dA + (b/2)(S_1 - S_2) + n_T T
-        M_60 = -p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * T
-        E1 = [half * e for e in bx.belt_edge(y1, zeta, a, *law, c)]
-        E2 = [half * e for e in bx.belt_edge(y2, zeta, a, *law, c)]
-        return ca.vertcat(b, c, tanb, prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"], N_x, N_y, N_B, GA_H,
-                          prm["rho"] * V**2, prm["K_m"], prm["C_m"] * V, p, W, M_60, *E1, *E2)
+        lift = j * (ca.sin(al) - psi) * b
+        E1 = [half * e for e in bx.belt_edge(ca.if_else(j, Y, y10), zeta + lift * (sigma < 0), a, *law, c_map)]
+        E2 = [half * e for e in bx.belt_edge(ca.if_else(j, Y, y20), zeta - lift * (sigma > 0), a, *law, c_map)]
+        ny = layout.BELT_NY_MAX
+        side1, side2 = E1[ny + 1], E2[ny + 1]    # S_i: sidewall_integrals' S0 on the same nodes
+        x_area = -tb_map * b**3 / 6   # int int x dA over the trapezoid (32), (53); 0 on the rectangle
+        iq = {n: i for i, n in enumerate(q[0] for q in layout.RING_Q)}
+        nq = len(layout.RING_Q)
+        T_alpha = Q[iq["T_alpha"]] + Q[nq + iq["T_alpha"]] * s_end + Q[2 * nq + iq["T_alpha"]] * m_end
+        # (60) without the pressure's moment: -p int int x dA + (b/2)(S_1 - S_2) + n_T T, with the
+        # junction's T at psi = 0 and its psi part in T_psi
+        M_60 = -p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * (T + j * psi * T_alpha)
+        rhoV2 = prm["rho"] * V**2
+        up57 = j * (2 * p * b * Y + side1 + side2 + 2 * F - 2 * (N_y - rhoV2) * b * s_end)
+        setup = ca.vertcat(b, c_map, tb_map, prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"], N_x, N_y, N_B, GA_H,
+                           rhoV2, prm["K_m"], prm["C_m"] * V, p, W, M_60, *E1[:ny], *E2[:ny],
+                           j, -j * 2 * b * prm["D_yy"] / a, j * E1[ny], j * E2[ny], -j * prm["torque_ends"] * T_alpha,
+                           sigma, up57)
+        (Qx,) = cx.camber_thrust(b, c, tanb, prm["G"] * A / prm["H"])
+        (Cfa,) = cx.cornering_stiffness(b, c, tanb, prm["G"], prm["H"])
+        (delta,) = cx.deflection(a, ca.fmax(y1, y2), zeta, al)
+        ratio = self.buckling_ratio(prm, c, tanb, "consistent", M)
+        report = ca.vertcat(theta0, 0, 0, *([0] * 6), delta, Qx, y1, y2, ca.atan(tanb), zeta, F, T, M, ratio, Cfa)
+        return setup, report
 
     def belt_point_rows(self, xi, s, S):
         """The point kernel (layout BELT_POINT): the chain matrix and the weak form's law at (xi, s)."""
         bs = {n: S[i] for i, n in enumerate(layout.BELT_SETUP)}
         geo = (bs["b"], bs["c"], bs["tan_beta"])
         mat = [bs[n] for n in ("D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV")]
-        return ca.vertcat(*self.bx.belt_chain(xi, s, *geo), *self.bx.belt_law(xi, s, *geo, *mat))
+        return ca.vertcat(*self.bx.belt_chain(xi, s, *geo), *self.bx.belt_law(xi, s, *geo, *mat),
+                          *self.bx.belt_end(xi, s, *geo))
 
     def belt_q_rows(self, xi, s, S):
         """The map's evaluation at (xi, s), lighter than the point kernel (layout BELT_Q): q (48)'s
@@ -349,7 +409,8 @@ class Model:
         M = [[pt[ip[f"M_{r}_{c}"]] for c in range(9)] for r in range(6)]
         g = [pt[ip[f"g_{r}"]] for r in range(6)]
         lq = [sum(g[r] * M[r][c] for r in range(6)) for c in range(9)]
-        return ca.vertcat(*lq, *M[0], pt[ip["x"]])
+        e = [pt[ip[f"end_{r}"]] for r in range(6)]
+        return ca.vertcat(*lq, *M[0], pt[ip["x"]], sum(g[r] * e[r] for r in range(6)), e[0])
 
     @staticmethod
     def belt_px_rows(xi):
@@ -374,10 +435,13 @@ class Model:
         th, P, sl = ca.SX.sym("theta0"), ca.SX.sym("p", N_P), ca.SX.sym("slice", N_SLICE)
         xi, s, S = ca.SX.sym("xi"), ca.SX.sym("s"), ca.SX.sym("setup", len(layout.BELT_SETUP))
         x, y = ca.SX.sym("x"), ca.SX.sym("y")
+        end, jn = ca.SX.sym("end", 3), ca.SX.sym("junction")
+        QT = ca.SX.sym("Q", len(layout.TABLE_Q))
         assert layout.BELT_SETUP[:3] == ["b", "c", "tan_beta"]
         return [
-            ca.Function("tcg_belt_setup", [th, P, sl], [self.belt_setup_rows(th, P, self.ring_table_theta_rows(th, sl))],
-                        ["theta0", "p", "slice"], ["setup"], {"cse": True}),
+            # the ring's TABLE_Q at theta0 as an input (tcg_ring_table_theta, tcg_ring_table_junction)
+            ca.Function("tcg_belt_setup", [th, end, jn, P, QT], list(self.belt_setup_rows(th, end, jn, P, QT)),
+                        ["theta0", "end", "junction", "p", "Q"], ["setup", "report"], {"cse": True}),
             ca.Function("tcg_belt_point", [xi, s, S], [self.belt_point_rows(xi, s, S)], ["xi", "s", "setup"],
                         ["point"], {"cse": True}),
             ca.Function("tcg_belt_coords", [x, y, S], [ca.vertcat(*self.bx.belt_coords(x, y, S[0], S[1], S[2]))],

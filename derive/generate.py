@@ -46,7 +46,7 @@ def write_layout(outdir: Path) -> None:
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
                reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
                ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], grid=layout.GRID_OUT,
-               domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS,
+               domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),
                constants=layout.constants(), offsets=list(layout.offsets().items()))
@@ -110,6 +110,16 @@ def default_tire_values(outdir: Path) -> list:
     return [float(v) for v in vec]
 
 
+def c_double(v: float) -> str:
+    """The shortest C literal that reads back as v: Python's round-trip repr with the exponent's
+    leading zeros and plus sign dropped (1.5e-07 -> 1.5e-7; strtod reads both alike)."""
+    r = repr(float(v))
+    if "e" in r:
+        m, e = r.split("e")
+        r = f"{m}e{int(e)}"
+    return r
+
+
 def write_default_tire(outdir: Path) -> None:
     """The default tire's parameters and its ring tables (both formulations), built by the C
     library compiled from the files just generated (derive/table.py)."""
@@ -120,8 +130,8 @@ def write_default_tire(outdir: Path) -> None:
         {"generated": STAMP, "tire": dict(zip(layout.TIRE_NAMES, tire)), "tables": tables["tables"]},
         indent=0) + "\n")
     # the C header carries the default formulation's table (C users prepare others with tc_prepare)
-    ctx = dict(tire=list(zip(layout.TIRE_NAMES, map(repr, tire))),
-               tables=[(f.upper(), [repr(v) for v in tables["tables"][f]]) for f in layout.FORMULATIONS[:1]])
+    ctx = dict(tire=list(zip(layout.TIRE_NAMES, map(c_double, tire))),
+               tables=[(f.upper(), [c_double(v) for v in tables["tables"][f]]) for f in layout.FORMULATIONS[:1]])
     (outdir / "tirecasadi_default_tire.h").write_text(_env().get_template("default_tire.h.j2").render(**ctx))
 
 

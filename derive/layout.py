@@ -152,13 +152,18 @@ BELT_NX_MAX = 16     # Legendre modes across the belt
 BELT_NY_MAX = 8      # even modes along y (as many odd ones with the C_m V term)
 BELT_SETUP = (["b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2",
                "K_m", "C_mV", "p", "W", "M_60"]
-              + [f"edge1_{k}" for k in range(BELT_NY_MAX)] + [f"edge2_{k}" for k in range(BELT_NY_MAX)])
+              + [f"edge1_{k}" for k in range(BELT_NY_MAX)] + [f"edge2_{k}" for k in range(BELT_NY_MAX)]
+              # the consistent junction's (docs/model.md, "The contact belt's ends"; 0 for clamped ends):
+              # the flag, the end mode's constant row -2 b D_yy/a, the edge springs' work on the end mode,
+              # psi's coefficient in (60), the leaning side (+-1), the upward load (57) with the junction
+              + ["junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "up57"])
 # The point kernel's outputs (belt_point): the chain matrix M (6 x 9), the energy's Hessian C
 # (upper triangle of 6 x 6), g = dq/d(w, w_x, w_y, w_xx, w_yy, w_xy), the point's x, y, dA/(dxi ds).
 BELT_POINT = ([f"M_{i}_{j}" for i in range(6) for j in range(9)]
-              + [f"C_{i}_{j}" for i in range(6) for j in range(i, 6)] + [f"g_{k}" for k in range(6)] + ["x", "y", "jac"])
+              + [f"C_{i}_{j}" for i in range(6) for j in range(i, 6)] + [f"g_{k}" for k in range(6)] + ["x", "y", "jac"]
+              + [f"end_{k}" for k in range(6)])   # the junction's end mode Phi and its derivatives
 # The map's light evaluation (belt_q): q's linear form on the nine products, the chain's w row, x.
-BELT_Q = [f"lq_{c}" for c in range(9)] + [f"w_{c}" for c in range(9)] + ["x"]
+BELT_Q = [f"lq_{c}" for c in range(9)] + [f"w_{c}" for c in range(9)] + ["x", "lq_end", "w_end"]
 FOUNDATIONS = ("bilateral", "tensionless")
 
 # Model range and numerics shared by Python and C (TC_<NAME>).  Reasons: docs/model.md.
@@ -197,7 +202,13 @@ CONSTANTS = {
     "BELT_DEFAULT_NX": 11,       # the default basis: the smallest within 1 % of p of the next richer
     "BELT_DEFAULT_NY": 6,        # one over the study (docs/results.md, "Convergence of the contact belt")
     "BELT_ACTIVE_MAX": 40,       # active-set sweeps of the tensionless foundation before it is refused
+    "BELT_ODD": 4,               # belt flags beside the foundation's code: the odd modes solved always
+    "BELT_JUNCTION": 8,          # the consistent junction at the contact ends (ENDS "junction")
+    "BELT_FLAGS": 12,            # BELT_ODD | BELT_JUNCTION
 }
+# the contact belt's ends (docs/model.md, "The contact belt's ends"): the paper's clamped trial
+# functions (62), or the consistent junction with the free ring (zero tread compression at the ends)
+ENDS = ("clamped", "junction")
 
 
 def sizes() -> dict:

@@ -356,8 +356,8 @@ const casadi_int* tcg_belt_setup_sparsity_in(casadi_int i);
 const casadi_int* tcg_belt_setup_sparsity_out(casadi_int i);
 int tcg_belt_setup_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int tcg_belt_setup_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define tcg_belt_setup_SZ_ARG 3
-#define tcg_belt_setup_SZ_RES 1
+#define tcg_belt_setup_SZ_ARG 5
+#define tcg_belt_setup_SZ_RES 2
 #define tcg_belt_setup_SZ_IW 0
 #define tcg_belt_setup_SZ_W 0
 int tcg_belt_point(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);

@@ -16,6 +16,7 @@ from .errors import InputError, SolveError
 NX_MAX = layout.CONSTANTS["BELT_NX_MAX"]
 NY_MAX = layout.CONSTANTS["BELT_NY_MAX"]
 FOUNDATIONS = layout.FOUNDATIONS
+ENDS = layout.ENDS            # "clamped": the paper's trial functions (62); "junction": the consistent ends
 PAPER_BASIS = (6, 1)        # the paper's quintic f(x) (63) times (ybar^2 - y^2)^2 (61)
 # the smallest basis whose map is within 1 % of p of the next richer one (docs/results.md,
 # "Convergence of the contact belt"; tests/test_belt.py checks the choice)
@@ -48,6 +49,24 @@ def check_foundation(foundation) -> int:
     return FOUNDATIONS.index(foundation)
 
 
+def check_ends(ends, chosen) -> str:
+    """The contact belt's ends (layout ENDS; None: "clamped"), else InputError('ends'); chosen:
+    belt.choose's answer (None: the paper's scheme, which has the clamped ends (62) only)."""
+    if ends is None:
+        return "clamped"
+    if not isinstance(ends, str) or ends not in ENDS:
+        raise InputError("ends", f"must be one of {', '.join(map(repr, ENDS))}, got {ends!r}")
+    if chosen is None and ends != "clamped":
+        raise InputError("ends", "the consistent junction at the contact ends is the weak-form belt's "
+                         "(consistent formulation, basis (n_x, n_y)); the paper's scheme has the clamped ends (62)")
+    return ends
+
+
+def flags(ends: str) -> int:
+    """The belt's C flags of its ends (layout CONSTANTS BELT_JUNCTION)."""
+    return layout.CONSTANTS["BELT_JUNCTION"] if ends == "junction" else 0
+
+
 def choose(formulation: str, basis, foundation, scheme_options=()):
     """The contact belt a solve asks for: the weak form's (basis, foundation), checked, with the
     defaults DEFAULT_BASIS and "tensionless" (the consistent formulation's default), or None for
@@ -71,9 +90,9 @@ def choose(formulation: str, basis, foundation, scheme_options=()):
     return basis, foundation
 
 
-def solve(prep, op, basis, foundation: str, tol: float):
+def solve(prep, op, basis, foundation: str, tol: float, ends: str = "clamped"):
     """(u, stats, report) of the belt at op; SolveError (contact set cycling, not converged)."""
-    code = check_foundation(foundation)
+    code = check_foundation(foundation) | flags(ends)
     st, u, stats, rep = compiled.solve_belt(prep, op, basis, code, tol)
     if st == compiled.NOT_CONVERGED:
         point = {"load": float(op[0]), "camber": float(op[1]), "speed": float(op[2]), "basis": tuple(basis),
@@ -91,12 +110,13 @@ def solve(prep, op, basis, foundation: str, tol: float):
 class BeltState:
     """A belt solution's evaluation at points: pressure, wbar, moments (all in C)."""
 
-    def __init__(self, tire, op, basis, foundation, u, readings):
+    def __init__(self, tire, op, basis, foundation, u, readings, ends="clamped"):
         self.prep = condensed.prepared(tire, "consistent", readings)
         self.op = np.asarray(op, float)
         self.basis = tuple(basis)
         self.foundation = foundation
-        self.code = check_foundation(foundation)
+        self.ends = ends
+        self.code = check_foundation(foundation) | flags(ends)
         self.u = np.asarray(u, float)
 
     def _ok(self, st, what):
@@ -123,7 +143,7 @@ class BeltState:
 
     def moments(self, clip: bool | None = None):
         """int int q dA, int int x q dA, int int y q dA of the reported q (clip: of max(q, 0))."""
-        code = check_foundation("tensionless") if clip else self.code
+        code = (check_foundation("tensionless") | flags(self.ends)) if clip else self.code
         st, m = compiled.belt_moments(self.prep, self.op, self.basis, code, self.u)
         self._ok(st, "moments")
         return m

@@ -405,8 +405,8 @@ CHUNK_POINTS = 65536
 
 # ---------------------------------------------------------------- the contact belt's weak form
 def belt_unknowns(nx: int, ny: int) -> int:
-    """TC_BELT_NU: the even and odd modes' coefficients, omega1, omega2, theta0."""
-    return 2 * nx * ny + 3
+    """TC_BELT_NU: the even and odd modes' coefficients, three slots (omega1, omega2, 0; the junction's s, psi, m / (W b)), theta0."""
+    return 2 * nx * ny + 4
 
 
 _BELT_WORK = threading.local()

@@ -23,6 +23,7 @@ GRID_NAMES = _g.GRID_NAMES          # tc_pressure_grid's outputs (tirecasadi/pre
 TABLE_DOMAIN_NAMES = _g.TABLE_DOMAIN_NAMES
 FORMULATIONS = _g.FORMULATIONS
 FOUNDATIONS = _g.FOUNDATIONS        # the contact belt's tread foundation (tirecasadi/belt.py)
+ENDS = _g.ENDS                      # the contact belt's ends: clamped (62) or the consistent junction
 BELT_SETUP_NAMES = _g.BELT_SETUP_NAMES
 SIZES = _g.SIZES
 CONSTANTS = _g.CONSTANTS

@@ -110,6 +110,7 @@ class Solution:
     basis: tuple | None = None   # (n_x, n_y) of the weak-form belt; None: the paper's scheme (67)-(70)
     foundation: str = "bilateral"  # the tread foundation: "bilateral" or "tensionless" (q >= 0)
     belt: object = field(default=None, repr=False, compare=False)  # the weak-form belt's state (belt.BeltState)
+    ends: str = "clamped"        # the weak-form belt's ends: "clamped" (62) or "junction" (layout ENDS)
 
     @property
     def params(self) -> np.ndarray:
@@ -387,7 +388,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
           backend: str = "compiled", formulation: str = "consistent", ring: str = "table",
           nodes: int | None = None, extrapolate: bool = False, z0=None, torque_ends: int | None = None,
           end_condition: str | None = None, inclination: float | None = None, basis=None,
-          foundation: str | None = None) -> Solution:
+          foundation: str | None = None, ends: str | None = None) -> Solution:
     """Contact pressure of the tire at load W [N], camber [rad], speed [m/s] (eqs 1-73).
 
     Each of load, camber, speed (and inclination) is a number in SI or a pint quantity;
@@ -409,6 +410,10 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     ``basis="paper"``, the paper formulation, or an option only the paper's scheme has
     (backend "casadi" or "reference", ring "full", z0) without basis and foundation: the paper's
     scheme (67)-(70) on its quintic, a Newton on nine unknowns.
+    ``ends`` (the weak-form belt's): "clamped" (default; the paper's trial functions (62), the
+    tread compressed by omega1 + omega2 x at the contact ends) or "junction" (the consistent
+    junction with the free ring: zero tread compression at the ends, theta0 and the end's slope,
+    moment and tilt from continuity; docs/model.md, "The contact belt's ends").
     Raises SolveError (never an unconverged result), InputError naming a bad argument.
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)
@@ -419,8 +424,9 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     # the paper scheme's own options select it when no belt is asked for (docs/model.md, "Formulations")
     own = [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
     chosen = belt.choose(formulation, basis, foundation, own)
+    ends = belt.check_ends(ends, chosen)
     if chosen is not None:
-        return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0)
+        return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0, ends)
     if backend == "reference":
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
     run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
@@ -484,7 +490,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                     z=np.asarray(z, float))
 
 
-def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0):
+def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0, ends):
     """The weak-form contact belt (tirecasadi/belt.py, tc_solve_belt) on a basis and foundation
     that belt.choose checked."""
     from . import belt
@@ -500,7 +506,7 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
                          + hint)
     prep = condensed.prepared(tire, formulation, readings)
     op = np.array([load, camber, speed])
-    st, u, stats, report = belt.solve(prep, op, basis, foundation, RESIDUAL_TOL)
+    st, u, stats, report = belt.solve(prep, op, basis, foundation, RESIDUAL_TOL, ends)
     if st == compiled.OUT_OF_RANGE:
         rep = report if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
         if rep is None:
@@ -514,8 +520,13 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
         raise SolveError("contact belt weak form", stats.residual_norm, RESIDUAL_TOL,
                          {"load": load, "camber": camber, "speed": speed, "status": st})
     r = dict(zip(layout.REPORT_NAMES, (float(v) for v in report)))
-    patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
-    state = belt.BeltState(tire, op, basis, foundation, u, readings)
+    state = belt.BeltState(tire, op, basis, foundation, u, readings, ends)
+    if ends == "junction":
+        # the map's domain: the rectangle between the end sections (where q > 0 inside it is the contact)
+        Y = tire.a * r["theta0"]
+        patch = Patch(ybar1=Y, ybar2=Y, width=tire.b, beta=0.0, c=Y)
+    else:
+        patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
     clipped = float(state.moments(clip=True)[0]) / load       # 1 to round-off where tensionless
     if foundation == "bilateral":
         _warn_pressure_map(clipped, load, camber, speed)
@@ -527,7 +538,7 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
                     camber_thrust=r["camber_thrust"], cornering_stiffness=r["cornering_stiffness"],
                     buckling_ratio=r["buckling_ratio"], clipped_load_fraction=clipped, patch=patch,
                     ring_end=RingEnd(r["zeta"], r["shear"], r["torque"], r["moment"]), tire=tire,
-                    z=np.zeros(0), basis=basis, foundation=foundation, belt=state)
+                    z=np.zeros(0), basis=basis, foundation=foundation, belt=state, ends=ends)
 
 
 def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent", ring="table", nodes=None):
@@ -663,6 +674,7 @@ class Batch:
     readings: dict | None = field(default=None, repr=False, compare=False)
     basis: tuple | None = None          # the weak-form belt's basis (None: the paper's scheme)
     foundation: str = "bilateral"
+    ends: str = "clamped"               # the weak-form belt's ends (layout ENDS)
 
     FIELDS = ("theta0", "omega1", "omega2", "deflection", "camber_thrust", "cornering_stiffness", "buckling_ratio",
               "clipped_load_fraction", "ybar1", "ybar2", "converged", "residual_norm", "iterations", "reason")
@@ -680,7 +692,8 @@ class Batch:
             ops = np.column_stack([self.load.ravel(), self.camber.ravel(), self.speed.ravel()])
             u = self.z.reshape(ok.size, -1)
             for i in np.flatnonzero(ok):
-                m[:, i] = belt.BeltState(self.tire, ops[i], self.basis, self.foundation, u[i], self.readings).moments()
+                m[:, i] = belt.BeltState(self.tire, ops[i], self.basis, self.foundation, u[i], self.readings,
+                                         self.ends).moments()
             W_q, M_q, Y_q = (v.reshape(shape) for v in m)
             return iso.from_moments(np.where(self.converged, self.load, np.nan), self.camber, self.camber_thrust,
                                     self.tire.a * self.theta0, np.where(self.converged, self.tire.b, np.nan),
@@ -749,7 +762,7 @@ class Batch:
 def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",
                threads: int = 2, block: int = 16, torque_ends: int | None = None,
                end_condition: str | None = None, pressure_map: bool = False, inclination=None, basis=None,
-               foundation: str | None = None) -> Batch:
+               foundation: str | None = None, ends: str | None = None) -> Batch:
     """Batched compiled solves over broadcast arrays of load, camber, speed (C, both cores).
 
     Points are solved in the flattened (C) order in blocks of ``block``: each block starts
@@ -759,8 +772,8 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     Memory: 9 unknowns and the outputs per point.  torque_ends, end_condition: as in solve.
     pressure_map=True also fills clipped_load_fraction (about 5 us a point; NaN otherwise).
     Numbers in SI or pint quantities (arrays of them too); inclination: as in solve.
-    basis, foundation: the weak-form belt, as in solve (C tc_solve_belt_many; each point alone, so
-    block does not apply; clipped_load_fraction is then always filled).
+    basis, foundation, ends: the weak-form belt, as in solve (C tc_solve_belt_many; each point alone,
+    so block does not apply; clipped_load_fraction is then always filled).
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)
     if not isinstance(pressure_map, bool):
@@ -777,9 +790,10 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     ops = np.column_stack([W, al, V])
     from . import belt
     chosen = belt.choose(formulation, basis, foundation)
+    ends = belt.check_ends(ends, chosen)
     basis, foundation = chosen if chosen is not None else (None, None)
     if chosen is not None:
-        code = belt.check_foundation(foundation)
+        code = belt.check_foundation(foundation) | belt.flags(ends)
         _, z, rep, rn, it, st = compiled.solve_belt_many(prep, ops, basis, code, RESIDUAL_TOL, int(threads))
     else:
         _, z, rep, rn, it, st = compiled.solve_many(prep, ops, RESIDUAL_TOL, MAX_ITER, int(block), int(threads))
@@ -805,7 +819,7 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
         from . import belt
         nx, ny = basis
         for i in np.flatnonzero(ok):
-            clipped[i] = belt.BeltState(tire, ops[i], basis, foundation, z[i], readings).moments(clip=True)[0] / W[i]
+            clipped[i] = belt.BeltState(tire, ops[i], basis, foundation, z[i], readings, ends).moments(clip=True)[0] / W[i]
         coeffs = np.where(ok[:, None], z[:, : 2 * nx * ny], np.nan).reshape(shape + (2, nx, ny))
     else:
         if pressure_map:
@@ -823,4 +837,4 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
                  converged=ok.reshape(shape), residual_norm=rn.reshape(shape),
                  iterations=it.reshape(shape).astype(int), reason=reason.reshape(shape),
                  z=z.reshape(shape + (z.shape[1],)), tire=tire, readings=readings, basis=basis,
-                 foundation=foundation or "bilateral")
+                 foundation=foundation or "bilateral", ends=ends)

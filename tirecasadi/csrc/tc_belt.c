@@ -50,7 +50,18 @@ typedef struct {
 #define PT_WT 99
 #define PT_X 100
 #define PT_Y 101
-#define PT_SIZE 102
+/* the three slot unknowns' columns and rows at the point: q = .. + sum_k h_k u_ok, and the slot rows'
+ * test values t_k (clamped ends: omega1, omega2 with rows (56), (60), t = 1, x/b, h = K_m, K_m x, and
+ * a third slot held at 0; the junction: the end slope s, the end section's tilt psi and the end
+ * moment m / (W b), rows (56), (60) and the end mode's, t = 1, x/b, -Phi, h = g . dPhi,
+ * -K_m (x + sigma b/2), 0); the junction's structural couplings of the end mode Phi:
+ * ce = wt M^T C dPhi (9 products), ee = wt dPhi^T C dPhi (the tilt is rigid: none) */
+#define PT_T1 102
+#define PT_H1 105
+#define PT_CE 108
+#define PT_EE 117
+#define PT_SIZE 118
+#define NSLOT 3
 
 static size_t a8(size_t n) { return (n + 7) & ~(size_t)7; }
 
@@ -58,7 +69,7 @@ static size_t a8(size_t n) { return (n + 7) & ~(size_t)7; }
 static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
   belt_ws w;
   w.nx = nx, w.ny = ny;
-  const int nbm = 2 * nx * ny, n = nbm + 2, nyt = 2 * ny;
+  const int nbm = 2 * nx * ny, n = nbm + NSLOT, nyt = 2 * ny;
   rule_size(nx, ny, &w.mx, &w.ms);
   w.npts = w.mx * w.ms;
   size_t off = 0;
@@ -179,29 +190,29 @@ static void point_vectors(belt_ws *w, int k, int nyt, double *vphi, double *vh) 
     }
 }
 
-/* A += sign x (the foundation's part of point k): rows t = (-phi_v, 1, x/b), columns (h_w, K_m, K_m x) */
-static void foundation_point(belt_ws *w, int nb, int k, const double *S, double sign) {
+/* A += sign x (the foundation's part of point k): rows t = (-phi_v, t1, t2), columns (h_w, h1, h2) */
+static void foundation_point(belt_ws *w, int nb, int k, double sign) {
   const int N = w->n, nyt = nb / w->nx;
   const double *pt = w->pts + (size_t)k * PT_SIZE;
-  const double Km = S[TC_BS_K_m], b = S[TC_BS_b], x = pt[PT_X], wt = sign * pt[PT_WT];
+  const double wt = sign * pt[PT_WT];
   point_vectors(w, k, nyt, w->vphi, w->vh);
-  for (int rr = 0; rr < nb + 2; ++rr) {
-    const double t = rr < nb ? -w->vphi[rr] : (rr == nb ? 1.0 : x / b);
+  for (int rr = 0; rr < nb + NSLOT; ++rr) {
+    const double t = rr < nb ? -w->vphi[rr] : pt[PT_T1 + (rr - nb)];
     double *row = w->A + (size_t)slot(w, nb, rr) * N;
     const double f = wt * t;
     for (int cc = 0; cc < nb; ++cc) row[cc] += f * w->vh[cc];
-    row[w->nb] += f * Km;
-    row[w->nb + 1] += f * Km * x;
+    for (int k = 0; k < NSLOT; ++k) row[w->nb + k] += f * pt[PT_H1 + k];
   }
 }
 
 /* The assembly at a setup S (layout BELT_SETUP): the point laws, then by sum factorisation the
  * matrix A = structural (bending, membrane) + foundation (every point in contact) and the
  * constant rows r, all rows divided by W (row (60) by W b).  Rows and columns: the nb Galerkin
- * unknowns, then omega1, omega2 (at w->nb, w->nb + 1; rows (56), (60)). */
+ * unknowns, then the slots at w->nb + k (rows (56), (60) and the third: see PT_T1). */
 static int assemble(belt_ws *w, const double *S, int nb, double *work) {
   const int N = w->n, nyt = nb / w->nx;
   const double W = S[TC_BS_W], b = S[TC_BS_b], p = S[TC_BS_p], Km = S[TC_BS_K_m];
+  const int junction = S[TC_BS_junction] != 0.0;
   memset(w->A, 0, sizeof(double) * (size_t)N * N);
   memset(w->r, 0, sizeof(double) * (size_t)N);
   const double *xs = TC_BELT_RULE_NODE + TC_BELT_RULE_START[w->mx], *xw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[w->mx];
@@ -247,6 +258,26 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
         pt[PT_MG + c] = mg;
       }
       pt[PT_WT] = wt, pt[PT_X] = kp[TC_BP_x], pt[PT_Y] = kp[TC_BP_y];
+      if (junction) {
+        const double *e = kp + TC_BP_end_0;
+        double Ce[6], ge = 0.0, ee = 0.0;
+        for (int i = 0; i < 6; ++i) {
+          double acc = 0.0;
+          for (int j = 0; j < 6; ++j) acc += C[i * 6 + j] * e[j];
+          Ce[i] = acc, ge += g[i] * e[i], ee += e[i] * acc;
+        }
+        for (int c = 0; c < 9; ++c) {
+          double acc = 0.0;
+          for (int i = 0; i < 6; ++i) acc += M[i * 9 + c] * Ce[i];
+          pt[PT_CE + c] = wt * acc;
+        }
+        pt[PT_EE] = wt * ee;
+        pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b, pt[PT_T1 + 2] = -e[0];
+        pt[PT_H1] = ge, pt[PT_H1 + 1] = -Km * (kp[TC_BP_x] + 0.5 * S[TC_BS_sigma] * b), pt[PT_H1 + 2] = 0.0;
+      } else {
+        pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b, pt[PT_T1 + 2] = 0.0;
+        pt[PT_H1] = Km, pt[PT_H1 + 1] = Km * kp[TC_BP_x], pt[PT_H1 + 2] = 0.0;
+      }
       w->chi[k] = 1.0;
     }
   /* the Galerkin block by sum factorisation: per line l, H[a][a'][yk][yk'] = sum_m sum_(b, b')
@@ -302,30 +333,42 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
       }
     }
   }
-  /* the omega columns, rows (56), (60) and the loads: each point's m0 or mg contracted */
-  const int o1 = w->nb, o2 = w->nb + 1;
+  /* the slots' columns and rows (clamped: omega1, omega2 with rows (56), (60); junction: the end
+   * slope and the end moment, rows (56) and the end mode's) and the loads: each point's m0 or mg
+   * contracted with the slot's h or t; the junction adds the end mode's structural coupling ce */
+  const int o[NSLOT] = {w->nb, w->nb + 1, w->nb + 2};
   double *col = w->vphi, *row = w->vh;
-  for (int pass = 0; pass < 2; ++pass) {       /* the omega1, omega2 columns; rows (56), (60) */
+  for (int pass = 0; pass < NSLOT; ++pass) {
     for (int k = 0; k < w->npts; ++k) {
       const double *pt = w->pts + (size_t)k * PT_SIZE;
-      w->sc[k] = -pt[PT_WT] * Km * (pass ? pt[PT_X] : 1.0);
+      w->sc[k] = -pt[PT_WT] * pt[PT_H1 + pass];
     }
     memset(col, 0, sizeof(double) * (size_t)w->nb);
     contract_vector(w, nyt, PT_M0, w->sc, col);
-    for (int v = 0; v < nb; ++v) w->A[(size_t)v * N + (pass ? o2 : o1)] = col[v];
+    if (junction && pass == 0) {   /* the end mode's trial in the Galerkin rows */
+      for (int k = 0; k < w->npts; ++k) w->sc[k] = 1.0;
+      contract_vector(w, nyt, PT_CE, w->sc, col);
+    }
+    for (int v = 0; v < nb; ++v) w->A[(size_t)v * N + o[pass]] = col[v];
     for (int k = 0; k < w->npts; ++k) {
       const double *pt = w->pts + (size_t)k * PT_SIZE;
-      w->sc[k] = pt[PT_WT] * (pass ? pt[PT_X] / b : 1.0);
+      w->sc[k] = pt[PT_WT] * pt[PT_T1 + pass];
     }
     memset(row, 0, sizeof(double) * (size_t)w->nb);
     contract_vector(w, nyt, PT_MG, w->sc, row);
-    for (int v = 0; v < nb; ++v) w->A[(size_t)(pass ? o2 : o1) * N + v] = row[v];
+    if (junction && pass == 2) {   /* the end mode's test of the Galerkin trials */
+      for (int k = 0; k < w->npts; ++k) w->sc[k] = 1.0;
+      contract_vector(w, nyt, PT_CE, w->sc, row);
+    }
+    for (int v = 0; v < nb; ++v) w->A[(size_t)o[pass] * N + v] = row[v];
   }
+  double rend = 0.0;
   for (int k = 0; k < w->npts; ++k) {
     const double *pt = w->pts + (size_t)k * PT_SIZE;
-    const double wt = pt[PT_WT], x = pt[PT_X];
-    w->A[(size_t)o1 * N + o1] += wt * Km, w->A[(size_t)o1 * N + o2] += wt * Km * x;
-    w->A[(size_t)o2 * N + o1] += wt * Km * x / b, w->A[(size_t)o2 * N + o2] += wt * Km * x * x / b;
+    const double wt = pt[PT_WT];
+    for (int r2 = 0; r2 < NSLOT; ++r2)
+      for (int c2 = 0; c2 < NSLOT; ++c2) w->A[(size_t)o[r2] * N + o[c2]] += wt * pt[PT_T1 + r2] * pt[PT_H1 + c2];
+    if (junction) w->A[(size_t)o[2] * N + o[0]] += pt[PT_EE], rend -= wt * p * pt[PT_T1 + 2];   /* + int int p Phi dA */
     w->sc[k] = wt * p;
   }
   contract_vector(w, nyt, PT_M0, w->sc, w->r);  /* + int int p v dA */
@@ -333,21 +376,30 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
   for (int i = 0; i < w->nx; ++i)
     for (int yk = 0; yk < w->ny; ++yk)
       w->r[unknown(w, i, yk)] += (XV(w, w->mx, 0, i) * S[TC_BS_edge1_0 + yk] + XV(w, w->mx + 1, 0, i) * S[TC_BS_edge2_0 + yk]) / W;
-  w->r[o1] = -1.0;                                  /* (56): int int q dA - W */
-  w->r[o2] = S[TC_BS_M_60] / (W * b);               /* (60): int int x q dA + M_60 */
+  w->r[o[0]] = -1.0;                                /* (56): int int q dA - W */
+  w->r[o[1]] = S[TC_BS_M_60] / (W * b);             /* (60): int int x q dA + M_60 (+ T_psi psi) */
+  if (junction) {
+    w->A[(size_t)o[1] * N + o[1]] += S[TC_BS_T_psi] / (W * b);
+    /* the end mode's row: its loads (p, the edge springs), the flattened belt's natural curvature,
+     * and the ring's end moment m at both ends, -2 m / W = -2 b (m / (W b)) */
+    w->r[o[2]] = rend + (S[TC_BS_edge1_end] + S[TC_BS_edge2_end] + S[TC_BS_end_const]) / W;
+    w->A[(size_t)o[2] * N + o[2]] += -2.0 * b;
+  } else {
+    w->A[(size_t)o[2] * N + o[2]] = 1.0;            /* the clamped ends' third slot: 0 */
+  }
   return 0;
 }
 
 /* q of the linear law at every rule point from u (sum factorised) into out[npts] */
 static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double *out) {
   const int nyt = nb / w->nx;
-  const double Km = S[TC_BS_K_m];
+  (void)S;
   for (int l = 0; l < w->mx; ++l) {
     line_modes(w, nyt, w->px + (size_t)l * NPX, u, w->Z);
     for (int m = 0; m < w->ms; ++m) {
       const int k = l * w->ms + m;
       const double *pt = w->pts + (size_t)k * PT_SIZE;
-      double D[9], q = Km * (u[w->nb] + u[w->nb + 1] * pt[PT_X]);
+      double D[9], q = pt[PT_H1] * u[w->nb] + pt[PT_H1 + 1] * u[w->nb + 1] + pt[PT_H1 + 2] * u[w->nb + 2];
       point_products(w, nyt, w->Z, w->ry + (size_t)m * NRY, D);
       for (int c = 0; c < 9; ++c) q += pt[PT_MG + c] * D[c];
       out[k] = q;
@@ -355,9 +407,9 @@ static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double 
   }
 }
 
-/* out[i] = (A v + r)_i over the solved unknowns i < nb + 2; mag[i] (may be NULL) = sum_j |A_ij v_j| + |r_i| */
+/* out[i] = (A v + r)_i over the solved unknowns i < nb + NSLOT; mag[i] (may be NULL) = sum_j |A_ij v_j| + |r_i| */
 static void rows_at(const belt_ws *w, int nb, const double *v, double *out, double *mag) {
-  const int n = nb + 2, N = w->n;
+  const int n = nb + NSLOT, N = w->n;
   for (int i = 0; i < n; ++i) {
     const int I = slot(w, nb, i);
     const double *Arow = w->A + (size_t)I * N;
@@ -371,12 +423,12 @@ static void rows_at(const belt_ws *w, int nb, const double *v, double *out, doub
   }
 }
 
-/* A u = -r over the solved unknowns (the first nb, then omega1, omega2 at w->nb, w->nb + 1), by LU
+/* A u = -r over the solved unknowns (the first nb, then the slots at w->nb + k), by LU
  * with partial pivoting and two steps of iterative refinement (the residual in double, the
  * correction from the same factors): the rows meet their tolerance down to conditions of ~1e14 */
 static int linear_solve(belt_ws *w, int nb, double *u) {
-  const int n = nb + 2, N = w->n;
-  double rhs[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
+  const int n = nb + NSLOT, N = w->n;
+  double rhs[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT];
   for (int i = 0; i < n; ++i) {
     rhs[i] = -w->r[slot(w, nb, i)];
     for (int j = 0; j < n; ++j) w->LU[(size_t)i * n + j] = w->A[(size_t)slot(w, nb, i) * N + slot(w, nb, j)];
@@ -401,9 +453,9 @@ static int linear_solve(belt_ws *w, int nb, double *u) {
  * ~1e-16 times those terms, which are large where the basis is ill-conditioned: a short side of 5 % of
  * the long one makes (ybar/c)^4 span 1e5) */
 static double residual(const belt_ws *w, int nb, const double *u) {
-  double res[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2], mag[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2], m = 0.0;
+  double res[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT], mag[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT], m = 0.0;
   rows_at(w, nb, u, res, mag);
-  for (int i = 0; i < nb + 2; ++i) {
+  for (int i = 0; i < nb + NSLOT; ++i) {
     const double rel = mag[i] > 0.0 ? fabs(res[i]) / mag[i] : fabs(res[i]);
     if (!(rel <= m)) m = rel;
   }
@@ -420,9 +472,8 @@ static uint64_t set_hash(const double *chi, int n) {
  * (chi_k(v) - chi_k) wt_k t_k q_k(v): the tensionless rows at v, exactly, with A assembled for chi;
  * q (npts) is v's linear law at the points, out its rows (n, the solved unknowns' slots); returns
  * the scaled rows' sum of squares (the merit function of the damped Newton) */
-static double tensionless_rows(belt_ws *w, int nb, const double *S, const double *v, const double *q, double *out) {
-  const int n = nb + 2, nyt = nb / w->nx;
-  const double b = S[TC_BS_b];
+static double tensionless_rows(belt_ws *w, int nb, const double *v, const double *q, double *out) {
+  const int n = nb + NSLOT, nyt = nb / w->nx;
   rows_at(w, nb, v, out, NULL);
   for (int k = 0; k < w->npts; ++k) {
     const double on = q[k] > 0.0 ? 1.0 : 0.0, sgn = on - w->chi[k];
@@ -430,7 +481,7 @@ static double tensionless_rows(belt_ws *w, int nb, const double *S, const double
     const double *pt = w->pts + (size_t)k * PT_SIZE, f = sgn * pt[PT_WT] * q[k];
     point_vectors(w, k, nyt, w->vphi, w->vh);
     for (int i = 0; i < nb; ++i) out[i] -= f * w->vphi[i];
-    out[nb] += f, out[nb + 1] += f * pt[PT_X] / b;
+    for (int k2 = 0; k2 < NSLOT; ++k2) out[nb + k2] += f * pt[PT_T1 + k2];
   }
   double m = 0.0;
   for (int i = 0; i < n; ++i) m += out[i] * out[i];
@@ -454,7 +505,7 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
   for (int a = 0; a < w->n; ++a) u[a] = 0.0;
   if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
   int sweeps = 0, status = TC_NOT_CONVERGED, stalled = 0, full = 1, damped = 0, nh = 0;
-  double *un = w->d, *F = w->d + w->nb + 2;     /* scratch: the Newton point, the rows */
+  double *un = w->d, *F = w->d + w->nb + NSLOT;     /* scratch: the Newton point, the rows */
   if (linear_solve(w, nb, u)) goto done;         /* the bilateral solution: every point in contact */
   ++sweeps;
   if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; goto done; }
@@ -465,7 +516,7 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
     for (int k = 0; k < w->npts; ++k) {
       const double on = w->sc[k] > 0.0 ? 1.0 : 0.0;
       if (on != w->chi[k]) {
-        foundation_point(w, nb, k, S, on - w->chi[k]);
+        foundation_point(w, nb, k, on - w->chi[k]);
         w->chi[k] = on;
         changed = 1;
       }
@@ -484,18 +535,18 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
         continue;
       }
     }
-    const double f0 = tensionless_rows(w, nb, S, u, w->sc, F);
+    const double f0 = tensionless_rows(w, nb, u, w->sc, F);
     /* the Newton point: A(chi) un = -r */
     for (int i = 0; i < w->n; ++i) un[i] = u[i];
     if (linear_solve(w, nb, un)) break;
     ++sweeps;
     /* damping: the largest t = 1, 1/2, .. with |F(u + t (un - u))| <= (1 - 1e-4 t) |F(u)| */
     double t = 1.0, ft = INFINITY;
-    double trial[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + 2];
+    double trial[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT];
     for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
       for (int i = 0; i < w->n; ++i) trial[i] = u[i] + t * (un[i] - u[i]);
       rule_q(w, nb, S, trial, w->sc);
-      ft = tensionless_rows(w, nb, S, trial, w->sc, F);
+      ft = tensionless_rows(w, nb, trial, w->sc, F);
       if (ft <= (1.0 - 2e-4 * t) * f0 || ft <= 1e-6 * tol * tol) break;
     }
     if (!(ft <= (1.0 - 2e-4 * t) * f0) && !(ft <= 1e-6 * tol * tol)) { stalled = 1; break; }
@@ -520,20 +571,143 @@ done:;
 static int belt_args(const double *prepared, const double *op, int nx, int ny, int foundation, double *work) {
   if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !work || !tc_belt_basis_ok(nx, ny)) return 0;
   if (((int)prepared[TC_PREP_FORMULATION] & TC_VARIANT_BASE) != TC_CONSISTENT) return 0;
-  const int f = foundation & ~TC_BELT_ODD;
+  const int f = foundation & ~TC_BELT_FLAGS;
   return f == TC_FOUNDATION_BILATERAL || f == TC_FOUNDATION_TENSIONLESS;
 }
 
 static int odd_modes(const double *S, int foundation) { return (foundation & TC_BELT_ODD) || S[TC_BS_C_mV] != 0.0; }
 
-/* the setup at theta0 from the table */
-static int setup_at(const double *prepared, const double *p, double speed, double theta0, double *S,
-                    double *work) {
-  double slice[TC_N_TABLE_SLICE];
-  if (tc__table_slice(prepared, speed, slice, work)) return 1;
-  const double *in[3] = {&theta0, p, slice};
-  double *out[1] = {S};
-  return tc__call(tcg_belt_setup, in, 3, out, 1, work) || !tc__all_finite(S, TC_N_BELT_SETUP);
+/* the setup (and the junction's report, if report) at theta0 from the table: clamped ends (62)
+ * (junction 0: end unused, may be NULL) or the consistent junction with the ring's response at
+ * end = (s [rad], m [N m], psi [rad]): the end slope, the end moment, the end section's tilt */
+static int setup_at(const double *prepared, const double *p, double speed, double theta0, const double *end,
+                    int junction, double *S, double *report, double *work) {
+  double slice[TC_N_TABLE_SLICE], Q[TC_N_TABLE_Q], rep[TC_N_REPORT];
+  const double zero[3] = {0.0, 0.0, 0.0}, jn = junction ? 1.0 : 0.0;
+  if (tc__table_slice(prepared, speed, slice, work) || tc__slice_response(slice, theta0, Q, NULL, work)) return 1;
+  for (int k = TC_N_RING_Q; k < TC_N_TABLE_Q; ++k) Q[k] = 0.0;
+  if (junction) {
+    const double *in[2] = {&theta0, slice};
+    double *out[1] = {Q + TC_N_RING_Q};
+    if (tc__call(tcg_ring_table_junction, in, 2, out, 1, work)) return 1;
+  }
+  const double *in[5] = {&theta0, junction ? end : zero, &jn, p, Q};
+  double *out[2] = {S, report ? report : rep};
+  return tc__call(tcg_belt_setup, in, 5, out, 2, work) || !tc__all_finite(S, TC_N_BELT_SETUP);
+}
+
+/* the junction's end (s, m, psi) of a belt solution u (its slots: s, psi, m / (W b)) */
+static void junction_end(const belt_ws *w, const double *u, double W, double b, double *e) {
+  e[0] = u[w->nb], e[1] = u[w->nb + 2] * W * b, e[2] = u[w->nb + 1];
+}
+
+/* The junction's unknowns X = (theta0, s, m, psi) (psi only with camber) and their rows G: the
+ * belt solved with the ring's response taken at X's end (s, m, psi), whose own end e must be X's
+ * (continuity of the end slope, the end moment and the tilt), and (57) with the junction, up57 = W.
+ * Scaled: (57) by W, the end by its natural sizes (JUNCTION_SCALE).  1 if the belt's solve failed
+ * (its status in *status). */
+static const double JUNCTION_SCALE[3] = {1e-2, 1.0, 1e-3};   /* s [rad], m [N m], psi [rad] */
+static int junction_rows(const double *prepared, const double *p, double speed, belt_ws *w, int fnd, int odd, int nX,
+                         const double *X, double *u, double tol, tc_belt_stats *st, int *status, double *G,
+                         double *work) {
+  double S[TC_N_BELT_SETUP], e[3];
+  const double end[3] = {X[1], X[2], nX > 3 ? X[3] : 0.0};
+  if (!(X[0] > 0.0) || setup_at(prepared, p, speed, X[0], end, 1, S, NULL, work)) return *status = TC_NOT_CONVERGED, 1;
+  *status = belt_solve(w, S, fnd, odd, u, tol, st, work);
+  if (*status != TC_CONVERGED) return 1;
+  junction_end(w, u, S[TC_BS_W], S[TC_BS_b], e);
+  G[0] = (S[TC_BS_up57] - S[TC_BS_W]) / S[TC_BS_W];
+  for (int k = 1; k < nX; ++k) G[k] = (e[k - 1] - end[k - 1]) / JUNCTION_SCALE[k - 1];
+  return 0;
+}
+
+/* The consistent junction (docs/model.md, "The contact belt's ends"): a Newton method on X =
+ * (theta0, s, m, psi) over the rows of junction_rows, with the belt's solve inside (for the belt,
+ * the end slope, the tilt and the end moment are linear unknowns, rows (56), (60) and the end
+ * mode's; the ring's response to them, through zeta in the sidewall springs, F in (57) and T in
+ * (60), closes the loop).  The Jacobian by forward differences (steps 1e-7 of each unknown's size:
+ * the rows are piecewise smooth, a contact set changing between two points is taken as it comes),
+ * the step halved until |G| falls.  Without camber psi = 0 by the mirror and is not solved. */
+#define JUNCTION_MAX 30
+#define JUNCTION_TOL 1e-10   /* the scaled rows */
+static int junction_solve(const double *prepared, const double *p, const double *op, const double *table,
+                          belt_ws *w, int fnd, int odd, double theta0, double *u, double tol, tc_belt_stats *stats,
+                          double *rep, double *work) {
+  const double speed = op[TC_OP_speed];
+  const double lo = table[TC_TD_theta_min], hi = table[TC_TD_theta_max];
+  const int nu = w->n + 1, nX = op[TC_OP_camber] != 0.0 ? 4 : 3;
+  double X[4] = {theta0, 0.0, 0.0, 0.0}, G[4], J[16], Xt[4], Gt[4], dX[4], S[TC_N_BELT_SETUP];
+  int perm[4], sweeps = 0, status = TC_NOT_CONVERGED;
+  tc_belt_stats st;
+  memset(&st, 0, sizeof st);
+  /* the start: the belt at the ring's paper end (0, 0, 0) gives the end to start from */
+  if (!junction_rows(prepared, p, speed, w, fnd, odd, nX, X, u, tol, &st, &status, G, work)) {
+    double e[3];
+    junction_end(w, u, op[TC_OP_load], prepared[TC_PREP_TIRE + TC_TIRE_b], e);
+    for (int k = 1; k < nX; ++k) X[k] = e[k - 1];
+    sweeps += st.active_sweeps;
+  }
+  double g2 = INFINITY;
+  for (int it = 0; it < JUNCTION_MAX && status == TC_CONVERGED; ++it) {
+    if (junction_rows(prepared, p, speed, w, fnd, odd, nX, X, u, tol, &st, &status, G, work)) break;
+    sweeps += st.active_sweeps;
+    g2 = 0.0;
+    for (int k = 0; k < nX; ++k) g2 += G[k] * G[k];
+    int small = 1;
+    for (int k = 0; k < nX; ++k) small &= fabs(G[k]) <= JUNCTION_TOL;
+    if (small) break;
+    /* the Jacobian, column by column */
+    for (int c = 0; c < nX; ++c) {
+      for (int k = 0; k < nX; ++k) Xt[k] = X[k];
+      const double h = 1e-7 * (c == 0 ? X[0] : fmax(fabs(X[c]), JUNCTION_SCALE[c - 1]));
+      Xt[c] += h;
+      if (junction_rows(prepared, p, speed, w, fnd, odd, nX, Xt, u, tol, &st, &status, Gt, work)) break;
+      sweeps += st.active_sweeps;
+      for (int k = 0; k < nX; ++k) J[k * nX + c] = (Gt[k] - G[k]) / h;
+    }
+    if (status != TC_CONVERGED) break;
+    for (int k = 0; k < nX; ++k) dX[k] = -G[k];
+    if (tc_dense_solve(nX, J, dX, perm)) { status = TC_NOT_CONVERGED; break; }
+    /* theta0 kept in the table and moved by at most a fifth; halved until |G| falls */
+    double t = 1.0;
+    if (fabs(dX[0]) > 0.2 * X[0]) t = 0.2 * X[0] / fabs(dX[0]);
+    int accepted = 0;
+    for (int ls = 0; ls < 20 && !accepted; ++ls, t *= 0.5) {
+      for (int k = 0; k < nX; ++k) Xt[k] = X[k] + t * dX[k];
+      if (Xt[0] < lo || Xt[0] > hi) continue;
+      if (junction_rows(prepared, p, speed, w, fnd, odd, nX, Xt, u, tol, &st, &status, Gt, work)) {
+        status = TC_CONVERGED;   /* a failed trial point: a shorter step */
+        continue;
+      }
+      sweeps += st.active_sweeps;
+      double gt = 0.0;
+      for (int k = 0; k < nX; ++k) gt += Gt[k] * Gt[k];
+      if (gt < g2) accepted = 1;
+    }
+    if (!accepted) {
+      /* no shorter step helps: the root lies beyond the table's theta0 (outside the envelope) or the
+       * rows do not descend */
+      const double beyond = X[0] + dX[0];
+      status = (beyond < lo || beyond > hi) ? TC_OUT_OF_RANGE : TC_NOT_CONVERGED;
+      break;
+    }
+    for (int k = 0; k < nX; ++k) X[k] = Xt[k];
+  }
+  int small = status == TC_CONVERGED;
+  for (int k = 0; k < nX && small; ++k) small &= fabs(G[k]) <= JUNCTION_TOL;
+  if (status == TC_CONVERGED && !small) status = TC_NOT_CONVERGED;
+  if (stats) *stats = st, stats->active_sweeps = sweeps;
+  u[nu - 1] = X[0];
+  if (status != TC_CONVERGED) {
+    if (stats) stats->residual_norm = INFINITY;
+    return status;
+  }
+  /* u is the belt at X (the last rows evaluated) */
+  const double end[3] = {X[1], X[2], nX > 3 ? X[3] : 0.0};
+  if (setup_at(prepared, p, speed, X[0], end, 1, S, rep, work)) return TC_NOT_CONVERGED;
+  for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
+  if (!tc__in_range(rep, lo, hi)) return TC_OUT_OF_RANGE;
+  return TC_CONVERGED;
 }
 
 int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int foundation, double *u, double tol,
@@ -547,11 +721,25 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
   const int form = (int)prepared[TC_PREP_FORMULATION];
   double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE], z[TC_N_Z], S[TC_N_BELT_SETUP];
   tc__params(prepared + TC_PREP_TIRE, op, form, p);
-  const int nu = 2 * nx * ny + 3;
+  const int nu = TC_BELT_NU(nx, ny), junction = (foundation & TC_BELT_JUNCTION) != 0;
+  const int fnd = foundation & ~TC_BELT_FLAGS;
   for (int i = 0; i < nu; ++i) u[i] = NAN;
   if (tc_initial_guess(prepared, op, z, work) || tc__table_slice(prepared, op[TC_OP_speed], slice, work))
     return TC_BAD_INPUT;
   double th = z[TC_Z_theta0];
+  if (junction) {
+    /* the clamped ends' theta0 of (57) as the start where it has one (the junction's is ~10 % larger) */
+    double rep_own[TC_N_REPORT];
+    belt_ws w;
+    belt_layout(nx, ny, &w, work + tc_work_size());
+    if (tc__theta0_from_load(form, p, slice, &th, tol, work)) th = z[TC_Z_theta0];
+    double S0[TC_N_BELT_SETUP];
+    const double zero[3] = {0.0, 0.0, 0.0};
+    if (setup_at(prepared, p, op[TC_OP_speed], th, zero, 1, S0, NULL, work)) return TC_NOT_CONVERGED;
+    const int odd = odd_modes(S0, foundation);
+    return junction_solve(prepared, p, op, table, &w, fnd, odd, 1.1 * th, u, tol, stats, report ? report : rep_own,
+                          work);
+  }
   if (tc__theta0_from_load(form, p, slice, &th, tol, work)) {
     double range[2];
     if (tc__load_bounds(form, p, slice, table, range, work) == 0 &&
@@ -574,14 +762,14 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
     for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
     return TC_OUT_OF_RANGE;
   }
-  if (setup_at(prepared, p, op[TC_OP_speed], th, S, work)) return TC_NOT_CONVERGED;
+  if (setup_at(prepared, p, op[TC_OP_speed], th, NULL, 0, S, NULL, work)) return TC_NOT_CONVERGED;
   belt_ws w;
   belt_layout(nx, ny, &w, work + tc_work_size());
-  const int status = belt_solve(&w, S, foundation & ~TC_BELT_ODD, odd_modes(S, foundation), u, tol, stats, work);
+  const int status = belt_solve(&w, S, fnd, odd_modes(S, foundation), u, tol, stats, work);
   u[nu - 1] = th;
   if (status != TC_CONVERGED) return status;
-  z[TC_Z_omega1hat] = u[nu - 3] / a;
-  z[TC_Z_omega2] = u[nu - 2];
+  z[TC_Z_omega1hat] = u[w.nb] / a;
+  z[TC_Z_omega2] = u[w.nb + 1];
   if (tc_report_q(form, prepared + TC_PREP_TIRE, op, z, Q, rep, work)) return TC_NOT_CONVERGED;
   for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
   return TC_CONVERGED;
@@ -591,11 +779,14 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
 static int of_belt(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                    double *S, double *work) {
   if (!u || !belt_args(prepared, op, nx, ny, foundation, work)) return 1;
-  const int nu = 2 * nx * ny + 3;
+  const int nu = TC_BELT_NU(nx, ny), nb = 2 * nx * ny;
   if (!tc__all_finite(u, nu) || !(u[nu - 1] > 0.0)) return 1;
   double p[TC_N_PARAMS];
   tc__params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
-  return setup_at(prepared, p, op[TC_OP_speed], u[nu - 1], S, work);
+  const int junction = (foundation & TC_BELT_JUNCTION) != 0;
+  /* the junction's end: the end slope, the end moment m = u_m W b, the tilt */
+  const double end[3] = {u[nb], u[nb + 2] * op[TC_OP_load] * prepared[TC_PREP_TIRE + TC_TIRE_b], u[nb + 1]};
+  return setup_at(prepared, p, op[TC_OP_speed], u[nu - 1], end, junction, S, NULL, work);
 }
 
 /* The linear law's q and wbar of u at the points (xi[i], s[j]) of a tensor grid (row-major n_xi x
@@ -630,7 +821,14 @@ static int law_grid(const double *S, int nx, int ny, const double *u, int n_xi, 
         if (point(S, xi[i], s[j], pt, work)) return 1;
         xyj[3 * k] = pt[TC_BP_x], xyj[3 * k + 1] = pt[TC_BP_y], xyj[3 * k + 2] = pt[TC_BP_jac];
       }
-      double qq = S[TC_BS_K_m] * (u[nb] + u[nb + 1] * lq[TC_BQ_x]), w0 = 0.0;
+      /* the slots: omega1 + omega2 x of the clamped ends; the end mode Phi and the tilt of the junction */
+      double qq, w0;
+      if (S[TC_BS_junction] != 0.0) {
+        const double arm = lq[TC_BQ_x] + 0.5 * S[TC_BS_sigma] * S[TC_BS_b];   /* the tilt's lever */
+        qq = lq[TC_BQ_lq_end] * u[nb] - S[TC_BS_K_m] * arm * u[nb + 1];
+        w0 = lq[TC_BQ_w_end] * u[nb] + arm * u[nb + 1];
+      } else
+        qq = S[TC_BS_K_m] * (u[nb] + u[nb + 1] * lq[TC_BQ_x]), w0 = 0.0;
       for (int c = 0; c < 9; ++c) qq += lq[TC_BQ_lq_0 + c] * D[c], w0 += lq[TC_BQ_w_0 + c] * D[c];
       q[k] = qq;
       if (wbar) wbar[k] = w0;
@@ -646,7 +844,7 @@ int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, i
   if (of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
   for (int i = 0; i < n; ++i)
     if (!isfinite(x[i]) || !isfinite(y[i])) return TC_BAD_INPUT;   /* before any q[i] is written */
-  const int tensionless = (foundation & ~TC_BELT_ODD) == TC_FOUNDATION_TENSIONLESS;
+  const int tensionless = (foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS;
   for (int i = 0; i < n; ++i) {
     double xs[2];
     const double *in[3] = {&x[i], &y[i], S};
@@ -715,7 +913,7 @@ int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, in
   rule_size(nx, ny, &mx, &ms);
   const double *xs = TC_BELT_RULE_NODE + TC_BELT_RULE_START[mx], *xw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[mx];
   const double *ss = TC_BELT_RULE_NODE + TC_BELT_RULE_START[ms], *sw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[ms];
-  const int tensionless = (foundation & ~TC_BELT_ODD) == TC_FOUNDATION_TENSIONLESS;
+  const int tensionless = (foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS;
   double m0 = 0.0, m1 = 0.0, m2 = 0.0, q[TC_BELT_RULE_MAX * TC_BELT_RULE_MAX], xyj[3 * TC_BELT_RULE_MAX * TC_BELT_RULE_MAX];
   if (law_grid(S, nx, ny, u, mx, xs, ms, ss, q, NULL, xyj, work)) return TC_BAD_INPUT;
   for (int l = 0; l < mx; ++l)

@@ -187,16 +187,24 @@ int tc_ring_response_full(int formulation, const double *tire, double theta0, do
  * y-modes j = 2k and, when C_m V != 0, the odd ones j = 2k + 1, k < ny), integrated exactly by a
  * Gauss-Legendre rule of (nx + 4) x (2 ny + 5) points, with the tread foundation bilateral or
  * tensionless (q = max(K_m (omega1 + omega2 x - w) + C_m V w_y, 0): an active set on the rule's
- * points).  theta0 comes from (57) as in tc_solve (it depends on theta0 alone).  The prepared
+ * points).  Clamped ends: theta0 comes from (57) as in tc_solve (it depends on theta0 alone).  The prepared
  * tire must be of the consistent formulation (TC_BAD_INPUT otherwise).
  *
  * u[TC_BELT_NU(nx, ny)]: the even modes' a_ik at i ny + k [m], the odd ones' at nx ny + i ny + k
- * (0 when not solved), omega1 [m], omega2 [rad], theta0.  work: tc_belt_work_size(nx, ny)
- * doubles (-1 for a basis outside 1 <= nx <= TC_BELT_NX_MAX, 1 <= ny <= TC_BELT_NY_MAX).
- * foundation: TC_FOUNDATION_BILATERAL or TC_FOUNDATION_TENSIONLESS, optionally | TC_BELT_ODD (the
- * odd modes solved even without the damping term, which leaves them zero: a check). */
-#define TC_BELT_NU(nx, ny) (2 * (nx) * (ny) + 3)
-#define TC_BELT_ODD 4
+ * (0 when not solved), omega1 [m], omega2 [rad], a third slot (0; the junction's: below), theta0.
+ * work: tc_belt_work_size(nx, ny) doubles (-1 for a basis outside 1 <= nx <= TC_BELT_NX_MAX,
+ * 1 <= ny <= TC_BELT_NY_MAX).  foundation: TC_FOUNDATION_BILATERAL or TC_FOUNDATION_TENSIONLESS,
+ * optionally | TC_BELT_ODD (the odd modes solved even without the damping term, which leaves them
+ * zero: a check) and | TC_BELT_JUNCTION (flags of the layout header, TC_BELT_FLAGS both):
+ * TC_BELT_JUNCTION, the consistent junction at the contact ends (docs/model.md, "The contact
+ * belt's ends") in place of the clamped ends (62): the belt spans |y| <= a theta0 between the ring's end sections, which keep
+ * the leaning side's edge on the road, turn by an end slope s and tilt by psi against the road; the
+ * tread's compression vanishes at the ends and the tensionless foundation finds where the belt
+ * leaves the road; the ring takes s, the end moment m and psi in (12), (13), (20), and theta0 solves
+ * (57) with the belt's solve inside.  u's slots are then s [rad], psi [rad] and m / (W b), and the
+ * report's omega1 = omega2 = 0, its ybar1, ybar2, beta the kinematic patch (psi / s the taper). */
+#define TC_BELT_NU(nx, ny) (2 * (nx) * (ny) + 4)
+
 typedef struct {
   int active_sweeps;     /* linear solves of the active set (1 for bilateral) */
   int lifted_points;     /* rule points out of contact at the end */

@@ -1,0 +1,176 @@
+"""The consistent junction at the contact ends (issue 18, item 3; docs/model.md, "The contact belt's
+ends"): the weak-form belt between the free ring's end sections with zero tread compression there.
+
+Checked against what the solve does not produce: the 1-D junction of bench/contact_ends_junction.py
+(an independent finite-difference strip on the full ring, nonlinear in the end rotation and moment,
+where the 2-D solve takes the table's tangents), the belt's balance by an independent quadrature and
+the upward load (57) rebuilt from the report with the sidewall law integrated by SciPy, the
+mirror, and the basis' refinement.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import integrate
+
+import tirecasadi as tc
+from tirecasadi import layout
+from tirecasadi.errors import InputError
+
+ROOT = Path(__file__).resolve().parent.parent
+TIRE = tc.load_tire()
+W = 4000.0
+
+
+def junction(load=W, camber_deg=0.0, speed=0.0, basis=None):
+    return tc.solve(TIRE, load, math.radians(camber_deg), speed, ends="junction", basis=basis)
+
+
+def ends_of(s):
+    """(s, psi, m) of a junction solution: the belt's slots (C: u after the modes)."""
+    nx, ny = s.basis
+    u = s.belt.u
+    nb = 2 * nx * ny
+    return u[nb], u[nb + 1], u[nb + 2] * s.load * TIRE.b
+
+
+@pytest.fixture(scope="module")
+def one_d():
+    """The 1-D junction of the bench at 4 kN, 0 deg, V = 0 (N = 250 intervals: its stated error
+    against N = 500 is below 3e-6 in theta0, rot, delta and the pressure; bench/contact_ends_junction.json)."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        import contact_ends_junction as cj
+    finally:
+        sys.path.pop(0)
+    r, _ = cj.consistent(W, N=250)
+    return r
+
+
+@pytest.fixture(scope="module")
+def flat():
+    return junction()
+
+
+def test_zero_camber_is_the_one_dimensional_junction(flat, one_d):
+    """At 0 deg the plate's ends are straight and the 2-D junction reduces to the wheel-plane one.
+    Tolerances: the strip smears the sidewall springs and the plate's bending across the width that
+    the 2-D belt carries at its edges x = -+b/2 (D_xx, D_xy, D_ss), and takes the full ring's
+    response at the end where the 2-D solve linearises the table in (rot, m): theta0 and the end
+    slope within 0.5 %, the deflection within 1 % (measured 0.28 %, 0.20 %, 0.6 %); the end moment,
+    0.26 N m of a moment scale D_x / a = 3 N m, within 0.1 N m; the width's mean pressure at the
+    crown within 1 %."""
+    s_end, psi, m = ends_of(flat)
+    assert flat.theta0 == pytest.approx(one_d["theta0"], rel=5e-3)
+    assert s_end == pytest.approx(one_d["rot"], rel=5e-3)
+    assert psi == 0.0 or abs(psi) < 1e-12
+    assert abs(m - one_d["m"]) < 0.1
+    assert flat.deflection == pytest.approx(one_d["delta"], rel=1e-2)
+    x, wx = np.polynomial.legendre.leggauss(40)
+    x = x * TIRE.b / 2
+    q_mean = float(np.sum(wx * flat.pressure(x, np.zeros_like(x)))) / 2
+    assert q_mean == pytest.approx(one_d["q_centre"], rel=1e-2)
+
+
+@pytest.mark.parametrize("camber_deg", [0.0, 2.0])
+def test_tread_compression_vanishes_at_the_ends(camber_deg):
+    """At V = 0 the tread is uncompressed along both end sections: the belt lies on the road at the
+    leaning side's corner and above it elsewhere (the end section tilted by psi), so the linear law
+    is <= 0 there and the reported pressure 0; it rises from the leaning corner as K_m s (Y - y)
+    (the belt leaving the road at the end slope s), to within the quadratic term over 1 % of Y."""
+    s = junction(camber_deg=camber_deg)
+    s_end, psi, _ = ends_of(s)
+    Y = TIRE.a * s.theta0
+    x = np.linspace(-TIRE.b / 2, TIRE.b / 2, 41)
+    for y in (Y, -Y):
+        q_lin, wbar = s.belt.values(x, np.full_like(x, y))
+        lift = psi * (x + TIRE.b / 2)           # the end section's tilt about the leaning edge
+        assert np.allclose(wbar, lift, atol=1e-9 + 1e-9 * np.abs(lift).max())
+        assert np.all(q_lin <= 1e-6 * s.peak_pressure)
+        assert np.all(s.pressure(x, np.full_like(x, y)) <= 1e-6 * s.peak_pressure)
+    h = 0.01 * Y
+    q_in = s.pressure(np.array([-TIRE.b / 2]), np.array([Y - h]))[0]
+    assert q_in == pytest.approx(TIRE.K_m * s_end * h, rel=0.05)
+
+
+def test_clamped_ends_compress_the_tread_at_the_ends():
+    """The paper's clamped trial functions (62) leave the tread compressed by omega1 + omega2 x at the
+    ends (the jump the junction removes): the same check fails there."""
+    s = tc.solve(TIRE, W, 0.0, 0.0, ends="clamped")
+    Y = TIRE.a * s.theta0
+    assert s.pressure(np.array([0.0]), np.array([Y * (1 - 1e-9)]))[0] > 0.5 * s.peak_pressure
+
+
+@pytest.mark.parametrize("camber_deg, speed", [(0.0, 0.0), (2.0, 10 / 3.6), (4.0, 10 / 3.6)])
+def test_belt_balance_and_the_upward_load(camber_deg, speed):
+    """(56): the reported map carries W, by an independent 120 x 120 Gauss rule over the rectangle
+    (converged: 240 x 240 agrees to 3e-6 W).  The solve holds (56) on its own rule, whose points carry
+    the tensionless contact set; where the belt lifts, max(q, 0) has a kink between them, and the
+    exact integral differs from W by 1.4e-4 W at 2 deg and 2.6e-3 W at 4 deg on the default basis
+    (measured; 9e-4 at (13, 7), 5e-4 at (16, 8)): within 3e-3 W.  (57) with the
+    junction: W = 2 p b Y + S1 + S2 + 2 F - 2 (N_y - rho V^2) b s, rebuilt from the report's F and
+    zeta, the springs' law integrated by SciPy's adaptive quad (to 1e-10): within 1e-6 W (the
+    table's interpolation of F at the end, TABLE_CHECK_TOL_JUNCTION of its tangents)."""
+    s = junction(camber_deg=camber_deg, speed=speed)
+    s_end, psi, m = ends_of(s)
+    Y, b, a = TIRE.a * s.theta0, TIRE.b, TIRE.a
+    g, wg = np.polynomial.legendre.leggauss(120)
+    X, S = np.meshgrid(g * b / 2, g * Y, indexing="ij")
+    q = s.pressure(X, S)
+    assert float(np.sum(np.outer(wg, wg) * q)) * (b / 2) * Y == pytest.approx(W, rel=3e-3)
+    al = math.radians(camber_deg)
+    sigma = -1 if al < 0 else 1
+    zeta, F = s.ring_end.zeta, s.ring_end.shear
+
+    def spring(y, lift):
+        xi = (Y**2 - y**2) / (2 * a) + zeta - lift
+        return TIRE.K_r0 * (1 - TIRE.kappa_r * math.tanh(xi / TIRE.xi_s)) * xi
+
+    lift = (math.sin(al) - psi) * b
+    sides = [0.5 * math.cos(al) * integrate.quad(spring, -Y, Y, args=(lf,), epsabs=0, epsrel=1e-10)[0]
+             for lf in ((lift if sigma < 0 else 0.0), (lift if sigma > 0 else 0.0))]
+    N_y = s.belt.setup()["N_y0"]
+    rhoV2 = TIRE.rho * speed**2
+    up = 2 * TIRE.p * b * Y + sum(sides) + 2 * F - 2 * (N_y - rhoV2) * b * s_end
+    assert up == pytest.approx(W, rel=1e-6)
+
+
+def test_mirror():
+    """camber -> -camber mirrors the map in x, the tilt psi changes sign, theta0 and s stay."""
+    p, n = junction(camber_deg=2.0, speed=10 / 3.6), junction(camber_deg=-2.0, speed=10 / 3.6)
+    (sp_, pp, mp), (sn, pn, mn) = ends_of(p), ends_of(n)
+    assert n.theta0 == pytest.approx(p.theta0, rel=1e-9)
+    assert sn == pytest.approx(sp_, rel=1e-7) and mn == pytest.approx(mp, rel=1e-6)
+    assert pn == pytest.approx(-pp, rel=1e-7)
+    x = np.linspace(-TIRE.b / 2, TIRE.b / 2, 9)
+    y = np.linspace(-0.9, 0.9, 7) * TIRE.a * p.theta0
+    X, Y = np.meshgrid(x, y)
+    assert np.allclose(n.pressure(-X, Y), p.pressure(X, Y), atol=1e-6 * p.peak_pressure)
+
+
+def test_basis_refinement():
+    """The junction's theta0 and map under refinement of the basis: (9, 5) -> (11, 6) -> (13, 7) at
+    2 deg, 10 km/h.  The map's change between the two finest within 1 % of p (the default basis'
+    rule, docs/results.md), theta0's within 1e-3 (measured in the test's output)."""
+    sols = [junction(camber_deg=2.0, speed=10 / 3.6, basis=b) for b in ((9, 5), (11, 6), (13, 7))]
+    x = np.linspace(-TIRE.b / 2, TIRE.b / 2, 21)
+    Y = TIRE.a * min(s.theta0 for s in sols)
+    X, Yg = np.meshgrid(x, np.linspace(-Y, Y, 41))
+    maps = [s.pressure(X, Yg) for s in sols]
+    d1, d2 = (float(np.max(np.abs(maps[k + 1] - maps[k]))) / TIRE.p for k in range(2))
+    print(f"map change (9,5)->(11,6) {d1:.4f} p, (11,6)->(13,7) {d2:.4f} p; theta0 "
+          f"{[round(s.theta0, 6) for s in sols]}")
+    assert d2 <= 0.01
+    assert abs(sols[2].theta0 - sols[1].theta0) <= 1e-3 * sols[2].theta0
+
+
+def test_ends_are_checked():
+    with pytest.raises(InputError, match="ends"):
+        tc.solve(TIRE, W, 0.0, 0.0, ends="free")
+    with pytest.raises(InputError, match="ends"):
+        tc.solve(TIRE, W, 0.0, 0.0, ends="junction", basis="paper")
+    assert layout.ENDS == ("clamped", "junction")
