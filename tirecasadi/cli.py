@@ -116,7 +116,7 @@ def scalars(sol) -> dict:
         "formulation": sol.formulation, "backend": sol.backend,
         "converged": sol.converged, "residual_norm": sol.residual_norm, "iterations": sol.iterations,
         "theta0_rad": sol.theta0, "omega1_m": sol.omega1, "omega2_rad": sol.omega2,
-        "basis": "paper" if sol.basis is None else list(sol.basis), "foundation": sol.foundation,
+        "basis": "paper" if sol.basis is None else list(sol.basis), "foundation": sol.foundation, "ends": sol.ends,
         "coefficients_SI": np.asarray(sol.coefficients, float).tolist(),
         "deflection_m": sol.deflection, "camber_thrust_N": sol.camber_thrust,
         "cornering_stiffness_N_per_rad": sol.cornering_stiffness,
@@ -171,11 +171,12 @@ def cmd_solve(args) -> int:
     tire = _tire(args.tire)
     load, camber, speed = (quantity(getattr(args, k), k) for k in ("load", "camber", "speed"))
     sol = tc.solve(tire, load, camber, speed, formulation=args.formulation, backend=args.backend,
-                   basis=_basis(args.basis), foundation=args.foundation)
+                   basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
     sc = scalars(sol)
     print(f"tirecasadi solve: {tire.label}, W = {load:.6g} N, camber = {math.degrees(camber):.4g} deg, "
           f"V = {speed * 3.6:.4g} km/h ({args.formulation}, {args.backend}, "
-          f"{'the paper scheme' if sol.basis is None else f'the converged belt {sol.basis}, {sol.foundation}'})")
+          f"{'the paper scheme' if sol.basis is None else f'the converged belt {sol.basis}, {sol.foundation}'}"
+          f"{', junction ends' if sol.ends == 'junction' else ''})")
     for label, key, unit, f, fmt in SUMMARY:
         val = sc[key] * f if fmt != "d" else int(sc[key])
         print(f"  {label:<28} {val:{fmt}} {unit}")
@@ -262,7 +263,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
         for V in speeds:
             try:
                 b = tc.solve_many(tire, np.array(loads), al, V, formulation=args.formulation, pressure_map=True,
-                                  basis=_basis(args.basis), foundation=args.foundation)
+                                  basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
             except tc.InputError as e:      # the whole load sweep at this camber and speed
                 for W in loads:
                     yield {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": False, "error": str(e)}
@@ -281,7 +282,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                     if b.basis is None:
                         row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(W, al, V, b.z[i])
                     else:     # the converged belt: the same grid (tc_belt_pressure_grid)
-                        code = tc.belt.check_foundation(b.foundation)
+                        code = tc.belt.check_foundation(b.foundation) | tc.belt.flags(b.ends)
                         (row["peak_pressure_Pa"], row["lifted_area_m2"]), _ = stats.evaluate_belt(
                             condensed.prepared(tire, args.formulation), (W, al, V), b.basis, code, b.z[i], False)
                 yield row
@@ -297,7 +298,7 @@ def _sweep_rows_serial(tire, args, cambers, speeds, loads):
                 row = {"load_N": W, "camber_rad": al, "speed_m_s": V}
                 try:
                     sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z_prev,
-                                   basis=_basis(args.basis), foundation=args.foundation)
+                                   basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
                     sc = scalars(sol)
                     row.update({f: sc[f] for f in SWEEP_FIELDS if f in sc})
                     row["error"] = ""
@@ -440,7 +441,7 @@ def cmd_fmu(args) -> int:
     from . import fmu
     try:
         path = fmu.build_fmu(args.out, _tire(args.tire), model_identifier=args.model_identifier,
-                             basis=_basis(args.basis), foundation=args.foundation)
+                             basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
     except fmu.FMUBuildError as e:          # no C compiler, not Linux x86-64, compilation failed
         raise CLIError(f"fmu: {e}", EXIT_IO) from None
     except OSError as e:
@@ -510,6 +511,9 @@ def build_parser() -> argparse.ArgumentParser:
                        "'paper' for the paper's scheme (67)-(70)")
         p.add_argument("--foundation", default=None, choices=["tensionless", "bilateral"],
                        help="the converged belt's tread foundation (selects it; default with --basis: tensionless)")
+        p.add_argument("--ends", default=None, choices=["clamped", "junction"],
+                       help="the converged belt's contact ends: clamped (default; the paper's (62)) or junction "
+                       "(zero tread compression at the ends, continuity with the free ring; docs/model.md)")
 
     p = sub.add_parser("solve", help="solve one operating point and print its scalars", formatter_class=fmt,
                        description="Solve one operating point (load, camber, speed) and print the scalars "
@@ -612,6 +616,8 @@ def build_parser() -> argparse.ArgumentParser:
                    + ",".join(map(str, _default_basis())) + "; docs/model.md), or 'paper' for the paper's scheme (67)-(70)")
     p.add_argument("--foundation", default=None, choices=["tensionless", "bilateral"],
                    help="the weak-form belt's tread foundation (default with --basis: tensionless)")
+    p.add_argument("--ends", default=None, choices=["clamped", "junction"],
+                   help="the weak-form belt's contact ends: clamped (default) or junction (docs/model.md)")
     p.set_defaults(func=cmd_fmu)
     return ap
 

@@ -37,7 +37,8 @@ static void rule_size(int nx, int ny, int *mx, int *ms) {
 
 typedef struct {
   int nx, ny, nb, n, mx, ms, npts;
-  double *A, *LU, *r, *pts, *chi, *sc, *H, *Wk, *T, *Z, *vphi, *vh, *d, *px, *ry, *hist;
+  double *A, *LU, *r, *pts, *chi, *sc, *H, *Wk, *T, *Z, *vphi, *vh, *d, *px, *ry, *hist, *chi0;
+  int warm;   /* 1: belt_solve starts the tensionless active set from chi0 (the junction's nearby solves) */
   int *perm;
 } belt_ws;
 
@@ -94,10 +95,11 @@ static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
   TAKE(px, (size_t)w.mx * NPX + 2 * NPX);
   TAKE(ry, (size_t)w.ms * NRY);
   TAKE(hist, HIST);
+  TAKE(chi0, w.npts);
 #undef TAKE
   w.perm = base ? (int *)(base + off) : NULL;
   off += a8((size_t)n);   /* ints in double slots */
-  w.nb = nbm, w.n = n;
+  w.nb = nbm, w.n = n, w.warm = 0;
   if (ws) *ws = w;
   return off;
 }
@@ -506,6 +508,9 @@ static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, doub
   if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
   int sweeps = 0, status = TC_NOT_CONVERGED, stalled = 0, full = 1, damped = 0, nh = 0;
   double *un = w->d, *F = w->d + w->nb + NSLOT;     /* scratch: the Newton point, the rows */
+  if (w->warm && foundation == TC_FOUNDATION_TENSIONLESS)   /* the first step from a nearby contact set */
+    for (int k = 0; k < w->npts; ++k)
+      if (w->chi0[k] == 0.0) foundation_point(w, nb, k, -1.0), w->chi[k] = 0.0;
   if (linear_solve(w, nb, u)) goto done;         /* the bilateral solution: every point in contact */
   ++sweeps;
   if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; goto done; }
@@ -621,14 +626,16 @@ static int junction_rows(const double *prepared, const double *p, double speed, 
   return 0;
 }
 
-/* The consistent junction (docs/model.md, "The contact belt's ends"): a Newton method on X =
+/* The consistent junction (docs/model.md, "The contact belt's ends"): a quasi-Newton method on X =
  * (theta0, s, m, psi) over the rows of junction_rows, with the belt's solve inside (for the belt,
  * the end slope, the tilt and the end moment are linear unknowns, rows (56), (60) and the end
  * mode's; the ring's response to them, through zeta in the sidewall springs, F in (57) and T in
  * (60), closes the loop).  The Jacobian by forward differences (steps 1e-7 of each unknown's size:
  * the rows are piecewise smooth, a contact set changing between two points is taken as it comes),
- * the step halved until |G| falls.  Without camber psi = 0 by the mirror and is not solved. */
-#define JUNCTION_MAX 30
+ * then Broyden's update along the steps taken, again by differences when a step does not lower
+ * |G|; the step halved until |G| falls, theta0 kept in the table.  Each belt solve starts its
+ * active set from the last accepted point's.  Without camber psi = 0 by the mirror, not solved. */
+#define JUNCTION_MAX 40
 #define JUNCTION_TOL 1e-10   /* the scaled rows */
 static int junction_solve(const double *prepared, const double *p, const double *op, const double *table,
                           belt_ws *w, int fnd, int odd, double theta0, double *u, double tol, tc_belt_stats *stats,
@@ -636,64 +643,85 @@ static int junction_solve(const double *prepared, const double *p, const double 
   const double speed = op[TC_OP_speed];
   const double lo = table[TC_TD_theta_min], hi = table[TC_TD_theta_max];
   const int nu = w->n + 1, nX = op[TC_OP_camber] != 0.0 ? 4 : 3;
-  double X[4] = {theta0, 0.0, 0.0, 0.0}, G[4], J[16], Xt[4], Gt[4], dX[4], S[TC_N_BELT_SETUP];
-  int perm[4], sweeps = 0, status = TC_NOT_CONVERGED;
+  double X[4] = {theta0, 0.0, 0.0, 0.0}, G[4], J[16], JL[16], Xt[4], Gt[4], dX[4], S[TC_N_BELT_SETUP];
+  int perm[4], sweeps = 0, status = TC_NOT_CONVERGED, have_J = 0, fresh = 0, at_X = 0;
   tc_belt_stats st;
   memset(&st, 0, sizeof st);
+  w->warm = 0;
+#define ROWS(XX, GG) junction_rows(prepared, p, speed, w, fnd, odd, nX, XX, u, tol, &st, &status, GG, work)
   /* the start: the belt at the ring's paper end (0, 0, 0) gives the end to start from */
-  if (!junction_rows(prepared, p, speed, w, fnd, odd, nX, X, u, tol, &st, &status, G, work)) {
+  if (!ROWS(X, G)) {
     double e[3];
     junction_end(w, u, op[TC_OP_load], prepared[TC_PREP_TIRE + TC_TIRE_b], e);
     for (int k = 1; k < nX; ++k) X[k] = e[k - 1];
     sweeps += st.active_sweeps;
+    if (!ROWS(X, G)) at_X = 1, sweeps += st.active_sweeps;
   }
-  double g2 = INFINITY;
-  for (int it = 0; it < JUNCTION_MAX && status == TC_CONVERGED; ++it) {
-    if (junction_rows(prepared, p, speed, w, fnd, odd, nX, X, u, tol, &st, &status, G, work)) break;
-    sweeps += st.active_sweeps;
-    g2 = 0.0;
-    for (int k = 0; k < nX; ++k) g2 += G[k] * G[k];
+  for (int it = 0; it < JUNCTION_MAX && at_X; ++it) {
+    double g2 = 0.0;
     int small = 1;
-    for (int k = 0; k < nX; ++k) small &= fabs(G[k]) <= JUNCTION_TOL;
+    for (int k = 0; k < nX; ++k) g2 += G[k] * G[k], small &= fabs(G[k]) <= JUNCTION_TOL;
     if (small) break;
-    /* the Jacobian, column by column */
-    for (int c = 0; c < nX; ++c) {
-      for (int k = 0; k < nX; ++k) Xt[k] = X[k];
-      const double h = 1e-7 * (c == 0 ? X[0] : fmax(fabs(X[c]), JUNCTION_SCALE[c - 1]));
-      Xt[c] += h;
-      if (junction_rows(prepared, p, speed, w, fnd, odd, nX, Xt, u, tol, &st, &status, Gt, work)) break;
-      sweeps += st.active_sweeps;
-      for (int k = 0; k < nX; ++k) J[k * nX + c] = (Gt[k] - G[k]) / h;
+    for (int k = 0; k < w->npts; ++k) w->chi0[k] = w->chi[k];   /* the active set at X */
+    w->warm = 1;
+    if (!have_J) {
+      for (int c = 0; c < nX && status == TC_CONVERGED; ++c) {
+        for (int k = 0; k < nX; ++k) Xt[k] = X[k];
+        const double h = 1e-7 * (c == 0 ? X[0] : fmax(fabs(X[c]), JUNCTION_SCALE[c - 1]));
+        Xt[c] += h;
+        if (ROWS(Xt, Gt)) break;
+        sweeps += st.active_sweeps;
+        for (int k = 0; k < nX; ++k) J[k * nX + c] = (Gt[k] - G[k]) / h;
+      }
+      if (status != TC_CONVERGED) { at_X = 0; break; }
+      have_J = fresh = 1, at_X = 0;
     }
-    if (status != TC_CONVERGED) break;
+    for (int k = 0; k < nX * nX; ++k) JL[k] = J[k];
     for (int k = 0; k < nX; ++k) dX[k] = -G[k];
-    if (tc_dense_solve(nX, J, dX, perm)) { status = TC_NOT_CONVERGED; break; }
-    /* theta0 kept in the table and moved by at most a fifth; halved until |G| falls */
-    double t = 1.0;
-    if (fabs(dX[0]) > 0.2 * X[0]) t = 0.2 * X[0] / fabs(dX[0]);
+    if (tc_dense_solve(nX, JL, dX, perm)) { status = TC_NOT_CONVERGED; at_X = 0; break; }
+    /* theta0 moved by at most a fifth and kept in the table; halved until |G| falls */
+    double t = fabs(dX[0]) > 0.2 * X[0] ? 0.2 * X[0] / fabs(dX[0]) : 1.0, gt = INFINITY;
     int accepted = 0;
     for (int ls = 0; ls < 20 && !accepted; ++ls, t *= 0.5) {
       for (int k = 0; k < nX; ++k) Xt[k] = X[k] + t * dX[k];
       if (Xt[0] < lo || Xt[0] > hi) continue;
-      if (junction_rows(prepared, p, speed, w, fnd, odd, nX, Xt, u, tol, &st, &status, Gt, work)) {
-        status = TC_CONVERGED;   /* a failed trial point: a shorter step */
+      if (ROWS(Xt, Gt)) continue;          /* a failed trial point: a shorter step */
+      sweeps += st.active_sweeps;
+      gt = 0.0;
+      for (int k = 0; k < nX; ++k) gt += Gt[k] * Gt[k];
+      accepted = gt < g2;
+      if (!fresh) break;                   /* a Broyden step that does not descend: differences again */
+    }
+    status = TC_CONVERGED;
+    if (!accepted) {
+      if (!fresh) {                        /* the Jacobian again, at X (u back to X first) */
+        have_J = 0;
+        if (ROWS(X, G)) break;
+        sweeps += st.active_sweeps, at_X = 1;
         continue;
       }
-      sweeps += st.active_sweeps;
-      double gt = 0.0;
-      for (int k = 0; k < nX; ++k) gt += Gt[k] * Gt[k];
-      if (gt < g2) accepted = 1;
-    }
-    if (!accepted) {
-      /* no shorter step helps: the root lies beyond the table's theta0 (outside the envelope) or the
-       * rows do not descend */
+      /* no shorter step helps with a fresh Jacobian: the root lies beyond the table's theta0
+       * (outside the envelope), or the rows do not descend */
       const double beyond = X[0] + dX[0];
       status = (beyond < lo || beyond > hi) ? TC_OUT_OF_RANGE : TC_NOT_CONVERGED;
+      at_X = 0;
       break;
     }
-    for (int k = 0; k < nX; ++k) X[k] = Xt[k];
+    /* Broyden's update along the step taken: J += (dG - J dX) dX^T / |dX|^2 */
+    double sx[4], nrm = 0.0;
+    for (int k = 0; k < nX; ++k) sx[k] = Xt[k] - X[k], nrm += sx[k] * sx[k];
+    for (int r = 0; r < nX && nrm > 0.0; ++r) {
+      double jd = 0.0;
+      for (int c = 0; c < nX; ++c) jd += J[r * nX + c] * sx[c];
+      const double f = (Gt[r] - G[r] - jd) / nrm;
+      for (int c = 0; c < nX; ++c) J[r * nX + c] += f * sx[c];
+    }
+    for (int k = 0; k < nX; ++k) X[k] = Xt[k], G[k] = Gt[k];
+    fresh = 0, at_X = 1;                   /* u is the belt at the accepted point */
   }
-  int small = status == TC_CONVERGED;
+#undef ROWS
+  w->warm = 0;
+  int small = at_X && status == TC_CONVERGED;
   for (int k = 0; k < nX && small; ++k) small &= fabs(G[k]) <= JUNCTION_TOL;
   if (status == TC_CONVERGED && !small) status = TC_NOT_CONVERGED;
   if (stats) *stats = st, stats->active_sweeps = sweeps;

@@ -303,11 +303,12 @@ def _guid(prep: np.ndarray, model_identifier: str) -> str:
 
 
 def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: str | None = None,
-              verbose: bool = False, basis=None, foundation: str | None = None) -> Path:
+              verbose: bool = False, basis=None, foundation: str | None = None, ends: str | None = None) -> Path:
     """Write an FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver for
     ``tire`` (default: the built-in 175SR14) to ``out_path`` (a .fmu file; a directory: <model_identifier>.fmu in it).
     ``basis``/``foundation`` as in tc.solve: by default the converged contact belt (the weak form,
-    tc_solve_belt, basis (11, 6), tensionless), ``basis="paper"`` the paper's scheme (tc_solve).
+    tc_solve_belt, basis (11, 6), tensionless), ``basis="paper"`` the paper's scheme (tc_solve);
+    ``ends`` as in tc.solve ("clamped", the default, or "junction").
     Needs a C compiler (about 6 s); Linux x86-64 only.  Returns the path written.  Raises
     FMUBuildError if it cannot be built here."""
     from .. import __version__, condensed, inputs
@@ -324,7 +325,9 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     inputs.check_tire(tire)
     from .. import belt as _belt
     chosen = _belt.choose(FORMULATION, basis, foundation)
-    belt_cfg = None if chosen is None else (chosen[0], _belt.check_foundation(chosen[1]), chosen[1])
+    ends = _belt.check_ends(ends, chosen)
+    belt_cfg = None if chosen is None else (chosen[0], _belt.check_foundation(chosen[1]) | _belt.flags(ends),
+                                            f"{chosen[1]}" + (", junction ends" if ends == "junction" else ""))
     prep = np.ascontiguousarray(condensed.prepared(tire, FORMULATION), dtype="<f8")
     if prep.shape != (layout.N_PREPARED,):
         raise FMUBuildError(f"prepared tire of {prep.size} values, expected {layout.N_PREPARED}")

@@ -149,7 +149,8 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
   (void)z;
   double mclip[3];
   if (tc_belt_moments(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, c->u, mom, c->work) != TC_CONVERGED ||
-      tc_belt_moments(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, TC_FOUNDATION_TENSIONLESS, c->u, mclip, c->work) !=
+      tc_belt_moments(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, TC_FOUNDATION_TENSIONLESS | (FMU_BELT_FOUNDATION & TC_BELT_FLAGS),
+                      c->u, mclip, c->work) !=
           TC_CONVERGED ||
       tc_belt_pressure_grid(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, c->u, c->grid, grid, NULL,
                             c->work) != TC_CONVERGED)
