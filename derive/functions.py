@@ -337,11 +337,15 @@ class Model:
         sigma, the side the wheel leans to (the tilt mode turns about that side's edge, which the end
         section keeps on the road); up57, the upward load of (57) with the junction: the rectangle
         under p, the springs, the ring's 2 F at (s, m) and the tension's vertical part
-        -2 (N_y - rho V^2) b s at both ends.  The sidewall springs' compression: side i's edge lies
-        (x_i + sigma b/2)(sin(alpha) - psi) further from its rim than the leaning side's (the rim
-        tilted by alpha, the end section by psi against the road).
+        -2 (N_y - rho V^2) b s at both ends; anticlastic = -D_xy / a, the flattened belt's natural
+        curvature in the D_xy term of the bending energy (the load -(D_xy/a) int int v_xx dA on the
+        modes).  (60) carries, beside n_T T, the moment n_T s M of the belt's bending tension N_B x at
+        the sloped ends (its vertical part (N_y + N_B x) s; an independent review's finding).  The
+        sidewall springs' compression: the edges of the ring's end section, twisted by alpha - psi
+        against the rim, lie at zeta -+ (b/2)(sin(alpha) - psi) (zeta the centreline's).
         The report: omega1 = omega2 = 0 (the tread is uncompressed at the ends: no rigid plane), the
-        quintic's slots 0 (the C entry sets them NaN), delta (28) at the leaning side's end a theta0,
+        quintic's slots 0 (the C entry sets them NaN), delta (28) at the leaning edge's end, the arc's
+        a (1 - cos theta0) as in (14) and the 1-D junction, with the leaning edge's zeta,
         and the patch's kinematic sides ybar_i = a theta0 - (x_i + sigma b/2) psi / s (each fibre meets
         the road where the end section's tilt is taken up by the end slope), from which beta and the
         brush's Q_x (35) and cornering stiffness."""
@@ -367,9 +371,9 @@ class Model:
         N_B = self.bending_membrane_force(prm, "consistent", M)
         law = (prm["K_r0"], prm["kappa_r"], prm["xi_s"])
         half = 0.5 * ca.cos(al)       # (72): half the radial spring force, along the road normal
-        lift = j * (ca.sin(al) - psi) * b
-        E1 = [half * e for e in bx.belt_edge(ca.if_else(j, Y, y10), zeta + lift * (sigma < 0), a, *law, c_map)]
-        E2 = [half * e for e in bx.belt_edge(ca.if_else(j, Y, y20), zeta - lift * (sigma > 0), a, *law, c_map)]
+        lift = j * (ca.sin(al) - psi) * b / 2       # the end section's edges about its centreline
+        E1 = [half * e for e in bx.belt_edge(ca.if_else(j, Y, y10), zeta + lift, a, *law, c_map)]
+        E2 = [half * e for e in bx.belt_edge(ca.if_else(j, Y, y20), zeta - lift, a, *law, c_map)]
         ny = layout.BELT_NY_MAX
         side1, side2 = E1[ny + 1], E2[ny + 1]    # S_i: sidewall_integrals' S0 on the same nodes
         x_area = -tb_map * b**3 / 6   # int int x dA over the trapezoid (32), (53); 0 on the rectangle
@@ -378,16 +382,18 @@ class Model:
         T_alpha = Q[iq["T_alpha"]] + Q[nq + iq["T_alpha"]] * s_end + Q[2 * nq + iq["T_alpha"]] * m_end
         # (60) without the pressure's moment: -p int int x dA + (b/2)(S_1 - S_2) + n_T T, with the
         # junction's T at psi = 0 and its psi part in T_psi
-        M_60 = -p * x_area + b / 2 * (side1 - side2) + prm["torque_ends"] * (T + j * psi * T_alpha)
+        M_60 = (-p * x_area + b / 2 * (side1 - side2)
+                + prm["torque_ends"] * (T + j * psi * T_alpha + s_end * M))
         rhoV2 = prm["rho"] * V**2
         up57 = j * (2 * p * b * Y + side1 + side2 + 2 * F - 2 * (N_y - rhoV2) * b * s_end)
         setup = ca.vertcat(b, c_map, tb_map, prm["D_xx"], prm["D_yy"], prm["D_xy"], prm["D_ss"], N_x, N_y, N_B, GA_H,
                            rhoV2, prm["K_m"], prm["C_m"] * V, p, W, M_60, *E1[:ny], *E2[:ny],
                            j, -j * 2 * b * prm["D_yy"] / a, j * E1[ny], j * E2[ny], -j * prm["torque_ends"] * T_alpha,
-                           sigma, up57)
+                           sigma, -j * prm["D_xy"] / a, up57)
         (Qx,) = cx.camber_thrust(b, c, tanb, prm["G"] * A / prm["H"])
         (Cfa,) = cx.cornering_stiffness(b, c, tanb, prm["G"], prm["H"])
-        (delta,) = cx.deflection(a, ca.fmax(y1, y2), zeta, al)
+        (delta_c,) = cx.deflection(a, ca.fmax(y1, y2), zeta, al)
+        delta = ca.if_else(j, (a * (1 - ca.cos(theta0)) + zeta + sigma * lift) * ca.cos(al), delta_c)
         ratio = self.buckling_ratio(prm, c, tanb, "consistent", M)
         report = ca.vertcat(theta0, 0, 0, *([0] * 6), delta, Qx, y1, y2, ca.atan(tanb), zeta, F, T, M, ratio, Cfa)
         return setup, report

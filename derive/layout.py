@@ -155,8 +155,9 @@ BELT_SETUP = (["b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y
               + [f"edge1_{k}" for k in range(BELT_NY_MAX)] + [f"edge2_{k}" for k in range(BELT_NY_MAX)]
               # the consistent junction's (docs/model.md, "The contact belt's ends"; 0 for clamped ends):
               # the flag, the end mode's constant row -2 b D_yy/a, the edge springs' work on the end mode,
-              # psi's coefficient in (60), the leaning side (+-1), the upward load (57) with the junction
-              + ["junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "up57"])
+              # psi's coefficient in (60), the leaning side (+-1), the natural curvature's load in the D_xy
+              # term (-D_xy/a), the upward load (57) with the junction
+              + ["junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "anticlastic", "up57"])
 # The point kernel's outputs (belt_point): the chain matrix M (6 x 9), the energy's Hessian C
 # (upper triangle of 6 x 6), g = dq/d(w, w_x, w_y, w_xx, w_yy, w_xy), the point's x, y, dA/(dxi ds).
 BELT_POINT = ([f"M_{i}_{j}" for i in range(6) for j in range(9)]

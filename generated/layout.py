@@ -88,7 +88,7 @@ TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
 FOUNDATIONS = ('bilateral', 'tensionless')
 ENDS = ('clamped', 'junction')
-BELT_SETUP_NAMES = ("b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_60", "edge1_0", "edge1_1", "edge1_2", "edge1_3", "edge1_4", "edge1_5", "edge1_6", "edge1_7", "edge2_0", "edge2_1", "edge2_2", "edge2_3", "edge2_4", "edge2_5", "edge2_6", "edge2_7", "junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "up57", )
+BELT_SETUP_NAMES = ("b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_60", "edge1_0", "edge1_1", "edge1_2", "edge1_3", "edge1_4", "edge1_5", "edge1_6", "edge1_7", "edge2_0", "edge2_1", "edge2_2", "edge2_3", "edge2_4", "edge2_5", "edge2_6", "edge2_7", "junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "anticlastic", "up57", )
 CONSTANTS = {
     "TABLE_NODES": 120,
     "TABLE_LEVELS": 3,
@@ -144,7 +144,7 @@ SIZES = {
     "TABLE": 13827,
     "TABLE_SLICE": 434,
     "PREPARED": 13859,
-    "BELT_SETUP": 40,
+    "BELT_SETUP": 41,
     "BELT_POINT": 90,
     "BELT_Q": 21,
     "DERIVED": 5,

@@ -58,22 +58,23 @@ def flat():
 
 def test_zero_camber_is_the_one_dimensional_junction(flat, one_d):
     """At 0 deg the plate's ends are straight and the 2-D junction reduces to the wheel-plane one.
-    Tolerances: the strip smears the sidewall springs and the plate's bending across the width that
-    the 2-D belt carries at its edges x = -+b/2 (D_xx, D_xy, D_ss), and takes the full ring's
-    response at the end where the 2-D solve linearises the table in (rot, m): theta0 and the end
-    slope within 0.5 %, the deflection within 1 % (measured 0.28 %, 0.20 %, 0.6 %); the end moment,
-    0.26 N m of a moment scale D_x / a = 3 N m, within 0.1 N m; the width's mean pressure at the
-    crown within 1 %."""
+    Measured: theta0 to 1e-5, the end slope to 1.0e-3, the end moment to 2e-4 N m, the deflection to
+    9e-4, the width's mean pressure at the crown to 4e-5.  Tolerances: the 1-D strip's own error
+    (N = 250: below 3e-6), the 2-D solve's ring linear in (rot, m) from the table's tangents where
+    the strip takes the full ring (F within 0.3 % at 0 deg, an independent review), the plate's
+    bending across the width (D_xx, the anticlastic D_xy / a) that the strip has not: theta0 within
+    2e-4, the end slope within 3e-3, the end moment (0.26 N m of a scale D_x / a = 4 N m) within
+    0.01 N m, the deflection within 2e-3, the mean pressure within 1e-3."""
     s_end, psi, m = ends_of(flat)
-    assert flat.theta0 == pytest.approx(one_d["theta0"], rel=5e-3)
-    assert s_end == pytest.approx(one_d["rot"], rel=5e-3)
+    assert flat.theta0 == pytest.approx(one_d["theta0"], rel=2e-4)
+    assert s_end == pytest.approx(one_d["rot"], rel=3e-3)
     assert psi == 0.0 or abs(psi) < 1e-12
-    assert abs(m - one_d["m"]) < 0.1
-    assert flat.deflection == pytest.approx(one_d["delta"], rel=1e-2)
+    assert abs(m - one_d["m"]) < 0.01
+    assert flat.deflection == pytest.approx(one_d["delta"], rel=2e-3)
     x, wx = np.polynomial.legendre.leggauss(40)
     x = x * TIRE.b / 2
     q_mean = float(np.sum(wx * flat.pressure(x, np.zeros_like(x)))) / 2
-    assert q_mean == pytest.approx(one_d["q_centre"], rel=1e-2)
+    assert q_mean == pytest.approx(one_d["q_centre"], rel=1e-3)
 
 
 @pytest.mark.parametrize("camber_deg", [0.0, 2.0])
@@ -123,16 +124,15 @@ def test_belt_balance_and_the_upward_load(camber_deg, speed):
     q = s.pressure(X, S)
     assert float(np.sum(np.outer(wg, wg) * q)) * (b / 2) * Y == pytest.approx(W, rel=3e-3)
     al = math.radians(camber_deg)
-    sigma = -1 if al < 0 else 1
     zeta, F = s.ring_end.zeta, s.ring_end.shear
 
     def spring(y, lift):
         xi = (Y**2 - y**2) / (2 * a) + zeta - lift
         return TIRE.K_r0 * (1 - TIRE.kappa_r * math.tanh(xi / TIRE.xi_s)) * xi
 
-    lift = (math.sin(al) - psi) * b
+    half_lift = (math.sin(al) - psi) * b / 2       # the end section's edges about its centreline
     sides = [0.5 * math.cos(al) * integrate.quad(spring, -Y, Y, args=(lf,), epsabs=0, epsrel=1e-10)[0]
-             for lf in ((lift if sigma < 0 else 0.0), (lift if sigma > 0 else 0.0))]
+             for lf in (-half_lift, half_lift)]
     N_y = s.belt.setup()["N_y0"]
     rhoV2 = TIRE.rho * speed**2
     up = 2 * TIRE.p * b * Y + sum(sides) + 2 * F - 2 * (N_y - rhoV2) * b * s_end
@@ -152,20 +152,21 @@ def test_mirror():
     assert np.allclose(n.pressure(-X, Y), p.pressure(X, Y), atol=1e-6 * p.peak_pressure)
 
 
-def test_basis_refinement():
-    """The junction's theta0 and map under refinement of the basis: (9, 5) -> (11, 6) -> (13, 7) at
-    2 deg, 10 km/h.  The map's change between the two finest within 1 % of p (the default basis'
-    rule, docs/results.md), theta0's within 1e-3 (measured in the test's output)."""
-    sols = [junction(camber_deg=2.0, speed=10 / 3.6, basis=b) for b in ((9, 5), (11, 6), (13, 7))]
-    x = np.linspace(-TIRE.b / 2, TIRE.b / 2, 21)
+@pytest.mark.parametrize("camber_deg", [0.0, 2.0])
+def test_basis_refinement(camber_deg):
+    """The default basis (11, 6) against the richest (16, 8), 10 km/h: the map within 1 % of p (the
+    default basis' rule, docs/results.md) and theta0 within 2e-4.  Measured: 2e-4 p at 0 deg, 4.6e-3 p
+    at 2 deg (at the far side's edge, where the tensionless belt lifts: the kink of max(q, 0) inside
+    the patch makes the refinement erratic there, (13, 7) is 1.7e-2 p off (16, 8)); theta0 to 4e-6 and
+    1.1e-4 relative."""
+    sols = [junction(camber_deg=camber_deg, speed=10 / 3.6, basis=b) for b in ((11, 6), (16, 8))]
+    x = np.linspace(-TIRE.b / 2, TIRE.b / 2, 41)
     Y = TIRE.a * min(s.theta0 for s in sols)
-    X, Yg = np.meshgrid(x, np.linspace(-Y, Y, 41))
-    maps = [s.pressure(X, Yg) for s in sols]
-    d1, d2 = (float(np.max(np.abs(maps[k + 1] - maps[k]))) / TIRE.p for k in range(2))
-    print(f"map change (9,5)->(11,6) {d1:.4f} p, (11,6)->(13,7) {d2:.4f} p; theta0 "
-          f"{[round(s.theta0, 6) for s in sols]}")
-    assert d2 <= 0.01
-    assert abs(sols[2].theta0 - sols[1].theta0) <= 1e-3 * sols[2].theta0
+    X, Yg = np.meshgrid(x, np.linspace(-Y, Y, 81))
+    d = float(np.max(np.abs(sols[0].pressure(X, Yg) - sols[1].pressure(X, Yg)))) / TIRE.p
+    print(f"map (11,6) vs (16,8): {d:.4f} p; theta0 {[round(s.theta0, 6) for s in sols]}")
+    assert d <= 0.01
+    assert abs(sols[0].theta0 - sols[1].theta0) <= 2e-4 * sols[1].theta0
 
 
 def test_ends_are_checked():

@@ -17,6 +17,7 @@ NX_MAX = layout.CONSTANTS["BELT_NX_MAX"]
 NY_MAX = layout.CONSTANTS["BELT_NY_MAX"]
 FOUNDATIONS = layout.FOUNDATIONS
 ENDS = layout.ENDS            # "clamped": the paper's trial functions (62); "junction": the consistent ends
+DEFAULT_ENDS = "clamped"      # the weak-form belt's default until the tire is recalibrated on the junction (issue 18)
 PAPER_BASIS = (6, 1)        # the paper's quintic f(x) (63) times (ybar^2 - y^2)^2 (61)
 # the smallest basis whose map is within 1 % of p of the next richer one (docs/results.md,
 # "Convergence of the contact belt"; tests/test_belt.py checks the choice)
@@ -50,10 +51,11 @@ def check_foundation(foundation) -> int:
 
 
 def check_ends(ends, chosen) -> str:
-    """The contact belt's ends (layout ENDS; None: "clamped"), else InputError('ends'); chosen:
-    belt.choose's answer (None: the paper's scheme, which has the clamped ends (62) only)."""
+    """The contact belt's ends (layout ENDS; None: DEFAULT_ENDS for the weak-form belt, "clamped"
+    for the paper's scheme), else InputError('ends'); chosen: belt.choose's answer (None: the
+    paper's scheme, which has the clamped ends (62) only)."""
     if ends is None:
-        return "clamped"
+        return "clamped" if chosen is None else DEFAULT_ENDS
     if not isinstance(ends, str) or ends not in ENDS:
         raise InputError("ends", f"must be one of {', '.join(map(repr, ENDS))}, got {ends!r}")
     if chosen is None and ends != "clamped":

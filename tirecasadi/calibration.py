@@ -47,11 +47,18 @@ class CalibrationResult:
         return f"calibrated {fit}\n  " + "\n  ".join(rows)
 
 
-def metrics(tire: Tire, load: float) -> dict:
-    """vertical_stiffness W/delta [N/m] and contact_length 2c [m] at the load, 0 deg, 0 km/h."""
+def metrics(tire: Tire, load: float, ends: str | None = None) -> dict:
+    """vertical_stiffness W/delta [N/m] and contact_length 2c [m] at the load, 0 deg, 0 km/h, with the
+    contact belt's ends (None: the default, belt.DEFAULT_ENDS)."""
+    from . import belt
     from .solve import solve
-    # theta0 (57) and the deflection (28) do not depend on the contact belt: the paper's scheme, with
-    # the full ring (the reference of the table's accuracy)
+    if belt.check_ends(ends, ()) == "junction":
+        # the consistent junction: theta0 and delta follow from the belt's ends (the weak-form belt on
+        # the trial tire's own table; at 0 deg the contact spans the rectangle |y| <= a theta0)
+        s = solve(tire, load, 0.0, 0.0, ends="junction")
+        return {"vertical_stiffness": load / s.deflection, "contact_length": 2 * tire.a * s.theta0}
+    # clamped ends: theta0 (57) and the deflection (28) do not depend on the contact belt: the paper's
+    # scheme, with the full ring (the reference of the table's accuracy)
     s = solve(tire, load, 0.0, 0.0, ring="full", nodes=layout.TABLE_NODES, extrapolate=True, basis="paper")
     return {"vertical_stiffness": load / s.deflection, "contact_length": 2 * s.patch.c}
 
@@ -62,10 +69,12 @@ def _with(base: Tire, free, p) -> Tire:
 
 
 def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None, contact_length=None,
-              free=("K_t", "D_x")) -> CalibrationResult:
+              free=("K_t", "D_x"), ends: str | None = None) -> CalibrationResult:
     """Fit `free` so that the tire meets the given measurements at `load` (numbers in SI or pint
     quantities).  At least one measurement; as many free parameters as measurements is the
-    well-posed case."""
+    well-posed case.  ends: the contact belt's ends the measurements are modelled with (tc.solve's
+    ``ends``, default belt.DEFAULT_ENDS: "junction" solves the weak-form belt on each trial tire's own
+    table, ~2 s a trial; "clamped" the paper's scheme with the full ring, theta0 from (57) alone)."""
     tire = load_tire() if tire is None else tire
     inputs.check_tire(tire)
     load = float(inputs.si("load", load))
@@ -81,6 +90,8 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
         targets[name] = v
     if not targets:
         raise InputError("vertical_stiffness", "give at least one measurement (vertical_stiffness, contact_length)")
+    from . import belt
+    ends = belt.check_ends(ends, ())
     free = tuple(free)
     for k in free:
         if k not in layout.TIRE_RANGE or layout.TIRE_RANGE[k][0] <= 0:
@@ -89,13 +100,13 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
     hi = np.log([layout.TIRE_RANGE[k][1] for k in free])
 
     def res(p):
-        m = metrics(_with(tire, free, p), load)
+        m = metrics(_with(tire, free, p), load, ends)
         return [m[k] / targets[k] - 1 for k in targets]
 
     p0 = np.clip(np.log([getattr(tire, k) for k in free]), lo + 1e-9, hi - 1e-9)
     out = least_squares(res, p0, x_scale=1.0, diff_step=1e-4, bounds=(lo, hi))
     fitted = _with(tire, free, out.x)
-    m = metrics(fitted, load)
+    m = metrics(fitted, load, ends)
     resid = {k: m[k] / targets[k] - 1 for k in targets}
     return CalibrationResult(tire=fitted, free=free, targets=targets, achieved={k: m[k] for k in targets},
                              residuals=resid, success=bool(out.success and max(map(abs, resid.values())) < 1e-3))

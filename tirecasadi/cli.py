@@ -512,8 +512,8 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--foundation", default=None, choices=["tensionless", "bilateral"],
                        help="the converged belt's tread foundation (selects it; default with --basis: tensionless)")
         p.add_argument("--ends", default=None, choices=["clamped", "junction"],
-                       help="the converged belt's contact ends: clamped (default; the paper's (62)) or junction "
-                       "(zero tread compression at the ends, continuity with the free ring; docs/model.md)")
+                       help="the converged belt's contact ends: junction (default) or clamped (the paper's (62)); junction: "
+                       "zero tread compression at the ends, continuity with the free ring (docs/model.md)")
 
     p = sub.add_parser("solve", help="solve one operating point and print its scalars", formatter_class=fmt,
                        description="Solve one operating point (load, camber, speed) and print the scalars "
@@ -617,7 +617,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--foundation", default=None, choices=["tensionless", "bilateral"],
                    help="the weak-form belt's tread foundation (default with --basis: tensionless)")
     p.add_argument("--ends", default=None, choices=["clamped", "junction"],
-                   help="the weak-form belt's contact ends: clamped (default) or junction (docs/model.md)")
+                   help="the weak-form belt's contact ends: junction (default) or clamped (docs/model.md)")
     p.set_defaults(func=cmd_fmu)
     return ap
 

@@ -410,10 +410,10 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     ``basis="paper"``, the paper formulation, or an option only the paper's scheme has
     (backend "casadi" or "reference", ring "full", z0) without basis and foundation: the paper's
     scheme (67)-(70) on its quintic, a Newton on nine unknowns.
-    ``ends`` (the weak-form belt's): "clamped" (default; the paper's trial functions (62), the
-    tread compressed by omega1 + omega2 x at the contact ends) or "junction" (the consistent
-    junction with the free ring: zero tread compression at the ends, theta0 and the end's slope,
-    moment and tilt from continuity; docs/model.md, "The contact belt's ends").
+    ``ends`` (the weak-form belt's): "junction" (default, belt.DEFAULT_ENDS: the consistent junction
+    with the free ring, zero tread compression at the ends, theta0 and the end's slope, moment and
+    tilt from continuity; docs/model.md, "The contact belt's ends") or "clamped" (the paper's trial
+    functions (62), the tread compressed by omega1 + omega2 x at the contact ends).
     Raises SolveError (never an unconverged result), InputError naming a bad argument.
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)

@@ -61,7 +61,8 @@ typedef struct {
 #define PT_H1 105
 #define PT_CE 108
 #define PT_EE 117
-#define PT_SIZE 118
+#define PT_MXX 118   /* M[3, :]: w_xx of the products (the junction's anticlastic load) */
+#define PT_SIZE 127
 #define NSLOT 3
 
 static size_t a8(size_t n) { return (n + 7) & ~(size_t)7; }
@@ -274,6 +275,7 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
           pt[PT_CE + c] = wt * acc;
         }
         pt[PT_EE] = wt * ee;
+        for (int c = 0; c < 9; ++c) pt[PT_MXX + c] = M[3 * 9 + c];
         pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b, pt[PT_T1 + 2] = -e[0];
         pt[PT_H1] = ge, pt[PT_H1 + 1] = -Km * (kp[TC_BP_x] + 0.5 * S[TC_BS_sigma] * b), pt[PT_H1 + 2] = 0.0;
       } else {
@@ -374,6 +376,10 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
     w->sc[k] = wt * p;
   }
   contract_vector(w, nyt, PT_M0, w->sc, w->r);  /* + int int p v dA */
+  if (junction) {   /* the natural curvature's anticlastic load: -(D_xy/a) int int v_xx dA */
+    for (int k = 0; k < w->npts; ++k) w->sc[k] = w->pts[(size_t)k * PT_SIZE + PT_WT] * S[TC_BS_anticlastic];
+    contract_vector(w, nyt, PT_MXX, w->sc, w->r);
+  }
   /* the edge springs' work (49)-(52): + int g_i v dy on x = -+b/2, the even modes only */
   for (int i = 0; i < w->nx; ++i)
     for (int yk = 0; yk < w->ny; ++yk)

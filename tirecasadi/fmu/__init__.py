@@ -308,7 +308,7 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     ``tire`` (default: the built-in 175SR14) to ``out_path`` (a .fmu file; a directory: <model_identifier>.fmu in it).
     ``basis``/``foundation`` as in tc.solve: by default the converged contact belt (the weak form,
     tc_solve_belt, basis (11, 6), tensionless), ``basis="paper"`` the paper's scheme (tc_solve);
-    ``ends`` as in tc.solve ("clamped", the default, or "junction").
+    ``ends`` as in tc.solve ("junction", the default, or "clamped").
     Needs a C compiler (about 6 s); Linux x86-64 only.  Returns the path written.  Raises
     FMUBuildError if it cannot be built here."""
     from .. import __version__, condensed, inputs
