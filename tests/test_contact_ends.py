@@ -175,3 +175,27 @@ def test_ends_are_checked():
     with pytest.raises(InputError, match="ends"):
         tc.solve(TIRE, W, 0.0, 0.0, ends="junction", basis="paper")
     assert layout.ENDS == ("clamped", "junction")
+
+
+def test_solve_many_is_solve_point_by_point():
+    """solve_many(ends="junction") runs tc_solve_belt_many with the junction flag: each point as
+    tc.solve alone (bit for bit), and the points outside the junction's envelope marked with its own
+    reasons (not the clamped ends' load range)."""
+    loads = np.array([300.0, 2500.0, 4000.0, 30000.0])
+    b = tc.solve_many(TIRE, loads, math.radians(2.0), 10 / 3.6, ends="junction", threads=2)
+    assert list(b.converged) == [False, True, True, False]
+    assert "kinematic" in b.reason[0] and "junction's envelope" in b.reason[3]
+    for i in (1, 2):
+        s = junction(load=loads[i], camber_deg=2.0, speed=10 / 3.6)
+        assert b.theta0[i] == s.theta0 and b.deflection[i] == s.deflection
+    assert b.ends == "junction"
+
+
+@pytest.mark.parametrize("load, text", [(300.0, "too small for camber"), (30000.0, "junction's envelope")])
+def test_outside_the_envelope_is_named(load, text):
+    """Outside the junction's envelope an InputError names the load and says which rule: the far
+    side's kinematic half length below SIDE_RATIO_MIN, or theta0 beyond the ring table."""
+    with pytest.raises(InputError, match=text) as e:
+        junction(load=load, camber_deg=2.0, speed=10 / 3.6)
+    assert e.value.argument == "load"
+

@@ -221,6 +221,25 @@ def test_converged_belt_fmu_matches_solve(tmp_path, tire):
         s.close()
 
 
+def test_junction_fmu_matches_solve(tmp_path, tire):
+    """build_fmu(ends="junction"): the FMU solves the belt with the consistent junction at its ends
+    (tc_solve_belt's TC_BELT_JUNCTION flag, kept in its clipped moments) and its outputs are
+    tc.solve's with the same ends, to the same RTOL."""
+    belt = {"basis": (8, 3), "foundation": "tensionless", "ends": "junction"}
+    path = build_fmu(tmp_path / "junction.fmu", **belt)
+    assert "tensionless, junction ends" in read_model_description(str(path)).description
+    s = Slave(path, tmp_path)
+    try:
+        s.init(Fz=4000.0, gamma=math.radians(-2.0), V=10.0)
+        for k, (Fz, g, V) in enumerate([(4000.0, -2.0, 10.0), (5500.0, 3.0, 30.0), (3000.0, 0.0, 0.0)]):
+            s.set(Fz=Fz, gamma=math.radians(g), V=V)
+            assert s.step(k * 1e-3, 1e-3) == 0 and s.status == 0
+            want = expected(tire, Fz, math.radians(g), V, **belt)
+            assert_close(s.get(*want), want, natural_scale(Fz, tire.b))
+    finally:
+        s.close()
+
+
 def test_direct_feedthrough_in_co_simulation(fmu_path, tmp_path, tire):
     """The outputs depend directly on the inputs (as declared): after fmi2SetReal they are the
     solution at the new inputs, before any step."""

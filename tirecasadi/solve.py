@@ -507,6 +507,19 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
     prep = condensed.prepared(tire, formulation, readings)
     op = np.array([load, camber, speed])
     st, u, stats, report = belt.solve(prep, op, basis, foundation, RESIDUAL_TOL, ends)
+    if st == compiled.OUT_OF_RANGE and ends == "junction":
+        # the junction's theta0 follows from the belt (not from (57) alone): its envelope's load
+        # bounds are not the clamped ends' (min_load, load_from_theta0), so say what failed
+        lo, hi = condensed.theta0_range(prep)
+        r = dict(zip(layout.REPORT_NAMES, report)) if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
+        if r is not None and lo <= r["theta0"] <= hi and not sides_in_envelope(r["ybar1"], r["ybar2"]):
+            raise InputError("load", f"{load:.6g} N is too small for camber {math.degrees(camber):.3g} deg with the "
+                             f"junction ends: the far side's kinematic half length ({1e3 * min(r['ybar1'], r['ybar2']):.3g} "
+                             f"mm against {1e3 * max(r['ybar1'], r['ybar2']):.3g} mm) is below "
+                             f"{layout.CONSTANTS['SIDE_RATIO_MIN']:g} of the leaning side's")
+        raise InputError("load", f"{load:.6g} N is outside the junction's envelope at camber "
+                         f"{math.degrees(camber):.3g} deg: its theta0 leaves the ring table's range [{lo:g}, {hi:g}] "
+                         "(the junction's theta0 is ~12 % above the clamped ends' at the same load)")
     if st == compiled.OUT_OF_RANGE:
         rep = report if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
         if rep is None:
@@ -807,6 +820,12 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     shoulder = out_of_range & ~no_root & ~sides_in_envelope(col["ybar1"], col["ybar2"])
     reason[out_of_range] = "theta0 outside the ring table's range"
     reason[shoulder] = "load too small for the camber (short side below SIDE_RATIO_MIN of the long side)"
+    if ends == "junction":
+        # the junction's theta0 follows from the belt: the clamped ends' load range does not apply
+        reason[shoulder] = "load too small for the camber (the far side's kinematic half length below " \
+                           "SIDE_RATIO_MIN of the leaning side's)"
+        reason[no_root] = "outside the junction's envelope (theta0 leaves the ring table's range)"
+        no_root = no_root & False
     for i in np.flatnonzero(no_root):
         _, (lo, hi) = compiled.load_range(prep, ops[i])
         reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"

@@ -649,7 +649,9 @@ static int junction_solve(const double *prepared, const double *p, const double 
   const double speed = op[TC_OP_speed];
   const double lo = table[TC_TD_theta_min], hi = table[TC_TD_theta_max];
   const int nu = w->n + 1, nX = op[TC_OP_camber] != 0.0 ? 4 : 3;
-  double X[4] = {theta0, 0.0, 0.0, 0.0}, G[4], J[16], JL[16], Xt[4], Gt[4], dX[4], S[TC_N_BELT_SETUP];
+  /* the start inside the table (its Chebyshev fit is not to be evaluated beyond it) */
+  double X[4] = {fmin(fmax(theta0, lo), hi), 0.0, 0.0, 0.0}, G[4], J[16], JL[16], Xt[4], Gt[4], dX[4],
+         S[TC_N_BELT_SETUP];
   int perm[4], sweeps = 0, status = TC_NOT_CONVERGED, have_J = 0, fresh = 0, at_X = 0;
   tc_belt_stats st;
   memset(&st, 0, sizeof st);
