@@ -199,6 +199,16 @@ def test_ramp_matches_solve(fmu_path, tire):
     assert res["lifted_area"][0] > 0 and res["lifted_area"][50] == 0     # floats up at |gamma| = 2 deg, not at 0
 
 
+def _steps_match_solve(s, tire, belt):
+    """Three steps of an FMU instance s against tc.solve with the same belt options, to RTOL."""
+    s.init(Fz=4000.0, gamma=math.radians(-2.0), V=10.0)
+    for k, (Fz, g, V) in enumerate([(4000.0, -2.0, 10.0), (5500.0, 3.0, 30.0), (3000.0, 0.0, 0.0)]):
+        s.set(Fz=Fz, gamma=math.radians(g), V=V)
+        assert s.step(k * 1e-3, 1e-3) == 0 and s.status == 0
+        want = expected(tire, Fz, math.radians(g), V, **belt)
+        assert_close(s.get(*want), want, natural_scale(Fz, tire.b))
+
+
 def test_converged_belt_fmu_matches_solve(tmp_path, tire):
     """build_fmu(basis=, foundation=): the FMU solves the converged contact belt (tc_solve_belt,
     tc_belt_moments, tc_belt_pressure_grid) and its outputs are tc.solve's with the same basis, to
@@ -208,12 +218,7 @@ def test_converged_belt_fmu_matches_solve(tmp_path, tire):
     assert "weak form on basis (8, 3), tensionless" in read_model_description(str(path)).description
     s = Slave(path, tmp_path)
     try:
-        s.init(Fz=4000.0, gamma=math.radians(-2.0), V=10.0)
-        for k, (Fz, g, V) in enumerate([(4000.0, -2.0, 10.0), (5500.0, 3.0, 30.0), (3000.0, 0.0, 0.0)]):
-            s.set(Fz=Fz, gamma=math.radians(g), V=V)
-            assert s.step(k * 1e-3, 1e-3) == 0 and s.status == 0
-            want = expected(tire, Fz, math.radians(g), V, **belt)
-            assert_close(s.get(*want), want, natural_scale(Fz, tire.b))
+        _steps_match_solve(s, tire, belt)
         assert abs(s.get("clipped_load_fraction")["clipped_load_fraction"] - 1.0) < 1e-12
         s.set(Fz=800.0, gamma=math.radians(-4.0), V=10.0)
         assert s.step(3e-3, 1e-3) == 1 and s.status == 3
@@ -230,12 +235,7 @@ def test_junction_fmu_matches_solve(tmp_path, tire):
     assert "tensionless, junction ends" in read_model_description(str(path)).description
     s = Slave(path, tmp_path)
     try:
-        s.init(Fz=4000.0, gamma=math.radians(-2.0), V=10.0)
-        for k, (Fz, g, V) in enumerate([(4000.0, -2.0, 10.0), (5500.0, 3.0, 30.0), (3000.0, 0.0, 0.0)]):
-            s.set(Fz=Fz, gamma=math.radians(g), V=V)
-            assert s.step(k * 1e-3, 1e-3) == 0 and s.status == 0
-            want = expected(tire, Fz, math.radians(g), V, **belt)
-            assert_close(s.get(*want), want, natural_scale(Fz, tire.b))
+        _steps_match_solve(s, tire, belt)
     finally:
         s.close()
 
