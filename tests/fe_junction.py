@@ -34,6 +34,12 @@ zeta_1 = zeta + lift [sigma < 0], zeta_2 = zeta - lift [sigma > 0], lift = (sin(
   (c) int q dA = W                          (the row of s),
   (d) int x q dA + M_60 + T_psi psi = 0     (the row of psi).
 
+Two optional readings (keys of prm; absent: the above): ``anticlastic`` [N/m] adds
+anticlastic * int v_xx dA to row (a) (the flattened belt's natural curvature 1/a in the D_xy term
+of the bending energy, D_xy w_xx (w_yy - 1/a), gives anticlastic = -D_xy/a; nothing on the end
+mode, Phi_xx = 0), and ``edge_ref`` = "centre" takes zeta as the end section's centreline value,
+the edges at zeta_1,2 = zeta +- lift / 2 (instead of the leaning side's edge, "leaning").
+
 Discretisation
 --------------
 * w~ on Argyris quintic C1 triangles (``skfem.ElementTriArgyris``) on the union-jack mesh of
@@ -54,12 +60,17 @@ Discretisation
 * Row (b): m = [B(w~, Phi) + s B(Phi, Phi) - int q Phi + int p Phi + sum_i int g_i Phi dy
   + end_const] / 2, the spring integrals by a 160-point composite Gauss-Legendre rule.
 
-Accuracy (measured, tests/test_fe_junction.py)
-----------------------------------------------
-On the junction problem the pressure is not smooth: the clamped/free corners carry corner
-singularities and, tensionless, the contact line (where the tilted end section lifts side 2
-off the road) is a kink of q.  Measured on the default tire, 4 kN: see tests/test_fe_junction.py
-(max-norm order of q ~ 2, level-3 -> 4 differences ~ 1e-3 p inside the rectangle).
+Accuracy (measured, tests/test_fe_junction.py; default tire, 4 kN)
+------------------------------------------------------------------
+The pressure is not smooth: the clamped/free corners carry corner singularities and, tensionless,
+the contact line (where the tilted end section lifts side 2 off the road) is a kink of q.  At
+2 deg, 10 km/h, tensionless, the max-norm change of q over a grid covering the whole rectangle
+(corners included) is 7.3e-3, 5.3e-4, 8.6e-5 p from level 1 to 2 to 3 to 4 (orders 3.8, 2.6; with
+the anticlastic load and the centreline springs 5.9e-3, 5.4e-4, 1.4e-4 p); s converges at order
+1.4-2.3, psi 1.2-2.2, m 0.3-2 (its level 3 -> 4 change 3e-4 N m).  Level 3
+(32 x 32 cells, 2048 triangles, 9278 unknowns) takes ~5 s, level 4 ~25-35 s (the Argyris basis'
+per-element setup and one SuperLU factorisation per active-set sweep; 4-5 sweeps at 2 deg).  The
+closed-form 1-D case (test_fe_junction.py) is reproduced to 1e-7 p.
 """
 
 from __future__ import annotations
@@ -79,28 +90,39 @@ import fe_plate as fe
 PRM_KEYS = ("b", "Y", "a", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2",
             "K_m", "C_mV", "p", "W", "M_60", "T_psi", "sigma", "alpha", "zeta", "psi_s", "K_r0",
             "kappa_r", "xi_s")
+# optional keys (the problem statement's reading when absent): the anticlastic load's coefficient
+# [N/m] and which edge zeta belongs to (EDGE_REFS)
+OPTIONAL = {"anticlastic": 0.0, "edge_ref": "leaning"}
+EDGE_REFS = ("leaning", "centre")
 
 
-def prm_from_setup(setup: dict, *, a, K_r0, kappa_r, xi_s, alpha, zeta, psi_s) -> dict:
+def prm_from_setup(setup: dict, *, a, K_r0, kappa_r, xi_s, alpha, zeta, psi_s,
+                   edge_ref="leaning") -> dict:
     """The problem's parameters from a setup dict (keys as the package's belt setup: b, c = Y,
-    D_*, N_*, GA_H, rhoV2, K_m, C_mV, p, W, M_60, T_psi, sigma) and the spring law, camber,
-    zeta and psi_s given separately."""
+    D_*, N_*, GA_H, rhoV2, K_m, C_mV, p, W, M_60, T_psi, sigma, and "anticlastic" if it has one)
+    and the spring law, camber, zeta, psi_s and the springs' reading (EDGE_REFS) given
+    separately."""
     if abs(float(setup.get("tan_beta", 0.0))) > 0:
         raise ValueError("the junction's domain is a rectangle (tan_beta = 0)")
     P = {k: float(setup[k]) for k in ("b", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B",
                                       "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_60", "T_psi",
                                       "sigma")}
     P.update(Y=float(setup["c"]), a=float(a), K_r0=float(K_r0), kappa_r=float(kappa_r),
-             xi_s=float(xi_s), alpha=float(alpha), zeta=float(zeta), psi_s=float(psi_s))
+             xi_s=float(xi_s), alpha=float(alpha), zeta=float(zeta), psi_s=float(psi_s),
+             anticlastic=float(setup.get("anticlastic", 0.0)), edge_ref=edge_ref)
     return P
 
 
 def _check_prm(prm):
     missing = [k for k in PRM_KEYS if k not in prm]
-    extra = [k for k in prm if k not in PRM_KEYS]
+    extra = [k for k in prm if k not in PRM_KEYS and k not in OPTIONAL]
     if missing or extra:
         raise KeyError(f"prm keys: missing {missing}, unexpected {extra}")
     P = {k: float(prm[k]) for k in PRM_KEYS}
+    P["anticlastic"] = float(prm.get("anticlastic", OPTIONAL["anticlastic"]))
+    P["edge_ref"] = prm.get("edge_ref", OPTIONAL["edge_ref"])
+    if P["edge_ref"] not in EDGE_REFS:
+        raise ValueError(f"edge_ref must be one of {EDGE_REFS}, not {P['edge_ref']!r}")
     if not (P["b"] > 0 and P["Y"] > 0):
         raise ValueError("need b > 0 and Y > 0")
     if P["sigma"] not in (-1.0, 1.0):
@@ -109,8 +131,12 @@ def _check_prm(prm):
 
 
 def edge_zetas(P):
-    """(zeta_1, zeta_2) of the edges x_1 = -b/2, x_2 = +b/2."""
+    """(zeta_1, zeta_2) of the edges x_1 = -b/2, x_2 = +b/2: edge_ref "leaning" (the problem
+    statement): zeta is the leaning side's edge's, the other edge lies lift = (sin(alpha) - psi_s) b
+    further from its rim; "centre": zeta is the centreline's, the edges at zeta +- lift / 2."""
     lift = (np.sin(P["alpha"]) - P["psi_s"]) * P["b"]
+    if P.get("edge_ref", "leaning") == "centre":
+        return (P["zeta"] + lift / 2, P["zeta"] - lift / 2)
     return (P["zeta"] + lift * (P["sigma"] < 0), P["zeta"] - lift * (P["sigma"] > 0))
 
 
@@ -210,6 +236,17 @@ class JunctionSolution:
         inside, x, y, f, shape = self._fields(x, y, hess=True)
         return np.where(inside, f[3] + self.s / self.prm["Y"], 0.0).reshape(shape)
 
+    def end_moment_natural(self, n_panels=8, n=20):
+        """m from the end mode's natural condition: integrating row (b) by parts (Phi = 0 on the
+        ends, slope +-1 there, Phi_xx = 0; the interior and free-edge equations hold) leaves
+        m = 1/2 int D_yy [w_yy(x, Y) + w_yy(x, -Y)] dx - b D_yy / a (w~_xx = 0 along the clamped
+        ends), here by composite Gauss-Legendre of the FE's w_yy on the ends: an independent
+        route to m (it converges slower than the row: a second derivative on the boundary)."""
+        P = self.prm
+        x, wx = gauss_1d(-P["b"] / 2, P["b"] / 2, n_panels, n)
+        k = sum(self.curvature_yy(x, np.full_like(x, sg * P["Y"])) for sg in (1.0, -1.0))
+        return 0.5 * P["D_yy"] * float(np.sum(k * wx)) - P["b"] * P["D_yy"] / P["a"]
+
     def pressure_linear(self, x, y):
         """q_lin = -K_m w + C_mV w_y [Pa] (unclipped), 0 outside."""
         inside, x, y, f, shape = self._fields(x, y)
@@ -265,8 +302,7 @@ class _Problem:
             return -GA * (y - y ** 3 / (3.0 * Y ** 2))
 
         @BilinearForm
-        def stiff(u, v, w):
-            x, y = w.x[0] * L, w.x[1] * L
+        def stiff(u, v, w):  # w.nxy = N_xy, w.nyt = N_y0 + N_B x - rhoV2 at the points
             Hu, Hv = u.hess, v.hess
             uxx, uxy, uyy = Hu[0][0] / L2, Hu[0][1] / L2, Hu[1][1] / L2
             vxx, vxy, vyy = Hv[0][0] / L2, Hv[0][1] / L2, Hv[1][1] / L2
@@ -274,7 +310,7 @@ class _Problem:
             vx, vy = v.grad[0] / L, v.grad[1] / L
             e = (Dxx * uxx * vxx + Dxy * (uxx * vyy + uyy * vxx) + Dyy * uyy * vyy
                  + 4.0 * Dss * uxy * vxy
-                 + Nx * ux * vx + Nxy_of(y) * (ux * vy + uy * vx) + (Ny0 + NB * x - rv2) * uy * vy)
+                 + Nx * ux * vx + w.nxy * (ux * vy + uy * vx) + w.nyt * uy * vy)
             return e * L2
 
         @LinearForm
@@ -288,8 +324,8 @@ class _Problem:
             return e * L2
 
         @LinearForm
-        def load(v, w):
-            return P["p"] * v * L2
+        def load(v, w):  # int p v dA + anticlastic int v_xx dA (the latter 0 unless given)
+            return (P["p"] * v + P["anticlastic"] * v.hess[0][0] / L2) * L2
 
         z1, z2 = edge_zetas(P)
 
@@ -302,7 +338,8 @@ class _Problem:
         fb_facets = mesh.facets_satisfying(lambda s: np.isclose(np.abs(s[0]), 1.0),
                                            boundaries_only=True)
         fbasis = FacetBasis(mesh, elem, facets=fb_facets, intorder=edge_intorder)
-        self.A = asm(stiff, basis).tocsr()
+        xq, yq = (c * L for c in basis.mapping.F(basis.X))
+        self.A = asm(stiff, basis, nxy=Nxy_of(yq), nyt=Ny0 + NB * xq - rv2).tocsr()
         self.bphi = asm(b_phi, basis)
         self.f = -(asm(load, basis) + asm(edge, fbasis))
         self.T = fe._clamp_transform(basis, mesh, L, Pm, idx)
@@ -387,24 +424,10 @@ def solve_junction(prm: dict, foundation: str = "tensionless", level: int = 3, *
     nx, ny = level_mesh(level, nx, ny)
     pb = _Problem(P, nx, ny, grading, theta, intorder, edge_intorder)
     chi = np.ones_like(pb.dA)
-    u, s, psi = pb.solve(chi)
-    it = 0
     if foundation == "tensionless":
-        seen = {chi.tobytes()}
-        for it in range(1, max_iter + 1):
-            new = (pb.q_lin_qp(u, s, psi) > 0).astype(float)
-            if np.array_equal(new, chi):
-                break
-            key = new.tobytes()
-            if key in seen:
-                raise RuntimeError("tensionless active-set iteration is cycling")
-            if not new.any():
-                raise RuntimeError("tensionless active set is empty (no contact)")
-            seen.add(key)
-            chi = new
-            u, s, psi = pb.solve(chi)
-        else:
-            raise RuntimeError(f"tensionless active set not converged in {max_iter} iterations")
+        (u, s, psi), chi, it = fe.primal_active_set(pb.solve, pb.q_lin_qp, chi, max_iter)
+    else:
+        (u, s, psi), it = pb.solve(chi), 0
     rows, m = pb.rows(u, s, psi, chi)
     return JunctionSolution(prm=P, foundation=foundation, level=level, s=s, psi=psi, m=m, h=pb.h,
                             n_dofs=pb.T.shape[1] + 2, n_elements=pb.mesh.t.shape[1],

@@ -423,6 +423,27 @@ def level_mesh(level, nx=None, ny=None):
     return (nx or n), (ny or n)
 
 
+def primal_active_set(solve, q_lin, chi, max_iter):
+    """The tensionless foundation's primal active set: state = solve(chi), then chi = [q_lin(*state)
+    > 0] at the quadrature points until it repeats; (state, chi, iterations).  RuntimeError when it
+    cycles, empties or runs past max_iter."""
+    state = solve(chi)
+    seen = {chi.tobytes()}
+    for it in range(1, max_iter + 1):
+        new = (q_lin(*state) > 0).astype(float)
+        if np.array_equal(new, chi):
+            return state, chi, it
+        key = new.tobytes()
+        if key in seen:
+            raise RuntimeError("tensionless active-set iteration is cycling")
+        if not new.any():
+            raise RuntimeError("tensionless active set is empty (no contact)")
+        seen.add(key)
+        chi = new
+        state = solve(chi)
+    raise RuntimeError(f"tensionless active set not converged in {max_iter} iterations")
+
+
 def solve_plate(prm: dict, foundation: str = "bilateral", level: int = 3, *,
                 nx: int | None = None, ny: int | None = None, grading: float = 2.0, theta: float = 0.5,
                 intorder: int = 10, edge_intorder: int = 14, extra_load=None,
@@ -441,25 +462,10 @@ def solve_plate(prm: dict, foundation: str = "bilateral", level: int = 3, *,
     nx, ny = level_mesh(level, nx, ny)
     pb = _Problem(P, nx, ny, grading, theta, intorder, edge_intorder, extra_load)
     chi = np.ones_like(pb.dA)
-    u, om1, om2 = pb.solve(chi)
-    it = 0
     if foundation == "tensionless":
-        seen = {chi.tobytes()}
-        for it in range(1, max_iter + 1):
-            ql = pb.q_lin_at_qp(u, om1, om2)
-            new = (ql > 0).astype(float)
-            if np.array_equal(new, chi):
-                break
-            key = new.tobytes()
-            if key in seen:
-                raise RuntimeError("tensionless active-set iteration is cycling")
-            if not new.any():
-                raise RuntimeError("tensionless active set is empty (no contact)")
-            seen.add(key)
-            chi = new
-            u, om1, om2 = pb.solve(chi)
-        else:
-            raise RuntimeError(f"tensionless active set not converged in {max_iter} iterations")
+        (u, om1, om2), chi, it = primal_active_set(pb.solve, pb.q_lin_at_qp, chi, max_iter)
+    else:
+        (u, om1, om2), it = pb.solve(chi), 0
     return FESolution(prm=P, foundation=foundation, level=level, omega1=float(om1),
                       omega2=float(om2), h=pb.h, n_dofs=pb.T.shape[1] + 2,
                       n_elements=pb.mesh.t.shape[1], active_set_iterations=it,
