@@ -110,6 +110,45 @@ def check_belt_point(tire, W, al, V, foundation) -> str:
     return "converged"
 
 
+def check_junction_point(tire, W, al, V) -> str:
+    """The belt with the junction ends (ends="junction") at one point: its outcome, or AssertionError
+    on a silent wrong answer: the rows' backward error; (56), (60) and (57) with the junction by the
+    solve's rule and setup (the outer rows' tolerance JUNCTION_TOL = 1e-10 of W, W b, with margin
+    1e-9); q >= 0; the end sections on the road's tilt, w = psi (x + sigma b/2); the mirror in camber
+    (theta0 even, psi odd, 1e-7: the quasi-Newton's tolerance over the rows' conditioning); the same
+    point through solve_many, bit for bit."""
+    try:
+        s = tc.solve(tire, W, al, V, ends="junction")
+    except InputError as e:
+        return f"{type(e).__name__}:{e.argument}"
+    except SolveError:
+        return "SolveError"
+    assert s.converged and s.residual_norm <= 1e-10, (W, al, V, s.residual_norm)
+    nx, ny = s.basis
+    nb = 2 * nx * ny
+    u = s.belt.u
+    s_end, psi = u[nb], u[nb + 1]
+    S = s.belt.setup()
+    m0, m1, _ = s.belt.moments()
+    assert abs(m0 - W) <= 1e-9 * W, (W, al, V, m0)
+    assert abs(m1 + S["M_60"] + S["T_psi"] * psi) <= 1e-9 * W * tire.b, (W, al, V, m1)
+    assert abs(S["up57"] - W) <= 1e-9 * W, (W, al, V, S["up57"])
+    Y = tire.a * s.theta0
+    x = np.linspace(-tire.b / 2, tire.b / 2, 9)
+    for y in (Y, -Y):
+        q_lin, wbar = s.belt.values(x, np.full_like(x, y))
+        lift = psi * (x + S["sigma"] * tire.b / 2)
+        assert np.allclose(wbar, lift, atol=1e-9 + 1e-9 * np.abs(lift).max()), (W, al, V)
+    q = s.pressure(s.lifted.x[::8, ::8], s.lifted.y[::8, ::8])
+    assert np.all(np.isfinite(q)) and q.min() >= 0.0
+    m = tc.solve(tire, W, -al, V, ends="junction")
+    b = tc.solve_many(tire, np.array([W]), al, V, ends="junction")
+    assert abs(m.theta0 - s.theta0) <= 1e-7 * s.theta0, (W, al, V)
+    assert abs(m.belt.u[nb + 1] + psi) <= 1e-7 * max(abs(psi), 1e-6), (W, al, V, psi)
+    assert b.converged[0] and np.array_equal(b.z[0], u), (W, al, V)
+    return "converged"
+
+
 def _approx(v, rel):
     import pytest
     return pytest.approx(v, rel=rel)

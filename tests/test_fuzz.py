@@ -41,3 +41,22 @@ def test_fuzz_converged_belt():
             if r == "SolveError":
                 assert abs(al) > math.radians(4.0), (W, al, V, f)
     assert out.get("converged", 0) > 0.25 * (2 * (N_POINTS // 5)), out
+
+
+def test_fuzz_junction():
+    """The belt with the junction ends over random points of the default tire and beyond its
+    envelope: every outcome is converged with its invariants or a typed error naming the argument
+    (tests/fuzzing.py, check_junction_point); no SolveError (a 300-point run had none, docs/model.md)."""
+    import numpy as np
+    import tirecasadi as tc
+    rng = np.random.default_rng(23)
+    tire = tc.load_tire()
+    vmax = tc.speed_max(tire)
+    out = {}
+    for _ in range(N_POINTS // 10):
+        W, al, V = fuzzing.random_point(rng, vmax)
+        r = fuzzing.check_junction_point(tire, W, al, V)
+        out[r] = out.get(r, 0) + 1
+    assert "SolveError" not in out, out
+    assert out.get("converged", 0) > 0.25 * (N_POINTS // 10), out
+
