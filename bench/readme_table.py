@@ -34,6 +34,9 @@ if "belt_solve_many_points_per_minute" in r:
     rows += (f"| belt `tc.solve_many`, default basis, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
              f"≥ 2 M/min | {m(r['belt_solve_many_points_per_minute'] >= 2e6)} |\n")
     rows += f"| belt Python `tc.solve`, default basis | {r['belt_python_solve_us']/1e3:.2f} ms | | |\n"
+if "junction_python_solve_us" in r:
+    rows += (f"| junction ends `tc.solve_many`, 2 cores | {r['junction_solve_many_points_per_minute']/1e3:.1f} k points/min | | |\n"
+             f"| junction ends Python `tc.solve` | {r['junction_python_solve_us']/1e3:.1f} ms | | |\n")
 p=ROOT / 'bench' / 'README.md'
 s=open(p).read()
 i=s.index('| C driver, cold solve (default guess)'); j=s.index('\n\nTimings on this shared')

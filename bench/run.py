@@ -167,6 +167,14 @@ def main() -> int:
     res["belt_solve_many_converged"] = int(bb.converged.sum())
     res["belt_python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, basis=tc.belt.DEFAULT_BASIS,
                                                           foundation="tensionless")) * 1e6
+    # the junction ends (docs/model.md, "The contact belt's ends"): a quasi-Newton with the belt inside
+    Wj, Aj, Vj = (np.array(c)[:400] for c in (Wg, Ag, Vg))
+    t0 = time.perf_counter()
+    bj = tc.solve_many(tire, Wj, Aj, Vj, threads=2, ends="junction")
+    dt = time.perf_counter() - t0
+    res["junction_solve_many_points_per_minute"] = Wj.size / dt * 60
+    res["junction_solve_many_converged"] = int(bj.converged.sum())
+    res["junction_python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, ends="junction")) * 1e6
 
     c_cold = res["c_driver"]["cold_us"]
     res["ratios"] = {
@@ -237,6 +245,9 @@ def main() -> int:
     rows.append(("belt solve_many (2 cores, default basis)", f"{res['belt_solve_many_points_per_minute'] / 1e3:.0f} k/min",
                  "goal >= 2 M/min", f"{res['belt_solve_many_converged']} of 4000 points converged"))
     rows.append(("belt Python tc.solve, default basis", f"{res['belt_python_solve_us'] / 1e3:.2f} ms", "", ""))
+    rows.append(("junction ends solve_many (2 cores)", f"{res['junction_solve_many_points_per_minute'] / 1e3:.1f} k/min",
+                 "", f"{res['junction_solve_many_converged']} of 400 points converged"))
+    rows.append(("junction ends Python tc.solve", f"{res['junction_python_solve_us'] / 1e3:.1f} ms", "", ""))
     for r in rows:
         print(f"  {r[0]:<38} {r[1]:>12}  {r[2]:<20} {r[3]}")
     print(f"  (bench took {res['bench_s']:.0f} s; results in bench/results.json)")
