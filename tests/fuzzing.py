@@ -41,18 +41,26 @@ def random_point(rng, vmax):
             float(rng.uniform(0.0, 1.1 * vmax)))
 
 
+def _solved(tire, W, al, V, **options):
+    """(the solution, None), or (None, its outcome 'ErrorType:argument' / 'SolveError') for a typed
+    error; the PressureMapWarning is the map's own report, not an outcome."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", PressureMapWarning)
+            return tc.solve(tire, W, al, V, **options), None
+    except InputError as e:
+        return None, f"{type(e).__name__}:{e.argument}"
+    except SolveError:
+        return None, "SolveError"
+
+
 def check_point(tire, W, al, V, *, reference=False) -> str:
     """Solve one point with the paper's scheme (its Newton: warm starts, the backends); return its
     outcome ('converged' or 'ErrorType:argument'); raise AssertionError on a silent wrong answer.
     check_belt_point does the same for the converged belt, the consistent formulation's default."""
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", PressureMapWarning)
-            s = tc.solve(tire, W, al, V, basis="paper")
-    except InputError as e:
-        return f"{type(e).__name__}:{e.argument}"
-    except SolveError:
-        return "SolveError"
+    s, outcome = _solved(tire, W, al, V, basis="paper")
+    if s is None:
+        return outcome
     assert s.converged and s.residual_norm <= 1e-10, (W, al, V, s.residual_norm)
     # the load balance (56) by independent quadrature: the rows' tolerance 1e-10 W, 1e-9 allowed
     assert abs(load_integral(s) - W) <= 1e-9 * W, (W, al, V, load_integral(s))
@@ -85,14 +93,9 @@ def check_belt_point(tire, W, al, V, foundation) -> str:
     answer: the rows' backward error, the load and moment balance by the solve's rule (exact:
     1e-9 W), q >= 0 where tensionless, the mirror in camber (omega2 odd, 1e-8 of its size: the
     rows' conditioning), the same point through solve_many."""
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", PressureMapWarning)
-            s = tc.solve(tire, W, al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
-    except InputError as e:
-        return f"{type(e).__name__}:{e.argument}"
-    except SolveError:
-        return "SolveError"
+    s, outcome = _solved(tire, W, al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
+    if s is None:
+        return outcome
     assert s.converged and s.residual_norm <= 1e-10, (W, al, V, s.residual_norm)
     m0, m1, _ = s.belt.moments()
     assert abs(m0 - W) <= 1e-9 * W, (W, al, V, m0)
@@ -117,12 +120,9 @@ def check_junction_point(tire, W, al, V) -> str:
     1e-9); q >= 0; the end sections on the road's tilt, w = psi (x + sigma b/2); the mirror in camber
     (theta0 even, psi odd, 1e-7: the quasi-Newton's tolerance over the rows' conditioning); the same
     point through solve_many, bit for bit."""
-    try:
-        s = tc.solve(tire, W, al, V, ends="junction")
-    except InputError as e:
-        return f"{type(e).__name__}:{e.argument}"
-    except SolveError:
-        return "SolveError"
+    s, outcome = _solved(tire, W, al, V, ends="junction")
+    if s is None:
+        return outcome
     assert s.converged and s.residual_norm <= 1e-10, (W, al, V, s.residual_norm)
     nx, ny = s.basis
     nb = 2 * nx * ny
