@@ -40,8 +40,8 @@ GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasad
                "tirecasadi_default_tire.h")
 PACKAGE_DIR = Path(__file__).resolve().parent
 CSRC = PACKAGE_DIR / "csrc"
-DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c")
-DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h")
+DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c")
+DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h")
 LIB_DIR = PACKAGE_DIR / "_lib"
 # setup.py reads LIB_NAME, the file tuples, CFLAGS and LDLIBS from here (as literals, with ast):
 # the wheel's library is compiled and hashed exactly as build() and _digest() do.

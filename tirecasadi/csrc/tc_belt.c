@@ -16,6 +16,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "tc_belt.h"
 #include "tc_driver.h"
 #include "tc_linalg.h"
 #include "tirecasadi_belt_rules.h"
@@ -34,13 +35,6 @@ static void rule_size(int nx, int ny, int *mx, int *ms) {
   *mx = TC_BELT_RULE_X(nx);
   *ms = TC_BELT_RULE_S(ny);
 }
-
-typedef struct {
-  int nx, ny, nb, n, mx, ms, npts;
-  double *A, *LU, *r, *pts, *chi, *sc, *H, *Wk, *T, *Z, *vphi, *vh, *d, *px, *ry, *hist, *chi0;
-  int warm;   /* 1: belt_solve starts the tensionless active set from chi0 (the junction's nearby solves) */
-  int *perm;
-} belt_ws;
 
 /* what is kept of each rule point (l, m), at pts + PT_SIZE (l ms + m): the structural 9 x 9 law
  * G = wt M^T C M in the products P^(a) R^(b) (c = 3 b + a), the pressure's test and trial rows
@@ -507,8 +501,8 @@ static double tensionless_rows(belt_ws *w, int nb, const double *v, const double
  * 0.5 K_m max(d, 0)^2, the load's work), so the damped method cannot cycle.  TC_NOT_CONVERGED:
  * singular, non-finite, a step that does not decrease |F| (stats->active_cycle = 1), or more than
  * TC_BELT_ACTIVE_MAX Newton steps. */
-static int belt_solve(belt_ws *w, const double *S, int foundation, int odd, double *u, double tol,
-                      tc_belt_stats *st, double *work) {
+int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double *u, double tol,
+                   tc_belt_stats *st, double *work) {
   const int nb = odd ? w->nb : w->nb / 2;
   for (int a = 0; a < w->n; ++a) u[a] = 0.0;
   if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
@@ -591,8 +585,8 @@ static int odd_modes(const double *S, int foundation) { return (foundation & TC_
 /* the setup (and the junction's report, if report) at theta0 from the table: clamped ends (62)
  * (junction 0: end unused, may be NULL) or the consistent junction with the ring's response at
  * end = (s [rad], m [N m], psi [rad]): the end slope, the end moment, the end section's tilt */
-static int setup_at(const double *prepared, const double *p, double speed, double theta0, const double *end,
-                    int junction, double *S, double *report, double *work) {
+int tc__belt_setup_at(const double *prepared, const double *p, double speed, double theta0, const double *end,
+                      int junction, double *S, double *report, double *work) {
   double slice[TC_N_TABLE_SLICE], Q[TC_N_TABLE_Q], rep[TC_N_REPORT];
   const double zero[3] = {0.0, 0.0, 0.0}, jn = junction ? 1.0 : 0.0;
   if (tc__table_slice(prepared, speed, slice, work) || tc__slice_response(slice, theta0, Q, NULL, work)) return 1;
@@ -605,145 +599,6 @@ static int setup_at(const double *prepared, const double *p, double speed, doubl
   const double *in[5] = {&theta0, junction ? end : zero, &jn, p, Q};
   double *out[2] = {S, report ? report : rep};
   return tc__call(tcg_belt_setup, in, 5, out, 2, work) || !tc__all_finite(S, TC_N_BELT_SETUP);
-}
-
-/* the junction's end (s, m, psi) of a belt solution u (its slots: s, psi, m / (W b)) */
-static void junction_end(const belt_ws *w, const double *u, double W, double b, double *e) {
-  e[0] = u[w->nb], e[1] = u[w->nb + 2] * W * b, e[2] = u[w->nb + 1];
-}
-
-/* The junction's unknowns X = (theta0, s, m, psi) (psi only with camber) and their rows G: the
- * belt solved with the ring's response taken at X's end (s, m, psi), whose own end e must be X's
- * (continuity of the end slope, the end moment and the tilt), and (57) with the junction, up57 = W.
- * Scaled: (57) by W, the end by its natural sizes (JUNCTION_SCALE).  1 if the belt's solve failed
- * (its status in *status). */
-static const double JUNCTION_SCALE[3] = {1e-2, 1.0, 1e-3};   /* s [rad], m [N m], psi [rad] */
-static int junction_rows(const double *prepared, const double *p, double speed, belt_ws *w, int fnd, int odd, int nX,
-                         const double *X, double *u, double tol, tc_belt_stats *st, int *status, double *G,
-                         double *work) {
-  double S[TC_N_BELT_SETUP], e[3];
-  const double end[3] = {X[1], X[2], nX > 3 ? X[3] : 0.0};
-  if (!(X[0] > 0.0) || setup_at(prepared, p, speed, X[0], end, 1, S, NULL, work)) return *status = TC_NOT_CONVERGED, 1;
-  *status = belt_solve(w, S, fnd, odd, u, tol, st, work);
-  if (*status != TC_CONVERGED) return 1;
-  junction_end(w, u, S[TC_BS_W], S[TC_BS_b], e);
-  G[0] = (S[TC_BS_up57] - S[TC_BS_W]) / S[TC_BS_W];
-  for (int k = 1; k < nX; ++k) G[k] = (e[k - 1] - end[k - 1]) / JUNCTION_SCALE[k - 1];
-  return 0;
-}
-
-/* The consistent junction (docs/model.md, "The contact belt's ends"): a quasi-Newton method on X =
- * (theta0, s, m, psi) over the rows of junction_rows, with the belt's solve inside (for the belt,
- * the end slope, the tilt and the end moment are linear unknowns, rows (56), (60) and the end
- * mode's; the ring's response to them, through zeta in the sidewall springs, F in (57) and T in
- * (60), closes the loop).  The Jacobian by forward differences (steps 1e-7 of each unknown's size:
- * the rows are piecewise smooth, a contact set changing between two points is taken as it comes),
- * then Broyden's update along the steps taken, again by differences when a step does not lower
- * |G|; the step halved until |G| falls, theta0 kept in the table.  Each belt solve starts its
- * active set from the last accepted point's.  Without camber psi = 0 by the mirror, not solved. */
-#define JUNCTION_MAX 40
-#define JUNCTION_TOL 1e-10   /* the scaled rows */
-static int junction_solve(const double *prepared, const double *p, const double *op, const double *table,
-                          belt_ws *w, int fnd, int odd, double theta0, double *u, double tol, tc_belt_stats *stats,
-                          double *rep, double *work) {
-  const double speed = op[TC_OP_speed];
-  const double lo = table[TC_TD_theta_min], hi = table[TC_TD_theta_max];
-  const int nu = w->n + 1, nX = op[TC_OP_camber] != 0.0 ? 4 : 3;
-  /* the start inside the table (its Chebyshev fit is not to be evaluated beyond it) */
-  double X[4] = {fmin(fmax(theta0, lo), hi), 0.0, 0.0, 0.0}, G[4], J[16], JL[16], Xt[4], Gt[4], dX[4],
-         S[TC_N_BELT_SETUP];
-  int perm[4], sweeps = 0, status = TC_NOT_CONVERGED, have_J = 0, fresh = 0, at_X = 0;
-  tc_belt_stats st;
-  memset(&st, 0, sizeof st);
-  w->warm = 0;
-#define ROWS(XX, GG) junction_rows(prepared, p, speed, w, fnd, odd, nX, XX, u, tol, &st, &status, GG, work)
-  /* the start: the belt at the ring's paper end (0, 0, 0) gives the end to start from */
-  if (!ROWS(X, G)) {
-    double e[3];
-    junction_end(w, u, op[TC_OP_load], prepared[TC_PREP_TIRE + TC_TIRE_b], e);
-    for (int k = 1; k < nX; ++k) X[k] = e[k - 1];
-    sweeps += st.active_sweeps;
-    if (!ROWS(X, G)) at_X = 1, sweeps += st.active_sweeps;
-  }
-  for (int it = 0; it < JUNCTION_MAX && at_X; ++it) {
-    double g2 = 0.0;
-    int small = 1;
-    for (int k = 0; k < nX; ++k) g2 += G[k] * G[k], small &= fabs(G[k]) <= JUNCTION_TOL;
-    if (small) break;
-    for (int k = 0; k < w->npts; ++k) w->chi0[k] = w->chi[k];   /* the active set at X */
-    w->warm = 1;
-    if (!have_J) {
-      for (int c = 0; c < nX && status == TC_CONVERGED; ++c) {
-        for (int k = 0; k < nX; ++k) Xt[k] = X[k];
-        const double h = 1e-7 * (c == 0 ? X[0] : fmax(fabs(X[c]), JUNCTION_SCALE[c - 1]));
-        Xt[c] += h;
-        if (ROWS(Xt, Gt)) break;
-        sweeps += st.active_sweeps;
-        for (int k = 0; k < nX; ++k) J[k * nX + c] = (Gt[k] - G[k]) / h;
-      }
-      if (status != TC_CONVERGED) { at_X = 0; break; }
-      have_J = fresh = 1, at_X = 0;
-    }
-    for (int k = 0; k < nX * nX; ++k) JL[k] = J[k];
-    for (int k = 0; k < nX; ++k) dX[k] = -G[k];
-    if (tc_dense_solve(nX, JL, dX, perm)) { status = TC_NOT_CONVERGED; at_X = 0; break; }
-    /* theta0 moved by at most a fifth and kept in the table; halved until |G| falls */
-    double t = fabs(dX[0]) > 0.2 * X[0] ? 0.2 * X[0] / fabs(dX[0]) : 1.0, gt = INFINITY;
-    int accepted = 0;
-    for (int ls = 0; ls < 20 && !accepted; ++ls, t *= 0.5) {
-      for (int k = 0; k < nX; ++k) Xt[k] = X[k] + t * dX[k];
-      if (Xt[0] < lo || Xt[0] > hi) continue;
-      if (ROWS(Xt, Gt)) continue;          /* a failed trial point: a shorter step */
-      sweeps += st.active_sweeps;
-      gt = 0.0;
-      for (int k = 0; k < nX; ++k) gt += Gt[k] * Gt[k];
-      accepted = gt < g2;
-      if (!fresh) break;                   /* a Broyden step that does not descend: differences again */
-    }
-    status = TC_CONVERGED;
-    if (!accepted) {
-      if (!fresh) {                        /* the Jacobian again, at X (u back to X first) */
-        have_J = 0;
-        if (ROWS(X, G)) break;
-        sweeps += st.active_sweeps, at_X = 1;
-        continue;
-      }
-      /* no shorter step helps with a fresh Jacobian: the root lies beyond the table's theta0
-       * (outside the envelope), or the rows do not descend */
-      const double beyond = X[0] + dX[0];
-      status = (beyond < lo || beyond > hi) ? TC_OUT_OF_RANGE : TC_NOT_CONVERGED;
-      at_X = 0;
-      break;
-    }
-    /* Broyden's update along the step taken: J += (dG - J dX) dX^T / |dX|^2 */
-    double sx[4], nrm = 0.0;
-    for (int k = 0; k < nX; ++k) sx[k] = Xt[k] - X[k], nrm += sx[k] * sx[k];
-    for (int r = 0; r < nX && nrm > 0.0; ++r) {
-      double jd = 0.0;
-      for (int c = 0; c < nX; ++c) jd += J[r * nX + c] * sx[c];
-      const double f = (Gt[r] - G[r] - jd) / nrm;
-      for (int c = 0; c < nX; ++c) J[r * nX + c] += f * sx[c];
-    }
-    for (int k = 0; k < nX; ++k) X[k] = Xt[k], G[k] = Gt[k];
-    fresh = 0, at_X = 1;                   /* u is the belt at the accepted point */
-  }
-#undef ROWS
-  w->warm = 0;
-  int small = at_X && status == TC_CONVERGED;
-  for (int k = 0; k < nX && small; ++k) small &= fabs(G[k]) <= JUNCTION_TOL;
-  if (status == TC_CONVERGED && !small) status = TC_NOT_CONVERGED;
-  if (stats) *stats = st, stats->active_sweeps = sweeps;
-  u[nu - 1] = X[0];
-  if (status != TC_CONVERGED) {
-    if (stats) stats->residual_norm = INFINITY;
-    return status;
-  }
-  /* u is the belt at X (the last rows evaluated) */
-  const double end[3] = {X[1], X[2], nX > 3 ? X[3] : 0.0};
-  if (setup_at(prepared, p, speed, X[0], end, 1, S, rep, work)) return TC_NOT_CONVERGED;
-  for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
-  if (!tc__in_range(rep, lo, hi)) return TC_OUT_OF_RANGE;
-  return TC_CONVERGED;
 }
 
 int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int foundation, double *u, double tol,
@@ -771,10 +626,10 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
     if (tc__theta0_from_load(form, p, slice, &th, tol, work)) th = z[TC_Z_theta0];
     double S0[TC_N_BELT_SETUP];
     const double zero[3] = {0.0, 0.0, 0.0};
-    if (setup_at(prepared, p, op[TC_OP_speed], th, zero, 1, S0, NULL, work)) return TC_NOT_CONVERGED;
+    if (tc__belt_setup_at(prepared, p, op[TC_OP_speed], th, zero, 1, S0, NULL, work)) return TC_NOT_CONVERGED;
     const int odd = odd_modes(S0, foundation);
-    return junction_solve(prepared, p, op, table, &w, fnd, odd, 1.1 * th, u, tol, stats, report ? report : rep_own,
-                          work);
+    return tc__junction_solve(prepared, p, op, table, &w, fnd, odd, 1.1 * th, u, tol, stats,
+                              report ? report : rep_own, work);
   }
   if (tc__theta0_from_load(form, p, slice, &th, tol, work)) {
     double range[2];
@@ -798,10 +653,10 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
     for (int k = TC_REPORT_a0; k <= TC_REPORT_a5; ++k) rep[k] = NAN;
     return TC_OUT_OF_RANGE;
   }
-  if (setup_at(prepared, p, op[TC_OP_speed], th, NULL, 0, S, NULL, work)) return TC_NOT_CONVERGED;
+  if (tc__belt_setup_at(prepared, p, op[TC_OP_speed], th, NULL, 0, S, NULL, work)) return TC_NOT_CONVERGED;
   belt_ws w;
   belt_layout(nx, ny, &w, work + tc_work_size());
-  const int status = belt_solve(&w, S, fnd, odd_modes(S, foundation), u, tol, stats, work);
+  const int status = tc__belt_solve(&w, S, fnd, odd_modes(S, foundation), u, tol, stats, work);
   u[nu - 1] = th;
   if (status != TC_CONVERGED) return status;
   z[TC_Z_omega1hat] = u[w.nb] / a;
@@ -822,7 +677,7 @@ static int of_belt(const double *prepared, const double *op, int nx, int ny, int
   const int junction = (foundation & TC_BELT_JUNCTION) != 0;
   /* the junction's end: the end slope, the end moment m = u_m W b, the tilt */
   const double end[3] = {u[nb], u[nb + 2] * op[TC_OP_load] * prepared[TC_PREP_TIRE + TC_TIRE_b], u[nb + 1]};
-  return setup_at(prepared, p, op[TC_OP_speed], u[nu - 1], end, junction, S, NULL, work);
+  return tc__belt_setup_at(prepared, p, op[TC_OP_speed], u[nu - 1], end, junction, S, NULL, work);
 }
 
 /* The linear law's q and wbar of u at the points (xi[i], s[j]) of a tensor grid (row-major n_xi x
