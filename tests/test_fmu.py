@@ -238,6 +238,16 @@ def test_junction_fmu_matches_solve(tmp_path, tire):
         _steps_match_solve(s, tire, belt)
     finally:
         s.close()
+    # the deflection input inverts the clamped ends' delta(theta0): refused here, not silently wrong
+    s = Slave(path, tmp_path, name="d")
+    try:
+        s.fmu.setupExperiment(startTime=0.0)
+        s.fmu.enterInitializationMode()
+        with pytest.raises(FMICallException):
+            s.fmu.setBoolean([s.vr["use_deflection_input"]], [True])
+        assert "not available in an FMU of the junction ends" in s.messages[-1][2]
+    finally:
+        s.close()
 
 
 def test_direct_feedthrough_in_co_simulation(fmu_path, tmp_path, tire):

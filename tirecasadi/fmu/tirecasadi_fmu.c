@@ -743,6 +743,9 @@ fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], siz
       return fail(c, "fmi2SetBoolean: use_deflection_input is a fixed parameter: set it before "
                   "fmi2ExitInitializationMode");
     const int v = value[i] != fmi2False;
+    if (v && (FMU_BELT_FOUNDATION & TC_BELT_JUNCTION))   /* tc_load_at_deflection inverts the clamped ends' delta */
+      return fail(c, "fmi2SetBoolean: use_deflection_input is not available in an FMU of the junction ends (its "
+                  "deflection follows from the belt, not from theta0 alone; build it with the clamped ends)");
     if (v != c->use_deflection) c->dirty = 1;
     c->use_deflection = v;
   }
