@@ -822,8 +822,8 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     reason[shoulder] = "load too small for the camber (short side below SIDE_RATIO_MIN of the long side)"
     if ends == "junction":
         # the junction's theta0 follows from the belt: the clamped ends' load range does not apply
-        reason[shoulder] = "load too small for the camber (the far side's kinematic half length below " \
-                           "SIDE_RATIO_MIN of the leaning side's)"
+        reason[shoulder] = (f"load too small for the camber (the far side's kinematic half length below "
+                            f"{100 * layout.CONSTANTS['SIDE_RATIO_MIN']:g} % of the leaning side's)")
         reason[no_root] = "outside the junction's envelope (theta0 leaves the ring table's range)"
         no_root = no_root & False
     for i in np.flatnonzero(no_root):
