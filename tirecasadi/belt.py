@@ -50,23 +50,24 @@ def check_foundation(foundation) -> int:
     return FOUNDATIONS.index(foundation)
 
 
-def check_ends(ends, chosen) -> str:
+def check_ends(ends, weak_form: bool) -> str:
     """The contact belt's ends (layout ENDS; None: DEFAULT_ENDS for the weak-form belt, "clamped"
-    for the paper's scheme), else InputError('ends'); chosen: belt.choose's answer (None: the
-    paper's scheme, which has the clamped ends (62) only)."""
+    for the paper's scheme), else InputError('ends'); weak_form: whether the solve is the weak-form
+    belt (belt.choose gave a basis) rather than the paper's scheme, which has the clamped ends (62) only."""
     if ends is None:
-        return "clamped" if chosen is None else DEFAULT_ENDS
+        return DEFAULT_ENDS if weak_form else "clamped"
     if not isinstance(ends, str) or ends not in ENDS:
         raise InputError("ends", f"must be one of {', '.join(map(repr, ENDS))}, got {ends!r}")
-    if chosen is None and ends != "clamped":
+    if not weak_form and ends != "clamped":
         raise InputError("ends", "the consistent junction at the contact ends is the weak-form belt's "
                          "(consistent formulation, basis (n_x, n_y)); the paper's scheme has the clamped ends (62)")
     return ends
 
 
-def flags(ends: str) -> int:
-    """The belt's C flags of its ends (layout CONSTANTS BELT_JUNCTION)."""
-    return layout.CONSTANTS["BELT_JUNCTION"] if ends == "junction" else 0
+def code(foundation: str, ends: str = "clamped") -> int:
+    """tc_solve_belt's foundation argument: the foundation's code (check_foundation) with the ends'
+    flag (layout CONSTANTS BELT_JUNCTION for "junction")."""
+    return check_foundation(foundation) | (layout.CONSTANTS["BELT_JUNCTION"] if ends == "junction" else 0)
 
 
 def choose(formulation: str, basis, foundation, scheme_options=()):
@@ -94,8 +95,7 @@ def choose(formulation: str, basis, foundation, scheme_options=()):
 
 def solve(prep, op, basis, foundation: str, tol: float, ends: str = "clamped"):
     """(u, stats, report) of the belt at op; SolveError (contact set cycling, not converged)."""
-    code = check_foundation(foundation) | flags(ends)
-    st, u, stats, rep = compiled.solve_belt(prep, op, basis, code, tol)
+    st, u, stats, rep = compiled.solve_belt(prep, op, basis, code(foundation, ends), tol)
     if st == compiled.NOT_CONVERGED:
         point = {"load": float(op[0]), "camber": float(op[1]), "speed": float(op[2]), "basis": tuple(basis),
                  "foundation": foundation, "active-set sweeps": stats.active_sweeps}
@@ -118,7 +118,7 @@ class BeltState:
         self.basis = tuple(basis)
         self.foundation = foundation
         self.ends = ends
-        self.code = check_foundation(foundation) | flags(ends)
+        self.code = code(foundation, ends)
         self.u = np.asarray(u, float)
 
     def _ok(self, st, what):
@@ -145,8 +145,8 @@ class BeltState:
 
     def moments(self, clip: bool | None = None):
         """int int q dA, int int x q dA, int int y q dA of the reported q (clip: of max(q, 0))."""
-        code = (check_foundation("tensionless") | flags(self.ends)) if clip else self.code
-        st, m = compiled.belt_moments(self.prep, self.op, self.basis, code, self.u)
+        st, m = compiled.belt_moments(self.prep, self.op, self.basis, code("tensionless", self.ends) if clip else self.code,
+                                      self.u)
         self._ok(st, "moments")
         return m
 

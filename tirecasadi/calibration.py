@@ -52,7 +52,7 @@ def metrics(tire: Tire, load: float, ends: str | None = None) -> dict:
     contact belt's ends (None: the default, belt.DEFAULT_ENDS)."""
     from . import belt
     from .solve import solve
-    if belt.check_ends(ends, ()) == "junction":
+    if belt.check_ends(ends, True) == "junction":
         # the consistent junction: theta0 and delta follow from the belt's ends (the weak-form belt on
         # the trial tire's own table; at 0 deg the contact spans the rectangle |y| <= a theta0)
         s = solve(tire, load, 0.0, 0.0, ends="junction")
@@ -91,7 +91,7 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
     if not targets:
         raise InputError("vertical_stiffness", "give at least one measurement (vertical_stiffness, contact_length)")
     from . import belt
-    ends = belt.check_ends(ends, ())
+    ends = belt.check_ends(ends, True)
     free = tuple(free)
     for k in free:
         if k not in layout.TIRE_RANGE or layout.TIRE_RANGE[k][0] <= 0:

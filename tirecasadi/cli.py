@@ -282,7 +282,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                     if b.basis is None:
                         row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(W, al, V, b.z[i])
                     else:     # the converged belt: the same grid (tc_belt_pressure_grid)
-                        code = tc.belt.check_foundation(b.foundation) | tc.belt.flags(b.ends)
+                        code = tc.belt.code(b.foundation, b.ends)
                         (row["peak_pressure_Pa"], row["lifted_area_m2"]), _ = stats.evaluate_belt(
                             condensed.prepared(tire, args.formulation), (W, al, V), b.basis, code, b.z[i], False)
                 yield row

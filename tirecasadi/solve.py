@@ -424,7 +424,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     # the paper scheme's own options select it when no belt is asked for (docs/model.md, "Formulations")
     own = [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
     chosen = belt.choose(formulation, basis, foundation, own)
-    ends = belt.check_ends(ends, chosen)
+    ends = belt.check_ends(ends, chosen is not None)
     if chosen is not None:
         return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0, ends)
     if backend == "reference":
@@ -803,10 +803,10 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     ops = np.column_stack([W, al, V])
     from . import belt
     chosen = belt.choose(formulation, basis, foundation)
-    ends = belt.check_ends(ends, chosen)
+    ends = belt.check_ends(ends, chosen is not None)
     basis, foundation = chosen if chosen is not None else (None, None)
     if chosen is not None:
-        code = belt.check_foundation(foundation) | belt.flags(ends)
+        code = belt.code(foundation, ends)
         _, z, rep, rn, it, st = compiled.solve_belt_many(prep, ops, basis, code, RESIDUAL_TOL, int(threads))
     else:
         _, z, rep, rn, it, st = compiled.solve_many(prep, ops, RESIDUAL_TOL, MAX_ITER, int(block), int(threads))
@@ -825,10 +825,10 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
         reason[shoulder] = (f"load too small for the camber (the far side's kinematic half length below "
                             f"{100 * layout.CONSTANTS['SIDE_RATIO_MIN']:g} % of the leaning side's)")
         reason[no_root] = "outside the junction's envelope (theta0 leaves the ring table's range)"
-        no_root = no_root & False
-    for i in np.flatnonzero(no_root):
-        _, (lo, hi) = compiled.load_range(prep, ops[i])
-        reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"
+    else:
+        for i in np.flatnonzero(no_root):
+            _, (lo, hi) = compiled.load_range(prep, ops[i])
+            reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"
 
     def out(a):
         return np.where(ok, a, np.nan).reshape(shape)

@@ -170,6 +170,21 @@ static void contract_vector(belt_ws *w, int nyt, int off, const double *sc, doub
   }
 }
 
+/* the slots' trial values at a point of x [m]: h_k their part of q (q = .. + sum_k h_k u_ok), l_k of
+ * the lift w (w = .. + sum_k l_k u_ok).  Clamped ends: omega1, omega2, 0 with h = K_m, K_m x, 0 and
+ * l = 0 (wbar is relative to their plane); the junction: the end slope, the tilt, the end moment with
+ * h = g . dPhi (q_end), -K_m (x + sigma b/2), 0 and l = Phi (w_end), x + sigma b/2, 0. */
+static void slot_law(const double *S, double x, double q_end, double w_end, double *h, double *l) {
+  const double Km = S[TC_BS_K_m];
+  if (S[TC_BS_junction] != 0.0) {
+    const double arm = x + 0.5 * S[TC_BS_sigma] * S[TC_BS_b];   /* the tilt about the leaning edge */
+    h[0] = q_end, h[1] = -Km * arm, l[0] = w_end, l[1] = arm;
+  } else {
+    h[0] = Km, h[1] = Km * x, l[0] = l[1] = 0.0;
+  }
+  h[2] = l[2] = 0.0;
+}
+
 /* phi_v and h_v = dq/du_v of every basis function at rule point k (for the active set's updates) */
 static void point_vectors(belt_ws *w, int k, int nyt, double *vphi, double *vh) {
   const int l = k / w->ms, m = k % w->ms;
@@ -208,7 +223,7 @@ static void foundation_point(belt_ws *w, int nb, int k, double sign) {
  * unknowns, then the slots at w->nb + k (rows (56), (60) and the third: see PT_T1). */
 static int assemble(belt_ws *w, const double *S, int nb, double *work) {
   const int N = w->n, nyt = nb / w->nx;
-  const double W = S[TC_BS_W], b = S[TC_BS_b], p = S[TC_BS_p], Km = S[TC_BS_K_m];
+  const double W = S[TC_BS_W], b = S[TC_BS_b], p = S[TC_BS_p];
   const int junction = S[TC_BS_junction] != 0.0;
   memset(w->A, 0, sizeof(double) * (size_t)N * N);
   memset(w->r, 0, sizeof(double) * (size_t)N);
@@ -234,7 +249,7 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
       if (point(S, xs[l], ss[m], kp, work)) return 1;
       const double *M = kp + TC_BP_M_0_0, *Cu = kp + TC_BP_C_0_0, *g = kp + TC_BP_g_0;
       const double wt = xw[l] * sw[m] * kp[TC_BP_jac] / W;
-      double C[36], CM[54];
+      double C[36], CM[54], lift[NSLOT];
       for (int i = 0, u = 0; i < 6; ++i)
         for (int j = i; j < 6; ++j, ++u) C[i * 6 + j] = C[j * 6 + i] = Cu[u];
       for (int i = 0; i < 6; ++i)
@@ -270,12 +285,13 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
         }
         pt[PT_EE] = wt * ee;
         for (int c = 0; c < 9; ++c) pt[PT_MXX + c] = M[3 * 9 + c];
-        pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b, pt[PT_T1 + 2] = -e[0];
-        pt[PT_H1] = ge, pt[PT_H1 + 1] = -Km * (kp[TC_BP_x] + 0.5 * S[TC_BS_sigma] * b), pt[PT_H1 + 2] = 0.0;
+        pt[PT_T1 + 2] = -e[0];
+        slot_law(S, kp[TC_BP_x], ge, e[0], pt + PT_H1, lift);
       } else {
-        pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b, pt[PT_T1 + 2] = 0.0;
-        pt[PT_H1] = Km, pt[PT_H1 + 1] = Km * kp[TC_BP_x], pt[PT_H1 + 2] = 0.0;
+        pt[PT_T1 + 2] = 0.0;
+        slot_law(S, kp[TC_BP_x], 0.0, 0.0, pt + PT_H1, lift);
       }
+      pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b;
       w->chi[k] = 1.0;
     }
   /* the Galerkin block by sum factorisation: per line l, H[a][a'][yk][yk'] = sum_m sum_(b, b')
@@ -393,9 +409,8 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
 }
 
 /* q of the linear law at every rule point from u (sum factorised) into out[npts] */
-static void rule_q(belt_ws *w, int nb, const double *S, const double *u, double *out) {
+static void rule_q(belt_ws *w, int nb, const double *u, double *out) {
   const int nyt = nb / w->nx;
-  (void)S;
   for (int l = 0; l < w->mx; ++l) {
     line_modes(w, nyt, w->px + (size_t)l * NPX, u, w->Z);
     for (int m = 0; m < w->ms; ++m) {
@@ -516,7 +531,7 @@ int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double 
   if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; goto done; }
   for (;;) {
     /* the contact set at u, and A for it */
-    rule_q(w, nb, S, u, w->sc);
+    rule_q(w, nb, u, w->sc);
     int changed = 0;
     for (int k = 0; k < w->npts; ++k) {
       const double on = w->sc[k] > 0.0 ? 1.0 : 0.0;
@@ -550,7 +565,7 @@ int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double 
     double trial[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT];
     for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
       for (int i = 0; i < w->n; ++i) trial[i] = u[i] + t * (un[i] - u[i]);
-      rule_q(w, nb, S, trial, w->sc);
+      rule_q(w, nb, trial, w->sc);
       ft = tensionless_rows(w, nb, trial, w->sc, F);
       if (ft <= (1.0 - 2e-4 * t) * f0 || ft <= 1e-6 * tol * tol) break;
     }
@@ -713,13 +728,9 @@ static int law_grid(const double *S, int nx, int ny, const double *u, int n_xi, 
         xyj[3 * k] = pt[TC_BP_x], xyj[3 * k + 1] = pt[TC_BP_y], xyj[3 * k + 2] = pt[TC_BP_jac];
       }
       /* the slots: omega1 + omega2 x of the clamped ends; the end mode Phi and the tilt of the junction */
-      double qq, w0;
-      if (S[TC_BS_junction] != 0.0) {
-        const double arm = lq[TC_BQ_x] + 0.5 * S[TC_BS_sigma] * S[TC_BS_b];   /* the tilt's lever */
-        qq = lq[TC_BQ_lq_end] * u[nb] - S[TC_BS_K_m] * arm * u[nb + 1];
-        w0 = lq[TC_BQ_w_end] * u[nb] + arm * u[nb + 1];
-      } else
-        qq = S[TC_BS_K_m] * (u[nb] + u[nb + 1] * lq[TC_BQ_x]), w0 = 0.0;
+      double h[NSLOT], l[NSLOT], qq = 0.0, w0 = 0.0;
+      slot_law(S, lq[TC_BQ_x], lq[TC_BQ_lq_end], lq[TC_BQ_w_end], h, l);
+      for (int k = 0; k < NSLOT; ++k) qq += h[k] * u[nb + k], w0 += l[k] * u[nb + k];
       for (int c = 0; c < 9; ++c) qq += lq[TC_BQ_lq_0 + c] * D[c], w0 += lq[TC_BQ_w_0 + c] * D[c];
       q[k] = qq;
       if (wbar) wbar[k] = w0;

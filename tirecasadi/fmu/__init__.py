@@ -325,8 +325,8 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     inputs.check_tire(tire)
     from .. import belt as _belt
     chosen = _belt.choose(FORMULATION, basis, foundation)
-    ends = _belt.check_ends(ends, chosen)
-    belt_cfg = None if chosen is None else (chosen[0], _belt.check_foundation(chosen[1]) | _belt.flags(ends),
+    ends = _belt.check_ends(ends, chosen is not None)
+    belt_cfg = None if chosen is None else (chosen[0], _belt.code(chosen[1], ends),
                                             f"{chosen[1]}" + (", junction ends" if ends == "junction" else ""))
     prep = np.ascontiguousarray(condensed.prepared(tire, FORMULATION), dtype="<f8")
     if prep.shape != (layout.N_PREPARED,):
