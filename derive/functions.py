@@ -55,17 +55,24 @@ def ring_end(Q, camber):
             camber * Q[iq["M_alpha"]] + ca.tan(camber) * Q[iq["M_tan"]])
 
 
+IQ = {n: i for i, n in enumerate(q[0] for q in layout.RING_Q)}    # RING_Q's positions
+
+
+def junction_q(Q, rot, mom):
+    """The seam's RING_Q at the end rotation rot and end moment mom of (12), (13), linear in both from
+    the table's tangents (Q: TABLE_Q, layout RING_JUNCTION: Q's tangents by rot, then by mom)."""
+    nq = len(layout.RING_Q)
+    return [Q[k] + Q[nq + k] * rot + Q[2 * nq + k] * mom for k in range(nq)]
+
+
 def ring_end_junction(Q, camber, rot, mom, psi):
     """(zeta, F, T, M) at the contact end with the consistent junction (docs/model.md, "The contact
-    belt's ends"): the seam's Q at the end rotation rot and end moment mom of (12), (13), linear in
-    both from the table's tangents (layout RING_JUNCTION: Q's tangents by rot, then by mom), and
-    the end section tilted against the road by psi, phi(theta0) = -(alpha - psi) in (20): the
-    twist part of T and M (T_alpha, M_alpha) at alpha - psi, the lateral part (21) at tan(alpha)."""
-    nq = len(layout.RING_Q)
-    iq = {n: i for i, n in enumerate(q[0] for q in layout.RING_Q)}
-    Qj = [Q[k] + Q[nq + k] * rot + Q[2 * nq + k] * mom for k in range(nq)]
-    return (Qj[iq["zeta"]], Qj[iq["F"]], (camber - psi) * Qj[iq["T_alpha"]] + ca.tan(camber) * Qj[iq["T_tan"]],
-            (camber - psi) * Qj[iq["M_alpha"]] + ca.tan(camber) * Qj[iq["M_tan"]])
+    belt's ends"): ring_end of junction_q, with the end section tilted against the road by psi,
+    phi(theta0) = -(alpha - psi) in (20): the twist part of T and M (T_alpha, M_alpha) at
+    alpha - psi, the lateral part (21) at tan(alpha)."""
+    Qj = junction_q(Q, rot, mom)
+    zeta, F, T, M = ring_end(Qj, camber)
+    return zeta, F, T - psi * Qj[IQ["T_alpha"]], M - psi * Qj[IQ["M_alpha"]]
 
 
 class Model:
@@ -377,9 +384,7 @@ class Model:
         ny = layout.BELT_NY_MAX
         side1, side2 = E1[ny + 1], E2[ny + 1]    # S_i: sidewall_integrals' S0 on the same nodes
         x_area = -tb_map * b**3 / 6   # int int x dA over the trapezoid (32), (53); 0 on the rectangle
-        iq = {n: i for i, n in enumerate(q[0] for q in layout.RING_Q)}
-        nq = len(layout.RING_Q)
-        T_alpha = Q[iq["T_alpha"]] + Q[nq + iq["T_alpha"]] * s_end + Q[2 * nq + iq["T_alpha"]] * m_end
+        T_alpha = junction_q(Q, s_end, m_end)[IQ["T_alpha"]]
         # (60) without the pressure's moment: -p int int x dA + (b/2)(S_1 - S_2) + n_T T, with the
         # junction's T at psi = 0 and its psi part in T_psi
         M_60 = (-p * x_area + b / 2 * (side1 - side2)
