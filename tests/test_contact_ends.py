@@ -18,7 +18,7 @@ import pytest
 from scipy import integrate
 
 import tirecasadi as tc
-from tirecasadi import layout
+from tirecasadi import condensed, layout
 from tirecasadi.errors import InputError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -180,22 +180,58 @@ def test_ends_are_checked():
 def test_solve_many_is_solve_point_by_point():
     """solve_many(ends="junction") runs tc_solve_belt_many with the junction flag: each point as
     tc.solve alone (bit for bit), and the points outside the junction's envelope marked with its own
-    reasons (not the clamped ends' load range)."""
+    reasons and its own load range (tc_belt_load_range, not the clamped ends')."""
     loads = np.array([300.0, 2500.0, 4000.0, 30000.0])
     b = tc.solve_many(TIRE, loads, math.radians(2.0), 10 / 3.6, ends="junction", threads=2)
     assert list(b.converged) == [False, True, True, False]
-    assert "kinematic" in b.reason[0] and "junction's envelope" in b.reason[3]
+    lo, hi = tc.load_range(TIRE, math.radians(2.0), 10 / 3.6, ends="junction")   # found on the junction itself
+    assert lo > 300.0 and hi < 30000.0
+    assert "kinematic" in b.reason[0] and f"[{lo:.0f}, {hi:.0f}] N" in b.reason[3]
     for i in (1, 2):
         s = junction(load=loads[i], camber_deg=2.0, speed=10 / 3.6)
         assert b.theta0[i] == s.theta0 and b.deflection[i] == s.deflection
     assert b.ends == "junction"
 
 
-@pytest.mark.parametrize("load, text", [(300.0, "too small for camber"), (30000.0, "junction's envelope")])
+@pytest.mark.parametrize("load, text", [(300.0, "too small for camber"), (30000.0, "junction's load at theta0")])
 def test_outside_the_envelope_is_named(load, text):
-    """Outside the junction's envelope an InputError names the load and says which rule: the far
-    side's kinematic half length below SIDE_RATIO_MIN, or theta0 beyond the ring table."""
+    """Outside the junction's envelope an InputError names the load and says which rule (the far
+    side's kinematic half length below SIDE_RATIO_MIN, or theta0 beyond the ring table) and the
+    junction's own load range (tc_belt_load_range)."""
     with pytest.raises(InputError, match=text) as e:
         junction(load=load, camber_deg=2.0, speed=10 / 3.6)
     assert e.value.argument == "load"
+    lo, hi = tc.load_range(TIRE, math.radians(2.0), 10 / 3.6, ends="junction")
+    assert f"{lo:.0f} N" in str(e.value) or f"{hi:.0f} N" in str(e.value)
+
+
+@pytest.mark.parametrize("camber_deg", [0.0, 2.0, -4.0])
+def test_the_junction_envelope_is_where_the_solve_is(camber_deg):
+    """tc_belt_load_range, found on the junction itself: just inside both ends (1e-9 of the load:
+    the bounds' roots hold to 1e-12 in the side ratio, their loads to ~1e-10) the solve converges,
+    just outside (1e-6) it is refused; at the lower end with camber the far side's kinematic half
+    length is SIDE_RATIO_MIN of the leaning side's (to 1e-6: the root's ratio to 1e-12, the solve's
+    own theta0 to its rows' 1e-10), at the upper end theta0 is the table's end."""
+    cam, V = math.radians(camber_deg), 10 / 3.6
+    lo, hi = tc.load_range(TIRE, cam, V, ends="junction")
+    th_lo, th_hi = condensed.theta0_range(condensed.prepared(TIRE, "consistent"))
+    s_lo = junction(load=lo * (1 + 1e-9), camber_deg=camber_deg, speed=V)
+    s_hi = junction(load=hi * (1 - 1e-9), camber_deg=camber_deg, speed=V)
+    assert s_hi.theta0 == pytest.approx(th_hi, rel=1e-6)
+    if camber_deg == 0.0:
+        assert s_lo.theta0 == pytest.approx(th_lo, rel=1e-6)
+    else:
+        b = tc.solve_many(TIRE, lo * (1 + 1e-9), cam, V, ends="junction")   # its report's kinematic sides
+        assert b.theta0 == s_lo.theta0 and s_lo.theta0 > th_lo
+        ratio = min(b.ybar1, b.ybar2) / max(b.ybar1, b.ybar2)
+        assert ratio == pytest.approx(layout.CONSTANTS["SIDE_RATIO_MIN"], rel=1e-6)
+    for W in (lo * (1 - 1e-6), hi * (1 + 1e-6)):
+        with pytest.raises(InputError) as e:
+            junction(load=W, camber_deg=camber_deg, speed=V)
+        assert e.value.argument == "load"
+    # min_load is the range's lower end; load_from_theta0 and load_at_deflection invert the solve
+    assert tc.min_load(TIRE, cam, V, ends="junction") == lo
+    s = junction(load=4000.0, camber_deg=camber_deg, speed=V)
+    assert tc.load_from_theta0(TIRE, s.theta0, cam, V, ends="junction") == pytest.approx(4000.0, rel=1e-8)
+    assert tc.load_at_deflection(TIRE, s.deflection, cam, V, ends="junction") == pytest.approx(4000.0, rel=1e-8)
 

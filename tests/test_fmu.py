@@ -238,14 +238,23 @@ def test_junction_fmu_matches_solve(tmp_path, tire):
         _steps_match_solve(s, tire, belt)
     finally:
         s.close()
-    # the deflection input inverts the clamped ends' delta(theta0): refused here, not silently wrong
+    # the deflection input: the junction's own load at a deflection (tc_belt_load_at_deflection, found
+    # on the junction: its delta follows from the belt, not from theta0 alone)
+    want = tc.solve(tire, 4000.0, inclination=math.radians(-2.0), speed=10.0, **belt)
     s = Slave(path, tmp_path, name="d")
     try:
-        s.fmu.setupExperiment(startTime=0.0)
-        s.fmu.enterInitializationMode()
-        with pytest.raises(FMICallException):
-            s.fmu.setBoolean([s.vr["use_deflection_input"]], [True])
-        assert "not available in an FMU of the junction ends" in s.messages[-1][2]
+        f = s.fmu
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
+        f.setBoolean([s.vr["use_deflection_input"]], [True])
+        s.set(delta=want.deflection, Fz=-1.0, gamma=math.radians(-2.0), V=10.0)     # Fz is not used
+        f.exitInitializationMode()
+        got = s.get("load", "deflection")
+        assert s.status == 0
+        # the root in theta0 to 1e-12 of delta, each evaluation's rows to 1e-10 (JUNCTION_TOL): the load
+        # to ~1e-9 (dlnW/dln(delta) ~ 1.5); 1e-8 leaves room for the solve's own 1e-10 rows
+        assert got["load"] == pytest.approx(4000.0, rel=1e-8)
+        assert got["deflection"] == pytest.approx(want.deflection, rel=1e-10)
     finally:
         s.close()
 

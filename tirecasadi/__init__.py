@@ -6,12 +6,12 @@ Model: Hiraoka-type spring-bedded belt ring with a trapezoidal contact belt
 from . import belt
 from .errors import InputError, PressureMapWarning, SolveError, SpeedError, TireFileError
 from .ring import RingSolution, critical_speed, solve_ring, speed_max
-from .solve import (Batch, Lifted, Patch, RingEnd, Solution, load_at_deflection, load_from_theta0, min_load,
-                    min_load_both_shoulders, solve, solve_many)
+from .solve import (Batch, Lifted, Patch, RingEnd, Solution, load_at_deflection, load_from_theta0, load_range,
+                    min_load, min_load_both_shoulders, solve, solve_many)
 from .tire import Tire, load_tire, tire_template
 
 __all__ = ["belt", "InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
-           "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "Tire", "load_tire", "solve", "Solution", "Patch",
+           "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "load_range", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load", "min_load_both_shoulders", "solve_many", "Batch", "tire_template",
            "calibrate", "CalibrationResult"]
 __version__ = "0.1.0"

@@ -214,6 +214,9 @@ def clib() -> ctypes.CDLL:
         "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
         "tc_critical_speed": (_d, [_i, _D]),
         "tc_belt_basis_ok": (_i, [_i, _i]),
+        "tc_belt_load_at_theta0": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
+        "tc_belt_load_range": (_i, [_D, _D, _i, _i, _i, _D, _d, _D]),
+        "tc_belt_load_at_deflection": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, _D]),
         "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
         "tc_solve_belt": (_i, [_D, _D, _i, _i, _i, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
         "tc_belt_pressure": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _I, _D]),
@@ -434,6 +437,36 @@ def solve_belt(prepared, op, basis, foundation: int, tol=1e-10):
     w = _belt_work(nx, ny)
     status = clib().tc_solve_belt(_p(prep), _p(o), nx, ny, foundation, _p(u), tol, ctypes.byref(st), _p(rep), _p(w))
     return status, u, st, rep
+
+
+def belt_load_at_theta0(prepared, op, basis, foundation: int, theta0: float, tol=1e-10):
+    """(status, load [N], u, stats, report) of tc_belt_load_at_theta0 (op's camber and speed)."""
+    nx, ny = basis
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    u, rep, W = np.full(belt_unknowns(nx, ny), np.nan), np.full(layout.N_REPORT, np.nan), np.full(1, np.nan)
+    st = BeltStats()
+    status = clib().tc_belt_load_at_theta0(_p(prep), _p(o), nx, ny, foundation, float(theta0), _p(W), _p(u), tol,
+                                           ctypes.byref(st), _p(rep), _p(_belt_work(nx, ny)))
+    return status, float(W[0]), u, st, rep
+
+
+def belt_load_range(prepared, op, basis, foundation: int, tol=1e-10):
+    """(status, [smallest, largest load]) of tc_belt_load_range (op's camber and speed)."""
+    nx, ny = basis
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    out = np.full(2, np.nan)
+    st = clib().tc_belt_load_range(_p(prep), _p(o), nx, ny, foundation, _p(out), tol, _p(_belt_work(nx, ny)))
+    return st, out
+
+
+def belt_load_at_deflection(prepared, op, basis, foundation: int, deflection: float, tol=1e-10):
+    """(status, load [N], theta0) of tc_belt_load_at_deflection (op's camber and speed)."""
+    nx, ny = basis
+    prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
+    out = np.full(2, np.nan)
+    st = clib().tc_belt_load_at_deflection(_p(prep), _p(o), nx, ny, foundation, float(deflection), _p(out),
+                                           _p(out) + 8, tol, _p(_belt_work(nx, ny)))
+    return st, float(out[0]), float(out[1])
 
 
 def belt_pressure(prepared, op, basis, foundation: int, u, x, y):

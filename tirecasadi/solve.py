@@ -372,6 +372,28 @@ def _range_error(tire, load, camber, speed, formulation, report, prep):
                       f"[{lo:g}, {hi:g}] (the ring table's domain)")
 
 
+def _junction_range_error(tire, load, camber, speed, formulation, prep):
+    """The InputError for a load outside the junction's envelope (tc_belt_load_range)."""
+    lo, hi = condensed.theta0_range(prep)
+    try:
+        w_lo, w_hi = load_range(tire, camber, speed, formulation, ends="junction")
+    except SolveError:
+        w_lo = w_hi = math.nan
+    if load < w_lo:
+        why = ("the far side's kinematic half length is below "
+               f"{layout.CONSTANTS['SIDE_RATIO_MIN']:g} of the leaning side's" if camber != 0 else
+               f"theta0 is below the ring table's range (from {lo:g} rad)")
+        return InputError("load", f"{load:.6g} N is too small for camber {math.degrees(camber):.3g} deg with the "
+                          f"junction ends: {why}; the model needs a load above {w_lo:.0f} N here "
+                          f"(its envelope: [{w_lo:.0f}, {w_hi:.0f}] N)")
+    if load > w_hi:
+        return InputError("load", f"{load:.6g} N is above {w_hi:.0f} N, the junction's load at theta0 = {hi:g} rad, "
+                          "the upper end of the ring table's range")
+    return InputError("load", f"{load:.6g} N is outside the junction's envelope at camber "
+                      f"{math.degrees(camber):.3g} deg (its load range [{w_lo:.0f}, {w_hi:.0f}] N; the solve's "
+                      "theta0 left the ring table's range)")
+
+
 def _op_si(load, camber, speed, inclination):
     """load, camber, speed in SI from numbers or pint quantities; camber from the ISO inclination
     gamma = -camber when that is given instead (docs/model.md, conventions)."""
@@ -508,18 +530,8 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
     op = np.array([load, camber, speed])
     st, u, stats, report = belt.solve(prep, op, basis, foundation, RESIDUAL_TOL, ends)
     if st == compiled.OUT_OF_RANGE and ends == "junction":
-        # the junction's theta0 follows from the belt (not from (57) alone): its envelope's load
-        # bounds are not the clamped ends' (min_load, load_from_theta0), so say what failed
-        lo, hi = condensed.theta0_range(prep)
-        r = dict(zip(layout.REPORT_NAMES, report)) if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
-        if r is not None and lo <= r["theta0"] <= hi and not sides_in_envelope(r["ybar1"], r["ybar2"]):
-            raise InputError("load", f"{load:.6g} N is too small for camber {math.degrees(camber):.3g} deg with the "
-                             f"junction ends: the far side's kinematic half length ({1e3 * min(r['ybar1'], r['ybar2']):.3g} "
-                             f"mm against {1e3 * max(r['ybar1'], r['ybar2']):.3g} mm) is below "
-                             f"{layout.CONSTANTS['SIDE_RATIO_MIN']:g} of the leaning side's")
-        raise InputError("load", f"{load:.6g} N is outside the junction's envelope at camber "
-                         f"{math.degrees(camber):.3g} deg: its theta0 leaves the ring table's range [{lo:g}, {hi:g}] "
-                         "(the junction's theta0 is ~12 % above the clamped ends' at the same load)")
+        # the junction's theta0 follows from the belt: its envelope is found on the junction
+        raise _junction_range_error(tire, load, camber, speed, formulation, prep)
     if st == compiled.OUT_OF_RANGE:
         rep = report if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
         if rep is None:
@@ -554,11 +566,37 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
                     z=np.zeros(0), basis=basis, foundation=foundation, belt=state, ends=ends)
 
 
-def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent", ring="table", nodes=None):
+def _junction_envelope(formulation, ends):
+    """The weak-form belt whose envelope a helper gives: (basis, code) for the junction ends, whose
+    theta0 follows from the belt (C tc_belt_load_*), or None for (57) alone (the paper's scheme and
+    the clamped ends: theta0 depends on the load alone)."""
+    from . import belt
+    ends = belt.check_ends(ends, formulation == "consistent")
+    return (belt.DEFAULT_BASIS, belt.code("tensionless", ends)) if ends == "junction" else None
+
+
+def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consistent", ring="table", nodes=None, *,
+                     ends=None):
     """Eq (57)/(59): the upward load W carried at a contact half angle theta0 [N] (the
-    upward_load Function with the ring's Q from the table or the full ring)."""
+    upward_load Function with the ring's Q from the table or the full ring).  ends (consistent
+    formulation; None: belt.DEFAULT_ENDS): "junction", the load whose junction solution has this
+    theta0 (C tc_belt_load_at_theta0: the belt inside, theta0 in the ring table's range)."""
     from . import inprocess
     f = layout.FORMULATION_CODE[formulation]
+    junction = _junction_envelope(formulation, ends)
+    if junction is not None:
+        if ring != "table":
+            raise InputError("ring", "the junction's load at theta0 takes the ring's response from the table")
+        prep = condensed.prepared(tire, formulation)
+        lo, hi = condensed.theta0_range(prep)
+        if not lo <= theta0 <= hi:
+            raise InputError("theta0", f"{theta0!r} rad is outside the ring table's range [{lo:g}, {hi:g}] "
+                             "(the junction's load at theta0 solves the belt with the table's ring)")
+        st, W, *_ = compiled.belt_load_at_theta0(prep, [1.0, camber, speed], *junction, theta0, RESIDUAL_TOL)
+        if st != compiled.CONVERGED:
+            raise SolveError("junction at a given theta0", math.inf, RESIDUAL_TOL,
+                             {"theta0": theta0, "camber": camber, "speed": speed, "status": st})
+        return W
     if ring == "table":
         prep = condensed.prepared(tire, formulation)
         lo, _ = condensed.theta0_range(prep)
@@ -597,12 +635,13 @@ def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
 
 
 def load_at_deflection(tire, deflection, camber=0.0, speed=0.0, *, formulation: str = "consistent",
-                       inclination=None) -> float:
+                       inclination=None, ends=None) -> float:
     """The load W [N] at which the deflection delta (28) of the longer side is ``deflection`` [m]
     (a number in SI or a pint quantity), at this camber (or ISO inclination) and speed: for a
     vehicle model that knows the tire's deflection.  delta depends on theta0 alone, so theta0
     first, then (57) (C: tc_load_at_deflection); tc.solve(tire, W, ...) gives the rest.  Raises
-    InputError naming the deflection outside the envelope."""
+    InputError naming the deflection outside the envelope.  ends (None: belt.DEFAULT_ENDS):
+    "junction", whose deflection follows from the belt (C tc_belt_load_at_deflection)."""
     deflection = inputs.si("deflection", deflection)
     _, camber, speed = _op_si(1.0, camber, speed, inclination)
     inputs.check_tire(tire)
@@ -612,13 +651,19 @@ def load_at_deflection(tire, deflection, camber=0.0, speed=0.0, *, formulation: 
         raise InputError("deflection", f"must be a finite length > 0, got {deflection!r}")
     inputs.check_operating_point(1.0e3, camber, speed, tire, formulation)
     prep = condensed.prepared(tire, formulation)
-    st, W, _ = compiled.load_at_deflection(prep, [1.0, float(camber), float(speed)], float(deflection))
+    junction = _junction_envelope(formulation, ends)
+    op = [1.0, float(camber), float(speed)]
+    if junction is not None:
+        st, W, _ = compiled.belt_load_at_deflection(prep, op, *junction, float(deflection), RESIDUAL_TOL)
+    else:
+        st, W, _ = compiled.load_at_deflection(prep, op, float(deflection))
     if st == compiled.OUT_OF_RANGE:
-        lo, hi = compiled.load_range(prep, [1.0, float(camber), float(speed)])[1]
+        lo, hi = load_range(tire, camber, speed, formulation, ends=ends)
         with warnings.catch_warnings():          # the range's ends, for the message only
             warnings.simplefilter("ignore", PressureMapWarning)
             # just inside both ends: the range's own ends sit on theta0_min, theta0_max to round-off
-            d = [solve(tire, w, camber, speed, formulation=formulation).deflection for w in (lo * (1 + 1e-9), hi * (1 - 1e-9))]
+            d = [solve(tire, w, camber, speed, formulation=formulation, ends=ends).deflection
+                 for w in (lo * (1 + 1e-9), hi * (1 - 1e-9))]
         raise InputError("deflection", f"{deflection:.6g} m is outside the model's range [{d[0]:.6g}, {d[1]:.6g}] m "
                          f"at camber {math.degrees(camber):.3g} deg, speed {speed:.6g} m/s (loads {lo:.0f} to {hi:.0f} N)")
     if st != compiled.CONVERGED:
@@ -627,10 +672,33 @@ def load_at_deflection(tire, deflection, camber=0.0, speed=0.0, *, formulation: 
     return W
 
 
-def min_load(tire, camber, speed=0.0, formulation="consistent"):
+def min_load(tire, camber, speed=0.0, formulation="consistent", *, ends=None):
     """The envelope's smallest load at this camber: the short side SIDE_RATIO_MIN of the long
-    one (docs/model.md, "Envelope"); 0 at zero camber (the table's theta_min bounds it there)."""
+    one (docs/model.md, "Envelope"); 0 at zero camber (the table's theta_min bounds it there).
+    ends (consistent formulation; None: belt.DEFAULT_ENDS): "junction", the junction's own
+    (C tc_belt_load_range: the far side's kinematic half length SIDE_RATIO_MIN of the leaning
+    side's, or the load at the table's theta_min)."""
+    junction = _junction_envelope(formulation, ends)
+    if junction is not None:
+        return load_range(tire, camber, speed, formulation, ends="junction")[0]
     return _side_ratio_load(tire, camber, speed, formulation, layout.CONSTANTS["SIDE_RATIO_MIN"])
+
+
+def load_range(tire, camber=0.0, speed=0.0, formulation="consistent", *, ends=None):
+    """The envelope's (smallest, largest) load [N] at this camber and speed: C tc_load_range, or
+    for the junction ends (None: belt.DEFAULT_ENDS) tc_belt_load_range, found on the junction."""
+    inputs.check_tire(tire)
+    inputs.check_formulation(formulation)
+    _, camber, speed = _op_si(1.0, camber, speed, None)
+    inputs.check_camber_speed(camber, speed, tire, formulation)
+    junction = _junction_envelope(formulation, ends)
+    prep = condensed.prepared(tire, formulation)
+    op = [1.0, float(camber), float(speed)]
+    st, rng = compiled.belt_load_range(prep, op, *junction, RESIDUAL_TOL) if junction else compiled.load_range(prep, op)
+    if st != compiled.CONVERGED:
+        raise SolveError("the envelope's load range", math.inf, RESIDUAL_TOL,
+                         {"camber": camber, "speed": speed, "status": st})
+    return float(rng[0]), float(rng[1])
 
 
 def _solve_reference(tire, load, camber, speed, formulation, n, readings):
@@ -821,14 +889,17 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     reason[out_of_range] = "theta0 outside the ring table's range"
     reason[shoulder] = "load too small for the camber (short side below SIDE_RATIO_MIN of the long side)"
     if ends == "junction":
-        # the junction's theta0 follows from the belt: the clamped ends' load range does not apply
+        # the junction's theta0 follows from the belt: its envelope is found on the junction
         reason[shoulder] = (f"load too small for the camber (the far side's kinematic half length below "
                             f"{100 * layout.CONSTANTS['SIDE_RATIO_MIN']:g} % of the leaning side's)")
-        reason[no_root] = "outside the junction's envelope (theta0 leaves the ring table's range)"
-    else:
-        for i in np.flatnonzero(no_root):
-            _, (lo, hi) = compiled.load_range(prep, ops[i])
-            reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"
+    ranges = {}
+    for i in np.flatnonzero(no_root):
+        key = (float(ops[i, 1]), float(ops[i, 2]))
+        if key not in ranges:        # per (camber, speed): the junction's is 0.1-1 s
+            ranges[key] = (compiled.belt_load_range(prep, ops[i], basis, code, RESIDUAL_TOL) if chosen is not None
+                           else compiled.load_range(prep, ops[i]))[1]
+        lo, hi = ranges[key]
+        reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"
 
     def out(a):
         return np.where(ok, a, np.nan).reshape(shape)

@@ -616,6 +616,30 @@ int tc__belt_setup_at(const double *prepared, const double *p, double speed, dou
   return tc__call(tcg_belt_setup, in, 5, out, 2, work) || !tc__all_finite(S, TC_N_BELT_SETUP);
 }
 
+/* The belt's problem at op, with tc_solve_belt's checks (TC_BAD_INPUT; TC_OUT_OF_RANGE above the
+ * table's speed): p, the workspace w, the foundation without its flags, whether the odd modes are
+ * solved, and the junction's start theta0, 1.1 x the clamped ends' (57) root where it has one (the
+ * junction's is ~10 % larger at a load) */
+int tc__junction_problem(const double *prepared, const double *op, int nx, int ny, int foundation, double tol,
+                         belt_ws *w, double *p, int *fnd, int *odd, double *theta0, double *work) {
+  if (!(tol > 0.0) || !belt_args(prepared, op, nx, ny, foundation, work)) return TC_BAD_INPUT;
+  const double *table = prepared + TC_PREP_TABLE;
+  if (op[TC_OP_speed] > table[TC_TD_speed_max]) return TC_OUT_OF_RANGE;
+  const int form = (int)prepared[TC_PREP_FORMULATION];
+  double slice[TC_N_TABLE_SLICE], z[TC_N_Z], S0[TC_N_BELT_SETUP];
+  const double zero[3] = {0.0, 0.0, 0.0};
+  tc__params(prepared + TC_PREP_TIRE, op, form, p);
+  if (tc_initial_guess(prepared, op, z, work) || tc__table_slice(prepared, op[TC_OP_speed], slice, work))
+    return TC_BAD_INPUT;
+  double th = z[TC_Z_theta0];
+  if (tc__theta0_from_load(form, p, slice, &th, tol, work)) th = z[TC_Z_theta0];
+  th = fmin(fmax(th, table[TC_TD_theta_min]), table[TC_TD_theta_max]);
+  belt_layout(nx, ny, w, work + tc_work_size());
+  if (tc__belt_setup_at(prepared, p, op[TC_OP_speed], th, zero, 1, S0, NULL, work)) return TC_NOT_CONVERGED;
+  *odd = odd_modes(S0, foundation), *fnd = foundation & ~TC_BELT_FLAGS, *theta0 = 1.1 * th;
+  return TC_CONVERGED;
+}
+
 int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int foundation, double *u, double tol,
                   tc_belt_stats *stats, double *report, double *work) {
   if (stats) memset(stats, 0, sizeof *stats), stats->residual_norm = INFINITY;
@@ -626,26 +650,21 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
   if (op[TC_OP_speed] > table[TC_TD_speed_max]) return TC_OUT_OF_RANGE;
   const int form = (int)prepared[TC_PREP_FORMULATION];
   double p[TC_N_PARAMS], slice[TC_N_TABLE_SLICE], z[TC_N_Z], S[TC_N_BELT_SETUP];
-  tc__params(prepared + TC_PREP_TIRE, op, form, p);
   const int nu = TC_BELT_NU(nx, ny), junction = (foundation & TC_BELT_JUNCTION) != 0;
   const int fnd = foundation & ~TC_BELT_FLAGS;
   for (int i = 0; i < nu; ++i) u[i] = NAN;
+  if (junction) {
+    double rep_own[TC_N_REPORT], th;
+    belt_ws w;
+    int f, odd;
+    const int st = tc__junction_problem(prepared, op, nx, ny, foundation, tol, &w, p, &f, &odd, &th, work);
+    if (st != TC_CONVERGED) return st;
+    return tc__junction_solve(prepared, p, op, table, &w, f, odd, th, u, tol, stats, report ? report : rep_own, work);
+  }
+  tc__params(prepared + TC_PREP_TIRE, op, form, p);
   if (tc_initial_guess(prepared, op, z, work) || tc__table_slice(prepared, op[TC_OP_speed], slice, work))
     return TC_BAD_INPUT;
   double th = z[TC_Z_theta0];
-  if (junction) {
-    /* the clamped ends' theta0 of (57) as the start where it has one (the junction's is ~10 % larger) */
-    double rep_own[TC_N_REPORT];
-    belt_ws w;
-    belt_layout(nx, ny, &w, work + tc_work_size());
-    if (tc__theta0_from_load(form, p, slice, &th, tol, work)) th = z[TC_Z_theta0];
-    double S0[TC_N_BELT_SETUP];
-    const double zero[3] = {0.0, 0.0, 0.0};
-    if (tc__belt_setup_at(prepared, p, op[TC_OP_speed], th, zero, 1, S0, NULL, work)) return TC_NOT_CONVERGED;
-    const int odd = odd_modes(S0, foundation);
-    return tc__junction_solve(prepared, p, op, table, &w, fnd, odd, 1.1 * th, u, tol, stats,
-                              report ? report : rep_own, work);
-  }
   if (tc__theta0_from_load(form, p, slice, &th, tol, work)) {
     double range[2];
     if (tc__load_bounds(form, p, slice, table, range, work) == 0 &&

@@ -21,6 +21,10 @@ int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double 
  * NULL) or the junction with the ring's response at end = (s, m, psi); 0 ok */
 int tc__belt_setup_at(const double *prepared, const double *p, double speed, double theta0, const double *end,
                       int junction, double *S, double *report, double *work);
+/* the belt's problem at op with tc_solve_belt's checks (tc_belt.c): p, w, the foundation without
+ * its flags, whether the odd modes are solved, the junction's start theta0; TC_CONVERGED when set */
+int tc__junction_problem(const double *prepared, const double *op, int nx, int ny, int foundation, double tol,
+                         belt_ws *w, double *p, int *fnd, int *odd, double *theta0, double *work);
 /* the junction's solve from theta0 (tc_junction.c): u, stats, the report; tc_solve_belt's status */
 int tc__junction_solve(const double *prepared, const double *p, const double *op, const double *table, belt_ws *w,
                        int fnd, int odd, double theta0, double *u, double tol, tc_belt_stats *stats, double *rep,

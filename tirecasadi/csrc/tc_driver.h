@@ -28,6 +28,9 @@ int tc__theta0_from_load(int form, const double *p, const double *slice, double 
 /* the envelope's load range at p's camber and speed; 0 ok */
 int tc__load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
                     double *work);
+/* the load (57) carries at theta0 with the ring's response from the table at speed (p's load is
+ * not used); 0 ok */
+int tc__upward_load(const double *prepared, const double *p, double speed, double theta0, double *W, double *work);
 /* worker(args + t * size) for t = 0..n-1 on up to 64 threads (the caller's one included) */
 void tc__run_threads(void *(*worker)(void *), void *args, size_t size, int n);
 /* a report inside the envelope (theta0 in [lo, hi], the short side long enough) */

@@ -539,6 +539,14 @@ static int upward_load(int form, const double *p, const double *slice, double th
   return 0;
 }
 
+int tc__upward_load(const double *prepared, const double *p, double speed, double theta0, double *W, double *work) {
+  double slice[TC_N_TABLE_SLICE], p1[TC_N_PARAMS];
+  memcpy(p1, p, sizeof p1);
+  p1[TC_N_TIRE + TC_OP_load] = 1.0;     /* as tc__load_bounds: (57)'s upward load does not depend on it */
+  return tc__table_slice(prepared, speed, slice, work) ||
+         upward_load((int)prepared[TC_PREP_FORMULATION], p1, slice, theta0, W, work);
+}
+
 /* The envelope's load range at (camber, speed): the loads at its theta0 range's ends. */
 int tc__load_bounds(int form, const double *p, const double *slice, const double *table, double *range,
                        double *work) {

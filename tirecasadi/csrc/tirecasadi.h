@@ -248,6 +248,24 @@ int tc_solve_belt_many(const double *prepared, int n_points, const double *op, i
  * lifted area: where the linear law < 0, full_grid 1), Q (NULL or TC_GRID_N^2) the law on it */
 int tc_belt_pressure_grid(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                           double *grid, double *out, double *Q, double *work);
+/* The weak-form belt's envelope at op's camber and speed (op's load is not used), foundation as
+ * tc_solve_belt's.  With TC_BELT_JUNCTION the junction's own: its theta0 follows from the belt, so
+ * each is found on the junction (a solve at a given theta0 for the load, regula falsi in theta0 for
+ * a bound), 0.1-1 s; the clamped ends' theta0 is (57)'s alone, and these are tc_load_range's and
+ * tc_load_at_deflection's.
+ * tc_belt_load_at_theta0: the load whose solution has this theta0 (in the table's range, else
+ *   TC_OUT_OF_RANGE), with that solution (u, stats, report, as tc_solve_belt's; the envelope's side
+ *   ratio is not checked: the report's ybar1, ybar2 tell it).
+ * tc_belt_load_range: range[0] the smallest load (theta_min, or the far side's kinematic half
+ *   length TC_SIDE_RATIO_MIN of the leaning side's), range[1] the load at theta_max.
+ * tc_belt_load_at_deflection: the load whose deflection (28) is `deflection` [m] and its theta0
+ *   (may be NULL); TC_OUT_OF_RANGE outside the envelope's deflections. */
+int tc_belt_load_at_theta0(const double *prepared, const double *op, int nx, int ny, int foundation, double theta0,
+                           double *load, double *u, double tol, tc_belt_stats *stats, double *report, double *work);
+int tc_belt_load_range(const double *prepared, const double *op, int nx, int ny, int foundation, double *range,
+                       double tol, double *work);
+int tc_belt_load_at_deflection(const double *prepared, const double *op, int nx, int ny, int foundation,
+                               double deflection, double *load, double *theta0, double tol, double *work);
 /* the setup vector (layout TC_BS_*) at u's theta0 */
 int tc_belt_setup(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                   double *setup, double *work);

@@ -188,11 +188,13 @@ def model_description(**context) -> str:
     return env.get_template(TEMPLATE.name).render(**context)
 
 
-def start_values(tire) -> dict:
-    """The inputs' start values: INPUTS', and delta the deflection at them (a consistent pair)."""
+def start_values(tire, basis=None, foundation=None, ends=None) -> dict:
+    """The inputs' start values: INPUTS', and delta the deflection at them (a consistent pair: by
+    the FMU's own solve, basis, foundation and ends as in build_fmu)."""
     from ..solve import solve
     starts = {n: s for n, _u, s, *_r in INPUTS}
-    starts["delta"] = solve(tire, starts["Fz"], inclination=starts["gamma"], speed=starts["V"]).deflection
+    starts["delta"] = solve(tire, starts["Fz"], inclination=starts["gamma"], speed=starts["V"], basis=basis,
+                            foundation=foundation, ends=ends).deflection
     return starts
 
 
@@ -341,7 +343,7 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     description = (f"tirecasadi {__version__}: contact pressure of a rolling cambered radial tire, "
                    f"{tire.label}, formulation {FORMULATION}, {scheme} (steady; static in time)")
     tire_vector = prep[layout.PREP_TIRE:layout.PREP_TABLE]
-    starts = start_values(tire)
+    starts = start_values(tire, basis, foundation, ends)
     variables = _variables(tire_vector, prep[layout.PREP_TABLE + layout.TABLE_DOMAIN_NAMES.index("speed_max")],
                            starts, overrides=tire.overrides)
     md = model_description(

@@ -199,6 +199,25 @@ static fmi2Status warn_eval(Fmu *c, const char *fmt, ...) {
   return fmi2Warning;
 }
 
+/* The envelope of the FMU's solve: the weak-form belt's (the junction's found on the junction:
+ * tc_belt_load_range, tc_belt_load_at_deflection) or the paper scheme's */
+static int load_range(Fmu *c, const double *op, double *range) {
+#if FMU_BELT_NX > 0
+  return tc_belt_load_range(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, range, TC_RESIDUAL_TOL,
+                            c->work);
+#else
+  return load_range(c, op, range);
+#endif
+}
+static int load_at_deflection(Fmu *c, const double *op, double delta, double *Fz) {
+#if FMU_BELT_NX > 0
+  return tc_belt_load_at_deflection(c->prep, op, FMU_BELT_NX, FMU_BELT_NY, FMU_BELT_FOUNDATION, delta, Fz, NULL,
+                                    TC_RESIDUAL_TOL, c->work);
+#else
+  return tc_load_at_deflection(c->prep, op, delta, Fz, NULL, c->work);
+#endif
+}
+
 /* Solve at the current inputs.  at_init: a bad input is a warning (the outputs stay NaN; the
  * master may not have connected its signals yet), in a step it is an error. */
 static fmi2Status solve_outputs(Fmu *c, int at_init) {
@@ -227,13 +246,13 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
                 "(%.2g x the standing-wave onset); status = %d, %s",
                 c->time, V, speed_max(c), TC_SPEED_MAX_FRACTION, TC_OUT_OF_RANGE, keep);
   }
-  if (c->use_deflection) { /* the load at the deflection (tc_load_at_deflection) */
+  if (c->use_deflection) { /* the load at the deflection (load_at_deflection) */
     const double op1[TC_N_OP] = {1.0, -gamma, V};
-    const int sd = tc_load_at_deflection(c->prep, op1, delta, &Fz, NULL, c->work);
+    const int sd = load_at_deflection(c, op1, delta, &Fz);
     if (sd == TC_OUT_OF_RANGE) {
       c->status = TC_OUT_OF_RANGE;
       double range[2] = {NAN, NAN};
-      tc_load_range(c->prep, op1, range, c->work);
+      load_range(c, op1, range);
       return warn_eval(c, "outside the model's envelope at t = %.9g s: delta = %.9g m is outside the deflections of the "
                        "model's load range [%.6g, %.6g] N at gamma = %.6g deg, V = %.6g m/s; status = %d, %s",
                        c->time, delta, range[0], range[1], gamma * 180 / M_PI, V, TC_OUT_OF_RANGE, keep);
@@ -241,7 +260,7 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
     if (sd != TC_CONVERGED) {
       c->status = TC_NOT_CONVERGED;
       return warn_eval(c, "the load at delta = %.9g m could not be found at t = %.9g s (gamma = %.6g deg, V = %.6g m/s; "
-                       "tc_load_at_deflection status %d); status = %d, %s",
+                       "load_at_deflection status %d); status = %d, %s",
                        delta, c->time, gamma * 180 / M_PI, V, sd, TC_NOT_CONVERGED, keep);
     }
   }
@@ -258,9 +277,9 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
   stats.residual_norm = bst.residual_norm;
   (void)warm, (void)continued;
   for (int k = 0; k < TC_N_Z; ++k) z[k] = 0.0;
-  if (st == TC_NOT_CONVERGED) {   /* tc_load_range tells whether the load has a root in the envelope */
+  if (st == TC_NOT_CONVERGED) {   /* load_range tells whether the load has a root in the envelope */
     double range[2] = {NAN, NAN};
-    if (tc_load_range(c->prep, op, range, c->work) == TC_CONVERGED && (Fz < range[0] || Fz > range[1])) {
+    if (load_range(c, op, range) == TC_CONVERGED && (Fz < range[0] || Fz > range[1])) {
       st = TC_OUT_OF_RANGE;
       rep[TC_REPORT_theta0] = NAN;
     }
@@ -288,7 +307,7 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
   if (st == TC_OUT_OF_RANGE && !isfinite(rep[TC_REPORT_theta0])) { /* no root inside the envelope */
     c->status = st;
     double range[2] = {NAN, NAN};
-    tc_load_range(c->prep, op, range, c->work);
+    load_range(c, op, range);
     return warn_eval(c, "outside the model's envelope at t = %.9g s: Fz = %.9g N is outside the model's load range "
                 "[%.6g, %.6g] N at gamma = %.6g deg, V = %.6g m/s (below it the patch's short side is under %g of "
                 "the long side or theta0 under the table's range; above it theta0 is over %g rad); status = %d, %s",
@@ -743,9 +762,6 @@ fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], siz
       return fail(c, "fmi2SetBoolean: use_deflection_input is a fixed parameter: set it before "
                   "fmi2ExitInitializationMode");
     const int v = value[i] != fmi2False;
-    if (v && (FMU_BELT_FOUNDATION & TC_BELT_JUNCTION))   /* tc_load_at_deflection inverts the clamped ends' delta */
-      return fail(c, "fmi2SetBoolean: use_deflection_input is not available in an FMU of the junction ends (its "
-                  "deflection follows from the belt, not from theta0 alone; build it with the clamped ends)");
     if (v != c->use_deflection) c->dirty = 1;
     c->use_deflection = v;
   }
