@@ -89,11 +89,11 @@ def check_point(tire, W, al, V, *, reference=False) -> str:
 
 
 def check_belt_point(tire, W, al, V, foundation) -> str:
-    """The converged contact belt at one point: its outcome, or AssertionError on a silent wrong
-    answer: the rows' backward error, the load and moment balance by the solve's rule (exact:
+    """The converged contact belt with the clamped ends (62; the junction's: check_junction_point) at
+    one point: its outcome, or AssertionError on a silent wrong answer: the rows' backward error, the load and moment balance by the solve's rule (exact:
     1e-9 W), q >= 0 where tensionless, the mirror in camber (omega2 odd, 1e-8 of its size: the
     rows' conditioning), the same point through solve_many."""
-    s, outcome = _solved(tire, W, al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
+    s, outcome = _solved(tire, W, al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation, ends="clamped")
     if s is None:
         return outcome
     assert s.converged and s.residual_norm <= 1e-10, (W, al, V, s.residual_norm)
@@ -106,8 +106,9 @@ def check_belt_point(tire, W, al, V, foundation) -> str:
     assert np.all(np.isfinite(q)) and (foundation == "bilateral" or q.min() >= 0.0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", PressureMapWarning)
-        m = tc.solve(tire, W, -al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
-        b = tc.solve_many(tire, np.array([W]), al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation)
+        m = tc.solve(tire, W, -al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation, ends="clamped")
+        b = tc.solve_many(tire, np.array([W]), al, V, basis=tc.belt.DEFAULT_BASIS, foundation=foundation,
+                          ends="clamped")
     assert abs(m.omega2 + s.omega2) <= 1e-8 * max(abs(s.omega2), 1e-6), (W, al, V, m.omega2, s.omega2)
     assert b.converged[0] and np.array_equal(b.z[0], s.belt.u), (W, al, V)
     return "converged"

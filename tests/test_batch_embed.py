@@ -46,9 +46,10 @@ def test_solve_many_threads_bit_identical():
 
 
 def test_solve_many_marks_failures():
-    b = tc.solve_many(TIRE, [500.0, 4000.0], 2 * DEG, 0.0)
+    w = tc.min_load(TIRE, 2 * DEG, 0.0)            # the default's (junction) envelope
+    b = tc.solve_many(TIRE, [0.9 * w, 4000.0], 2 * DEG, 0.0)
     assert list(b.converged) == [False, True]
-    assert "short side" in b.reason[0] and np.isnan(b.theta0[0]) and np.isfinite(b.theta0[1])
+    assert "too small for the camber" in b.reason[0] and np.isnan(b.theta0[0]) and np.isfinite(b.theta0[1])
     with pytest.raises(tc.InputError, match="^load"):
         tc.solve_many(TIRE, [4000.0, -1.0])
     with pytest.raises(tc.InputError, match="^camber"):

@@ -23,6 +23,11 @@ TIRE = tc.load_tire()
 V10, V60 = 10 / 3.6, 60 / 3.6
 
 
+def solve(*args, **kw):
+    """tc.solve on the clamped ends (62)."""
+    return tc.solve(*args, ends="clamped", **kw)
+
+
 def _grid_points(sol, n=41):
     """Points inside the patch (x, y) on an n x n grid in (xi, s), edges in (1e-9 inside)."""
     xi = np.linspace(-1, 1, n)
@@ -165,7 +170,7 @@ def test_paper_trial_space_matches_closed_form_ritz(camber, speed):
     against adaptive quadrature (~1e-12 of the load), and the solve's round-off (condition
     ~1e8 times 1e-16): 1e-7 of p is ~1000x above that."""
     tire = TIRE.replace(C_m=0.0)
-    sol = tc.solve(tire, 4000.0, camber, speed, basis=(6, 1), foundation="bilateral")
+    sol = solve(tire, 4000.0, camber, speed, basis=(6, 1), foundation="bilateral")
     q, _ = _closed_form_ritz(sol.belt_problem())
     X, Y = _grid_points(sol, 15)
     assert np.max(np.abs(sol.pressure(X, Y, clip=False) - q(X, Y))) < 1e-7 * TIRE.p
@@ -184,7 +189,7 @@ def test_odd_modes_vanish_without_damping():
     st2, u2, _, _ = compiled.solve_belt(prep, op, (8, 3), 0)
     assert np.allclose(u2[: nx * ny], even, rtol=0, atol=1e-12 * np.max(np.abs(even)))
     # with the damping term they do not vanish: the map is asymmetric fore and aft
-    sol = tc.solve(TIRE, 4000.0, 0.0, V60, basis=(8, 3), foundation="bilateral")
+    sol = solve(TIRE, 4000.0, 0.0, V60, basis=(8, 3), foundation="bilateral")
     assert np.max(np.abs(sol.coefficients[1])) > 1e-3 * np.max(np.abs(sol.coefficients[0]))
 
 
@@ -196,7 +201,7 @@ def test_load_and_moment_balance_by_independent_quadrature(foundation, camber, s
     Bilateral: q is a polynomial in (xi, s) of lower degree than the rule is exact for: 1e-9 W.
     Tensionless: the reported q has a kink along the contact line; the solve's rule and this one
     resolve it differently: 2e-3 W (measured ~1e-4 to 5e-4 W)."""
-    sol = tc.solve(TIRE, 4000.0, camber, speed, basis=(10, 3), foundation=foundation)
+    sol = solve(TIRE, 4000.0, camber, speed, basis=(10, 3), foundation=foundation)
     W_q, M_q, _ = _gauss_moments(sol)
     prm = sol.belt_problem()
     tol = 1e-9 if foundation == "bilateral" or not sol.lifted else 2e-3
@@ -209,13 +214,13 @@ def test_load_and_moment_balance_by_independent_quadrature(foundation, camber, s
 
 def test_symmetric_at_zero_camber():
     """At 0 deg the patch, the loads and the operator are symmetric in x; at V = 0 also in y."""
-    sol = tc.solve(TIRE, 4000.0, 0.0, 0.0, basis=(10, 3))
+    sol = solve(TIRE, 4000.0, 0.0, 0.0, basis=(10, 3))
     X, Y = _grid_points(sol, 21)
     q = sol.pressure(X, Y)
     assert np.max(np.abs(q - sol.pressure(-X, Y))) < 1e-9 * TIRE.p
     assert np.max(np.abs(q - sol.pressure(X, -Y))) < 1e-9 * TIRE.p
     # rolling with damping: symmetric in x still, not in y
-    sol = tc.solve(TIRE, 4000.0, 0.0, V60, basis=(10, 3))
+    sol = solve(TIRE, 4000.0, 0.0, V60, basis=(10, 3))
     q = sol.pressure(X, Y)
     assert np.max(np.abs(q - sol.pressure(-X, Y))) < 1e-9 * TIRE.p
     assert np.max(np.abs(q - sol.pressure(X, -Y))) > 1e-3 * TIRE.p
@@ -224,8 +229,8 @@ def test_symmetric_at_zero_camber():
 @pytest.mark.parametrize("foundation", ["bilateral", "tensionless"])
 def test_mirror_in_camber(foundation):
     """camber -> -camber mirrors the model in x: q(x, y; alpha) = q(-x, y; -alpha)."""
-    a = tc.solve(TIRE, 4000.0, math.radians(2), V10, basis=(10, 3), foundation=foundation)
-    b = tc.solve(TIRE, 4000.0, -math.radians(2), V10, basis=(10, 3), foundation=foundation)
+    a = solve(TIRE, 4000.0, math.radians(2), V10, basis=(10, 3), foundation=foundation)
+    b = solve(TIRE, 4000.0, -math.radians(2), V10, basis=(10, 3), foundation=foundation)
     X, Y = _grid_points(a, 21)
     assert np.max(np.abs(a.pressure(X, Y) - b.pressure(-X, Y))) < 1e-8 * TIRE.p
     assert a.lifted.area == pytest.approx(b.lifted.area, rel=1e-9, abs=1e-12)
@@ -234,8 +239,8 @@ def test_mirror_in_camber(foundation):
 # ---------------------------------------------------------------- the tensionless foundation
 def test_tensionless_is_the_bilateral_solution_where_nothing_lifts():
     """Where the bilateral q > 0 at every rule point, both foundations give the same solution."""
-    bil = tc.solve(TIRE, 4000.0, 0.0, 0.0, basis=(10, 3), foundation="bilateral")
-    ten = tc.solve(TIRE, 4000.0, 0.0, 0.0, basis=(10, 3), foundation="tensionless")
+    bil = solve(TIRE, 4000.0, 0.0, 0.0, basis=(10, 3), foundation="bilateral")
+    ten = solve(TIRE, 4000.0, 0.0, 0.0, basis=(10, 3), foundation="tensionless")
     assert bil.lifted.area == 0
     assert np.array_equal(bil.coefficients, ten.coefficients)
 
@@ -245,8 +250,8 @@ def test_tensionless_pressure_is_nonnegative_and_carries_the_load():
     tensionless one is >= 0, carries W (reported as clipped_load_fraction = 1), and where it is
     zero the linear law is <= 0 (the belt has left the road)."""
     op = (6000.0, math.radians(4), V10)
-    bil = tc.solve(TIRE, *op, basis=(10, 3), foundation="bilateral")
-    ten = tc.solve(TIRE, *op, basis=(10, 3), foundation="tensionless")
+    bil = solve(TIRE, *op, basis=(10, 3), foundation="bilateral")
+    ten = solve(TIRE, *op, basis=(10, 3), foundation="tensionless")
     assert bil.lifted.area > 0 and bil.clipped_load_fraction > 1.0
     X, Y = _grid_points(ten, 61)
     q = ten.pressure(X, Y)
@@ -269,7 +274,7 @@ def test_cycling_contact_set_is_a_solve_error(monkeypatch):
 
     monkeypatch.setattr(compiled, "solve_belt", cycling)
     with pytest.raises(tc.SolveError, match="cycles"):
-        tc.solve(TIRE, 4000.0, math.radians(2), V10, basis=(8, 2))
+        solve(TIRE, 4000.0, math.radians(2), V10, basis=(8, 2))
 
 
 # ---------------------------------------------------------------- the basis
@@ -292,7 +297,7 @@ def test_map_converges_with_the_basis(camber, speed):
     (16, 8).  Measured: the modes along y converge geometrically, about x3 per step at 2 deg and
     x2 at 4 deg (the steep rise to the clamped contact ends (62) of the long side), those across
     faster; the largest change sits at the free edges x = +-b/2."""
-    maps = [_map(tc.solve(TIRE, 4000.0, camber, speed, basis=bs, foundation="bilateral")) for bs in LADDER]
+    maps = [_map(solve(TIRE, 4000.0, camber, speed, basis=bs, foundation="bilateral")) for bs in LADDER]
     steps = [np.max(np.abs(b - a)) / TIRE.p for a, b in zip(maps, maps[1:])]
     tail = steps[LADDER.index((10, 4)):]
     assert all(b < a for a, b in zip(tail, tail[1:])), steps
@@ -301,15 +306,21 @@ def test_map_converges_with_the_basis(camber, speed):
 
 
 def test_default_basis_is_the_smallest_within_one_percent():
-    """The choice of belt.DEFAULT_BASIS (docs/results.md): the basis with the fewest modes
-    n_x n_y whose bilateral map is within 1 % of p of the next richer one, (n_x + 2, n_y + 1), at
-    every point of the study (0-4 deg, 0-60 km/h, 4 kN)."""
+    """The choice of belt.DEFAULT_BASIS (docs/results.md): a basis whose bilateral map is within 1 %
+    of p of the next richer one, (n_x + 2, n_y + 1), at every point of the study (0-4 deg, 0-60
+    km/h, 4 kN), on the clamped ends (62), whose steep rise to the contact ends is the hardest case
+    for the y-modes; on the junction ends (no such rise) the default is within 1 % too.  (11, 6)
+    was the smallest such basis with the clamped ends' calibration (D_x = 1.338 N m^2); with the
+    junction's stiffer belt the rule gives (9, 4) clamped and (6, 4) on the junction (measured):
+    the default is kept at (11, 6), richer than the rule needs, until the tensionless rows' cut cells
+    are integrated and the FE cross-check runs on a smaller basis (docs/results.md)."""
     cache = {}
 
-    def qmap(bs, camber, speed):
-        if (bs, camber, speed) not in cache:
-            cache[bs, camber, speed] = _map(tc.solve(TIRE, 4000.0, camber, speed, basis=bs, foundation="bilateral"))
-        return cache[bs, camber, speed]
+    def qmap(bs, camber, speed, ends="clamped"):
+        if (bs, camber, speed, ends) not in cache:
+            cache[bs, camber, speed, ends] = _map(tc.solve(TIRE, 4000.0, camber, speed, basis=bs, foundation="bilateral",
+                                                           ends=ends))
+        return cache[bs, camber, speed, ends]
 
     nx0, ny0 = tc.belt.DEFAULT_BASIS
     found = []
@@ -320,7 +331,12 @@ def test_default_basis_is_the_smallest_within_one_percent():
             d = max(np.max(np.abs(qmap((nx + 2, ny + 1), c, v) - qmap((nx, ny), c, v))) / TIRE.p for c, v in STUDY)
             if d < 0.01:
                 found.append((nx * ny, (nx, ny), d))
-    assert found and min(found)[1] == tc.belt.DEFAULT_BASIS, sorted(found)
+    assert tc.belt.DEFAULT_BASIS in [f[1] for f in found], sorted(found)
+    assert min(found)[1] == (9, 4), sorted(found)          # the rule's own choice today (docstring)
+    nxt = (nx0 + 2, ny0 + 1)
+    d_j = max(np.max(np.abs(qmap(nxt, c, v, "junction") - qmap((nx0, ny0), c, v, "junction"))) / TIRE.p
+              for c, v in STUDY)
+    assert d_j < 0.01, d_j
 
 
 def test_every_basis_solves():
@@ -335,43 +351,44 @@ def test_every_basis_solves():
 
 
 def test_solution_reports_the_basis():
-    sol = tc.solve(TIRE, 4000.0, math.radians(1), V10, basis=(8, 2), foundation="bilateral")
+    sol = solve(TIRE, 4000.0, math.radians(1), V10, basis=(8, 2), foundation="bilateral")
     assert sol.basis == (8, 2) and sol.foundation == "bilateral"
     assert sol.coefficients.shape == (2, 8, 2)
-    sol = tc.solve(TIRE, 4000.0, foundation="tensionless")
+    sol = solve(TIRE, 4000.0, foundation="tensionless")
     assert sol.basis == tc.belt.DEFAULT_BASIS
-    default = tc.solve(TIRE, 4000.0)                  # the consistent formulation's default
+    default = tc.solve(TIRE, 4000.0)               # the consistent formulation's default
     assert default.basis == tc.belt.DEFAULT_BASIS and default.foundation == "tensionless"
-    named = tc.solve(TIRE, 4000.0, 0.02, 5.0, basis="paper")   # the paper's scheme: nine unknowns
+    assert default.ends == "junction" == tc.belt.DEFAULT_ENDS
+    named = solve(TIRE, 4000.0, 0.02, 5.0, basis="paper")   # the paper's scheme: nine unknowns
     assert named.basis is None and named.z.shape == (9,) and named.coefficients.shape == (6,)
     # the paper scheme's own options select it without a basis: the same root (Newton tolerance)
-    other = tc.solve(TIRE, 4000.0, 0.02, 5.0, backend="casadi")
+    other = solve(TIRE, 4000.0, 0.02, 5.0, backend="casadi")
     assert other.basis is None and np.allclose(other.z, named.z, rtol=1e-8, atol=1e-10)
-    assert tc.solve(TIRE, 4000.0, formulation="paper").basis is None
+    assert solve(TIRE, 4000.0, formulation="paper").basis is None
     with pytest.raises(tc.InputError, match="^foundation"):
-        tc.solve(TIRE, 4000.0, basis="paper", foundation="tensionless")
+        solve(TIRE, 4000.0, basis="paper", foundation="tensionless")
 
 
 @pytest.mark.parametrize("basis", [(0, 1), (17, 1), (4, 9), (4, 0), (1.5, 2), "ab", (True, 2), (3,), 5])
 def test_bad_basis_names_basis(basis):
     with pytest.raises(tc.InputError, match="^basis"):
-        tc.solve(TIRE, 4000.0, basis=basis)
+        solve(TIRE, 4000.0, basis=basis)
 
 
 def test_bad_foundation_and_formulation():
     with pytest.raises(tc.InputError, match="^foundation"):
-        tc.solve(TIRE, 4000.0, foundation="elastic")
+        solve(TIRE, 4000.0, foundation="elastic")
     with pytest.raises(tc.InputError, match="^basis"):
-        tc.solve(TIRE, 4000.0, formulation="paper", basis=(6, 1))
+        solve(TIRE, 4000.0, formulation="paper", basis=(6, 1))
     with pytest.raises(tc.InputError, match="^backend"):
-        tc.solve(TIRE, 4000.0, basis=(6, 1), backend="casadi")
+        solve(TIRE, 4000.0, basis=(6, 1), backend="casadi")
 
 
 def test_out_of_envelope_is_refused_before_the_belt():
     """A load whose patch has its short side below 5 % of the long one is an InputError naming
     the load (the belt is not solved: its basis is ill-conditioned there)."""
     with pytest.raises(tc.InputError, match="^load"):
-        tc.solve(TIRE, 1000.0, math.radians(4), V10, basis=(11, 6))
+        solve(TIRE, 1000.0, math.radians(4), V10, basis=(11, 6))
 
 
 def test_tensionless_solves_the_whole_envelope():
@@ -379,18 +396,22 @@ def test_tensionless_solves_the_whole_envelope():
     on the default basis with q >= 0 and the load carried.  With the printed N_B = h E_y sin(alpha)/a
     (8-13 x what the ring's moment allows) side 1's compressive N_y made the lifted belt unstable
     above ~4.5 deg (5044.7 N, 5.524 deg, 2.06 m/s was a SolveError); with N_B from moment continuity
-    (issue 18) none is left.  Points outside the envelope are InputErrors, not counted."""
+    (issue 18) none is left.  Every point inside tc.load_range solves, every point outside is an
+    InputError naming the load."""
     solved = 0
     for deg, W, V in itertools.product((0, 1, 2, 3, 4, 5, 5.524, 6), (1500, 2814, 4000, 5044.7, 7000),
                                       (0.0, 2.06, 60 / 3.6)):
-        try:
-            s = tc.solve(TIRE, W, math.radians(deg), V, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless")
-        except tc.InputError:
+        lo, hi = tc.load_range(TIRE, math.radians(deg), V, ends="clamped")
+        if not lo <= W <= hi:
+            with pytest.raises(tc.InputError) as e:
+                solve(TIRE, W, math.radians(deg), V, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless")
+            assert e.value.argument == "load"
             continue
+        s = solve(TIRE, W, math.radians(deg), V, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless")
         solved += 1
         # 1e-12: the tensionless map carries W by construction (the load row's residual, round-off)
         assert abs(s.clipped_load_fraction - 1.0) < 1e-12
-    assert solved >= 100, solved
+    assert solved >= 90, solved
 
 
 def test_c_api_refuses_what_it_cannot_solve():
@@ -425,7 +446,7 @@ def test_pressure_grid_interpolates_the_law_exactly(basis):
     t = np.linspace(-1.0, 1.0, n)
     prep = condensed.prepared(TIRE, "consistent")
     for deg, V in ((0.0, 0.0), (2.0, V10), (5.0, V60)):
-        s = tc.solve(TIRE, 4000.0, math.radians(deg), V, basis=basis)
+        s = solve(TIRE, 4000.0, math.radians(deg), V, basis=basis)
         op = np.array([4000.0, math.radians(deg), V])
         code = tc.belt.check_foundation(s.foundation)
         st, out, Q = compiled.belt_pressure_grid(prep, op, basis, code, s.belt.u, compiled.grid_memory(), with_q=True)

@@ -18,10 +18,22 @@ TIRE = tc.load_tire()
 DEG = math.pi / 180
 
 
+def kinematic_patch(s):
+    """(c, tan beta) of the patch the brush runs on: the clamped ends' trapezoid (27), (53), or the
+    junction's kinematic sides ybar_i (its report, through solve_many: each fibre meets the road where
+    the end section's tilt psi is taken up by the end slope s; Solution.patch is its map's rectangle)."""
+    if s.ends == "clamped":
+        return s.patch.c, math.tan(s.patch.beta)
+    b = tc.solve_many(TIRE, s.load, s.camber, s.speed, ends=s.ends)
+    y1, y2 = float(b.ybar1), float(b.ybar2)
+    return 0.5 * (y1 + y2), (y1 - y2) / TIRE.b
+
+
+@pytest.mark.parametrize("ends", ["junction", "clamped"])
 @pytest.mark.parametrize("deg, kmh", [(0.5, 0), (2, 10), (-2, 10), (4, 60)])
-def test_camber_thrust_is_the_rolling_brush_on_the_bent_line(deg, kmh):
-    s = tc.solve(TIRE, 4000.0, deg * DEG, kmh / 3.6)
-    c, tb = s.patch.c, math.tan(s.patch.beta)
+def test_camber_thrust_is_the_rolling_brush_on_the_bent_line(deg, kmh, ends):
+    s = tc.solve(TIRE, 4000.0, deg * DEG, kmh / 3.6, ends=ends)
+    c, tb = kinematic_patch(s)
     A = s.ring_end.moment * c**2 / (2 * TIRE.D_z)
     # int int (1 - y^2/ybar^2) dA = int (4/3) ybar dx over the trapezoid, by Gauss-Legendre (exact)
     xg, wg = np.polynomial.legendre.leggauss(8)
@@ -47,7 +59,7 @@ def test_reference_backend_agrees():
     """The reference backend (its own ring and contact belt, tirecasadi/reference.py): the ring's M
     and so Q_x to the ring's discretisation (240 intervals against the table's Richardson limit:
     O(h^2) ~ 1e-4 relative), the cornering stiffness to theta0's."""
-    s = tc.solve(TIRE, 4000.0, 2 * DEG, 10 / 3.6)
     r = tc.solve(TIRE, 4000.0, 2 * DEG, 10 / 3.6, backend="reference")
+    s = tc.solve(TIRE, 4000.0, 2 * DEG, 10 / 3.6, ends="clamped")     # the reference's ends (62)
     assert r.camber_thrust == pytest.approx(s.camber_thrust, rel=2e-3)
     assert r.cornering_stiffness == pytest.approx(s.cornering_stiffness, rel=2e-3)

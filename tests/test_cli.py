@@ -51,15 +51,15 @@ def test_bare_numbers_are_si():
 
 def test_sweep(tmp_path):
     out = tmp_path / "sweep.csv"
-    r = run("sweep", "--load", "1kN:6kN:2.5kN", "--camber", "0deg:2deg:2deg", "--speed", "0:60km/h:60km/h",
+    r = run("sweep", "--load", "0.3kN:6kN:2.85kN", "--camber", "0deg:2deg:2deg", "--speed", "0:60km/h:60km/h",
             "--out", str(out))
     assert r.returncode == 5, r.stderr            # some points failed (EXIT_PARTIAL); their rows say why
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 3 * 2 * 2
     bad = [row for row in rows if row["converged"] != "True"]
-    # 1 kN at 2 deg is below the envelope's minimum load (tc.min_load): a row with the reason
-    assert bad and all("short side" in row["error"] for row in bad)
-    assert all(float(row["load_N"]) == 1000.0 and float(row["camber_rad"]) > 0 for row in bad)
+    # 0.3 kN at 2 deg is below the envelope's minimum load (tc.min_load, ~450 N there): a row with the reason
+    assert bad and all("too small for the camber" in row["error"] for row in bad)
+    assert all(float(row["load_N"]) == 300.0 and float(row["camber_rad"]) > 0 for row in bad)
     assert "points converged" in r.stdout           # the summary line
     assert "\r" not in r.stderr and "#" not in r.stderr   # stderr is not a terminal: no progress bar
 
@@ -75,7 +75,7 @@ def test_tire_show(tmp_path):
     (["solve", "--load", "-4 kN"], "load"),
     (["solve", "--load", "4 kN", "--camber", "20 deg"], "camber"),
     (["solve", "--load", "4 kN", "--speed", "900 km/h"], "speed"),
-    (["solve", "--load", "0.5 kN", "--camber", "2 deg"], "both shoulders"),
+    (["solve", "--load", "0.3 kN", "--camber", "2 deg"], "too small for camber"),
     (["solve", "--load", "4 kN", "--tire", "/nonexistent.toml"], "no tire file"),
     (["sweep", "--load", "1kN:6kN:-1kN", "--out", "x.csv"], "step"),
     (["tire", "show", "/nonexistent.toml"], "no tire file"),
@@ -225,8 +225,10 @@ def test_negative_camber_is_the_mirror(tmp_path):
         minus = _solve_json(tmp_path, "--camber", text)
         assert minus["camber_rad"] == pytest.approx(-math.radians(2.0), rel=1e-12)
         assert minus["theta0_rad"] == pytest.approx(plus["theta0_rad"], rel=1e-9)
-        assert plus["omega2_rad"] < 0 < minus["omega2_rad"]
-        assert minus["omega2_rad"] == pytest.approx(-plus["omega2_rad"], rel=1e-8)
+        # the default junction ends: omega = 0, the camber thrust towards the lean, the sides swapped
+        assert plus["omega2_rad"] == 0 == minus["omega2_rad"]
+        assert plus["camber_thrust_N"] > 0 > minus["camber_thrust_N"]
+        assert minus["camber_thrust_N"] == pytest.approx(-plus["camber_thrust_N"], rel=1e-8)
         assert minus["ybar1_m"] == pytest.approx(plus["ybar2_m"], rel=1e-9)     # side 1 <-> side 2
         assert minus["peak_pressure_Pa"] == pytest.approx(plus["peak_pressure_Pa"], rel=1e-8)
 
@@ -237,7 +239,7 @@ def test_negative_camber_range_in_a_sweep(tmp_path):
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(out.open()))
     assert [round(math.degrees(float(row["camber_rad"])), 9) for row in rows] == [-2.0, 0.0, 2.0]
-    assert float(rows[0]["omega2_rad"]) == pytest.approx(-float(rows[2]["omega2_rad"]), rel=1e-8)
+    assert float(rows[0]["camber_thrust_N"]) == pytest.approx(-float(rows[2]["camber_thrust_N"]), rel=1e-8)
     assert float(rows[0]["theta0_rad"]) == pytest.approx(float(rows[2]["theta0_rad"]), rel=1e-9)
 
 
@@ -386,9 +388,9 @@ def test_compiled_sweep_fills_every_column(tmp_path):
     tables = {}
     for backend in ("compiled", "casadi"):
         out = tmp_path / f"{backend}.csv"
-        r = run("sweep", "--load", "1kN:5.5kN:1.5kN", "--camber", "0deg:2deg:2deg", "--speed", "0:60km/h:60km/h",
+        r = run("sweep", "--load", "1kN:5.5kN:1.5kN", "--camber", "0deg:4deg:4deg", "--speed", "0:60km/h:60km/h",
                 "--out", str(out), "--backend", backend, "--basis", "paper", "--quiet")
-        assert r.returncode == 5, r.stderr      # 1 kN at 2 deg is below the envelope
+        assert r.returncode == 5, r.stderr      # 1 kN at 4 deg is below the envelope
         tables[backend] = list(csv.DictReader(out.open()))
     comp, ref = tables["compiled"], tables["casadi"]
     assert [row["converged"] for row in comp] == [row["converged"] for row in ref]

@@ -52,9 +52,9 @@ def test_2_camber_thrust_load_and_camber():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "the camber thrust falls slightly with speed (19.58 N at 0, 19.17 N at 60 km/h, 2 deg, 4 kN: -2 %): "
+    "the camber thrust falls slightly with speed (15.45 N at 0, 15.17 N at 60 km/h, 2 deg, 4 kN: -1.9 %): "
     "the rolling brush's A = M c^2/(2 D_z) follows the free belt's moment M (23), which the transported "
-    "belt mass lowers (27.3 -> 26.5 N m), more than the slightly longer patch raises it; with Kagami's "
+    "belt mass lowers (27.8 -> 27.1 N m), more than the slightly longer patch raises it; with Kagami's "
     "A (29), a function of theta0 alone, it rose with the patch (+1 %)"))
 def test_2_camber_thrust_rises_slightly_with_speed():
     q0, q60 = sol(4000.0, 2, 0).camber_thrust, sol(4000.0, 2, 60).camber_thrust
@@ -63,9 +63,9 @@ def test_2_camber_thrust_rises_slightly_with_speed():
 
 def test_2_camber_thrust_linear_in_camber():
     """With the rolling brush's A = M c^2/(2 D_z) (the free belt's moment M (23) is linear in the
-    camber), Q_x/alpha is constant within 2 % over 0.5-2 deg (measured 9.84 -> 9.79 N/deg, 0.5 %;
-    9.67 -> 9.62 at 60 km/h).  With Kagami's A (29) on the front side's angle (the paper formulation)
-    it grows by 68 % over the same range (1.88 -> 3.17 N/deg)."""
+    camber), Q_x/alpha is constant within 2 % over 0.5-2 deg (measured 7.77 -> 7.73 N/deg, 0.6 %;
+    7.63 -> 7.58 at 60 km/h).  With Kagami's A (29) on the front side's angle (the paper formulation)
+    it grows by 84 % over the same range (1.26 -> 2.31 N/deg)."""
     for V in (0, 60):
         r = [sol(4000.0, al, V).camber_thrust / al for al in (0.5, 1.0, 1.5, 2.0)]
         assert max(r) / min(r) - 1 < 0.02, r
@@ -83,11 +83,11 @@ def _shape(s, x):
 @pytest.mark.parametrize("camber", [
     0.0,
     pytest.param(1.0, marks=pytest.mark.xfail(strict=True, reason=(
-        "at 1 deg side 1 (the longer, x < 0) is concave, 356 kPa at y = 0 against 426 kPa at 0.7 ybar: the "
+        "at 1 deg side 1 (the longer, x < 0) is concave, 367 kPa at y = 0 against 437 kPa at 0.7 ybar: the "
         "tilt omega2 and the lower N_y = N_y_bar + N_B x on side 1 move the load to the shoulders of side 1 "
         "(docs/model.md, Conclusions)"))),
     pytest.param(2.0, marks=pytest.mark.xfail(strict=True, reason=(
-        "at 2 deg side 1 is concave (305 against 514 kPa) and side 2 nearly lifts at 0.7 ybar (78 kPa): as "
+        "at 2 deg side 1 is concave (321 against 497 kPa) and side 2 is low at 0.7 ybar (137 kPa): as "
         "at 1 deg"))),
 ])
 def test_3_pressure_shape(camber):
@@ -122,8 +122,9 @@ def test_5_membrane_force_lower_on_the_front_side():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "with N_B from moment continuity, N_B b^3/12 = M (23), N_y at side 1's edge is 27.3 kN/m at 1 deg "
-    "(N_y_bar = 33.0 kN/m): it turns compressive only where M > N_y_bar b^2/6 = 79 N m, at ~6 deg for 4 kN; "
+    "with N_B from moment continuity, N_B b^3/12 = M (23), N_y at side 1's edge is 27.2 kN/m at 1 deg "
+    "(N_y_bar = 33.0 kN/m, M = 13.9 N m): it turns compressive only where M > N_y_bar b^2/6 = 79 N m, beyond "
+    "the envelope's 6 deg at 4 kN; "
     "the print's N_B = h E_y sin(alpha)/a with (41)'s h E_y = 8.1e5 N/m needs ~12 deg.  It held only with "
     "the laminate's h E_y = 2.1e7 N/m in the printed N_B, a contact belt bent with 13x the moment the free "
     "belt gives it (docs/model.md, \"The contact belt's ends\")"))
@@ -138,12 +139,12 @@ def test_5_membrane_force_compressive_front_side():
 # 6. partial floating-up when the camber grows
 def test_6_floating_up_with_camber():
     """Section 9: floating-up "might take place due to camber angle without the velocity": read as
-    caused by the camber alone (at V = 0 already), which the speed changes little (measured
-    3.07e-4 m^2 at 0, 3.11e-4 at 60 km/h: +1.5 %; 10 %: a small share against the 0 -> 3.1e-4 m^2
-    that 1 -> 2 deg makes)."""
-    area = [sol(4000.0, al, 0).lifted.area for al in (0, 1, 2)]
+    caused by the camber alone (at V = 0 already), which the speed changes little (measured on the
+    paper's scheme: 0, 0, 7.3e-4 m^2 at 0, 2, 4 deg; 6.8e-4 at 4 deg and 60 km/h: -6.5 %; 10 %: a
+    small share against the 0 -> 7.3e-4 m^2 that 2 -> 4 deg makes)."""
+    area = [sol(4000.0, al, 0).lifted.area for al in (0, 2, 4)]
     assert area[0] == 0.0 and area[2] > 0 and area[0] <= area[1] < area[2]
-    assert abs(sol(4000.0, 2, 60).lifted.area / area[2] - 1) < 0.1
+    assert abs(sol(4000.0, 4, 60).lifted.area / area[2] - 1) < 0.1
 
 
 def _front_centre_min(s):
@@ -163,7 +164,7 @@ def test_6_no_floating_up_of_the_front_centre_at_1_deg():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "the front side's centre stays at 125 kPa (10 km/h) and 124 kPa (60 km/h) at 2 deg: with N_B from "
+    "the front side's centre stays at 178 kPa (10 km/h) and 176 kPa (60 km/h) at 2 deg: with N_B from "
     "the free belt's moment (N_B b^3/12 = M) the contact belt is in tension across its width (22 kN/m "
     "at side 1's edge); the lift needed the printed N_B with the laminate's h E_y, 13x that moment; "
     "the torque and end-condition readings do not lift it either (docs/results.md, Readings)"))
@@ -173,60 +174,103 @@ def test_6_floating_up_at_the_front_centre_at_2_deg(kmh):
 
 
 # ---------------------------------------------------------------- the converged contact belt
-# The same conclusions on the converged model (the weak form on the default basis with the
-# tensionless tread, docs/model.md "The contact belt's weak form"; docs/results.md, "Conclusions
-# on the converged belt").  1, 2 and 5 depend on theta0 (57) and the membrane forces alone, not
-# on the belt's deflection: they read the same on both models, and are re-evaluated here anyway.
+# The same conclusions on the converged model: the weak form on the default basis with the
+# tensionless tread and the default junction ends (docs/model.md, "The contact belt's ends";
+# docs/results.md, "Conclusions on the converged belt"), and, where it differs, on the clamped ends
+# (62).  1, 2 and 5 depend on theta0 and the membrane forces: with the clamped ends they read as on
+# the paper's scheme (theta0 from (57) alone); the junction's theta0 follows from the belt.
 CONVERGED = {"basis": tc.belt.DEFAULT_BASIS, "foundation": "tensionless"}
 
 
-def conv(W=4000.0, camber=0.0, kmh=0.0, tire=TIRE):
-    return tc.solve(tire, W, camber * DEG, kmh / 3.6, **CONVERGED)
+def conv(W=4000.0, camber=0.0, kmh=0.0, tire=TIRE, ends=None):
+    return tc.solve(tire, W, camber * DEG, kmh / 3.6, ends=ends, **CONVERGED)
 
 
-def test_1_2_5_converged_as_the_paper_scheme():
+def test_1_2_5_converged_clamped_as_the_paper_scheme():
     for al, V in ((0, 0), (1, 0), (2, 60)):
-        a, b = conv(4000.0, al, V), sol(4000.0, al, V)
+        a, b = conv(4000.0, al, V, ends="clamped"), sol(4000.0, al, V)
         assert a.deflection == pytest.approx(b.deflection, rel=1e-12)
         assert a.camber_thrust == pytest.approx(b.camber_thrust, rel=1e-12, abs=1e-12)
         x = np.array([-0.999, 0.999]) * TIRE.b / 2
         assert np.allclose(a.membrane_force_y(x, 0 * x), b.membrane_force_y(x, 0 * x), rtol=1e-12)
 
 
-def test_3_converged_crown_concave():
-    """Deep concave along the crown centre: 181 kPa at y = 0 against 239 kPa at 0.7 ybar (0 deg)."""
+def test_1_2_5_converged():
+    """On the junction ends: 1, stiffer with speed, slightly (22.86 -> 22.33 mm at 0 deg, -2.3 %),
+    softer with camber (22.86, 23.71, 24.51 mm at 0, 1, 2 deg); 2, the camber thrust steep in the
+    load (6.9 N at 3 kN, 53.4 N at 6 kN, 2 deg) and linear in the camber within 3 % (the issue's
+    bound; 8.47 -> 8.23 N/deg over 0.5-2 deg, 2.9 %: the patch lengthens with the camber); 5, N_y
+    lower on side 1 (28.2, 33.0, 37.8 kN/m across at 1 deg) with N_B b^3/12 = M."""
+    d = {(al, V): conv(4000.0, al, V).deflection for al in (0, 1, 2) for V in (0, 60)}
+    for al in (0, 1, 2):
+        assert d[(al, 60)] < d[(al, 0)] and (d[(al, 0)] - d[(al, 60)]) / d[(al, 0)] < 0.05
+    for V in (0, 60):
+        assert d[(0, V)] < d[(1, V)] < d[(2, V)]
+    q = [conv(W, 2).camber_thrust for W in (2000.0, 3000.0, 4000.0, 5000.0, 6000.0)]
+    assert all(b > a for a, b in zip(q, q[1:])) and q[-1] / q[1] > 2.0
+    r = [conv(4000.0, al).camber_thrust / al for al in (0.5, 1.0, 1.5, 2.0)]
+    assert max(r) / min(r) - 1 < 0.03, r
+    s = conv(4000.0, 1, 0)
+    b2 = TIRE.b / 2
+    lo, hi, mid = (float(s.membrane_force_y(x, 0.0)) for x in (-0.999 * b2, 0.999 * b2, 0.0))
+    assert lo < mid < hi and mid == pytest.approx(TIRE.N_y, rel=1e-12)
+    assert (hi - lo) / (2 * 0.999 * b2) * TIRE.b**3 / 12 == pytest.approx(s.ring_end.moment, rel=1e-9)
+
+
+@pytest.mark.parametrize("ends", [
+    "clamped",
+    pytest.param("junction", marks=pytest.mark.xfail(strict=True, reason=(
+        "on the junction ends the crown centre is hardly lower: 274 kPa at y = 0 against 283 kPa at 0.7 ybar "
+        "(0 deg, -3 %), and higher with camber (275 against 264 kPa at 1 deg, 276 against 232 at 2 deg): the "
+        "clamped ends' dip (191 against 284 kPa) came with their end ridge, the rise to the clamped trial "
+        "functions' contact ends (62), which the junction's zero end compression removes")))])
+def test_3_converged_crown_concave(ends):
+    """Deep concave along the crown centre (clamped ends: 191 kPa at y = 0 against 284 kPa at 0.7
+    ybar, 0 deg)."""
     for camber in (0.0, 1.0, 2.0):
-        centre = _shape(conv(4000.0, camber, 0), 0.0)
+        centre = _shape(conv(4000.0, camber, 0, ends=ends), 0.0)
         assert centre[0] < 0.85 * min(centre[1:])
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "on the converged belt the sides are flat, not convex, at 0 deg (x = 0.9 b/2: 307.5 kPa at y = 0 against "
-    "308.5 kPa at 0.7 ybar); the paper scheme's shallow convex sides (test_3_pressure_shape at 0 deg) were its "
-    "single mode's shape; with camber side 1 is concave as on the paper scheme (316 against 381 kPa at 1 deg)"))
+    "on the converged belt the sides are concave, not convex, at 0 deg (x = 0.9 b/2: junction 251 kPa at y = 0 "
+    "against 280 kPa at 0.7 ybar; clamped ends 300 against 332 kPa); the paper scheme's shallow convex sides "
+    "(test_3_pressure_shape at 0 deg) were its single mode's shape"))
 def test_3_converged_sides_convex():
-    s = conv(4000.0, 0.0, 0)
-    for x in (-0.9 * TIRE.b / 2, 0.9 * TIRE.b / 2):
-        side = _shape(s, x)
-        assert side[0] > side[1] and side[0] > side[2]
+    for ends in ("junction", "clamped"):
+        s = conv(4000.0, 0.0, 0, ends=ends)
+        for x in (-0.9 * TIRE.b / 2, 0.9 * TIRE.b / 2):
+            side = _shape(s, x)
+            assert side[0] > side[1] and side[0] > side[2]
 
 
-def test_4_converged_trailing_edge_rises_with_speed():
-    """The centre of pressure moves to the trailing edge with speed: 0, -0.08, -0.23, -0.46 mm at
-    0, 10, 30, 60 km/h (2 deg); the damping term C_m V w_y couples the odd y-modes."""
-    s0 = conv(4000.0, 2, 0)
+@pytest.mark.parametrize("ends", [
+    "clamped",
+    pytest.param("junction", marks=pytest.mark.xfail(strict=True, reason=(
+        "on the junction ends the centre of pressure moves to the leading edge with speed: +0.39, +1.15, "
+        "+2.33 mm at 10, 30, 60 km/h (2 deg, 4 kN): the Kelvin-Voigt tread enters compression at the leading "
+        "end at the rate V s, C_m V s (13 kPa at 10 km/h), which the clamped ends (wbar_y = 0 there) do not "
+        "have; a rolling tire's vertical resultant ahead of the contact centre is what its rolling "
+        "resistance moment measures")))])
+def test_4_converged_trailing_edge_rises_with_speed(ends):
+    """The centre of pressure moves to the trailing edge with speed (clamped ends: -0.08, -0.25,
+    -0.51 mm at 10, 30, 60 km/h, 2 deg); the damping term C_m V w_y couples the odd y-modes."""
+    s0 = conv(4000.0, 2, 0, ends=ends)
     assert abs(s0.iso.center_of_pressure[0]) < 1e-9 * TIRE.b
-    yc = [conv(4000.0, 2, V).iso.center_of_pressure[0] for V in (10, 30, 60)]   # ISO X = paper y
+    yc = [conv(4000.0, 2, V, ends=ends).iso.center_of_pressure[0] for V in (10, 30, 60)]   # ISO X = paper y
     assert yc[0] < 0 and yc[0] > yc[1] > yc[2]
 
 
 def test_6_converged_floating_up_with_camber():
-    """Floating-up takes place as the camber grows, at V = 0 already: 0 / 0 / 0.08 / 4.8 cm^2 at
-    0 / 1 / 2 / 3 deg (near the short side's contact ends); 0.13 cm^2 at 2 deg and 60 km/h (the
-    speed enlarges it, unlike on the paper scheme)."""
+    """Floating-up takes place as the camber grows, at V = 0 already.  Junction ends: 0.78 / 10.0 /
+    21.0 / 32.5 cm^2 at 0 / 1 / 2 / 3 deg (at 0 deg the free edges' corners at the contact ends,
+    curled away by the flattened belt's anticlastic bending; with camber the far side's contact
+    ends, the taper); 20.4 cm^2 at 2 deg and 60 km/h (-3 %).  Clamped ends: 0 / 0 / 0 / 0.49 cm^2."""
     area = [conv(4000.0, al, 0).lifted.area for al in (0, 1, 2, 3)]
-    assert area[0] == 0.0 and area[1] == 0.0 and 0 < area[2] < area[3]
-    assert conv(4000.0, 2, 60).lifted.area > area[2]
+    assert 0 < area[0] < 0.1 * area[1] and area[1] < area[2] < area[3]
+    assert abs(conv(4000.0, 2, 60).lifted.area / area[2] - 1) < 0.1
+    clamped = [conv(4000.0, al, 0, ends="clamped").lifted.area for al in (0, 1, 2, 3)]
+    assert clamped[:3] == [0.0, 0.0, 0.0] and clamped[3] > 0
 
 
 def test_6_converged_no_floating_up_of_the_front_centre_at_1_deg():
@@ -235,9 +279,9 @@ def test_6_converged_no_floating_up_of_the_front_centre_at_1_deg():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "the converged belt's front-side centre stays at 191 kPa (10 km/h) and 190 kPa (60 km/h) at 2 deg, "
-    "higher than on the paper scheme (125 kPa); it stays in contact over the whole envelope "
-    "(test_6_converged_front_centre_never_lifts)"))
+    "the converged belt's front-side centre stays at 279 kPa (10 km/h) and 280 kPa (60 km/h) at 2 deg on the "
+    "junction ends (clamped: 200, 199 kPa), higher than on the paper scheme (178 kPa); it stays in contact over "
+    "the whole envelope (test_6_converged_front_centre_never_lifts)"))
 @pytest.mark.parametrize("kmh", [10, 60])
 def test_6_converged_floating_up_at_the_front_centre_at_2_deg(kmh):
     assert _front_centre_min(conv(4000.0, 2, kmh)) <= 0

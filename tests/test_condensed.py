@@ -56,25 +56,35 @@ def interpolation_error(prep, offnode, scale):
     return np.max([np.abs(table_Q(prep, th, V) - q) / scale for (th, V), q in zip(pts, ref)], axis=0)
 
 
+# The full ring's own floor near theta_min: its finest level (480 intervals) jumps by ~1e-7 of F's
+# scale where its long-double Newton stops one iteration earlier or later (measured at theta0 =
+# 0.0346, V = 0.37 V_max on the default tire calibrated on the junction, D_x = 4.64 N m^2: the
+# second differences of F in theta0 are smooth at 120 and 240 intervals and jump at 480; the rows'
+# floor scales with the unit-forcing response, large at small theta0 and with a stiffer belt).  The
+# table, a smooth fit through such nodes, differs from a fresh solve there by that jump.
+INTERP_TOL = 2e-7
+
+
 def test_interpolation_error(offnode, scale):
-    """At off-node points the table is within 1e-7 of the quantity's scale of a fresh full-ring
-    solve made the way the table's nodes are.  Chebyshev tails are <= 1e-10 of the scale
+    """At off-node points the table is within INTERP_TOL of the quantity's scale of a fresh
+    full-ring solve made the way the table's nodes are.  Chebyshev tails are <= 1e-10 of the scale
     (sqrt(theta0) removes T's and M's branch point at theta0 = 0; 32 terms in V^2 reach the
-    out-of-plane near-singularity beyond V_max), the Richardson-amplified ring noise ~1e-11;
-    measured <= 3.4e-8 (zeta and F near theta_min)."""
+    out-of-plane near-singularity beyond V_max), the Richardson-amplified ring noise ~1e-11 but for
+    the floor's jumps near theta_min (INTERP_TOL); measured <= 1.1e-7 (F at theta0 = 0.032, below
+    such a jump; 3.4e-8 with the clamped ends' calibration, D_x = 1.338)."""
     err = interpolation_error(PREP, offnode, scale)
-    assert np.all(err <= 1e-7), dict(zip(layout.RING_Q_NAMES, err))
+    assert np.all(err <= INTERP_TOL), dict(zip(layout.RING_Q_NAMES, err))
 
 
 def test_a_perturbed_coefficient_is_caught(offnode, scale):
-    """One table coefficient off by 1e-6 of its quantity's scale breaks the 1e-7 bound."""
+    """One table coefficient off by 1e-6 of its quantity's scale breaks the INTERP_TOL bound."""
     bad = PREP.copy()
     q = layout.RING_Q_NAMES.index("T_alpha")
     off = layout.PREP_TABLE + len(layout.TABLE_DOMAIN_NAMES)
     k = off + (q * layout.SIZES["TABLE_SPEED"] + 2) * layout.SIZES["TABLE_THETA"] + 3
     bad[k] += 1e-6 * scale[q]
     err = interpolation_error(bad, offnode, scale)
-    assert err[q] > 1e-7 and np.all(np.delete(err, q) <= 1e-7)
+    assert err[q] > INTERP_TOL and np.all(np.delete(err, q) <= INTERP_TOL)
 
 
 @pytest.mark.parametrize("th, V", [(0.03, 0.0), (0.12, 20.0), (0.25, 35.0), (0.45, 50.0)])
@@ -194,7 +204,7 @@ def test_another_tire_is_built_once_and_cached(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(condensed, "_MEMORY", {})
     monkeypatch.setattr(condensed, "build", lambda *a, **k: pytest.fail("rebuilt instead of read from disk"))
     assert np.array_equal(condensed.prepared(other), prep)
-    s = tc.solve(other, 4000.0, 1 * DEG, 10.0)
+    s = tc.solve(other, 4000.0, 1 * DEG, 10.0, basis="paper")       # the table against the full ring
     f = tc.solve(other, 4000.0, 1 * DEG, 10.0, ring="full", nodes=N0, extrapolate=True)
     assert s.theta0 == pytest.approx(f.theta0, rel=1e-6)
 
@@ -225,10 +235,13 @@ def test_junction_columns_against_the_full_ring():
     """The table's junction columns (d(zeta, F)/d(end rotation, end moment), docs/model.md "The
     contact belt's ends": Q's tangents in the end rotation and the end moment) at off-node points
     against the full ring's tangents made as the nodes
-    are: within 1e-5 of each column's scale (tc_prepare's own check).  The tangents come from one
-    double solve with the ring's factored Jacobian, ~1e-6 at the table's 480 intervals (cond ~ n^6;
-    tc_ring.c tangent_solve), which the extrapolation's weights amplify ~2x: measured <= 3e-6.
-    A coefficient off by 1e-4 of its column's scale is caught."""
+    are: within 5e-5 of each column's scale.  The tangents come from one double solve with the
+    ring's factored Jacobian, good to cond(J) eps_double (tc_ring.c tangent_solve): ~1e-6 at the
+    table's 480 intervals with D_x = 1.338 N m^2 (cond ~ n^6; measured <= 3e-6 after the
+    extrapolation's ~2x), and cond grows with the belt's bending stiffness: 3.5x with the
+    junction's calibration D_x = 4.64 (the tangent against central differences of the long-double
+    solves: 2-4e-6 of the scale at one level, measured; table against reference <= 2.5e-5, T_tan's
+    moment column at theta0 = 0.475).  A coefficient off by 1e-3 of its column's scale is caught."""
     rng = np.random.default_rng(11)
     pts = [(rng.uniform(LO, HI), rng.uniform(0, VMAX)) for _ in range(8)] + [(LO * 1.02, 0.0), (HI * 0.98, VMAX * 0.95)]
     table = lambda prep, th, V: compiled.ring_junction(prep, th, V)[1]   # noqa: E731
@@ -236,12 +249,12 @@ def test_junction_columns_against_the_full_ring():
                 axis=0)
     ref = [_full_junction(th, V) for th, V in pts]
     err = np.max([np.abs(table(PREP, th, V) - r) / sc for (th, V), r in zip(pts, ref)], axis=0)
-    assert np.all(err <= 1e-5), dict(zip(JUNCTION_NAMES, err))
+    assert np.all(err <= 5e-5), dict(zip(JUNCTION_NAMES, err))
     bad = PREP.copy()
     q = len(layout.RING_Q_NAMES) + 1                                       # F_rot
     off = layout.PREP_TABLE + len(layout.TABLE_DOMAIN_NAMES)
-    bad[off + (q * layout.SIZES["TABLE_SPEED"] + 1) * layout.SIZES["TABLE_THETA"] + 2] += 1e-4 * sc[1]
+    bad[off + (q * layout.SIZES["TABLE_SPEED"] + 1) * layout.SIZES["TABLE_THETA"] + 2] += 1e-3 * sc[1]
     err_bad = np.max([np.abs(table(bad, th, V) - r) / sc for (th, V), r in zip(pts, ref)], axis=0)
-    assert err_bad[1] > 1e-5 and np.all(np.delete(err_bad, 1) <= 1e-5)
+    assert err_bad[1] > 5e-5 and np.all(np.delete(err_bad, 1) <= 5e-5)
     # the junction is the consistent formulation's: a paper-formulation table has none to give
     assert compiled.ring_junction(condensed.prepared(TIRE, "paper"), 0.2, 0.0)[0] == compiled.BAD_INPUT

@@ -53,18 +53,22 @@ def one_d():
 
 @pytest.fixture(scope="module")
 def flat():
-    return junction()
+    """The default tire at 0 deg with the Poisson coupling D_xy off (1e-6 N m): the flattened
+    belt's anticlastic curl, the one width effect of the plate that the 1-D strip cannot have."""
+    return tc.solve(TIRE.replace(D_xy=1e-6), W, 0.0, 0.0, ends="junction")
 
 
 def test_zero_camber_is_the_one_dimensional_junction(flat, one_d):
     """At 0 deg the plate's ends are straight and the 2-D junction reduces to the wheel-plane one.
-    Measured: theta0 to 1e-5, the end slope to 1.0e-3, the end moment to 2e-4 N m, the deflection to
-    9e-4, the width's mean pressure at the crown to 4e-5.  Tolerances: the 1-D strip's own error
-    (N = 250: below 3e-6), the 2-D solve's ring linear in (rot, m) from the table's tangents where
-    the strip takes the full ring (F within 0.3 % at 0 deg, an independent review), the plate's
-    bending across the width (D_xx, the anticlastic D_xy / a) that the strip has not: theta0 within
-    2e-4, the end slope within 3e-3, the end moment (0.26 N m of a scale D_x / a = 4 N m) within
-    0.01 N m, the deflection within 2e-3, the mean pressure within 1e-3."""
+    Measured (D_xy off): theta0 to 3.5e-5, the end slope to 1.6e-4, the end moment to 4e-3 N m, the
+    deflection to 4e-4, the width's mean pressure at the crown to 2e-5.  Tolerances: the 1-D strip's
+    own error (N = 250: below 3e-6), the 2-D solve's ring linear in (rot, m) from the table's
+    tangents where the strip takes the full ring (F within 0.3 % at 0 deg, an independent review),
+    the plate's bending across the width (D_xx) that the strip has not: theta0 within 2e-4, the end
+    slope within 3e-3, the end moment (2.3 N m of a scale D_x / a = 15 N m) within 0.01 N m, the
+    deflection within 2e-3, the mean pressure within 1e-3.  With the default's D_xy = 32.3 N m the
+    anticlastic load -(D_xy/a) int int v_xx dA (106 N m/m) raises theta0 by 2.6e-3 and the end
+    moment by 0.12 N m (measured; test_the_anticlastic_load_moves_the_junction)."""
     s_end, psi, m = ends_of(flat)
     assert flat.theta0 == pytest.approx(one_d["theta0"], rel=2e-4)
     assert s_end == pytest.approx(one_d["rot"], rel=3e-3)
@@ -75,6 +79,17 @@ def test_zero_camber_is_the_one_dimensional_junction(flat, one_d):
     x = x * TIRE.b / 2
     q_mean = float(np.sum(wx * flat.pressure(x, np.zeros_like(x)))) / 2
     assert q_mean == pytest.approx(one_d["q_centre"], rel=1e-3)
+
+
+def test_the_anticlastic_load_moves_the_junction(flat):
+    """The flattened belt's natural curvature 1/a with the Poisson coupling loads the modes by
+    -(D_xy/a) int int v_xx dA: its free edges curl away from the road, the patch lengthens and the
+    end moment falls in size (measured at 0 deg, 4 kN: theta0 +0.26 %, m -2.33 -> -2.21 N m, the
+    crown's mean pressure -0.8 %).  Bounds: the direction, and a size between 0.05 % and 1 % of
+    theta0 (D_xy/a = 106 N m/m against the belt's D_x/a = 15 N m)."""
+    full = junction()
+    assert 5e-4 < full.theta0 / flat.theta0 - 1 < 1e-2
+    assert abs(ends_of(full)[2]) < abs(ends_of(flat)[2])
 
 
 @pytest.mark.parametrize("camber_deg", [0.0, 2.0])

@@ -8,7 +8,8 @@ foundation with free, line-loaded ends; a manufactured 2-D solution that exercis
 of the weak form, including the factor 4 of D_ss and both signs of the non-symmetric C_m V
 term), and the tensionless complementarity.  Tolerances are stated next to each check with
 their reason.  The last test compares the converged FE pressure with the Galerkin solution
-(``tc.solve(..., basis=tc.belt.DEFAULT_BASIS)``, its ``Solution.belt_problem``).
+(``tc.solve(..., basis=tc.belt.DEFAULT_BASIS, ends="clamped")``, its ``Solution.belt_problem``: the
+clamped trial space (62) this solver imposes; the junction ends have tests/test_fe_junction.py).
 """
 
 import math
@@ -261,7 +262,7 @@ def test_fe_matches_galerkin():
     # 4 deg: the tensionless belt lifts 15.6 cm^2, a real contact line for the active set (0.74 % of p)
     cases.append((math.radians(4), 10 / 3.6, "tensionless"))
     for camber, speed, found in cases:
-        sol = tc.solve(tire, 4000.0, camber, speed, basis=tc.belt.DEFAULT_BASIS, foundation=found)
+        sol = tc.solve(tire, 4000.0, camber, speed, basis=tc.belt.DEFAULT_BASIS, foundation=found, ends="clamped")
         prm = sol.belt_problem()
         X, Y = grid(prm, 21, 21, shrink=0.95)
         ref = fe.converged_pressure(prm, X, Y, found, levels=(1, 2, 3))

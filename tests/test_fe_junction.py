@@ -25,13 +25,14 @@ change (the slowest measured FE order of a scalar, m's 0.34 from level 3 to 4 at
 error left after the last level, a geometric tail, r / (1 - r) = 3.8 times the last change,
 r = 2^-0.34).
 
-"Measured" below: on two states of the package, 2026-12-18 (both 4 kN, default tire file of the
+"Measured" below: on three states of the package, 2026-12-18 (all 4 kN, default tire file of the
 time): [A] a working tree with the problem statement's springs, no anticlastic load and the tire
 recalibrated on the junction (D_x = 4.447 N m^2); [B] commit 1e0d33f: the springs about the end
 section's centreline, the anticlastic load -(D_xy/a) int v_xx dA in the setup, D_x = 1.338 N m^2.
-In [B] test_fe_junction_matches_package_two_degrees fails: the tensionless default basis' map is
+In [B] test_fe_junction_matches_package_two_degrees failed: the tensionless default basis' map was
 1.27 % of p off the FE, its psi 0.41 % low (the package's rule for the clipped foundation, see
-test_fe_junction_matches_richer_basis).
+test_fe_junction_matches_richer_basis).  [C]: the default tire recalibrated on the junction (D_x =
+4.640 N m^2), the state the tests run on: it passes (0.26 % of p).
 """
 
 import math
@@ -328,19 +329,18 @@ def test_fe_junction_matches_package_zero_camber():
     assert ok, msg
 
 
-@pytest.mark.xfail(strict=True, reason="the package's tensionless rows (56), (60) hold on its own Gauss rule, whose "
-                   "points carry the contact set: the clipped foundation's contact line is not resolved (3.1e-4 W b "
-                   "in (60)), psi is 0.41 % low and the map 1.27 % of p off the FE at (11, 6), 2 deg (docs/model.md, "
-                   "the junction's 'Not resolved yet'); flips when the cut cells are integrated")
 def test_fe_junction_matches_package_two_degrees(cam2):
     """2 deg, 10 km/h, tensionless, the default basis (11, 6): map within 1 % of p + the FE's error,
     s, psi, m within their map-equivalents + 5x the FE's change.  Measured [A]: 0.29 % of p (near
     side 1's corner at y = -Y), s -4.5e-4 relative, psi -2.4e-4 relative, m -5.7e-3 N m, at most
-    0.14 of the tolerance.  [B]: FAILS, 1.27 % of p (tolerance 1.05 %) in a band inside the contact
+    0.14 of the tolerance.  [B]: failed, 1.27 % of p (tolerance 1.05 %) in a band inside the contact
     line on side 2 (x = b/2, y = 0.061 of Y = 0.082 m: the package 2.3 kPa higher), psi 0.41 % low
     (-4.6e-5 rad, 1.24 of its tolerance): the package's rule error of the clipped foundation in
     (60), 3.1e-4 W b (test_fe_junction_matches_richer_basis; with that defect in the FE's rows the
-    difference falls to 0.37 % of p)."""
+    difference falls to 0.37 % of p).  [C] (the tire recalibrated on the junction, D_x = 4.640 N m^2,
+    K_t = 5.948e5 N/m^2, the default since): 0.26 % of p, s -4.0e-4 relative, psi -0.15 % (0.39 of
+    its tolerance), m -3.8e-3 N m: the stiffer belt's shorter far-side contact line leaves less of
+    the rule's defect; it is not resolved (the cut cells), only smaller."""
     ok, msg = cam2.check("2 deg, 10 km/h, (11, 6)")
     assert ok, msg
 
@@ -378,7 +378,8 @@ def test_fe_junction_matches_richer_basis():
     4.1e-3 -> 2.1e-3): the package integrates max(q_lin, 0) on its fixed Gauss rule with the
     contact set at the rule's points, and its rows (56), (60) miss the exact integrals of its own
     clipped map by [A] -3.4e-4 W and -1.3e-4 W b at (16, 8) (-3.7e-5 W, 2.4e-5 W b at (11, 6)),
-    [B] 4.8e-4 W, 1.9e-4 W b (6.7e-4 W, 3.1e-4 W b at (11, 6)): this rule error does not fall with
+    [B] 4.8e-4 W, 1.9e-4 W b (6.7e-4 W, 3.1e-4 W b at (11, 6)), [C] 1.2e-4 W, 4.8e-5 W b at (16, 8)
+    (max|dq| 0.17 % of p, 0.04 % with the defect in the FE's rows): this rule error does not fall with
     the basis, and psi, fixed by (60), moves with it.  Within the 1 % of p bound (the default's
     documented accuracy, which a richer basis must keep).  Then the explanation as a check: the FE
     with that rule defect added to its rows (56), (60) takes at least half of the difference away

@@ -196,7 +196,9 @@ def test_ramp_matches_solve(fmu_path, tire):
         assert_close({k: r[k] for k in OUT}, w, scale)
     assert res["Fz"][0] == 2000.0 and res["Fz"][-1] == 6000.0 and res["gamma"][-1] == np.radians(2.0)
     assert np.ptp(res["Mx"]) > 50                                # the sweep moved
-    assert res["lifted_area"][0] > 0 and res["lifted_area"][50] == 0     # floats up at |gamma| = 2 deg, not at 0
+    # floats up at |gamma| = 2 deg; at 0 only the free edges' corners at the contact ends (the junction's
+    # anticlastic curl: 0.8 cm^2 at 4 kN, against 21 cm^2 at 2 deg)
+    assert res["lifted_area"][0] > 0 and res["lifted_area"][50] < 0.2 * res["lifted_area"][0]
 
 
 def _steps_match_solve(s, tire, belt):
@@ -308,7 +310,7 @@ def test_model_exchange_status_changes_at_an_event(fmu_path, tmp_path, tire):
         assert f.getDerivatives(empty, 0) == 0 and f.getEventIndicators(empty, 0) == 0     # no states
         before = s.get(*OUT)
         f.setTime(0.5)
-        s.set(Fz=1000.0)                                          # below tc.min_load at 2 deg
+        s.set(Fz=300.0)                                           # below tc.min_load at 2 deg
         vr = [s.vr[k] for k in OUT]
         assert f.fmi2GetReal(f.component, (fmpy.fmi2.fmi2ValueReference * len(vr))(*vr), len(vr),
                              (fmpy.fmi2.fmi2Real * len(vr))()) == 1        # fmi2Warning
@@ -349,20 +351,22 @@ def test_model_exchange_bad_input_from_the_start_is_an_error(fmu_path):
 
 
 def test_no_root_inside_the_envelope_and_repeated_warnings(fmu_path, tmp_path):
-    """Far below the envelope (no root: C's TC_OUT_OF_RANGE with tc_load_range) the status is 3
-    and the message names the load range; a run of steps failing the same way logs once."""
+    """Far outside the envelope (no root: theta0 beyond the table, C's TC_OUT_OF_RANGE with the
+    belt's load range, tc_belt_load_range for the default junction ends) the status is 3 and the
+    message names the load range; a run of steps failing the same way logs once."""
+    lo, hi = tc.load_range(tc.load_tire(), math.radians(-2.0), 0.0)      # gamma = 2 deg: camber -2 deg
     s = Slave(fmu_path, tmp_path)
     try:
         s.init(Fz=4000.0, gamma=np.radians(2.0), V=0.0)
         n0 = len(s.messages)
-        for k, Fz in enumerate((300.0, 310.0, 320.0, 330.0)):
+        for k, Fz in enumerate((2.0e4, 2.01e4, 2.02e4, 2.03e4)):
             s.set(Fz=Fz)
             assert s.step(0.01 * k, 0.01) == 1 and s.status == 3
         new = s.messages[n0:]
-        assert len(new) == 1 and "outside the model's load range [1497.55, 12183.4] N" in new[0][2], new
+        assert len(new) == 1 and f"outside the model's load range [{lo:.6g}, {hi:.6g}] N" in new[0][2], new
         s.set(Fz=4000.0)
         assert s.step(0.04, 0.01) == 0 and s.status == 0
-        s.set(Fz=300.0)
+        s.set(Fz=2.0e4)
         assert s.step(0.05, 0.01) == 1 and len(s.messages) == n0 + 2      # after a success: logged again
     finally:
         s.close()
@@ -461,7 +465,7 @@ def test_outside_envelope_is_a_warning_with_held_outputs(fmu_path, tmp_path, tir
     try:
         s.init(Fz=4000.0, gamma=np.radians(-2.0), V=10.0)
         before = s.get(*OUT)
-        cases = [dict(Fz=1000.0, gamma=np.radians(-2.0), V=10.0, why="short side"),   # below tc.min_load
+        cases = [dict(Fz=300.0, gamma=np.radians(-2.0), V=10.0, why="short side"),    # below tc.min_load
                  dict(Fz=4000.0, gamma=np.radians(-7.0), V=10.0, why="above 6 deg"),
                  dict(Fz=4000.0, gamma=0.0, V=1.01 * tc.speed_max(tire), why="above the model's limit")]
         for k, case in enumerate(cases):

@@ -54,12 +54,15 @@ def test_iso_moments_closed_form_against_quadrature(deg, kmh):
 def test_inclination_is_minus_camber_and_the_signs_follow():
     """gamma = -alpha: negative inclination (top towards +Y) is the paper's camber > 0, which
     loads side 1 (+Y): Fy > 0 (camber thrust towards the lean), Mx > 0, centre of pressure at +Y;
-    positive gamma mirrors all three.  At V > 0 the centre of pressure moves back (X < 0,
-    conclusion 4)."""
+    positive gamma mirrors all three.  At V > 0 the centre of pressure moves forward on the default
+    junction ends (X > 0: the tread's damping at its entry, tests/test_conclusions.py's conclusion 4),
+    back on the clamped ends (X < 0, conclusion 4 as printed)."""
     a = tc.solve(TIRE, 4000.0, inclination=math.radians(-2), speed=10.0)
     b = tc.solve(TIRE, 4000.0, math.radians(2), 10.0)
     assert a.z.tolist() == b.z.tolist() and a.iso.inclination == pytest.approx(math.radians(-2))
-    assert a.iso.Fy > 0 and a.iso.Mx > 0 and a.iso.center_of_pressure[1] > 0 and a.iso.center_of_pressure[0] < 0
+    assert a.iso.Fy > 0 and a.iso.Mx > 0 and a.iso.center_of_pressure[1] > 0 and a.iso.center_of_pressure[0] > 0
+    c = tc.solve(TIRE, 4000.0, inclination=math.radians(-2), speed=10.0, ends="clamped")
+    assert c.iso.Fy > 0 and c.iso.Mx > 0 and c.iso.center_of_pressure[1] > 0 and c.iso.center_of_pressure[0] < 0
     m = tc.solve(TIRE, 4000.0, inclination=math.radians(2), speed=10.0)
     assert m.iso.Fy == pytest.approx(-a.iso.Fy, rel=1e-9)
     assert m.iso.Mx == pytest.approx(-a.iso.Mx, rel=1e-8)

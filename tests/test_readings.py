@@ -66,15 +66,20 @@ def test_full_ring_with_the_shear_condition_matches_the_table():
 
 
 def test_torque_count_enters_only_the_moment_balance():
-    """torque_ends moves omega2 (the tilt that (60) balances) and leaves theta0, which (57) fixes
-    alone, and Q_x (35), which depends on theta0 and camber only."""
-    two, one = (tc.solve(TIRE, 4000.0, AL, V, torque_ends=k) for k in (2, 1))
+    """torque_ends moves omega2 (the tilt that (60) balances) and, with the clamped ends, leaves
+    theta0, which (57) fixes alone, and Q_x (35), which depends on theta0 and camber only.  With the
+    junction ends (60) sets the end section's tilt psi, which enters (57) through the springs: both
+    move."""
+    two, one = (tc.solve(TIRE, 4000.0, AL, V, torque_ends=k, ends="clamped") for k in (2, 1))
     assert two.theta0 == one.theta0 and two.camber_thrust == one.camber_thrust
     # the second end's T (14.5 N m here, continuity condition) tilts the patch further the same
     # way: |omega2| 0.0095 against 0.0064 (x1.49; x1.6 with the earlier slope reading, T = 19 N m).
     # A quarter: far above the Newton tolerance, and it fails if T did not enter (60).
     assert two.omega2 * one.omega2 > 0 and abs(two.omega2) > 1.25 * abs(one.omega2)
     assert two.ring_end.torque == one.ring_end.torque
+    two, one = (tc.solve(TIRE, 4000.0, AL, V, torque_ends=k) for k in (2, 1))
+    psi = [s.belt.u[2 * s.basis[0] * s.basis[1] + 1] for s in (two, one)]
+    assert psi[0] * psi[1] > 0 and abs(psi[0]) > 1.1 * abs(psi[1]) and two.theta0 != one.theta0
 
 
 def test_paper_formulation_defaults_and_switches():
@@ -100,4 +105,4 @@ def test_shear_condition_range_is_named():
         with pytest.raises(InputError) as e:
             tc.solve(TIRE, W, 0.0, 0.0, formulation="paper")
         assert e.value.argument == "load"
-    assert tc.solve(TIRE, 2500.0, 0.0, 0.0, formulation="paper").theta0 > layout.CONSTANTS["THETA0_MIN_SHEAR"]
+    assert tc.solve(TIRE, 3500.0, 0.0, 0.0, formulation="paper").theta0 > layout.CONSTANTS["THETA0_MIN_SHEAR"]

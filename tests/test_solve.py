@@ -63,7 +63,7 @@ def test_load_balance_two_ways(sols):
     """(57): the upward load from the free belt, springs and inflation equals W too, with the
     ring's F and zeta from the full ring (extrapolated as the table is built), not the table."""
     for (al, V), s in sols.items():
-        W57 = tc.load_from_theta0(TIRE, s.theta0, al * DEG, V, ring="full")
+        W57 = tc.load_from_theta0(TIRE, s.theta0, al * DEG, V, ring="full", ends="clamped")   # the paper scheme's
         # table and full ring agree to the table's interpolation error (~3e-8 of F's scale)
         assert W57 == pytest.approx(4000.0, rel=1e-6)
 
@@ -212,11 +212,19 @@ def test_bad_input_names_argument(kw, name):
 
 
 def test_too_small_load_is_a_clear_error():
+    """Below the envelope's smallest load an InputError names the load and the load the model needs:
+    the paper's scheme (the trapezoid's short side, where both shoulders touch) and the default
+    junction ends (the far side's kinematic half length)."""
     wmin = tc.min_load_both_shoulders(TIRE, 2 * DEG)
     with pytest.raises(tc.InputError, match="both shoulders") as e:
-        tc.solve(TIRE, 0.8 * wmin, 2 * DEG, 0.0)
+        tc.solve(TIRE, 0.8 * wmin, 2 * DEG, 0.0, basis="paper")
     assert e.value.argument == "load"
-    tc.solve(TIRE, 1.1 * wmin, 2 * DEG, 0.0)
+    tc.solve(TIRE, 1.1 * tc.min_load(TIRE, 2 * DEG, ends="clamped"), 2 * DEG, 0.0, basis="paper")
+    w_j = tc.min_load(TIRE, 2 * DEG)
+    with pytest.raises(tc.InputError, match=f"needs a load above {w_j:.0f} N") as e:
+        tc.solve(TIRE, 0.9 * w_j, 2 * DEG, 0.0)
+    assert e.value.argument == "load"
+    tc.solve(TIRE, 1.01 * w_j, 2 * DEG, 0.0)
 
 
 def test_unconverged_is_never_returned(monkeypatch):

@@ -161,8 +161,9 @@ def test_an_override_is_kept_and_can_be_dropped():
 def test_a_stale_derived_value_is_refused_naming_both_keys(tmp_path):
     """A derived value written without `override = true` must agree with its rule to DERIVED_TOL
     (0.5 %: three significant figures); otherwise the file is refused, naming the key and its sources."""
-    ok = modified("contact_belt", "D_yy", value={"value": 11.15, "unit": "N m"})   # = D_x / b
-    assert tc.load_tire(write(tmp_path, ok)).D_yy == pytest.approx(11.15)
+    t0 = tc.load_tire()
+    ok = modified("contact_belt", "D_yy", value={"value": float(f"{t0.D_x / t0.b:.4g}"), "unit": "N m"})   # = D_x / b
+    assert tc.load_tire(write(tmp_path, ok)).D_yy == pytest.approx(t0.D_x / t0.b, rel=1e-3)
     bad = modified("contact_belt", "D_yy", value={"value": 50.0, "unit": "N m"})
     with pytest.raises(TireFileError, match=r"contact_belt\.D_yy.*contradicts.*belt\.D_x, geometry\.b"):
         tc.load_tire(write(tmp_path, bad))

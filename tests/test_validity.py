@@ -1,5 +1,11 @@
 """No silent wrong answers (issue 10): the envelope near the minimum load, a pressure map
-that says what it carries, and validity apart from convergence in C and in Python."""
+that says what it carries, and validity apart from convergence in C and in Python.
+
+The envelope tests here are the trapezoid's (53) with theta0 from (57) alone: the paper's scheme
+and the weak-form belt with the clamped ends (CLAMPED), C tc_load_range and tc_load_at_deflection.
+The default junction ends find theta0 with the belt inside, and their envelope on the junction
+itself (tc_belt_load_range): tests/test_contact_ends.py::test_the_junction_envelope_is_where_the_solve_is,
+and the junction's load at a deflection below."""
 import math
 import warnings
 
@@ -12,20 +18,29 @@ from tirecasadi.errors import InputError, PressureMapWarning
 
 TIRE = tc.load_tire()
 RATIO = layout.CONSTANTS["SIDE_RATIO_MIN"]
+CLAMPED = {"ends": "clamped"}      # theta0 from (57) alone: the trapezoid's envelope (53)
 
 
-@pytest.mark.parametrize("deg", [1.0, 2.0, 6.0])
-def test_envelope_load_puts_the_short_side_at_the_ratio(deg):
-    """min_load: theta0 from (53) with ybar2/ybar1 = SIDE_RATIO_MIN, then W by (57); a solve
-    there has that ratio (to the load's rounding), just below it is an InputError naming the load."""
+@pytest.mark.parametrize("deg, bound", [(0.1, "table"), (1.0, "ratio"), (2.0, "ratio"), (6.0, "ratio")])
+def test_envelope_load_puts_the_short_side_at_the_ratio(deg, bound):
+    """min_load (tc_load_range's lower end): theta0 from (53) with ybar2/ybar1 = SIDE_RATIO_MIN,
+    then W by (57), or the load at the table's theta_min where that theta0 lies below it (at 0.1 deg
+    on the default tire: theta0 0.0195 against theta_min 0.02, measured; 0.0616 at 1 deg).  A solve there has that
+    ratio (to the load's rounding) or that theta0; just below it is an InputError naming the load."""
     al = math.radians(deg)
-    w = tc.min_load(TIRE, al)
+    w = tc.min_load(TIRE, al, **CLAMPED)
+    th_min = condensed.theta0_range(condensed.prepared(TIRE))[0]
     assert w > tc.min_load_both_shoulders(TIRE, al)
-    s = tc.solve(TIRE, w * (1 + 1e-6), al, 0.0)
-    assert s.patch.ybar2 / s.patch.ybar1 == pytest.approx(RATIO, rel=1e-3)
+    s = tc.solve(TIRE, w * (1 + 1e-6), al, 0.0, **CLAMPED)
+    if bound == "ratio":
+        assert s.patch.ybar2 / s.patch.ybar1 == pytest.approx(RATIO, rel=1e-3)
+        assert s.theta0 > th_min
+    else:
+        assert s.theta0 == pytest.approx(th_min, rel=1e-5) and s.patch.ybar2 / s.patch.ybar1 > RATIO
+        assert w == pytest.approx(tc.load_from_theta0(TIRE, th_min, al, **CLAMPED), rel=1e-12)
     with pytest.raises(InputError) as e:
-        tc.solve(TIRE, w * (1 - 1e-3), al, 0.0)
-    assert e.value.argument == "load" and "short side" in str(e.value)
+        tc.solve(TIRE, w * (1 - 1e-3), al, 0.0, **CLAMPED)
+    assert e.value.argument == "load" and ("short side" if bound == "ratio" else "theta0") in str(e.value)
 
 
 def test_just_above_the_touch_load_is_outside_the_envelope():
@@ -34,10 +49,10 @@ def test_just_above_the_touch_load_is_outside_the_envelope():
     al = math.radians(2)
     W = 1.003 * tc.min_load_both_shoulders(TIRE, al, 10.0)
     with pytest.raises(InputError):
-        tc.solve(TIRE, W, al, 10.0)
+        tc.solve(TIRE, W, al, 10.0, **CLAMPED)
     st = compiled.solve(condensed.prepared(TIRE), [W, al, 10.0])[0]
     assert st == compiled.OUT_OF_RANGE
-    b = tc.solve_many(TIRE, [W, 4000.0], al, 10.0)
+    b = tc.solve_many(TIRE, [W, 4000.0], al, 10.0, **CLAMPED)
     assert list(b.converged) == [False, True] and "short side" in b.reason[0]
 
 
@@ -50,35 +65,44 @@ def test_load_range_in_c_is_the_envelope(deg, kmh):
     st, (lo, hi) = compiled.load_range(prep, [1.0, al, V])
     assert st == compiled.CONVERGED
     th_lo, th_hi = condensed.theta0_range(prep)
-    w_lo = tc.min_load(TIRE, al, V) if deg else tc.load_from_theta0(TIRE, th_lo, 0.0, V)
+    w_lo = tc.min_load(TIRE, al, V, **CLAMPED) if deg else tc.load_from_theta0(TIRE, th_lo, 0.0, V, **CLAMPED)
     # the same expressions evaluated in C and in process: round-off of a sum of ~10 terms
     assert lo == pytest.approx(w_lo, rel=1e-12)
-    assert hi == pytest.approx(tc.load_from_theta0(TIRE, th_hi, abs(al), V), rel=1e-12)
+    assert hi == pytest.approx(tc.load_from_theta0(TIRE, th_hi, abs(al), V, **CLAMPED), rel=1e-12)
+    assert (lo, hi) == pytest.approx(tc.load_range(TIRE, al, V, **CLAMPED), rel=1e-15)
 
 
 @pytest.mark.parametrize("W, deg, kmh", [(4000.0, 2.0, 10.0), (2000.0, -1.0, 0.0), (6000.0, 4.0, 100.0),
                                          (800.0, 0.0, 0.0)])
-def test_load_at_deflection_inverts_the_solve(W, deg, kmh):
-    """tc.load_at_deflection (C: theta0 from delta (28), then (57)) returns the load whose
-    solution has that deflection: 1e-10, theta0 found to 1e-13 and W ~ theta0^2 (measured 3e-14
-    to 5e-13)."""
+@pytest.mark.parametrize("ends", ["clamped", "junction"])
+def test_load_at_deflection_inverts_the_solve(W, deg, kmh, ends):
+    """tc.load_at_deflection returns the load whose solution has that deflection.  Clamped ends (C:
+    theta0 from delta (28), then (57)): 1e-10, theta0 found to 1e-13 and W ~ theta0^2 (measured
+    3e-14 to 5e-13).  Junction (tc_belt_load_at_deflection: regula falsi in theta0 on the junction
+    at a given theta0, delta to 1e-12, each evaluation's rows to 1e-10): 1e-8 (dlnW/dln(delta) ~
+    1.5 times the rows' 1e-10 and the solve's own; measured 2e-13 to 3e-12)."""
     al, V = math.radians(deg), kmh / 3.6
-    s = tc.solve(TIRE, W, al, V)
-    assert tc.load_at_deflection(TIRE, s.deflection, al, V) == pytest.approx(W, rel=1e-10)
-    assert tc.load_at_deflection(TIRE, s.deflection, inclination=-al, speed=V) == pytest.approx(W, rel=1e-10)
+    tol = 1e-10 if ends == "clamped" else 1e-8
+    s = tc.solve(TIRE, W, al, V, ends=ends)
+    assert tc.load_at_deflection(TIRE, s.deflection, al, V, ends=ends) == pytest.approx(W, rel=tol)
+    assert tc.load_at_deflection(TIRE, s.deflection, inclination=-al, speed=V, ends=ends) == pytest.approx(W, rel=tol)
 
 
 def test_load_at_deflection_refuses_what_it_cannot_answer():
     import pint
     u = pint.UnitRegistry()
     d = tc.solve(TIRE, 4000.0).deflection
-    assert tc.load_at_deflection(TIRE, d * 1e3 * u.mm) == pytest.approx(4000.0, rel=1e-10)
+    assert tc.load_at_deflection(TIRE, d * 1e3 * u.mm) == pytest.approx(4000.0, rel=1e-8)   # the junction's
     for bad in (0.0, -0.01, math.nan, "1 cm"):
         with pytest.raises(InputError) as e:
             tc.load_at_deflection(TIRE, bad)
         assert e.value.argument == "deflection"
-    with pytest.raises(InputError, match=r"outside the model's range \[0.011"):
-        tc.load_at_deflection(TIRE, 0.002, math.radians(2))       # below the envelope's smallest load
+    for ends in ("clamped", "junction"):     # below the envelope's smallest load: its deflection named
+        lo = tc.load_range(TIRE, math.radians(2), ends=ends)[0]
+        d_lo = tc.solve(TIRE, lo * (1 + 1e-9), math.radians(2), ends=ends).deflection
+        with pytest.raises(InputError, match=rf"outside the model's range \[{d_lo:.6g}") as e:
+            tc.load_at_deflection(TIRE, 0.5 * d_lo, math.radians(2), ends=ends)
+        assert e.value.argument == "deflection"
     with pytest.raises(InputError) as e:
         tc.load_at_deflection(TIRE, 0.02, math.radians(9))
     assert e.value.argument == "camber"
@@ -93,12 +117,12 @@ def test_no_root_inside_the_envelope_is_out_of_range(W):
     st, _z, _rn, _it, rep = compiled.solve(prep, [W, al, 0.0])
     assert st == compiled.OUT_OF_RANGE
     lo, hi = compiled.load_range(prep, [1.0, al, 0.0])[1]
-    b = tc.solve_many(TIRE, [W], al, 0.0)
+    b = tc.solve_many(TIRE, [W], al, 0.0, **CLAMPED)
     assert not b.converged[0]
     if W < 1000:      # measured: Newton finds no root (below, the short side is negative)
         assert np.isnan(rep[0]) and f"[{lo:.0f}, {hi:.0f}] N" in b.reason[0]
     with pytest.raises(InputError) as e:
-        tc.solve(TIRE, W, al, 0.0)
+        tc.solve(TIRE, W, al, 0.0, **CLAMPED)
     assert e.value.argument == "load"
 
 
@@ -107,7 +131,7 @@ def test_inside_the_envelope_the_answer_is_unique_and_mirrors(fac):
     """From the envelope's edge on: cold start, warm start from far away (4 kN) and the mirrored
     camber agree to the solver's tolerance over the conditioning (1e-8 relative on z)."""
     al = math.radians(2)
-    W = fac * tc.min_load(TIRE, al, 10.0)
+    W = fac * tc.min_load(TIRE, al, 10.0, **CLAMPED)     # the paper scheme's envelope
     s = tc.solve(TIRE, W, al, 10.0, basis="paper")
     far = tc.solve(TIRE, 4000.0, al, 10.0, basis="paper")
     warm = tc.solve(TIRE, W, al, 10.0, z0=far.z, basis="paper")
@@ -124,13 +148,16 @@ def test_six_degrees_is_accepted():
         tc.solve(TIRE, 4000.0, math.radians(6.0) * (1 + 1e-12), 0.0)
 
 
-@pytest.mark.parametrize("W,deg,kmh", [(4000.0, 0.0, 0.0), (4000.0, 2.0, 10.0), (1600.0, 2.0, 0.0),
+@pytest.mark.parametrize("W,deg,kmh", [(4000.0, 0.0, 0.0), (4000.0, 2.0, 10.0), ("edge", 2.0, 0.0),
                                        (6000.0, 1.0, 60.0), (3000.0, -2.0, 30.0)])
 def test_pressure_fractions_against_the_reference_quadrature(W, deg, kmh):
     """The report's clipped_load_fraction (24 x 24 Gauss-Legendre in (x, s)) against the
     reference's own 400 x 400 midpoint rule on the compiled solution's q.  The clipped q has a
     kink where q = 0: error ~1e-4 measured, 1e-3 allowed.  Solution.lifted.fraction (201 x 201
-    grid) against the midpoint rule's share of q < 0: 1e-2 (an indicator on two grids)."""
+    grid) against the midpoint rule's share of q < 0: 1e-2 (an indicator on two grids).  "edge":
+    1.1 x the paper scheme's smallest load at 2 deg, where most of the patch lifts."""
+    if W == "edge":
+        W = 1.1 * tc.min_load(TIRE, math.radians(deg), kmh / 3.6, **CLAMPED)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", PressureMapWarning)
         s = tc.solve(TIRE, W, math.radians(deg), kmh / 3.6, basis="paper")

@@ -17,7 +17,12 @@ NX_MAX = layout.CONSTANTS["BELT_NX_MAX"]
 NY_MAX = layout.CONSTANTS["BELT_NY_MAX"]
 FOUNDATIONS = layout.FOUNDATIONS
 ENDS = layout.ENDS            # "clamped": the paper's trial functions (62); "junction": the consistent ends
-DEFAULT_ENDS = "clamped"      # the weak-form belt's default until the tire is recalibrated on the junction (issue 18)
+# the consistent formulation's default foundation and ends, from the schema's tc_solve_belt argument
+# (layout BELT_DEFAULT_FOUNDATION): tensionless, with the junction ends (the tread's compression
+# vanishes at the contact ends)
+_DEFAULT_CODE = layout.CONSTANTS["BELT_DEFAULT_FOUNDATION"]
+DEFAULT_FOUNDATION = FOUNDATIONS[_DEFAULT_CODE & ~layout.CONSTANTS["BELT_FLAGS"]]
+DEFAULT_ENDS = ENDS[1] if _DEFAULT_CODE & layout.CONSTANTS["BELT_JUNCTION"] else ENDS[0]
 PAPER_BASIS = (6, 1)        # the paper's quintic f(x) (63) times (ybar^2 - y^2)^2 (61)
 # the smallest basis whose map is within 1 % of p of the next richer one (docs/results.md,
 # "Convergence of the contact belt"; tests/test_belt.py checks the choice)
@@ -72,7 +77,7 @@ def code(foundation: str, ends: str = "clamped") -> int:
 
 def choose(formulation: str, basis, foundation, scheme_options=()):
     """The contact belt a solve asks for: the weak form's (basis, foundation), checked, with the
-    defaults DEFAULT_BASIS and "tensionless" (the consistent formulation's default), or None for
+    defaults DEFAULT_BASIS and DEFAULT_FOUNDATION (the consistent formulation's), or None for
     the paper's scheme (67)-(70): the paper formulation, basis "paper" (with at most the bilateral
     foundation), or, with neither basis nor foundation given, a request for one of the paper
     scheme's own options (scheme_options: the names of the given backend, ring, z0 that only its
@@ -88,7 +93,7 @@ def choose(formulation: str, basis, foundation, scheme_options=()):
         raise InputError("basis", "the paper formulation is the print's scheme (67)-(70) on its quintic; "
                          "basis and foundation belong to the consistent formulation's weak form")
     basis = check_basis(DEFAULT_BASIS if basis is None else basis)
-    foundation = "tensionless" if foundation is None else foundation
+    foundation = DEFAULT_FOUNDATION if foundation is None else foundation
     check_foundation(foundation)
     return basis, foundation
 

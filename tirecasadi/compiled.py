@@ -506,7 +506,9 @@ def solve_belt_many(prepared, ops, basis, foundation: int, tol: float, threads: 
     rep = np.full((n, layout.N_REPORT), np.nan)
     rn, sw, st = np.zeros(n), np.zeros(n, dtype=np.intc), np.zeros(n, dtype=np.intc)
     work = np.zeros(max(1, threads) * int(clib().tc_belt_work_size(nx, ny)))
-    chunk, status, D = 4096, 0, 8
+    # ~1 s a chunk: the clamped ends solve a point in 2-6 ms, the junction in 20-60 ms (its quasi-Newton)
+    chunk = 32 * max(1, threads) if foundation & layout.CONSTANTS["BELT_JUNCTION"] else 4096
+    status, D = 0, 8
     for i in range(0, n, chunk):
         m = min(chunk, n - i)
         s_ = clib().tc_solve_belt_many(_p(prep), m, ops.ctypes.data + D * layout.N_OP * i, nx, ny, foundation, tol,

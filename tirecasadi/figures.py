@@ -53,12 +53,14 @@ def _operating_point(tire, load, camber, speed_kmh):
             f"V = {speed_kmh:.0f} km/h")
 
 
-def _side_name(patch, x):
-    """Side 1 (x < 0) or 2 (x > 0), the longer ("front", Fig 8-11) or shorter from ybar1, ybar2 (53)."""
-    side, mine, other = (1, patch.ybar1, patch.ybar2) if x < 0 else (2, patch.ybar2, patch.ybar1)
-    if math.isclose(mine, other, rel_tol=1e-9):
+def _side_name(s, x):
+    """Side 1 (x < 0) or 2 (x > 0): with camber the side the wheel leans to (side 1 for camber > 0)
+    is the longer ("front", Fig 8-11; ybar1 > ybar2 by (53) with the clamped ends, the junction's
+    kinematic sides likewise, whose map's domain is the rectangle), the other the shorter."""
+    side = 1 if x < 0 else 2
+    if s.camber == 0:
         return f"side {side}"
-    return f"side {side} (longer, front)" if mine > other else f"side {side} (shorter)"
+    return f"side {side} (longer, front)" if (side == 1) == (s.camber > 0) else f"side {side} (shorter)"
 
 
 def _belt_grid(patch, n):
@@ -77,7 +79,7 @@ def _patch_axes(ax, s):
     ax.set_xlim(-ym, ym)
     ax.set_ylim(-1.45 * b2, 1.45 * b2)
     for x, dx, va in ((-b2, -0.06 * b2, "top"), (b2, 0.06 * b2, "bottom")):
-        ax.text(0, x + dx, f"{_side_name(p, x)}, x = {x:+.0f} mm", ha="center", va=va, fontsize=8)
+        ax.text(0, x + dx, f"{_side_name(s, x)}, x = {x:+.0f} mm", ha="center", va=va, fontsize=8)
     ax.annotate("direction of travel", xy=(0.97 * ym, 1.3 * b2), xytext=(0.4 * ym, 1.3 * b2), va="center",
                 arrowprops={"arrowstyle": "-|>", "color": "k"}, fontsize=8)
     ax.set_xlabel("circumferential y [mm] (trailing -ybar, leading +ybar)")
@@ -230,7 +232,7 @@ def fig_pressure_lines(tire, path, speed_kmh, load=4000.0, camber=2 * DEG, numbe
         color, q = f"C{k}", np.maximum(q_model, 0.0)
         data[x] = (y, q)
         ax.plot(y * 1e3, q / 1e3, "-" if x < 0 else "--", color=color,
-                label=f"x = {x * 1e3:+.1f} mm, {_side_name(s.patch, x)}")
+                label=f"x = {x * 1e3:+.1f} mm, {_side_name(s, x)}")
         _shade_lifted(ax, y * 1e3, q_model, color, f"x = {x * 1e3:+.1f} mm: lifted, model q < 0 (dotted)")
     _, paper = _pressure_lines(tire, speed_kmh, load, camber, model={})
     for k, (x, (y, q_model)) in enumerate(paper.items()):
@@ -303,7 +305,8 @@ def fig_pressure_map(tire, path, load=4000.0, camber=2 * DEG, speed=10 / 3.6):
                   loc="upper left", fontsize=8)
     _patch_axes(ax, s)
     ax.set_title(f"pressure map, {_operating_point(tire, load, camber, speed * 3.6)}\n"
-                 f"(the converged contact belt: weak form on the basis {s.basis}, tensionless tread)", fontsize=9)
+                 f"(the converged contact belt: weak form on the basis {s.basis}, tensionless tread, "
+                 f"{s.ends} ends)", fontsize=9)
     _save(fig, path)
     return {"x": lf.x, "y": lf.y, "q": Q, "lifted": lf.mask}
 

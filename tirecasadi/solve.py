@@ -358,7 +358,7 @@ def _range_error(tire, load, camber, speed, formulation, report, prep):
     """The InputError for a converged point outside the model's envelope (named after the load)."""
     r = dict(zip(layout.REPORT_NAMES, report)) if report is not None else None
     if r is None or not sides_in_envelope(r["ybar1"], r["ybar2"]):
-        wmin = min_load(tire, camber, speed, formulation)
+        wmin = min_load(tire, camber, speed, formulation, ends="clamped")
         ratio = layout.CONSTANTS["SIDE_RATIO_MIN"]
         sides = "" if r is None else (f" ({1e3 * min(r['ybar1'], r['ybar2']):.3g} mm against "
                                       f"{1e3 * max(r['ybar1'], r['ybar2']):.3g} mm)")
@@ -463,7 +463,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         # fallbacks: continuation in camber from the symmetric solution; then in load,
         # from half the load (kept above the load at which both shoulders touch)
         paths = [[(load, camber * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]]
-        w_lo = max(0.5 * load, 1.2 * min_load(tire, camber, speed, formulation))
+        w_lo = max(0.5 * load, 1.2 * min_load(tire, camber, speed, formulation, ends="clamped"))
         if w_lo < load:
             paths.append([(w_lo + f * (load - w_lo), camber) for f in (0.0, 0.25, 0.5, 0.75, 1.0)])
         for path in paths:
@@ -480,13 +480,13 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         if run.prep is not None:
             # beyond the table's theta0 range the root is outside the model's range: say so (the load)
             lo, hi = condensed.theta0_range(run.prep)
-            w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation)
+            w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation, ends="clamped")
             if load > w_hi:
                 raise InputError("load", f"{load:.6g} N is above {w_hi:.0f} N, the load at theta0 = {hi:g} rad, "
                                  "the upper end of the ring table's range")
-            if camber != 0 and load < min_load(tire, camber, speed, formulation):
+            if camber != 0 and load < min_load(tire, camber, speed, formulation, ends="clamped"):
                 raise _range_error(tire, load, camber, speed, formulation, None, run.prep)
-            w_lo = load_from_theta0(tire, lo, abs(camber), speed, formulation)
+            w_lo = load_from_theta0(tire, lo, abs(camber), speed, formulation, ends="clamped")
             if load < w_lo:
                 raise InputError("load", f"{load:.6g} N is below {w_lo:.0f} N, the load at theta0 = {lo:g} rad, "
                                  "the lower end of the ring table's range"
@@ -536,7 +536,7 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
         rep = report if np.isfinite(report[layout.REPORT_INDEX["theta0"]]) else None
         if rep is None:
             lo, hi = condensed.theta0_range(prep)
-            w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation)
+            w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation, ends="clamped")
             if load > w_hi:
                 raise InputError("load", f"{load:.6g} N is above {w_hi:.0f} N, the load at theta0 = {hi:g} rad, "
                                  "the upper end of the ring table's range")
@@ -626,7 +626,7 @@ def _side_ratio_load(tire, camber, speed, formulation, ratio):
         return 0.0
     P = np.array(layout.param_vector(tire.vector(), [1.0, float(camber), float(speed)], layout.READINGS[formulation]))
     th = float(inprocess.evaluate("short_side_theta0", P, ratio)[0].ravel()[0])
-    return load_from_theta0(tire, th, abs(camber), speed, formulation)
+    return load_from_theta0(tire, th, abs(camber), speed, formulation, ends="clamped")
 
 
 def min_load_both_shoulders(tire, camber, speed=0.0, formulation="consistent"):
@@ -673,15 +673,12 @@ def load_at_deflection(tire, deflection, camber=0.0, speed=0.0, *, formulation: 
 
 
 def min_load(tire, camber, speed=0.0, formulation="consistent", *, ends=None):
-    """The envelope's smallest load at this camber: the short side SIDE_RATIO_MIN of the long
-    one (docs/model.md, "Envelope"); 0 at zero camber (the table's theta_min bounds it there).
-    ends (consistent formulation; None: belt.DEFAULT_ENDS): "junction", the junction's own
-    (C tc_belt_load_range: the far side's kinematic half length SIDE_RATIO_MIN of the leaning
-    side's, or the load at the table's theta_min)."""
-    junction = _junction_envelope(formulation, ends)
-    if junction is not None:
-        return load_range(tire, camber, speed, formulation, ends="junction")[0]
-    return _side_ratio_load(tire, camber, speed, formulation, layout.CONSTANTS["SIDE_RATIO_MIN"])
+    """The envelope's smallest load at this camber (docs/model.md, "Envelope"): load_range's lower
+    end, the short side SIDE_RATIO_MIN of the long one (the trapezoid (53) with theta0 from (57),
+    or for the junction ends, None: belt.DEFAULT_ENDS, the far side's kinematic half length
+    SIDE_RATIO_MIN of the leaning side's), or the load at the table's theta_min where that is
+    larger (always at zero camber, and at small camber)."""
+    return load_range(tire, camber, speed, formulation, ends=ends)[0]
 
 
 def load_range(tire, camber=0.0, speed=0.0, formulation="consistent", *, ends=None):

@@ -11,8 +11,8 @@
  * radial sidewall spring): its ring table built by tc_prepare
  * Prints the outputs (TC_REPORT_*) and the contact pressure at a few points, 17 digits: of the
  * paper's scheme (tc_solve, nine unknowns), then of the converged contact belt, the consistent
- * formulation's default (tc_solve_belt on the default basis with the tensionless tread;
- * lines "belt_...").
+ * formulation's default (tc_solve_belt on the default basis, TC_BELT_DEFAULT_FOUNDATION: the
+ * tensionless tread with the junction ends; lines "belt_...").
  *
  * Build and run: make embed-example
  */
@@ -74,18 +74,19 @@ int main(int argc, char **argv) {
   for (int i = 0; i < 12; ++i) printf("pressure %.17g %.17g %.17g\n", x[i], y[i], q[i]);
   free(work);
 
-  /* the converged contact belt: theta0 from (57), the weak form's assembly, the tensionless tread */
+  /* the converged contact belt, the default: the tensionless tread, the junction ends (theta0 with
+   * the belt inside) */
   enum { NX = TC_BELT_DEFAULT_NX, NY = TC_BELT_DEFAULT_NY };
   double *bwork = malloc(sizeof(double) * (size_t)tc_belt_work_size(NX, NY));
   if (!bwork) return 3;
   double u[TC_BELT_NU(NX, NY)];
   tc_belt_stats bstats;
-  status = tc_solve_belt(prepared, op, NX, NY, TC_FOUNDATION_TENSIONLESS, u, TC_RESIDUAL_TOL, &bstats, report, bwork);
+  status = tc_solve_belt(prepared, op, NX, NY, TC_BELT_DEFAULT_FOUNDATION, u, TC_RESIDUAL_TOL, &bstats, report, bwork);
   printf("belt_status %d\nbelt_active_sweeps %d\n", status, bstats.active_sweeps);
   if (status != TC_CONVERGED) return 1;
   printf("belt_theta0 %.17g\nbelt_omega1 %.17g\nbelt_omega2 %.17g\n", report[TC_REPORT_theta0],
          report[TC_REPORT_omega1], report[TC_REPORT_omega2]);
-  if (tc_belt_pressure(prepared, op, NX, NY, TC_FOUNDATION_TENSIONLESS, u, 12, x, y, q, inside, bwork) != TC_CONVERGED)
+  if (tc_belt_pressure(prepared, op, NX, NY, TC_BELT_DEFAULT_FOUNDATION, u, 12, x, y, q, inside, bwork) != TC_CONVERGED)
     return 2;
   for (int i = 0; i < 12; ++i) printf("belt_pressure %.17g %.17g %.17g\n", x[i], y[i], q[i]);
   free(bwork);

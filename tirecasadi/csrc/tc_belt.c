@@ -657,9 +657,20 @@ int tc_solve_belt(const double *prepared, const double *op, int nx, int ny, int 
     double rep_own[TC_N_REPORT], th;
     belt_ws w;
     int f, odd;
-    const int st = tc__junction_problem(prepared, op, nx, ny, foundation, tol, &w, p, &f, &odd, &th, work);
+    int st = tc__junction_problem(prepared, op, nx, ny, foundation, tol, &w, p, &f, &odd, &th, work);
     if (st != TC_CONVERGED) return st;
-    return tc__junction_solve(prepared, p, op, table, &w, f, odd, th, u, tol, stats, report ? report : rep_own, work);
+    st = tc__junction_solve(prepared, p, op, table, &w, f, odd, th, u, tol, stats, report ? report : rep_own, work);
+    if (st == TC_NOT_CONVERGED) {   /* the junction's own load range tells whether the load has a root in it */
+      double range[2];
+      if (tc_belt_load_range(prepared, op, nx, ny, foundation, range, tol, work) == TC_CONVERGED &&
+          (op[TC_OP_load] < range[0] || op[TC_OP_load] > range[1])) {
+        if (report)
+          for (int k = 0; k < TC_N_REPORT; ++k) report[k] = NAN;
+        for (int i = 0; i < nu; ++i) u[i] = NAN;
+        return TC_OUT_OF_RANGE;
+      }
+    }
+    return st;
   }
   tc__params(prepared + TC_PREP_TIRE, op, form, p);
   if (tc_initial_guess(prepared, op, z, work) || tc__table_slice(prepared, op[TC_OP_speed], slice, work))

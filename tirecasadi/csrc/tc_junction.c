@@ -379,7 +379,8 @@ int tc_belt_load_at_deflection(const double *prepared, const double *op, int nx,
       fa = rl[TC_REPORT_deflection] - deflection;
       if (fa >= 0.0) {
         if (fa == 0.0) { th = a, *load = Wl, memcpy(rh, rl, sizeof rh); break; }
-        if (a == lo) return TC_OUT_OF_RANGE;
+        /* the root at or below a, where the side ratio is already too small (both grow with theta0) */
+        if (a == lo || !(side_ratio(rl) >= TC_SIDE_RATIO_MIN)) return TC_OUT_OF_RANGE;
         b = a, fb = fa, memcpy(Xh, Xl, sizeof Xh), a = fmax(lo, 0.8 * a);
         continue;
       }
