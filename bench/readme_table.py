@@ -19,7 +19,7 @@ rows = f'''| C driver, cold solve (default guess) | {cd['cold_us']:.1f} µs | �
 | compile of the generated C (2 cores) | {r['compile_s']:.1f} s | ≤ 15 s | {m(r['compile_s'] <= 15)} (was 84 s) |
 | `make regenerate` | {r['regenerate_s']:.0f} s | ≤ 60 s | {m(r['regenerate_s'] <= 60)} |
 | `import tirecasadi` | {r['import_tirecasadi_s']*1e3:.0f} ms | | |
-| FMU `doStep` (fmpy, setReal + doStep) | {r.get('fmu_dostep_us', float('nan')):.0f} µs | | |
+| FMU `doStep` (fmpy, setReal + doStep; the default FMU, junction ends) | {r.get('fmu_dostep_us', float('nan'))/1e3:.1f} ms | | |
 '''
 # the converged contact belt (issue 17): cold C solves per basis, the batch, the Python call
 _default = r["belt_default_basis"] if "belt_default_basis" in r else [11, 6]
@@ -31,12 +31,12 @@ for e in r.get("c_belt", {}).get("bases", []):
              + (f"; one LU of its matrix alone: {e['lu_standing_us']:.0f} µs standing, {e['lu_rolling_us']:.0f} µs rolling"
                 if "lu_standing_us" in e else "") + " |\n")
 if "belt_solve_many_points_per_minute" in r:
-    rows += (f"| belt `tc.solve_many`, default basis, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
+    rows += (f"| belt `tc.solve_many`, default basis, clamped ends, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
              f"≥ 2 M/min | {m(r['belt_solve_many_points_per_minute'] >= 2e6)} |\n")
-    rows += f"| belt Python `tc.solve`, default basis | {r['belt_python_solve_us']/1e3:.2f} ms | | |\n"
+    rows += f"| belt Python `tc.solve`, default basis, clamped ends | {r['belt_python_solve_us']/1e3:.2f} ms | | |\n"
 if "junction_python_solve_us" in r:
-    rows += (f"| junction ends `tc.solve_many`, 2 cores | {r['junction_solve_many_points_per_minute']/1e3:.1f} k points/min | | |\n"
-             f"| junction ends Python `tc.solve` | {r['junction_python_solve_us']/1e3:.1f} ms | | |\n")
+    rows += (f"| junction ends (the default) `tc.solve_many`, 2 cores | {r['junction_solve_many_points_per_minute']/1e3:.1f} k points/min | | |\n"
+             f"| junction ends (the default) Python `tc.solve` | {r['junction_python_solve_us']/1e3:.1f} ms | | |\n")
 p=ROOT / 'bench' / 'README.md'
 s=open(p).read()
 i=s.index('| C driver, cold solve (default guess)'); j=s.index('\n\nTimings on this shared')

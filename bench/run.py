@@ -77,7 +77,7 @@ def c_belt(points, bases=BELT_BASES, reps=3):
     return _run_c("bench_belt.c", points, [str(reps)] + [str(v) for bs in bases for v in bs])
 
 
-def fmu_dostep_us(steps: int = 2000) -> float:
+def fmu_dostep_us(steps: int = 300) -> float:
     """The FMU's fmi2DoStep [us] (docs/fmu.md): built once, driven by fmpy's FMU2Slave with a
     load ramp 2 -> 6 kN and a camber sweep -2 -> 2 deg over the steps."""
     from fmpy import extract, read_model_description
@@ -161,12 +161,13 @@ def main() -> int:
     res["belt_default_basis"] = list(tc.belt.DEFAULT_BASIS)
     Wb, Ab, Vb = (np.array(c)[:4000] for c in (Wg, Ag, Vg))
     t0 = time.perf_counter()
-    bb = tc.solve_many(tire, Wb, Ab, Vb, threads=2, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless")
+    bb = tc.solve_many(tire, Wb, Ab, Vb, threads=2, basis=tc.belt.DEFAULT_BASIS, foundation="tensionless",
+                       ends="clamped")
     dt = time.perf_counter() - t0
     res["belt_solve_many_points_per_minute"] = Wb.size / dt * 60
     res["belt_solve_many_converged"] = int(bb.converged.sum())
     res["belt_python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, basis=tc.belt.DEFAULT_BASIS,
-                                                          foundation="tensionless")) * 1e6
+                                                          foundation="tensionless", ends="clamped")) * 1e6
     # the junction ends (docs/model.md, "The contact belt's ends"): a quasi-Newton with the belt inside
     Wj, Aj, Vj = (np.array(c)[:400] for c in (Wg, Ag, Vg))
     t0 = time.perf_counter()
@@ -234,7 +235,8 @@ def main() -> int:
         ("generated C", f"{res['generated_c_bytes'] / 1e6:.2f} MB", "goal <= 1 MB",
          f"library {res['library_bytes'] / 1e6:.2f} MB"),
         ("import tirecasadi", f"{res['import_tirecasadi_s'] * 1e3:.0f} ms", "", ""),
-        ("FMU doStep (fmpy FMU2Slave)", f"{res['fmu_dostep_us']:.0f} us", "", "setReal + doStep, load ramp"),
+        ("FMU doStep (fmpy FMU2Slave)", f"{res['fmu_dostep_us'] / 1e3:.1f} ms", "",
+         "the default FMU (junction ends): setReal + doStep, load ramp"),
     ]
     default = list(tc.belt.DEFAULT_BASIS)
     for e in res["c_belt"]["bases"]:
@@ -242,12 +244,12 @@ def main() -> int:
         rows.append((f"belt {tuple(e['basis'])}, C cold, tensionless", f"{e['tensionless_us']:.0f} us", goal,
                      f"bilateral {e['bilateral_us']:.0f} us; {e['sweeps_mean']:.2f} active-set sweeps; "
                      f"one LU of its matrix {e['lu_standing_us']:.0f} us standing, {e['lu_rolling_us']:.0f} us rolling"))
-    rows.append(("belt solve_many (2 cores, default basis)", f"{res['belt_solve_many_points_per_minute'] / 1e3:.0f} k/min",
+    rows.append(("belt solve_many (2 cores, clamped ends)", f"{res['belt_solve_many_points_per_minute'] / 1e3:.0f} k/min",
                  "goal >= 2 M/min", f"{res['belt_solve_many_converged']} of 4000 points converged"))
-    rows.append(("belt Python tc.solve, default basis", f"{res['belt_python_solve_us'] / 1e3:.2f} ms", "", ""))
-    rows.append(("junction ends solve_many (2 cores)", f"{res['junction_solve_many_points_per_minute'] / 1e3:.1f} k/min",
+    rows.append(("belt Python tc.solve, clamped ends", f"{res['belt_python_solve_us'] / 1e3:.2f} ms", "", ""))
+    rows.append(("junction ends (default) solve_many", f"{res['junction_solve_many_points_per_minute'] / 1e3:.1f} k/min",
                  "", f"{res['junction_solve_many_converged']} of 400 points converged"))
-    rows.append(("junction ends Python tc.solve", f"{res['junction_python_solve_us'] / 1e3:.1f} ms", "", ""))
+    rows.append(("junction ends (default) tc.solve", f"{res['junction_python_solve_us'] / 1e3:.1f} ms", "", ""))
     for r in rows:
         print(f"  {r[0]:<38} {r[1]:>12}  {r[2]:<20} {r[3]}")
     print(f"  (bench took {res['bench_s']:.0f} s; results in bench/results.json)")

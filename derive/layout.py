@@ -206,6 +206,7 @@ CONSTANTS = {
     "BELT_ODD": 4,               # belt flags beside the foundation's code: the odd modes solved always
     "BELT_JUNCTION": 8,          # the consistent junction at the contact ends (ENDS "junction")
     "BELT_FLAGS": 12,            # BELT_ODD | BELT_JUNCTION
+    "THREADS_MAX": 64,           # the batched entries' threads (more are clamped to it)
     "BELT_DEFAULT_FOUNDATION": 9,   # the consistent formulation's default foundation argument of
                                     # tc_solve_belt: tensionless (1) | BELT_JUNCTION (the junction ends)
 }

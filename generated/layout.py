@@ -118,6 +118,7 @@ CONSTANTS = {
     "BELT_ODD": 4,
     "BELT_JUNCTION": 8,
     "BELT_FLAGS": 12,
+    "THREADS_MAX": 64,
     "BELT_DEFAULT_FOUNDATION": 9,
 }
 # a prepared tire: [formulation, tire parameters, table]

@@ -57,6 +57,7 @@
 #define TC_BELT_ODD 4
 #define TC_BELT_JUNCTION 8
 #define TC_BELT_FLAGS 12
+#define TC_THREADS_MAX 64
 #define TC_BELT_DEFAULT_FOUNDATION 9
 
 /* formulations */

@@ -133,3 +133,14 @@ def test_driver_sizes_work_for_every_function_it_calls():
     called = set(re.findall(r"\b(tcg_\w+)\b(?!_work)", src)) - {w + "_work" for w in works}
     called = {c for c in called if not c.endswith("_work")}
     assert called and called <= works, called - works
+
+
+def test_threads_beyond_the_cap_are_the_cap():
+    """threads above THREADS_MAX (64) are that many (issue 19: Python allocated work for 10^6
+    threads, 10.6 GB of virtual memory, the C clamped; the belt's batch refused them): the same
+    results as 2 threads, bit for bit, for the paper's scheme and the belt."""
+    big = 10**6
+    for kw in ({"basis": "paper"}, {"ends": "clamped"}):
+        a = tc.solve_many(TIRE, [3000.0, 4000.0], 1 * DEG, 10.0, threads=2, **kw)
+        b = tc.solve_many(TIRE, [3000.0, 4000.0], 1 * DEG, 10.0, threads=big, **kw)
+        assert np.array_equal(a.z, b.z) and np.array_equal(a.theta0, b.theta0)

@@ -78,6 +78,8 @@ def test_tire_show(tmp_path):
     (["solve", "--load", "0.3 kN", "--camber", "2 deg"], "too small for camber"),
     (["solve", "--load", "4 kN", "--tire", "/nonexistent.toml"], "no tire file"),
     (["sweep", "--load", "1kN:6kN:-1kN", "--out", "x.csv"], "step"),
+    (["sweep", "--load", "4kN", "--max-points", "-5", "--out", "x.csv"], "--max-points"),
+    (["sweep", "--load", "4kN", "--max-points", "0", "--out", "x.csv"], "--max-points"),
     (["tire", "show", "/nonexistent.toml"], "no tire file"),
     (["solve"], "--load"),
 ])

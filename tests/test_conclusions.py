@@ -217,13 +217,17 @@ def test_1_2_5_converged():
     assert (hi - lo) / (2 * 0.999 * b2) * TIRE.b**3 / 12 == pytest.approx(s.ring_end.moment, rel=1e-9)
 
 
-@pytest.mark.parametrize("ends", [
-    "clamped",
-    pytest.param("junction", marks=pytest.mark.xfail(strict=True, reason=(
-        "on the junction ends the crown centre is hardly lower: 274 kPa at y = 0 against 283 kPa at 0.7 ybar "
-        "(0 deg, -3 %), and higher with camber (275 against 264 kPa at 1 deg, 276 against 232 at 2 deg): the "
-        "clamped ends' dip (191 against 284 kPa) came with their end ridge, the rise to the clamped trial "
-        "functions' contact ends (62), which the junction's zero end compression removes")))])
+def _clamped_holds(junction_reason):
+    """ends = clamped (the conclusion holds) and junction (a strict xfail with the measured reason)."""
+    return pytest.mark.parametrize("ends", [
+        "clamped", pytest.param("junction", marks=pytest.mark.xfail(strict=True, reason=junction_reason))])
+
+
+@_clamped_holds(
+    "on the junction ends the crown centre is hardly lower: 274 kPa at y = 0 against 283 kPa at 0.7 ybar "
+    "(0 deg, -3 %), and higher with camber (275 against 264 kPa at 1 deg, 276 against 232 at 2 deg): the "
+    "clamped ends' dip (191 against 284 kPa) came with their end ridge, the rise to the clamped trial "
+    "functions' contact ends (62), which the junction's zero end compression removes")
 def test_3_converged_crown_concave(ends):
     """Deep concave along the crown centre (clamped ends: 191 kPa at y = 0 against 284 kPa at 0.7
     ybar, 0 deg)."""
@@ -244,14 +248,12 @@ def test_3_converged_sides_convex():
             assert side[0] > side[1] and side[0] > side[2]
 
 
-@pytest.mark.parametrize("ends", [
-    "clamped",
-    pytest.param("junction", marks=pytest.mark.xfail(strict=True, reason=(
-        "on the junction ends the centre of pressure moves to the leading edge with speed: +0.39, +1.15, "
-        "+2.33 mm at 10, 30, 60 km/h (2 deg, 4 kN): the Kelvin-Voigt tread enters compression at the leading "
-        "end at the rate V s, C_m V s (13 kPa at 10 km/h), which the clamped ends (wbar_y = 0 there) do not "
-        "have; a rolling tire's vertical resultant ahead of the contact centre is what its rolling "
-        "resistance moment measures")))])
+@_clamped_holds(
+    "on the junction ends the centre of pressure moves to the leading edge with speed: +0.39, +1.15, "
+    "+2.33 mm at 10, 30, 60 km/h (2 deg, 4 kN): the Kelvin-Voigt tread enters compression at the leading "
+    "end at the rate V s, C_m V s (13 kPa at 10 km/h), which the clamped ends (wbar_y = 0 there) do not "
+    "have; a rolling tire's vertical resultant ahead of the contact centre is what its rolling "
+    "resistance moment measures")
 def test_4_converged_trailing_edge_rises_with_speed(ends):
     """The centre of pressure moves to the trailing edge with speed (clamped ends: -0.08, -0.25,
     -0.51 mm at 10, 30, 60 km/h, 2 deg); the damping term C_m V w_y couples the odd y-modes."""

@@ -203,3 +203,13 @@ def test_the_c_rule_is_the_python_rule():
     work = np.zeros(lib.tc_work_size())
     assert lib.tc_tire_derived(compiled._p(vec), mask, compiled._p(out), compiled._p(work)) == 0
     assert out.tolist() == t.vector()
+
+
+def test_a_binary_file_is_a_tire_file_error_naming_it(tmp_path):
+    """load_tire of a file that is not text (issue 19: it raised a bare UnicodeDecodeError): a
+    TireFileError naming the path."""
+    path = tmp_path / "t.toml"
+    path.write_bytes(bytes(range(128, 256)))
+    with pytest.raises(TireFileError) as e:
+        tc.load_tire(path)
+    assert e.value.argument == "path" and str(path) in str(e.value)

@@ -232,3 +232,49 @@ def test_solve_error_message_never_contradicts_itself():
     assert ">" not in str(e) and "stopped" in str(e)
     e = tc.SolveError("coupled Newton solve", 1e-3, 1e-10, {"load": 4000.0})
     assert "1.000e-03 > tolerance" in str(e)
+
+
+def test_helpers_name_their_bad_arguments():
+    """The envelope helpers check their inputs as tc.solve does (issue 19): a camber beyond 6 deg, a
+    speed beyond V_max, a string inclination, a theta0 outside (0, THETA0_MAX] name the argument; a
+    single free-parameter name is one name, not its letters."""
+    vmax = tc.speed_max(TIRE)
+    with pytest.raises(InputError) as e:
+        tc.min_load(TIRE, 0.2)
+    assert e.value.argument == "camber"
+    with pytest.raises(tc.SpeedError):
+        tc.load_from_theta0(TIRE, 0.2, speed=2 * vmax)
+    with pytest.raises(InputError) as e:
+        tc.load_from_theta0(TIRE, 0.79)
+    assert e.value.argument == "theta0"
+    with pytest.raises(InputError) as e:
+        tc.solve(TIRE, 4000.0, inclination="2deg")
+    assert e.value.argument == "inclination"
+    with pytest.raises(InputError) as e:
+        tc.calibrate(TIRE, vertical_stiffness=1.7e5, free="K_x")
+    assert e.value.argument == "free" and "'K_x'" in str(e.value)
+
+
+def test_c_report_and_pressure_refuse_without_writing_nonsense():
+    """C API (issue 19): tc_report beyond the ring table's theta0 is TC_OUT_OF_RANGE with a NaN
+    report (it returned TC_CONVERGED with a NaN deflection); tc_pressure with a NaN point is
+    TC_BAD_INPUT with q untouched (it had written the points before it)."""
+    lib = compiled.clib()
+    prep = condensed.prepared(TIRE)
+    s = tc.solve(TIRE, 4000.0, math.radians(1), 10.0, basis="paper")
+    op = np.array([4000.0, math.radians(1), 10.0])
+    work = np.zeros(int(lib.tc_work_size()))
+    rep = np.zeros(layout.N_REPORT)
+    z = np.array(s.z)
+    assert lib.tc_report(prep.ctypes.data, op.ctypes.data, z.ctypes.data, rep.ctypes.data, work.ctypes.data) == 0
+    assert rep[layout.REPORT_INDEX["theta0"]] == s.theta0
+    z[-1] = 0.6                                      # theta0 beyond the table's 0.5
+    assert lib.tc_report(prep.ctypes.data, op.ctypes.data, z.ctypes.data, rep.ctypes.data,
+                         work.ctypes.data) == compiled.OUT_OF_RANGE
+    assert np.all(np.isnan(rep))
+    x, y = np.array([0.0, 0.01, np.nan, 0.02]), np.zeros(4)
+    q, inside = np.full(4, 7.0), np.zeros(4, dtype=np.intc)
+    z = np.array(s.z)
+    assert lib.tc_pressure(prep.ctypes.data, op.ctypes.data, z.ctypes.data, 4, x.ctypes.data, y.ctypes.data,
+                           q.ctypes.data, inside.ctypes.data, work.ctypes.data) == compiled.BAD_INPUT
+    assert np.all(q == 7.0)

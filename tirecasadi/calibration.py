@@ -92,7 +92,7 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
         raise InputError("vertical_stiffness", "give at least one measurement (vertical_stiffness, contact_length)")
     from . import belt
     ends = belt.check_ends(ends, True)
-    free = tuple(free)
+    free = (free,) if isinstance(free, str) else tuple(free)     # one name, or a sequence of names
     for k in free:
         if k not in layout.TIRE_RANGE or layout.TIRE_RANGE[k][0] <= 0:
             raise InputError("free", f"{k!r} is not a tire parameter with a positive physical range")

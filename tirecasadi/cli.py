@@ -74,6 +74,18 @@ def quantity(text: str, what: str) -> float:
     return out
 
 
+def _positive_int(text: str) -> int:
+    """An integer >= 1 (argparse type: its error names the option)."""
+    import argparse
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {n}")
+    return n
+
+
 def value_range(text: str, what: str, max_points: int = MAX_POINTS) -> list[float]:
     """"start:stop:step" (inclusive of stop) or a single value, each part with units; at most
     max_points values."""
@@ -551,7 +563,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the CSV file to write ('-': standard output, the summary line then on stderr); required")
     p.add_argument("--quiet", action="store_true",
                    help="no progress bar (there is none anyway when stderr is not a terminal)")
-    p.add_argument("--max-points", type=int, default=MAX_POINTS, dest="max_points", metavar="N",
+    p.add_argument("--max-points", type=_positive_int, default=MAX_POINTS, dest="max_points", metavar="N",
                    help=f"largest number of points of a sweep (default {MAX_POINTS})")
     common(p, batched=", batched over each load sweep (tc.solve_many)")
     p.set_defaults(func=cmd_sweep)

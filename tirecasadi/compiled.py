@@ -388,7 +388,8 @@ def solve_many(prepared, ops, tol: float, max_iter: int, block: int, threads: in
     rn = np.zeros(n)
     it = np.zeros(n, dtype=np.intc)
     st = np.zeros(n, dtype=np.intc)
-    work = np.empty(max(1, threads) * work_size())
+    threads = min(max(1, threads), layout.CONSTANTS["THREADS_MAX"])     # C's cap: no work for more
+    work = np.empty(threads * work_size())
     # in chunks of whole blocks, so that Ctrl-C (handled between C calls) stops a long batch
     # within about a second; blocks start at the same points, so the results are the same bit for bit
     chunk = max(block, (CHUNK_POINTS // block) * block)
@@ -505,9 +506,10 @@ def solve_belt_many(prepared, ops, basis, foundation: int, tol: float, threads: 
     u = np.full((n, nu), np.nan)
     rep = np.full((n, layout.N_REPORT), np.nan)
     rn, sw, st = np.zeros(n), np.zeros(n, dtype=np.intc), np.zeros(n, dtype=np.intc)
-    work = np.zeros(max(1, threads) * int(clib().tc_belt_work_size(nx, ny)))
+    threads = min(max(1, threads), layout.CONSTANTS["THREADS_MAX"])     # C's cap: no work for more
+    work = np.zeros(threads * int(clib().tc_belt_work_size(nx, ny)))
     # ~1 s a chunk: the clamped ends solve a point in 2-6 ms, the junction in 20-60 ms (its quasi-Newton)
-    chunk = 32 * max(1, threads) if foundation & layout.CONSTANTS["BELT_JUNCTION"] else 4096
+    chunk = 32 * threads if foundation & layout.CONSTANTS["BELT_JUNCTION"] else 4096
     status, D = 0, 8
     for i in range(0, n, chunk):
         m = min(chunk, n - i)

@@ -402,7 +402,9 @@ def _op_si(load, camber, speed, inclination):
         if not (isinstance(camber, (int, float)) and camber == 0):
             raise InputError("inclination", "give the paper's camber or the ISO inclination, not both")
         from .iso import camber_from_inclination
-        camber = camber_from_inclination(inputs.si("inclination", inclination))
+        inclination = inputs.si("inclination", inclination)
+        inputs.check_real("inclination", inclination)
+        camber = camber_from_inclination(inclination)
     return load, camber, speed
 
 
@@ -582,6 +584,10 @@ def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consisten
     formulation; None: belt.DEFAULT_ENDS): "junction", the load whose junction solution has this
     theta0 (C tc_belt_load_at_theta0: the belt inside, theta0 in the ring table's range)."""
     from . import inprocess
+    inputs.check_tire(tire)
+    inputs.check_formulation(formulation)
+    inputs.check_theta0(theta0)
+    inputs.check_camber_speed(camber, speed, tire, formulation)
     f = layout.FORMULATION_CODE[formulation]
     junction = _junction_envelope(formulation, ends)
     if junction is not None:

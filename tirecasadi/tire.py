@@ -294,7 +294,11 @@ def load_tire(path: str | Path | None = None) -> Tire:
         path = Path(path)
         if not path.is_file():
             raise TireFileError("path", f"no tire file {str(path)!r}")
-        text = path.read_text()
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (UnicodeDecodeError, OSError) as e:
+            raise TireFileError("path", f"{str(path)!r} is not a readable text (TOML) tire file: "
+                                f"{type(e).__name__}: {e}") from None
         where = str(path)
     try:
         doc = tomllib.loads(text)

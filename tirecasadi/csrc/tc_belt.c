@@ -895,11 +895,12 @@ static void *belt_worker(void *arg) {
 int tc_solve_belt_many(const double *prepared, int n_points, const double *op, int nx, int ny, int foundation,
                        double tol, int n_threads, double *u, double *report, double *residual_norm, int *sweeps,
                        int *status, double *work) {
-  if (!tc__prepared_ok(prepared) || n_points < 0 || !tc_belt_basis_ok(nx, ny) || n_threads < 1 || n_threads > 64 ||
+  if (!tc__prepared_ok(prepared) || n_points < 0 || !tc_belt_basis_ok(nx, ny) || n_threads < 1 ||
       !(tol > 0.0) || (n_points > 0 && (!op || !u || !report || !residual_norm || !sweeps || !status || !work)))
     return TC_BAD_INPUT;
+  if (n_threads > TC_THREADS_MAX) n_threads = TC_THREADS_MAX;   /* as tc_solve_many */
   const long long ws = tc_belt_work_size(nx, ny);
-  belt_batch_t B[64];
+  belt_batch_t B[TC_THREADS_MAX];
   for (int t = 0; t < n_threads; ++t)
     B[t] = (belt_batch_t){n_points, nx, ny, foundation, t, n_threads, prepared, op, tol, u, report, residual_norm,
                           work + (size_t)t * (size_t)ws, sweeps, status};

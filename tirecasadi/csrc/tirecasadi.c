@@ -213,7 +213,7 @@ int tc_ring_response_full(int formulation, const double *tire, double theta0, do
 /* worker(args + t * size) for t = 0..n-1: t >= 1 on pthreads (any that cannot start runs here),
  * t = 0 on the calling thread; returns when all are done */
 void tc__run_threads(void *(*worker)(void *), void *args, size_t size, int n) {
-  pthread_t th[64];
+  pthread_t th[TC_THREADS_MAX];
   int started = 0;
   for (int t = 1; t < n; ++t) {
     if (pthread_create(&th[t], NULL, worker, (char *)args + (size_t)t * size) != 0) break;
@@ -240,7 +240,7 @@ static size_t prepare_thread_bytes(void) {
 }
 
 long long tc_prepare_work_bytes(int n_threads) {
-  if (n_threads < 1 || n_threads > 64) return -1;
+  if (n_threads < 1 || n_threads > TC_THREADS_MAX) return -1;
   return (long long)(a16(sizeof(double) * TC_N_TABLE_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED) +
                      (size_t)n_threads * prepare_thread_bytes() + 16);
 }
@@ -312,7 +312,7 @@ static int table_check(const double *prepared, char *thread_work) {
 int tc_prepare(int formulation, const double *tire, const double *domain, int n_threads,
                double *prepared, void *work) {
   if (!formulation_ok(formulation) || !tire || !domain || !prepared || !work || n_threads < 1 ||
-      n_threads > 64 || !tc__all_finite(tire, TC_N_TIRE) || !tc__all_finite(domain, TC_N_TABLE_DOMAIN) ||
+      n_threads > TC_THREADS_MAX || !tc__all_finite(tire, TC_N_TIRE) || !tc__all_finite(domain, TC_N_TABLE_DOMAIN) ||
       !(domain[TC_TD_theta_min] > 0.0) || !(domain[TC_TD_theta_max] > domain[TC_TD_theta_min]) ||
       !(domain[TC_TD_theta_max] <= 1.0) || !(domain[TC_TD_speed_max] > 0.0))
     return TC_BAD_INPUT;
@@ -708,7 +708,13 @@ int tc_report(const double *prepared, const double *op, const double *z, double 
   if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !report || !work || !tc__all_finite(z, TC_N_Z))
     return TC_BAD_INPUT;
   double Q[TC_N_RING_Q];
-  if (tc_ring_response(prepared, z[TC_Z_theta0], op[TC_OP_speed], Q, NULL, work)) return TC_BAD_INPUT;
+  const double *table = prepared + TC_PREP_TABLE;
+  const double th = z[TC_Z_theta0];
+  if (!(th >= table[TC_TD_theta_min] && th <= table[TC_TD_theta_max]) || op[TC_OP_speed] > table[TC_TD_speed_max]) {
+    for (int k = 0; k < TC_N_REPORT; ++k) report[k] = NAN;   /* the table is not evaluated beyond its domain */
+    return TC_OUT_OF_RANGE;
+  }
+  if (tc_ring_response(prepared, th, op[TC_OP_speed], Q, NULL, work)) return TC_BAD_INPUT;
   return tc_report_q((int)prepared[TC_PREP_FORMULATION], prepared + TC_PREP_TIRE, op, z, Q, report, work);
 }
 
@@ -717,13 +723,15 @@ int tc_pressure(const double *prepared, const double *op, const double *z, int n
   if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || n < 0 || (n > 0 && (!x || !y || !q)) || !work ||
       !tc__all_finite(z, TC_N_Z))
     return TC_BAD_INPUT;
+  for (int i = 0; i < n; ++i)   /* every point checked before q is written */
+    if (!isfinite(x[i]) || !isfinite(y[i])) return TC_BAD_INPUT;
   double p[TC_N_PARAMS];
   tc__params(prepared + TC_PREP_TIRE, op, (int)prepared[TC_PREP_FORMULATION], p);
   for (int i = 0; i < n; ++i) {
     double qi = 0.0, in_i = 0.0;
     const double *in[4] = {z, p, &x[i], &y[i]};
     double *out[2] = {&qi, &in_i};
-    if (!isfinite(x[i]) || !isfinite(y[i]) || tc__call(tcg_pressure, in, 4, out, 2, work)) return TC_BAD_INPUT;
+    if (tc__call(tcg_pressure, in, 4, out, 2, work)) return TC_BAD_INPUT;
     q[i] = in_i != 0.0 ? qi : 0.0;
     if (inside) inside[i] = in_i != 0.0;
   }
@@ -797,8 +805,8 @@ int tc_solve_many(const double *prepared, int n_points, const double *op, double
   if (!tc__prepared_ok(prepared) || n_points < 0 || (n_points > 0 && (!op || !z || !report || !residual_norm ||
       !iterations || !status)) || !work || block < 1 || n_threads < 1 || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
-  if (n_threads > 64) n_threads = 64;
-  batch_t B[64];
+  if (n_threads > TC_THREADS_MAX) n_threads = TC_THREADS_MAX;
+  batch_t B[TC_THREADS_MAX];
   const long long ws = tc_work_size();
   for (int t = 0; t < n_threads; ++t)
     B[t] = (batch_t){n_points, block, max_iter, t, n_threads, prepared, op, tol, z, report, residual_norm,

@@ -114,7 +114,9 @@ int tc_load_range(const double *prepared, const double *op, double *range, doubl
 int tc_load_at_deflection(const double *prepared, const double *op, double deflection, double *load,
                           double *theta0, double *work);
 
-/* Outputs of a solution z: TC_N_REPORT values in the order TC_REPORT_* (SI). */
+/* Outputs of a solution z: TC_N_REPORT values in the order TC_REPORT_* (SI).  TC_OUT_OF_RANGE
+ * (report NaN) for a theta0 or speed outside the ring table's domain (use tc_report_q with the
+ * full ring's Q there). */
 int tc_report(const double *prepared, const double *op, const double *z, double *report, double *work);
 
 /* The same with the ring's Q given (e.g. from tc_solve_full) instead of the table. */
@@ -122,7 +124,8 @@ int tc_report_q(int formulation, const double *tire, const double *op, const dou
                 double *report, double *work);
 
 /* The model's contact pressure q (48) [Pa] at n points (x[i], y[i]) [m] (paper's frame) and
- * inside[i] = 1 where the point is in the patch (q is 0 outside).  q is not clipped: where
+ * inside[i] = 1 where the point is in the patch (q is 0 outside); TC_BAD_INPUT with q untouched if
+ * any point is not finite.  q is not clipped: where
  * it is negative the belt floats up (the caller decides how to show it). */
 int tc_pressure(const double *prepared, const double *op, const double *z, int n, const double *x,
                 const double *y, double *q, int *inside, double *work);
@@ -161,7 +164,8 @@ int tc_pressure_grid(const double *prepared, const double *op, const double *z, 
  * status.  Every slot is written for every point: status[i] is tc_solve's; the report is NaN
  * unless status[i] is TC_CONVERGED or TC_OUT_OF_RANGE (then it is the converged point's,
  * outside the envelope, or NaN when no root is inside it); z is NaN for TC_BAD_INPUT; residual_norm is inf where no row was
- * evaluated.  work: n_threads * tc_work_size() doubles.  Returns TC_CONVERGED if every point
+ * evaluated.  work: n_threads * tc_work_size() doubles (n_threads above TC_THREADS_MAX is taken as
+ * TC_THREADS_MAX, and so is the work it needs).  Returns TC_CONVERGED if every point
  * did, TC_NOT_CONVERGED if some did not (see status[]), TC_BAD_INPUT for bad arguments. */
 int tc_solve_many(const double *prepared, int n_points, const double *op, double tol, int max_iter,
                   int block, int n_threads, double *z, double *report, double *residual_norm,
@@ -240,7 +244,8 @@ int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, in
  * interleaved over n_threads threads (each solved alone: the results do not depend on n_threads).
  * Outputs, n_points rows: u (TC_BELT_NU), report (TC_N_REPORT; NaN unless TC_CONVERGED or
  * TC_OUT_OF_RANGE), residual_norm, the active set's sweeps, status (tc_solve_belt's).  work:
- * n_threads * tc_belt_work_size(nx, ny) doubles.  Returns TC_CONVERGED if every point did. */
+ * n_threads * tc_belt_work_size(nx, ny) doubles (n_threads clamped to TC_THREADS_MAX, as
+ * tc_solve_many's).  Returns TC_CONVERGED if every point did. */
 int tc_solve_belt_many(const double *prepared, int n_points, const double *op, int nx, int ny, int foundation,
                        double tol, int n_threads, double *u, double *report, double *residual_norm, int *sweeps,
                        int *status, double *work);
