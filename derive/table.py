@@ -46,21 +46,18 @@ def default_tables(gendir: Path, tire: list) -> dict:
     D = ctypes.POINTER(ctypes.c_double)
     with tempfile.TemporaryDirectory() as tmp:
         lib = ctypes.CDLL(str(compile_library(gendir, Path(tmp) / "libtc_derive.so")))
-        lib.tc_critical_speed.restype = ctypes.c_double
-        lib.tc_critical_speed.argtypes = [ctypes.c_int, D]
+        lib.tc_table_domain.argtypes = [ctypes.c_int, D, D]
         lib.tc_prepare_work_bytes.restype = ctypes.c_longlong
         lib.tc_prepare.argtypes = [ctypes.c_int, D, D, ctypes.c_int, D, ctypes.c_void_p]
         tv = (ctypes.c_double * len(tire))(*tire)
-        c = layout.CONSTANTS
         out = {"tables": {}}
         threads = 2
         work = ctypes.create_string_buffer(lib.tc_prepare_work_bytes(threads))
         for f, form in enumerate(layout.FORMULATIONS):
-            vc = lib.tc_critical_speed(f, tv)
-            # the shear end condition (22) has a pole in theta0 below THETA0_MIN_SHEAR (docs/model.md)
-            lo = c["THETA0_MIN_SHEAR"] if layout.READINGS[form]["end_condition"] == "shear" else c["THETA0_MIN"]
-            domain = [lo, c["THETA0_MAX"], c["SPEED_MAX_FRACTION"] * vc]
-            dv = (ctypes.c_double * len(domain))(*domain)
+            # the domain by the driver's own rule (tc_table_domain: the shear end condition's pole)
+            dv = (ctypes.c_double * sizes["TABLE_DOMAIN"])()
+            if lib.tc_table_domain(f, tv, dv) != 0:
+                raise RuntimeError(f"tc_table_domain failed for the default tire ({form})")
             prep = (ctypes.c_double * sizes["PREPARED"])()
             st = lib.tc_prepare(f, tv, dv, threads, prep, work)
             if st != 0:

@@ -510,3 +510,15 @@ def test_solve_and_sweep_on_the_converged_belt(tmp_path):
     assert float(row["lifted_area_m2"]) == pytest.approx(s.lifted.area, rel=1e-12, abs=1e-15)
     r = run("solve", "--load", "4kN", "--basis", "8,3", "--backend", "casadi")
     assert r.returncode == 2 and "backend" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_solve_writes_all_outputs_or_none(tmp_path):
+    """--json and --csv together: one that cannot be written leaves neither (issue 19: the JSON was
+    written, exit 4, as if it had worked), and no temporary file behind."""
+    ok = tmp_path / "ok.json"
+    r = run("solve", "--load", "4kN", "--basis", "paper", "--json", str(ok), "--csv", str(tmp_path / "no" / "x.csv"))
+    assert r.returncode == 4 and "cannot write output" in r.stderr
+    assert not ok.exists() and list(tmp_path.iterdir()) == []
+    r = run("solve", "--load", "4kN", "--basis", "paper", "--json", str(ok), "--csv", str(tmp_path / "x.csv"))
+    assert r.returncode == 0 and ok.exists() and (tmp_path / "x.csv").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ok.json", "x.csv"]

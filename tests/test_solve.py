@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import tirecasadi as tc
-from tirecasadi import inputs
+from tirecasadi import compiled, inputs, layout
 from tirecasadi.solve import RESIDUAL_TOL
 
 TIRE = tc.load_tire()
@@ -238,13 +238,26 @@ def test_unconverged_is_never_returned(monkeypatch):
         assert "residual norm" in msg and "load=4000" in msg and "iterations" in msg
 
 
-def test_fallback_continuation_recovers_from_a_bad_start(sols):
-    """A start Newton cannot converge from triggers the continuation fallback, which
-    reaches the same root (within the ring's round-off floor)."""
+def test_fallback_continuation_recovers_from_a_bad_start(sols, monkeypatch):
+    """A first solve that does not converge triggers the continuation fallback, which reaches the
+    same root (within the ring's round-off floor).  A start with theta0 outside (0, THETA0_MAX] is
+    refused (InputError('z0'), test_validity.py); inside it the structured solve (theta0 from (57)
+    first) converges from any start, so the first solve's failure is simulated here."""
+    import sys
+    mod = sys.modules["tirecasadi.solve"]
+    real, calls = mod._Runner.__call__, []
+
+    def first_fails(self, op, z0):
+        calls.append(op)
+        if len(calls) == 1:
+            return compiled.NOT_CONVERGED, np.full(layout.N_Z, np.nan), np.inf, 30, None
+        return real(self, op, z0)
+
+    monkeypatch.setattr(mod._Runner, "__call__", first_fails)
     ref = sols[(2, 60 / 3.6)]
-    bad = np.full_like(ref.z, 5.0)
-    s = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, z0=bad, basis="paper")
-    assert s.converged and s.iterations > ref.iterations
+    s = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, basis="paper")
+    assert s.converged and s.iterations > ref.iterations and len(calls) > 2
+    assert s.theta0 == pytest.approx(ref.theta0, rel=1e-10)
     assert s.theta0 == pytest.approx(ref.theta0, rel=1e-7)
 
 

@@ -278,3 +278,33 @@ def test_c_report_and_pressure_refuse_without_writing_nonsense():
     assert lib.tc_pressure(prep.ctypes.data, op.ctypes.data, z.ctypes.data, 4, x.ctypes.data, y.ctypes.data,
                            q.ctypes.data, inside.ctypes.data, work.ctypes.data) == compiled.BAD_INPUT
     assert np.all(q == 7.0)
+
+
+def test_the_reference_backend_has_the_compiled_envelope():
+    """backend="reference" (issue 19): the same envelope as the compiled paths, by the same rule
+    (tc_load_range; it returned a patch whose short side was 1 % of the long one, and refused
+    theta0 < 0.03 that the table accepts); it takes no z0 and no extrapolation (it ignored them,
+    even a NaN z0).  A z0 whose theta0 is outside (0, THETA0_MAX] is an InputError naming z0 on
+    every path (a SolveError 'residual inf', or CasADi's RuntimeError)."""
+    al = math.radians(3)
+    w = tc.min_load(TIRE, al, **CLAMPED)
+    for backend in ("compiled", "reference"):
+        with pytest.raises(InputError) as e:
+            tc.solve(TIRE, 0.99 * w, al, 0.0, backend=backend, basis=None if backend == "reference" else "paper")
+        assert e.value.argument == "load" and "short side" in str(e.value)
+    r = tc.solve(TIRE, 1.01 * w, al, 0.0, backend="reference")
+    c = tc.solve(TIRE, 1.01 * w, al, 0.0, basis="paper")
+    assert r.theta0 == pytest.approx(c.theta0, rel=1e-3)      # the reference's 240 intervals: O(h^2)
+    lo = tc.load_range(TIRE, 0.0, 0.0, **CLAMPED)[0]          # the table's theta_min, 0.02
+    assert tc.solve(TIRE, 1.01 * lo, backend="reference").theta0 < 0.03
+    z = tc.solve(TIRE, 4000.0, basis="paper").z.copy()
+    for kw in ({"z0": z}, {"ring": "full", "nodes": 100, "extrapolate": True}):
+        with pytest.raises(InputError) as e:
+            tc.solve(TIRE, 4000.0, backend="reference", **kw)
+        assert e.value.argument in ("z0", "extrapolate")
+    for th in (-0.1, 0.0, 0.79):
+        z[-1] = th
+        for backend in ("compiled", "casadi"):
+            with pytest.raises(InputError) as e:
+                tc.solve(TIRE, 4000.0, backend=backend, z0=z)
+            assert e.value.argument == "z0"

@@ -13,6 +13,7 @@ import argparse
 import contextlib
 import csv
 import hashlib
+import io
 import json
 import math
 import os
@@ -193,23 +194,44 @@ def cmd_solve(args) -> int:
         val = sc[key] * f if fmt != "d" else int(sc[key])
         print(f"  {label:<28} {val:{fmt}} {unit}")
     X, Y, Q, L = pressure_grid(sol)
-    try:
-        if args.json:
-            doc = dict(provenance(tire, args.tire), **sc, readings=sol.readings,
-                       pressure_grid={"x_m": X.tolist(), "y_m": Y.tolist(), "pressure_Pa": Q.tolist(),
-                                      "lifted": L.tolist()})
-            Path(args.json).write_text(compact_json(doc))
-        if args.csv:
-            with open(args.csv, "w", newline="") as fh:
-                for k, v in dict(provenance(tire, args.tire), **sc).items():
-                    fh.write(f"# {k} = {v}\n")
-                w = csv.writer(fh)
-                w.writerow(["x_m", "y_m", "pressure_Pa", "lifted"])
-                for row in zip(X.ravel(), Y.ravel(), Q.ravel(), L.ravel()):
-                    w.writerow([f"{row[0]:.6e}", f"{row[1]:.6e}", f"{row[2]:.6e}", int(row[3])])
-    except OSError as e:
-        raise CLIError(f"cannot write output: {e}", EXIT_IO) from None
+    outputs = []
+    if args.json:
+        doc = dict(provenance(tire, args.tire), **sc, readings=sol.readings,
+                   pressure_grid={"x_m": X.tolist(), "y_m": Y.tolist(), "pressure_Pa": Q.tolist(),
+                                  "lifted": L.tolist()})
+        outputs.append((args.json, compact_json(doc)))
+    if args.csv:
+        buf = io.StringIO(newline="")
+        for k, v in dict(provenance(tire, args.tire), **sc).items():
+            buf.write(f"# {k} = {v}\n")
+        w = csv.writer(buf)
+        w.writerow(["x_m", "y_m", "pressure_Pa", "lifted"])
+        for row in zip(X.ravel(), Y.ravel(), Q.ravel(), L.ravel()):
+            w.writerow([f"{row[0]:.6e}", f"{row[1]:.6e}", f"{row[2]:.6e}", int(row[3])])
+        outputs.append((args.csv, buf.getvalue()))
+    _write_all(outputs)
     return 0
+
+
+def _write_all(outputs):
+    """Write every (path, text) or none: each to a temporary file beside it, then all renamed (a
+    failing second file left the first written, as if the command had worked)."""
+    import tempfile
+    done = []
+    try:
+        for path, text in outputs:
+            target = Path(path)
+            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent if str(target.parent) else ".")
+            done.append((tmp, target))
+            with os.fdopen(fd, "w", newline="") as fh:
+                fh.write(text)
+        for tmp, target in done:
+            os.replace(tmp, target)
+    except OSError as e:
+        for tmp, _ in done:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        raise CLIError(f"cannot write output: {e}", EXIT_IO) from None
 
 
 SWEEP_FIELDS = ["load_N", "camber_rad", "speed_m_s", "converged", "theta0_rad", "omega1_m", "omega2_rad",

@@ -202,6 +202,7 @@ def clib() -> ctypes.CDLL:
         "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
         "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
         "tc_load_range": (_i, [_D, _D, _D, _D]),
+        "tc_table_domain": (_i, [_i, _D, _D]),
         "tc_load_at_deflection": (_i, [_D, _D, _d, _D, _D, _D]),
         "tc_grid_size": (ctypes.c_longlong, []),
         "tc_grid_init": (_i, [_D, _d]),
@@ -331,6 +332,13 @@ def pressure_moments(prepared, op, z):
     prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
     out, w = np.zeros(3), _work()
     st = clib().tc_pressure_moments(_p(prep), _p(o), _p(zz), _p(out), _p(w))
+    return st, out
+
+
+def table_domain(variant: int, tire):
+    """(status, [theta_min, theta_max, speed_max]) of tc_table_domain."""
+    t, out = _vec(tire, layout.N_TIRE), np.full(layout.SIZES["TABLE_DOMAIN"], np.nan)
+    st = clib().tc_table_domain(int(variant), _p(t), _p(out))
     return st, out
 
 

@@ -65,10 +65,13 @@ def domain(tire_vector, formulation: str, end_condition: str | None = None) -> l
     theta_min = THETA0_MIN_SHEAR with the shear end condition (22) and the printed (6) (the
     paper formulation), whose response has a pole at small theta0 (docs/model.md, "Readings",
     "Torsion in (6)"); THETA0_MIN otherwise."""
-    c = layout.CONSTANTS
-    end_condition = end_condition or layout.READINGS[formulation]["end_condition"]
-    lo = c["THETA0_MIN_SHEAR"] if (end_condition == "shear" and formulation == "paper") else c["THETA0_MIN"]
-    return [lo, c["THETA0_MAX"], c["SPEED_MAX_FRACTION"] * critical_speed(tire_vector, formulation)]
+    r = dict(layout.READINGS[formulation])
+    if end_condition:
+        r["end_condition"] = end_condition
+    st, dom = compiled.table_domain(layout.variant_code(formulation, r), tire_vector)   # C's rule, once
+    if st != compiled.CONVERGED:
+        raise SolveError("ring table domain (tc_table_domain)", math.inf, 0.0, {"formulation": formulation})
+    return [float(v) for v in dom]
 
 
 def cache_dir() -> Path:

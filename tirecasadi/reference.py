@@ -570,16 +570,18 @@ class _ContactProblem:
 
 
 def solve_reference(tire: Tire, load: float, camber: float, speed: float, nodes: int = 240,
-                    polish: bool = True) -> dict:
-    """Coupled contact belt + free belt (eqs 25-73, consistent): theta0, omega1, omega2, a0..a5."""
+                    polish: bool = True, theta0_min: float | None = None) -> dict:
+    """Coupled contact belt + free belt (eqs 25-73, consistent): theta0, omega1, omega2, a0..a5.
+    theta0_min: the bracket's lower end (default THETA0_BRACKET's; tc.solve passes the ring table's)."""
     prob = _ContactProblem(tire, load, camber, speed, nodes)
     a, b = tire.a, tire.b
     # both shoulders touch only if ybar_short = a theta0 - (b/2)|tan(alpha)|/theta0 > 0
     theta_touch = math.sqrt(b * abs(math.tan(camber)) / (2 * a))
-    lo, hi = max(THETA0_BRACKET[0], theta_touch * (1 + 1e-9)), THETA0_BRACKET[1]
+    th_min = THETA0_BRACKET[0] if theta0_min is None else theta0_min
+    lo, hi = max(th_min, theta_touch * (1 + 1e-9)), THETA0_BRACKET[1]
     g_lo, g_hi = prob.g57(lo), prob.g57(hi)
     if g_lo >= 0:
-        if lo > THETA0_BRACKET[0]:
+        if lo > th_min:
             raise InputError("load", f"{load:.6g} N is too small for both shoulders to touch at "
                              f"camber {math.degrees(camber):.3g} deg: eq (57) is balanced before the "
                              f"short side (ybar2 = c - (b/2) tan(beta) for camber > 0, ybar1 for "

@@ -394,6 +394,25 @@ def _junction_range_error(tire, load, camber, speed, formulation, prep):
                       "theta0 left the ring table's range)")
 
 
+def _envelope_error(tire, load, camber, speed, formulation, prep, readings):
+    """The InputError for a load outside the envelope of theta0 from (57) alone (the paper's scheme,
+    the clamped ends, the reference backend), or None inside it."""
+    lo, hi = condensed.theta0_range(prep)
+    w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation, ends="clamped")
+    if load > w_hi:
+        return InputError("load", f"{load:.6g} N is above {w_hi:.0f} N, the load at theta0 = {hi:g} rad, "
+                          "the upper end of the ring table's range")
+    if camber != 0 and load < min_load(tire, camber, speed, formulation, ends="clamped"):
+        return _range_error(tire, load, camber, speed, formulation, None, prep)
+    w_lo = load_from_theta0(tire, lo, abs(camber), speed, formulation, ends="clamped")
+    if load < w_lo:
+        return InputError("load", f"{load:.6g} N is below {w_lo:.0f} N, the load at theta0 = {lo:g} rad, "
+                          "the lower end of the ring table's range"
+                          + (" (the shear end condition (22) has a pole below it; docs/model.md, "
+                             "Readings)" if readings["end_condition"] == "shear" else ""))
+    return None
+
+
 def _op_si(load, camber, speed, inclination):
     """load, camber, speed in SI from numbers or pint quantities; camber from the ISO inclination
     gamma = -camber when that is given instead (docs/model.md, conventions)."""
@@ -451,14 +470,21 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     ends = belt.check_ends(ends, chosen is not None)
     if chosen is not None:
         return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0, ends)
-    if backend == "reference":
-        return _solve_reference(tire, load, camber, speed, formulation, n, readings)
-    run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
-    op = np.array([load, camber, speed])
     if z0 is not None:
         z0 = np.asarray(z0, float)
         if z0.shape != (layout.N_Z,) or not np.all(np.isfinite(z0)):
             raise InputError("z0", f"must have {layout.N_Z} finite entries (layout Z), got shape {z0.shape}")
+        th0 = z0[layout.Z_NAMES.index("theta0")]
+        if not 0 < th0 <= layout.THETA0_MAX:
+            raise InputError("z0", f"its theta0 must be in (0, {layout.THETA0_MAX}] rad, got {th0!r}")
+    if backend == "reference":
+        for name, given in (("z0", z0 is not None), ("extrapolate", extrapolate)):
+            if given:
+                raise InputError(name, "the reference backend solves (57) by its own bracket and its ring at "
+                                 "`nodes` intervals: it takes no start z0 and no extrapolation")
+        return _solve_reference(tire, load, camber, speed, formulation, n, readings)
+    run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
+    op = np.array([load, camber, speed])
     status, z, rn, it, Q = run(op, z0)
     total = it
     if status == compiled.NOT_CONVERGED:
@@ -481,19 +507,9 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     if status not in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
         if run.prep is not None:
             # beyond the table's theta0 range the root is outside the model's range: say so (the load)
-            lo, hi = condensed.theta0_range(run.prep)
-            w_hi = load_from_theta0(tire, hi, abs(camber), speed, formulation, ends="clamped")
-            if load > w_hi:
-                raise InputError("load", f"{load:.6g} N is above {w_hi:.0f} N, the load at theta0 = {hi:g} rad, "
-                                 "the upper end of the ring table's range")
-            if camber != 0 and load < min_load(tire, camber, speed, formulation, ends="clamped"):
-                raise _range_error(tire, load, camber, speed, formulation, None, run.prep)
-            w_lo = load_from_theta0(tire, lo, abs(camber), speed, formulation, ends="clamped")
-            if load < w_lo:
-                raise InputError("load", f"{load:.6g} N is below {w_lo:.0f} N, the load at theta0 = {lo:g} rad, "
-                                 "the lower end of the ring table's range"
-                                 + (" (the shear end condition (22) has a pole below it; docs/model.md, "
-                                    "Readings)" if run.readings["end_condition"] == "shear" else ""))
+            err = _envelope_error(tire, load, camber, speed, formulation, run.prep, run.readings)
+            if err is not None:
+                raise err
         raise SolveError("coupled Newton solve", rn, run.tol,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
     report = run.report(op, z, Q)
@@ -710,10 +726,14 @@ def _solve_reference(tire, load, camber, speed, formulation, n, readings):
     if readings != layout.READINGS["consistent"]:
         raise InputError("torque_ends", "the reference backend implements the consistent readings only")
     from . import reference
-    if camber != 0:
-        condensed.prepared(tire, formulation, readings)     # the ring is regular over the domain (as above)
+    # the envelope is the compiled paths' (its rule once: the table's theta0 domain, the short side's
+    # bound (53) through tc_load_range); the table also says the ring is regular over the domain
+    prep = condensed.prepared(tire, formulation, readings)
+    err = _envelope_error(tire, load, camber, speed, formulation, prep, readings)
+    if err is not None:
+        raise err
     n = inputs.DEFAULT_NODES if n is None else n
-    r = reference.solve_reference(tire, load, camber, speed, nodes=n)
+    r = reference.solve_reference(tire, load, camber, speed, nodes=n, theta0_min=condensed.theta0_range(prep)[0])
     patch = Patch(ybar1=float(r["ybar1"]), ybar2=float(r["ybar2"]), width=tire.b, beta=float(r["beta"]),
                   c=float(r["c"]))
     rg = reference.solve_ring_reference(tire, r["theta0"], camber, speed, nodes=n)

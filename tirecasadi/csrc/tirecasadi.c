@@ -239,6 +239,19 @@ static size_t prepare_thread_bytes(void) {
   return a16((size_t)tc_full_work_bytes(TC_TABLE_NODES, TC_TABLE_LEVELS));
 }
 
+int tc_table_domain(int variant, const double *tire, double *domain) {
+  if (!tire || !domain || !formulation_ok(variant) || !tc__all_finite(tire, TC_N_TIRE)) return TC_BAD_INPUT;
+  /* the shear end condition (22) with the printed (6) (the paper formulation) has a pole in theta0
+   * below TC_THETA0_MIN_SHEAR (docs/model.md, "Readings", "Torsion in (6)") */
+  const int shear = (variant & TC_VARIANT_BASE) == TC_PAPER && tc_end_condition(variant) == TC_END_SHEAR;
+  const double vc = tc_critical_speed(variant & TC_VARIANT_BASE, tire);
+  if (!(vc > 0.0) || !isfinite(vc)) return TC_BAD_INPUT;
+  domain[TC_TD_theta_min] = shear ? TC_THETA0_MIN_SHEAR : TC_THETA0_MIN;
+  domain[TC_TD_theta_max] = TC_THETA0_MAX;
+  domain[TC_TD_speed_max] = TC_SPEED_MAX_FRACTION * vc;
+  return TC_CONVERGED;
+}
+
 long long tc_prepare_work_bytes(int n_threads) {
   if (n_threads < 1 || n_threads > TC_THREADS_MAX) return -1;
   return (long long)(a16(sizeof(double) * TC_N_TABLE_Q * TC_N_TABLE_THETA * TC_N_TABLE_SPEED) +

@@ -67,6 +67,11 @@ int tc_end_condition(int variant);
  * Richardson-extrapolated) on the Chebyshev nodes of domain = (theta_min, theta_max,
  * speed_max), on n_threads threads; work: tc_prepare_work_bytes(n_threads) bytes. */
 long long tc_prepare_work_bytes(int n_threads);
+/* The ring table's domain (TC_N_TABLE_DOMAIN values, TC_TD_*) of a tire for the variant code:
+ * theta0 from TC_THETA0_MIN (TC_THETA0_MIN_SHEAR for the paper formulation's shear end condition
+ * (22), whose response has a pole below it) to TC_THETA0_MAX, speed to TC_SPEED_MAX_FRACTION V_c:
+ * the one rule of tc_prepare's callers (Python, the FMU, the default table's build). */
+int tc_table_domain(int variant, const double *tire, double *domain);
 int tc_prepare(int formulation, const double *tire, const double *domain, int n_threads,
                double *prepared, void *work);
 /* a prepared tire from a table built before (e.g. TC_DEFAULT_TABLE_CONSISTENT of

@@ -404,9 +404,9 @@ static fmi2Status ensure_prepared(Fmu *c) {
   }
   if (check_tire(c, c->tire) != fmi2OK) return fmi2Error;
   const int f = (int)c->prep_start[TC_PREP_FORMULATION];
-  const int shear = (f & TC_VARIANT_BASE) == TC_PAPER && tc_end_condition(f) == TC_END_SHEAR;
-  const double domain[TC_N_TABLE_DOMAIN] = {shear ? TC_THETA0_MIN_SHEAR : TC_THETA0_MIN, TC_THETA0_MAX,
-                                            TC_SPEED_MAX_FRACTION * tc_critical_speed(f & TC_VARIANT_BASE, c->tire)};
+  double domain[TC_N_TABLE_DOMAIN];
+  if (tc_table_domain(f, c->tire, domain) != TC_CONVERGED)
+    return fail(c, "no ring table domain for these tire parameters (tc_table_domain)");
   info(c, "the tire parameters differ from the resource table's: rebuilding the ring table (tc_prepare, about 1 s)");
   const long long bytes = tc_prepare_work_bytes(FMU_PREPARE_THREADS);
   void *work = bytes > 0 ? c->cb.allocateMemory((size_t)bytes, 1) : NULL;
