@@ -2,12 +2,14 @@
 
 Build time only.  Compiles a temporary library from the generated C of ``outdir`` and
 the hand-written driver (tirecasadi/csrc/*.c, C sources only: no runtime Python module is
-imported) and calls ``tc_critical_speed`` and ``tc_prepare``, so the default tire and the
+imported; the sources and flags read from tirecasadi/compiled.py, the one recipe) and calls
+``tc_table_domain`` and ``tc_prepare``, so the default tire and the
 C example need no build step.  The build is deterministic: every table node is solved
 from the same warm-start chain whatever the thread count.
 """
 from __future__ import annotations
 
+import ast
 import ctypes
 import os
 import shutil
@@ -19,24 +21,35 @@ from . import layout
 
 ROOT = Path(__file__).resolve().parent.parent
 CSRC = ROOT / "tirecasadi" / "csrc"
-C_SOURCES = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c")
-GENERATED_C = ("tirecasadi_functions.c", "tirecasadi_ring_kernels.c")
+
+
+def build_recipe(path: Path = ROOT / "tirecasadi" / "compiled.py") -> dict:
+    """The library's one compile recipe (its sources and flags), read as literals from the runtime's
+    tirecasadi/compiled.py, as setup.py reads it (derive imports no runtime module)."""
+    names = ("GENERATED_C", "DRIVER_C", "CFLAGS", "LDLIBS")
+    out = {n.targets[0].id: ast.literal_eval(n.value) for n in ast.parse(path.read_text()).body
+           if isinstance(n, ast.Assign) and len(n.targets) == 1 and isinstance(n.targets[0], ast.Name)
+           and n.targets[0].id in names}
+    if set(out) != set(names):
+        raise RuntimeError(f"derive/table.py: {path} no longer defines {sorted(set(names) - set(out))} as literals")
+    return out
 
 
 def compile_library(gendir: Path, dest: Path) -> Path:
     """The library from gendir's C and the driver, objects compiled in parallel, the runtime's
     flags (-O2 -fPIC: the table must be the one the installed library would build)."""
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
-    srcs = [gendir / s for s in GENERATED_C] + [CSRC / s for s in C_SOURCES]
+    r = build_recipe()
+    srcs = [gendir / s for s in r["GENERATED_C"]] + [CSRC / s for s in r["DRIVER_C"]]
     procs, objs = [], []
     for src in srcs:
         obj = dest.parent / (src.stem + ".o")
-        procs.append(subprocess.Popen([cc, "-O2", "-fPIC", "-I", str(gendir), "-I", str(CSRC), "-c", str(src),
+        procs.append(subprocess.Popen([cc, *r["CFLAGS"], "-I", str(gendir), "-I", str(CSRC), "-c", str(src),
                                        "-o", str(obj)]))
         objs.append(str(obj))
     if any(p.wait() != 0 for p in procs):
         raise RuntimeError("compiling the generated C failed")
-    subprocess.run([cc, "-shared", *objs, "-o", str(dest), "-lm", "-lpthread"], check=True)
+    subprocess.run([cc, "-shared", *objs, "-o", str(dest), *r["LDLIBS"]], check=True)
     return dest
 
 
