@@ -308,3 +308,15 @@ def test_the_reference_backend_has_the_compiled_envelope():
             with pytest.raises(InputError) as e:
                 tc.solve(TIRE, 4000.0, backend=backend, z0=z)
             assert e.value.argument == "z0"
+
+
+def test_the_side_rule_is_c_s():
+    """solve.sides_in_envelope is C's tc_sides_ok (the rule once, issue 19): the short side's half
+    length positive and at least SIDE_RATIO_MIN of the long side's, either side the short one."""
+    from tirecasadi.solve import sides_in_envelope
+    r = RATIO
+    assert sides_in_envelope(1.0, r) and sides_in_envelope(r, 1.0)
+    assert not sides_in_envelope(1.0, r * (1 - 1e-12)) and not sides_in_envelope(1.0, 0.0)
+    assert not sides_in_envelope(-0.1, 1.0) and not sides_in_envelope(np.nan, 1.0)
+    got = sides_in_envelope(np.array([1.0, 1.0, 2.0]), np.array([0.5, 0.01, 1.0]))
+    assert got.tolist() == [True, False, True]

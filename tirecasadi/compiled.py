@@ -203,6 +203,7 @@ def clib() -> ctypes.CDLL:
         "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
         "tc_load_range": (_i, [_D, _D, _D, _D]),
         "tc_table_domain": (_i, [_i, _D, _D]),
+        "tc_sides_ok": (_i, [_d, _d]),
         "tc_load_at_deflection": (_i, [_D, _D, _d, _D, _D, _D]),
         "tc_grid_size": (ctypes.c_longlong, []),
         "tc_grid_init": (_i, [_D, _d]),

@@ -347,11 +347,14 @@ def _warn_pressure_map(clipped, load, camber, speed):
             f"(Solution.clipped_load_fraction; the model's q carries W)"), stacklevel=3)
 
 
+_SIDES_OK = np.frompyfunc(lambda y1, y2: bool(compiled.clib().tc_sides_ok(float(y1), float(y2))), 2, 1)
+
+
 def sides_in_envelope(ybar1, ybar2):
-    """The envelope's patch condition (C: in_range): the short side's half length at least
-    SIDE_RATIO_MIN of the long side's (docs/model.md, "Envelope").  Works on arrays."""
-    ys, yl = np.minimum(ybar1, ybar2), np.maximum(ybar1, ybar2)
-    return (ys > 0) & (ys >= layout.CONSTANTS["SIDE_RATIO_MIN"] * yl)
+    """The envelope's patch condition, C's tc_sides_ok (the rule once): the short side's half
+    length at least SIDE_RATIO_MIN of the long side's (docs/model.md, "Envelope").  Works on arrays."""
+    with np.errstate(invalid="ignore"):         # NaN sides (a point without a report): not ok
+        return np.asarray(_SIDES_OK(ybar1, ybar2), dtype=bool)
 
 
 def _range_error(tire, load, camber, speed, formulation, report, prep):

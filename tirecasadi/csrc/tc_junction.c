@@ -380,7 +380,7 @@ int tc_belt_load_at_deflection(const double *prepared, const double *op, int nx,
       if (fa >= 0.0) {
         if (fa == 0.0) { th = a, *load = Wl, memcpy(rh, rl, sizeof rh); break; }
         /* the root at or below a, where the side ratio is already too small (both grow with theta0) */
-        if (a == lo || !(side_ratio(rl) >= TC_SIDE_RATIO_MIN)) return TC_OUT_OF_RANGE;
+        if (a == lo || !tc_sides_ok(rl[TC_REPORT_ybar1], rl[TC_REPORT_ybar2])) return TC_OUT_OF_RANGE;
         b = a, fb = fa, memcpy(Xh, Xl, sizeof Xh), a = fmax(lo, 0.8 * a);
         continue;
       }
@@ -390,7 +390,7 @@ int tc_belt_load_at_deflection(const double *prepared, const double *op, int nx,
     break;
   }
   if (!isfinite(th)) return TC_NOT_CONVERGED;
-  if (!(side_ratio(rh) >= TC_SIDE_RATIO_MIN)) return *load = NAN, TC_OUT_OF_RANGE;
+  if (!tc_sides_ok(rh[TC_REPORT_ybar1], rh[TC_REPORT_ybar2])) return *load = NAN, TC_OUT_OF_RANGE;
   if (theta0) *theta0 = th;
   return TC_CONVERGED;
 }

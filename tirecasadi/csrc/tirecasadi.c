@@ -467,10 +467,14 @@ static double inf_norm(const double *x, int n) {
 /* the range checks of a converged point: theta0 in the table, and the short side at least
  * TC_SIDE_RATIO_MIN of the long side (below, the pressure is ill-conditioned in the load:
  * docs/model.md, "Envelope") */
+int tc_sides_ok(double ybar1, double ybar2) {
+  const double ys = ybar1 < ybar2 ? ybar1 : ybar2, yl = ybar1 < ybar2 ? ybar2 : ybar1;
+  return ys > 0.0 && ys >= TC_SIDE_RATIO_MIN * yl;
+}
+
 int tc__in_range(const double *report, double lo, double hi) {
-  const double th = report[TC_REPORT_theta0], y1 = report[TC_REPORT_ybar1], y2 = report[TC_REPORT_ybar2];
-  const double ys = y1 < y2 ? y1 : y2, yl = y1 < y2 ? y2 : y1;
-  return th >= lo && th <= hi && ys > 0.0 && ys >= TC_SIDE_RATIO_MIN * yl;
+  const double th = report[TC_REPORT_theta0];
+  return th >= lo && th <= hi && tc_sides_ok(report[TC_REPORT_ybar1], report[TC_REPORT_ybar2]);
 }
 
 /* The structure of the rows: (57) (the load carried by inflation, the free belt and the

@@ -105,6 +105,11 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
 /* report (may be NULL): on TC_CONVERGED or TC_OUT_OF_RANGE, the outputs of the returned z
  * (as tc_report), NaN if TC_OUT_OF_RANGE came without a converged point. */
 
+/* The envelope's patch rule (docs/model.md, "Envelope"): 1 if the short side's half length is
+ * positive and at least TC_SIDE_RATIO_MIN of the long side's (the clamped ends' trapezoid (53), the
+ * junction's kinematic sides), else 0: below it the pressure is ill-conditioned in the load. */
+int tc_sides_ok(double ybar1, double ybar2);
+
 /* The envelope's load range at op's camber and speed (its load is not used): range[0] = the
  * smallest load (the short side TC_SIDE_RATIO_MIN of the long one, or theta0 = theta_min; as
  * tc.min_load), range[1] = the load at theta0 = theta_max.  TC_OUT_OF_RANGE for a camber or
