@@ -63,3 +63,36 @@ def test_generated_c_needs_only_a_c_compiler():
     for p in list(GEN.glob("*.c")) + list(GEN.glob("*.h")):
         incs = {ln.split()[1] for ln in p.read_text().splitlines() if ln.startswith("#include")}
         assert incs <= std | own, (p.name, incs - std - own)
+
+
+def test_ctypes_signatures_match_the_headers():
+    """compiled.SIGNATURES (the ctypes view of the C API) against the prototypes of
+    tirecasadi/csrc/tirecasadi.h and tc_ring.h (issue 19: typed by hand, nothing checked them): every
+    entry is declared there with the same number of arguments, each an int, a double, a long long
+    or a pointer as the header says (a pointer to one of the API's structs as that struct), and the
+    same result type."""
+    import ctypes
+    import re
+    from tirecasadi import compiled
+    text = "".join((ROOT / "tirecasadi" / "csrc" / h).read_text() for h in ("tirecasadi.h", "tc_ring.h"))
+    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
+    protos = {m.group(2): (m.group(1), m.group(3)) for m in
+              re.finditer(r"\b(int|double|long long)\s+(tc_\w+)\s*\(([^;{]*?)\)\s*;", text)}
+    structs = {"tc_stats": compiled.Stats, "tc_belt_stats": compiled.BeltStats, "tc_ring_info": compiled.RingInfo}
+    scalar = {"int": ctypes.c_int, "double": ctypes.c_double, "long long": ctypes.c_longlong}
+
+    def kind(decl):
+        decl = " ".join(decl.replace("const ", "").split())
+        if "*" in decl:
+            base = decl.split("*")[0].strip()
+            return ctypes.POINTER(structs[base]) if base in structs else ctypes.c_void_p
+        return scalar[" ".join(w for w in decl.split()[:-1])]
+
+    for name, (res, args) in compiled.SIGNATURES.items():
+        assert name in protos, f"{name} is not declared in the headers"
+        ret, params = protos[name]
+        decls = [] if params.strip() in ("", "void") else [p.strip() for p in params.split(",")]
+        assert res is scalar[ret], (name, ret, res)
+        assert len(decls) == len(args), (name, decls, args)
+        for i, (d, a) in enumerate(zip(decls, args)):
+            assert kind(d) is a, (name, i, d, a)

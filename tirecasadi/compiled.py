@@ -178,6 +178,53 @@ class RingInfo(ctypes.Structure):
                 ("oop_residual", ctypes.c_double)]
 
 
+# the C API as ctypes sees it: (result, [arguments]) by name, checked against the headers' prototypes
+# (tests/test_generated.py::test_ctypes_signatures_match_the_headers)
+SIGNATURES = {
+    "tc_work_size": (ctypes.c_longlong, []),
+    "tc_prepare_work_bytes": (ctypes.c_longlong, [_i]),
+    "tc_prepare": (_i, [_i, _D, _D, _i, _D, _V]),
+    "tc_prepare_from_table": (_i, [_i, _D, _D, _D]),
+    "tc_tire_derived": (_i, [_D, _I, _D, _D]),
+    "tc_ring_response": (_i, [_D, _d, _d, _D, _D, _D]),
+    "tc_ring_junction": (_i, [_D, _d, _d, _D, _D]),
+    "tc_initial_guess": (_i, [_D, _D, _D, _D]),
+    "tc_solve": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
+    "tc_report": (_i, [_D, _D, _D, _D, _D]),
+    "tc_report_q": (_i, [_i, _D, _D, _D, _D, _D, _D]),
+    "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
+    "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
+    "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
+    "tc_load_range": (_i, [_D, _D, _D, _D]),
+    "tc_table_domain": (_i, [_i, _D, _D]),
+    "tc_sides_ok": (_i, [_d, _d]),
+    "tc_load_at_deflection": (_i, [_D, _D, _d, _D, _D, _D]),
+    "tc_grid_size": (ctypes.c_longlong, []),
+    "tc_grid_init": (_i, [_D, _d]),
+    "tc_pressure_grid": (_i, [_D, _D, _D, _D, _D, _D, _D]),
+    "tc_solve_many": (_i, [_D, _i, _D, _d, _i, _i, _i, _D, _D, _D, _I, _I, _D]),
+    "tc_full_work_bytes": (ctypes.c_longlong, [_i, _i]),
+    "tc_solve_full": (_i, [_i, _D, _D, _i, _i, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _V]),
+    "tc_ring_response_full": (_i, [_i, _D, _d, _d, _i, _i, _D, _D, _V]),
+    "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
+    "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
+    "tc_critical_speed": (_d, [_i, _D]),
+    "tc_belt_basis_ok": (_i, [_i, _i]),
+    "tc_belt_load_at_theta0": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
+    "tc_belt_load_range": (_i, [_D, _D, _i, _i, _i, _D, _d, _D]),
+    "tc_belt_load_at_deflection": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, _D]),
+    "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
+    "tc_solve_belt": (_i, [_D, _D, _i, _i, _i, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
+    "tc_belt_pressure": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _I, _D]),
+    "tc_belt_values": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _I, _D]),
+    "tc_belt_moments": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
+    "tc_solve_belt_many": (_i, [_D, _i, _D, _i, _i, _i, _d, _i, _D, _D, _D, _I, _I, _D]),
+    "tc_belt_pressure_grid": (_i, [_D, _D, _i, _i, _i, _D, _D, _D, _D, _D]),
+    "tc_belt_grid": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _i, _D, _D, _D, _D]),
+    "tc_belt_setup": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
+}
+
+
 @lru_cache(maxsize=None)
 def clib() -> ctypes.CDLL:
     """The library with the C API of csrc/tirecasadi.h and csrc/tc_ring.h."""
@@ -186,50 +233,7 @@ def clib() -> ctypes.CDLL:
         lib = ctypes.CDLL(str(path))
     except OSError as e:
         raise LibraryError(f"{NO_LIBRARY} ({path} does not load: {e})") from None
-    sig = {
-        "tc_work_size": (ctypes.c_longlong, []),
-        "tc_prepare_work_bytes": (ctypes.c_longlong, [_i]),
-        "tc_prepare": (_i, [_i, _D, _D, _i, _D, _V]),
-        "tc_prepare_from_table": (_i, [_i, _D, _D, _D]),
-        "tc_tire_derived": (_i, [_D, _I, _D, _D]),
-        "tc_ring_response": (_i, [_D, _d, _d, _D, _D, _D]),
-        "tc_ring_junction": (_i, [_D, _d, _d, _D, _D]),
-        "tc_initial_guess": (_i, [_D, _D, _D, _D]),
-        "tc_solve": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
-        "tc_report": (_i, [_D, _D, _D, _D, _D]),
-        "tc_report_q": (_i, [_i, _D, _D, _D, _D, _D, _D]),
-        "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
-        "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
-        "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
-        "tc_load_range": (_i, [_D, _D, _D, _D]),
-        "tc_table_domain": (_i, [_i, _D, _D]),
-        "tc_sides_ok": (_i, [_d, _d]),
-        "tc_load_at_deflection": (_i, [_D, _D, _d, _D, _D, _D]),
-        "tc_grid_size": (ctypes.c_longlong, []),
-        "tc_grid_init": (_i, [_D, _d]),
-        "tc_pressure_grid": (_i, [_D, _D, _D, _D, _D, _D, _D]),
-        "tc_solve_many": (_i, [_D, _i, _D, _d, _i, _i, _i, _D, _D, _D, _I, _I, _D]),
-        "tc_full_work_bytes": (ctypes.c_longlong, [_i, _i]),
-        "tc_solve_full": (_i, [_i, _D, _D, _i, _i, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _V]),
-        "tc_ring_response_full": (_i, [_i, _D, _d, _d, _i, _i, _D, _D, _V]),
-        "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
-        "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
-        "tc_critical_speed": (_d, [_i, _D]),
-        "tc_belt_basis_ok": (_i, [_i, _i]),
-        "tc_belt_load_at_theta0": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
-        "tc_belt_load_range": (_i, [_D, _D, _i, _i, _i, _D, _d, _D]),
-        "tc_belt_load_at_deflection": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, _D]),
-        "tc_belt_work_size": (ctypes.c_longlong, [_i, _i]),
-        "tc_solve_belt": (_i, [_D, _D, _i, _i, _i, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
-        "tc_belt_pressure": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _I, _D]),
-        "tc_belt_values": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _D, _D, _D, _I, _D]),
-        "tc_belt_moments": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
-        "tc_solve_belt_many": (_i, [_D, _i, _D, _i, _i, _i, _d, _i, _D, _D, _D, _I, _I, _D]),
-        "tc_belt_pressure_grid": (_i, [_D, _D, _i, _i, _i, _D, _D, _D, _D, _D]),
-        "tc_belt_grid": (_i, [_D, _D, _i, _i, _i, _D, _i, _D, _i, _D, _D, _D, _D]),
-        "tc_belt_setup": (_i, [_D, _D, _i, _i, _i, _D, _D, _D]),
-    }
-    for name, (res, args) in sig.items():
+    for name, (res, args) in SIGNATURES.items():
         fn = getattr(lib, name)
         fn.restype, fn.argtypes = res, args
     return lib
