@@ -28,6 +28,7 @@ RICHEST = (16, 8)
 POINTS = [(a, v) for a in (0, 1, 2, 4) for v in (0, 10, 60)]
 LOAD = 4000.0
 MARK = ("<!-- belt-convergence:start -->", "<!-- belt-convergence:end -->")
+ENDS = "clamped"   # the clamped trial functions (62): their steep rise at the contact ends is the hardest case
 
 
 def tires():
@@ -64,12 +65,12 @@ def main() -> int:
         rows = []
         for a, v in POINTS:
             op = (LOAD, math.radians(a), v / 3.6)
-            ref = tc.solve(tire, *op, basis=RICHEST, foundation="tensionless")
+            ref = tc.solve(tire, *op, basis=RICHEST, foundation="tensionless", ends=ENDS)
             X, Y = grid(ref)
             qref = ref.pressure(X, Y)
             entry = {"camber_deg": a, "speed_kmh": v, "bases": {}}
             for bs in LADDER + [None]:
-                sol = (tc.solve(tire, *op, basis=bs, foundation="tensionless") if bs else
+                sol = (tc.solve(tire, *op, basis=bs, foundation="tensionless", ends=ENDS) if bs else
                        tc.solve(tire, *op, basis="paper"))   # None: the paper's scheme (consistent readings)
                 d = quantities(sol)
                 d["map_change_to_richest_pct_p"] = 100 * float(np.max(np.abs(sol.pressure(X, Y) - qref))) / tire.p
