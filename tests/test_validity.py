@@ -311,12 +311,18 @@ def test_the_reference_backend_has_the_compiled_envelope():
 
 
 def test_the_side_rule_is_c_s():
-    """solve.sides_in_envelope is C's tc_sides_ok (the rule once, issue 19): the short side's half
-    length positive and at least SIDE_RATIO_MIN of the long side's, either side the short one."""
+    """C's tc_sides_ok is the side rule of every compiled path (tc__in_range, the junction's
+    envelope); solve.sides_in_envelope, kept for backend="casadi" without the library, gives the
+    same answer: the short side's half length positive and at least SIDE_RATIO_MIN of the long
+    side's, either side the short one, NaN not ok."""
     from tirecasadi.solve import sides_in_envelope
+    ok = compiled.clib().tc_sides_ok
     r = RATIO
-    assert sides_in_envelope(1.0, r) and sides_in_envelope(r, 1.0)
-    assert not sides_in_envelope(1.0, r * (1 - 1e-12)) and not sides_in_envelope(1.0, 0.0)
-    assert not sides_in_envelope(-0.1, 1.0) and not sides_in_envelope(np.nan, 1.0)
-    got = sides_in_envelope(np.array([1.0, 1.0, 2.0]), np.array([0.5, 0.01, 1.0]))
-    assert got.tolist() == [True, False, True]
+    pairs = [(1.0, r), (r, 1.0), (1.0, r * (1 - 1e-12)), (1.0, r * (1 + 1e-12)), (1.0, 0.0), (-0.1, 1.0),
+             (np.nan, 1.0), (1.0, np.nan), (1.0, 0.5), (2.0, 1.0), (0.0, 0.0)]
+    want = [True, True, False, True, False, False, False, False, True, True, False]
+    with np.errstate(invalid="ignore"):
+        assert [bool(ok(a, b)) for a, b in pairs] == want
+    assert [bool(sides_in_envelope(a, b)) for a, b in pairs] == want
+    got = sides_in_envelope(np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs]))
+    assert got.tolist() == want

@@ -347,14 +347,14 @@ def _warn_pressure_map(clipped, load, camber, speed):
             f"(Solution.clipped_load_fraction; the model's q carries W)"), stacklevel=3)
 
 
-_SIDES_OK = np.frompyfunc(lambda y1, y2: bool(compiled.clib().tc_sides_ok(float(y1), float(y2))), 2, 1)
-
-
 def sides_in_envelope(ybar1, ybar2):
-    """The envelope's patch condition, C's tc_sides_ok (the rule once): the short side's half
-    length at least SIDE_RATIO_MIN of the long side's (docs/model.md, "Envelope").  Works on arrays."""
+    """The envelope's patch condition: the short side's half length positive and at least
+    SIDE_RATIO_MIN of the long side's (docs/model.md, "Envelope").  Works on arrays.  C's
+    tc_sides_ok is the rule of every compiled path; this copy stays for backend="casadi", which
+    runs without the library (tests/test_validity.py::test_the_side_rule_is_c_s holds them equal)."""
+    ys, yl = np.minimum(ybar1, ybar2), np.maximum(ybar1, ybar2)
     with np.errstate(invalid="ignore"):         # NaN sides (a point without a report): not ok
-        return np.asarray(_SIDES_OK(ybar1, ybar2), dtype=bool)
+        return (ys > 0) & (ys >= layout.CONSTANTS["SIDE_RATIO_MIN"] * yl)
 
 
 def _range_error(tire, load, camber, speed, formulation, report, prep):
