@@ -199,12 +199,15 @@ def test_odd_modes_vanish_without_damping():
 def test_load_and_moment_balance_by_independent_quadrature(foundation, camber, speed):
     """int int q dA = W and the moment row (60) by a 64 x 64 Gauss rule of the reported map.
     Bilateral: q is a polynomial in (xi, s) of lower degree than the rule is exact for: 1e-9 W.
-    Tensionless: the reported q has a kink along the contact line; the solve's rule and this one
-    resolve it differently: 2e-3 W (measured ~1e-4 to 5e-4 W)."""
+    Tensionless: the reported q has a kink along the contact line, which the solve resolves (tc_belt.c,
+    "the clipped foundation on the rule's lines": by a 256 x 256 rule its rows miss the map's integrals
+    by 1.4e-7 W at 4 deg) and this 64 x 64 rule does not: 1e-4 W (measured 2.9e-6 W at 4 deg, nothing
+    lifts at 2 deg; with the contact set at the solve's rule points, as before, 2.3e-4 W whatever the
+    independent rule, and the tolerance was 2e-3)."""
     sol = solve(TIRE, 4000.0, camber, speed, basis=(10, 3), foundation=foundation)
     W_q, M_q, _ = _gauss_moments(sol)
     prm = sol.belt_problem()
-    tol = 1e-9 if foundation == "bilateral" or not sol.lifted else 2e-3
+    tol = 1e-9 if foundation == "bilateral" or not sol.lifted else 1e-4
     assert abs(W_q - 4000.0) < tol * 4000.0
     x_area = -prm["tan_beta"] * prm["b"] ** 3 / 6
     assert abs(M_q - prm["p"] * x_area + prm["M_ext"]) < tol * 4000.0 * sol.patch.width
@@ -260,7 +263,76 @@ def test_tensionless_pressure_is_nonnegative_and_carries_the_load():
     law = ten.pressure(X, Y, clip=False)
     assert np.all(law[q == 0] <= 0) and np.all(law[q > 0] > 0)
     W_q, _, _ = _gauss_moments(ten)
-    assert abs(W_q - 6000.0) < 2e-3 * 6000.0       # the kink (see the balance test)
+    assert abs(W_q - 6000.0) < 1e-4 * 6000.0       # the 64-point rule's kink (see the balance test): 1.2e-6
+
+
+def _line_integral(f, ngrid=801):
+    """int_{-1}^{1} max(f(s), 0) ds, int s max(f, 0) ds of a smooth f (vectorised) and its roots' count:
+    the sign changes bracketed on ngrid points and refined by brentq, 40-point Gauss-Legendre on each
+    contact interval (independent of the C's roots and rules)."""
+    from scipy.optimize import brentq
+    s = np.linspace(-1.0, 1.0, ngrid)
+    v = f(s)
+    cuts = [-1.0] + [brentq(lambda t: float(f(np.array([t]))[0]), s[i], s[i + 1], xtol=1e-15, rtol=1e-15)
+                     for i in np.nonzero(np.sign(v[:-1]) * np.sign(v[1:]) < 0)[0]] + [1.0]
+    g, w = np.polynomial.legendre.leggauss(40)
+    i0 = i1 = 0.0
+    for a, b in zip(cuts, cuts[1:]):
+        t = 0.5 * (a + b) + 0.5 * (b - a) * g
+        fv = f(t)
+        if f(np.array([0.5 * (a + b)]))[0] > 0.0:
+            i0 += 0.5 * (b - a) * np.sum(w * fv)
+            i1 += 0.5 * (b - a) * np.sum(w * t * fv)
+    return i0, i1, len(cuts) - 2
+
+
+@pytest.mark.parametrize("ends, load, camber", [("clamped", 6000.0, 4.0), ("junction", 4000.0, 2.0)])
+def test_clipped_rows_resolve_the_contact_line(ends, load, camber):
+    """The tensionless foundation's rows integrate max(q, 0) with its contact line resolved (tc_belt.c,
+    "the clipped foundation on the rule's lines").  The premises, checked on the law itself (tc_belt_grid
+    at random points against the interpolants of its values at the rule's points): along a line of the
+    rule q(s) is a polynomial of degree < ms = 2 n_y + 5, across at a point of the rule along s q(xi)
+    one of degree < mx = n_x + 4 (1e-12 of max |q|).  Then tc_belt_moments of the clipped map (what (56),
+    (60) hold for; clipped_load_fraction) against an independent integration: 20 panels x 8 Gauss points
+    across, on each line the contact line's roots by brentq on an 801-point sample and 40-point Gauss on
+    each contact interval: 1e-6 W and W b (measured 1.9e-7 W clamped, 7e-9 W junction: the remaining
+    error across, and the reference's own; with the contact set at the rule's points, as before, 5.8e-5 W
+    clamped, 2.8e-4 W junction).  And the solve's rows hold for it: the clipped map carries W to 1e-12."""
+    nx, ny = 8, 4
+    sol = tc.solve(TIRE, load, math.radians(camber), V10, basis=(nx, ny), ends=ends)
+    mx, ms = nx + 4, 2 * ny + 5        # the rule of (nx, ny): generated/tirecasadi_belt_rules.h
+    xr, _ = np.polynomial.legendre.leggauss(mx)
+    sr, _ = np.polynomial.legendre.leggauss(ms)
+    rng = np.random.default_rng(1)
+    q_rule, _ = sol.belt.grid(xr, sr)
+    qs = np.max(np.abs(q_rule))
+    xt, st = np.sort(rng.uniform(-1, 1, 30)), np.sort(rng.uniform(-1, 1, 30))
+    along = np.array([np.polynomial.legendre.legval(st, np.polynomial.legendre.legfit(sr, row, ms - 1))
+                      for row in q_rule])
+    across = np.array([np.polynomial.legendre.legval(xt, np.polynomial.legendre.legfit(xr, col, mx - 1))
+                       for col in q_rule.T])
+    assert np.max(np.abs(along - sol.belt.grid(xr, st)[0])) < 1e-12 * qs
+    assert np.max(np.abs(across.T - sol.belt.grid(xt, sr)[0])) < 1e-12 * qs
+    b = sol.patch.width
+    g, wg = np.polynomial.legendre.leggauss(8)
+    edges = np.linspace(-1.0, 1.0, 21)
+    m0 = m1 = m2 = 0.0
+    cut = 0
+    for lo, hi in zip(edges, edges[1:]):
+        for gk, wk in zip(g, wg):
+            xi, wx = 0.5 * (lo + hi) + 0.5 * (hi - lo) * gk, 0.5 * (hi - lo) * wk
+            i0, i1, roots = _line_integral(lambda s: sol.belt.grid(np.array([xi]), np.asarray(s, float))[0][0])
+            cut += roots > 0
+            x = xi * b / 2
+            yb = float(sol.patch.ybar(np.array([x]))[0])
+            jac = (b / 2) * yb
+            m0, m1, m2 = m0 + wx * jac * i0, m1 + wx * jac * x * i0, m2 + wx * jac * yb * i1
+    assert cut > 10         # not vacuous: lines cut by the contact line (measured 18 of 160 clamped, 160 junction)
+    mom = sol.belt.moments(clip=True)
+    assert abs(mom[0] - m0) < 1e-6 * load
+    assert abs(mom[1] - m1) < 1e-6 * load * b
+    assert abs(mom[2] - m2) < 1e-6 * load * b
+    assert abs(sol.clipped_load_fraction - 1.0) < 1e-12
 
 
 def test_cycling_contact_set_is_a_solve_error(monkeypatch):

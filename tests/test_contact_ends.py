@@ -123,11 +123,13 @@ def test_clamped_ends_compress_the_tread_at_the_ends():
 
 @pytest.mark.parametrize("camber_deg, speed", [(0.0, 0.0), (2.0, 10 / 3.6), (4.0, 10 / 3.6)])
 def test_belt_balance_and_the_upward_load(camber_deg, speed):
-    """(56): the reported map carries W, by an independent 120 x 120 Gauss rule over the rectangle
-    (converged: 240 x 240 agrees to 3e-6 W).  The solve holds (56) on its own rule, whose points carry
-    the tensionless contact set; where the belt lifts, max(q, 0) has a kink between them, and the
-    exact integral differs from W by 1.4e-4 W at 2 deg and 2.6e-3 W at 4 deg on the default basis
-    (measured; 9e-4 at (13, 7), 5e-4 at (16, 8)): within 3e-3 W.  (57) with the
+    """(56): the reported map carries W, by an independent 120 x 120 Gauss rule over the rectangle.
+    The solve holds (56) with the contact line resolved (tc_belt.c, "the clipped foundation on the
+    rule's lines"): by 480 x 480 the map carries W to 3e-8 W; this rule's own error at the kink of
+    max(q, 0), where the belt lifts, is 6.1e-7 W at 2 deg and 1.5e-6 W at 4 deg (measured): within
+    1e-4 W.  (Before, with the contact set at the rule's points, the exact integral differed from W by
+    1.7e-4 W at 2 deg and 2.8e-4 W at 4 deg on the default basis (1.4e-4 and 2.6e-3 at the earlier
+    calibration), and the tolerance was 3e-3 W.)  (57) with the
     junction: W = 2 p b Y + S1 + S2 + 2 F - 2 (N_y - rho V^2) b s, rebuilt from the report's F and
     zeta, the springs' law integrated by SciPy's adaptive quad (to 1e-10): within 1e-6 W (the
     table's interpolation of F at the end, TABLE_CHECK_TOL_JUNCTION of its tangents)."""
@@ -137,7 +139,7 @@ def test_belt_balance_and_the_upward_load(camber_deg, speed):
     g, wg = np.polynomial.legendre.leggauss(120)
     X, S = np.meshgrid(g * b / 2, g * Y, indexing="ij")
     q = s.pressure(X, S)
-    assert float(np.sum(np.outer(wg, wg) * q)) * (b / 2) * Y == pytest.approx(W, rel=3e-3)
+    assert float(np.sum(np.outer(wg, wg) * q)) * (b / 2) * Y == pytest.approx(W, rel=1e-4)
     al = math.radians(camber_deg)
     zeta, F = s.ring_end.zeta, s.ring_end.shear
 
@@ -170,10 +172,10 @@ def test_mirror():
 @pytest.mark.parametrize("camber_deg", [0.0, 2.0])
 def test_basis_refinement(camber_deg):
     """The default basis (11, 6) against the richest (16, 8), 10 km/h: the map within 1 % of p (the
-    default basis' rule, docs/results.md) and theta0 within 2e-4.  Measured: 2e-4 p at 0 deg, 4.6e-3 p
-    at 2 deg (at the far side's edge, where the tensionless belt lifts: the kink of max(q, 0) inside
-    the patch makes the refinement erratic there, (13, 7) is 1.7e-2 p off (16, 8)); theta0 to 4e-6 and
-    1.1e-4 relative."""
+    default basis' rule, docs/results.md) and theta0 within 2e-4.  Measured: 3.2e-4 p at 0 deg, 8.5e-4 p
+    at 2 deg ((13, 7) 3.3e-4 p off (16, 8): monotone, the contact line resolved in the rows; with the
+    contact set at the rule's points, before, 5.4e-4 p, 1.2e-3 p and an erratic 4.5e-3 p at (13, 7));
+    theta0 to 1.7e-6 and 1.8e-5 relative (before 2.6e-5 and 3.9e-5)."""
     sols = [junction(camber_deg=camber_deg, speed=10 / 3.6, basis=b) for b in ((11, 6), (16, 8))]
     x = np.linspace(-TIRE.b / 2, TIRE.b / 2, 41)
     Y = TIRE.a * min(s.theta0 for s in sols)

@@ -251,15 +251,17 @@ def test_fe_bad_input():
 def test_fe_matches_galerkin():
     """The Galerkin solution (the default basis) against the converged FE pressure on a grid inside
     the patch: max |q_galerkin - q_fe| <= 0.01 p, for 0 / 2 deg camber, 10 / 60 km/h, both
-    foundations, and at 4 deg tensionless with 15.6 cm^2 lifted (measured: 0.05 % at 0 deg, 0.25 %
-    at 2 deg, 0.43 % at 60 km/h, 0.74 % at 4 deg; 0.18 % at 2 deg with (16, 8)).  The grid stays 5 % inside the patch: at the corners, where the clamped sides meet
-    the free edges, the FE converges slowly (its corner singularity)."""
+    foundations, and at 4 deg tensionless with 5.9 cm^2 lifted (measured: 0.05 % at 0 deg, 0.25 %
+    at 2 deg, 0.43 % at 60 km/h, 0.15 % at 4 deg (0.25 % with the contact set at the rule's points,
+    before the contact line was resolved in the rows); 0.18 % at 2 deg with (16, 8)).  The grid stays
+    5 % inside the patch: at the corners, where the clamped sides meet the free edges, the FE
+    converges slowly (its corner singularity)."""
     import tirecasadi as tc
     tire = tc.load_tire()
     failures = []
     cases = [(c, v, f) for c, v in ((0.0, 10 / 3.6), (math.radians(2), 10 / 3.6), (math.radians(2), 60 / 3.6))
              for f in ("bilateral", "tensionless")]
-    # 4 deg: the tensionless belt lifts 15.6 cm^2, a real contact line for the active set (0.74 % of p)
+    # 4 deg: the tensionless belt lifts 5.9 cm^2, a real contact line for the foundation (0.15 % of p)
     cases.append((math.radians(4), 10 / 3.6, "tensionless"))
     for camber, speed, found in cases:
         sol = tc.solve(tire, 4000.0, camber, speed, basis=tc.belt.DEFAULT_BASIS, foundation=found, ends="clamped")

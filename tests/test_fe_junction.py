@@ -32,7 +32,11 @@ section's centreline, the anticlastic load -(D_xy/a) int v_xx dA in the setup, D
 In [B] test_fe_junction_matches_package_two_degrees failed: the tensionless default basis' map was
 1.27 % of p off the FE, its psi 0.41 % low (the package's rule for the clipped foundation, see
 test_fe_junction_matches_richer_basis).  [C]: the default tire recalibrated on the junction (D_x =
-4.640 N m^2), the state the tests run on: it passes (0.26 % of p).
+4.640 N m^2), the state the tests run on: it passes (0.26 % of p).  [D]: [C] with the contact line
+resolved in the package's rows (tc_belt.c, "the clipped foundation on the rule's lines": max(q, 0)
+exact along each of the rule's lines, across on panels cut where a lifted interval enters through an
+end): 0.07 % of p, and the rows hold for the clipped map by an independent rule
+(test_fe_junction_matches_richer_basis).
 """
 
 import math
@@ -340,7 +344,9 @@ def test_fe_junction_matches_package_two_degrees(cam2):
     difference falls to 0.37 % of p).  [C] (the tire recalibrated on the junction, D_x = 4.640 N m^2,
     K_t = 5.948e5 N/m^2, the default since): 0.26 % of p, s -4.0e-4 relative, psi -0.15 % (0.39 of
     its tolerance), m -3.8e-3 N m: the stiffer belt's shorter far-side contact line leaves less of
-    the rule's defect; it is not resolved (the cut cells), only smaller."""
+    the rule's defect; it is not resolved (the cut cells), only smaller.  [D] (the contact line
+    resolved): 0.07 % of p, s -1.6e-4 relative, psi -3.5e-4 relative (0.09 of its tolerance), m
+    -2.2e-3 N m."""
     ok, msg = cam2.check("2 deg, 10 km/h, (11, 6)")
     assert ok, msg
 
@@ -361,31 +367,36 @@ def test_fe_junction_mirror(cam2):
 
 def _rule_defects(sol, P, sc):
     """The package's (56), (60) residuals of its reported (clipped) map by an independent 240 x 240
-    composite Gauss rule: what its own rule (the contact set at its points) leaves out at the
-    contact line."""
+    composite Gauss rule: what its own integration leaves out at the contact line (with the contact
+    set at its rule's points, [B], 3-7e-4; exact along its rule's lines, [C], this rule's own error)."""
     X, Y, Wt = gauss_rect(P, panels=20, n=12)
     q = np.asarray(sol.pressure(X, Y))
     return (float(np.sum(q * Wt)) - P["W"],
             float(np.sum(X * q * Wt)) + P["M_60"] + P["T_psi"] * sc["psi"])
 
 
-def test_fe_junction_matches_richer_basis():
+# the rule defects' tolerance: the independent 240 x 240 rule's own error (its cells cut by the contact
+# line, where max(q, 0) has a kink: measured 5-7e-7 W, 2-3e-7 W b, falling to 1e-8 W with 160 panels
+# along y) plus the package's remaining error in xi (the rule's lines carry the contact line: by an
+# 80 x 80-panel rule 1e-8 W at 2 deg, 2e-7 W at 4 deg), with a margin of 5
+RULE_DEFECT_TOL = (5e-6, 2e-6)   # W, W b
+
+
+def test_fe_junction_matches_richer_basis(cam2):
     """The same at (16, 8), tensionless and bilateral (the FE on each solution's own setup, which
     moves with the basis through theta0, s, m).  Bilateral (a smooth solution but for the corners):
     the richer basis is closer to the FE than the default (measured [A] and [B] 0.29 % -> 0.07 % of
-    p, the Galerkin converging to the FE solution).  Tensionless: hardly closer or not at all
-    (measured [A] 0.29 % -> 0.46 % of p, psi 2.4e-4 -> 1.8e-3 relative; [B] 1.27 % -> 0.84 %, psi
-    4.1e-3 -> 2.1e-3): the package integrates max(q_lin, 0) on its fixed Gauss rule with the
-    contact set at the rule's points, and its rows (56), (60) miss the exact integrals of its own
-    clipped map by [A] -3.4e-4 W and -1.3e-4 W b at (16, 8) (-3.7e-5 W, 2.4e-5 W b at (11, 6)),
-    [B] 4.8e-4 W, 1.9e-4 W b (6.7e-4 W, 3.1e-4 W b at (11, 6)), [C] 1.2e-4 W, 4.8e-5 W b at (16, 8)
-    (max|dq| 0.17 % of p, 0.04 % with the defect in the FE's rows): this rule error does not fall with
-    the basis, and psi, fixed by (60), moves with it.  Within the 1 % of p bound (the default's
-    documented accuracy, which a richer basis must keep).  Then the explanation as a check: the FE
-    with that rule defect added to its rows (56), (60) takes at least half of the difference away
-    (measured [A] 0.46 % -> 0.07 % of p, psi moved by 1.7e-5 rad against the package's 1.3e-5;
-    [B] 0.84 % -> 0.25 %, psi -4.0e-5 against -2.4e-5), or the difference is already down to the
-    bilateral (16, 8)'s plus the two FE errors."""
+    p, the Galerkin converging to the FE solution).  Tensionless: in [A], [B], [C] hardly closer or
+    not at all ([A] 0.29 % -> 0.46 % of p; [B] 1.27 % -> 0.84 %, psi 4.1e-3 -> 2.1e-3 relative; [C]
+    0.26 % -> 0.17 %): the package integrated max(q_lin, 0) with the contact set at its rule's
+    points, and its rows (56), (60) missed the exact integrals of its own clipped map by [A] -3.4e-4 W
+    and -1.3e-4 W b at (16, 8) (-3.7e-5 W, 2.4e-5 W b at (11, 6)), [B] 4.8e-4 W, 1.9e-4 W b (6.7e-4 W,
+    3.1e-4 W b at (11, 6)), [C] 1.2e-4 W, 4.8e-5 W b (1.7e-4 W, 7.9e-5 W b at (11, 6)), not falling
+    with the basis.  [D] the contact line resolved: the defects by the independent 240 x 240 rule
+    (_rule_defects) are 7.1e-8 W, -3.2e-9 W b at (11, 6), 5.0e-8 W, -9.7e-9 W b at (16, 8), that
+    rule's own error at the kink (RULE_DEFECT_TOL), and the tensionless map converges as the bilateral
+    does: 0.07 % -> 0.02 % of p, psi -3.5e-4 -> -1.4e-4 relative.  Within the 1 % of p bound (the
+    default's documented accuracy, which a richer basis must keep)."""
     msgs, ok_all = [], True
     cases = {}
     for found, basis in (("bilateral", (11, 6)), ("bilateral", (16, 8)), ("tensionless", (16, 8))):
@@ -395,17 +406,14 @@ def test_fe_junction_matches_richer_basis():
         msgs.append(msg)
         cases[found, basis] = c
     assert ok_all, "\n".join(msgs)
+    cases["tensionless", (11, 6)] = cam2
     dq = {k: c.dq() / c.P["p"] for k, c in cases.items()}
     assert dq["bilateral", (16, 8)] < dq["bilateral", (11, 6)], dq
-    c = cases["tensionless", (16, 8)]
-    r56, r60 = _rule_defects(c.sol, c.P, c.sc)
-    pert = fj.solve_junction(dict(c.P, W=c.P["W"] + r56, M_60=c.P["M_60"] - r60), "tensionless", 3)
-    dq_pert = float(np.max(np.abs(c.q_pkg - pert.pressure(c.X, c.Y)))) / c.P["p"]
-    print(f"(16, 8) tensionless: rule defects {r56 / c.P['W']:.2e} W, "
-          f"{r60 / (c.P['W'] * c.P['b']):.2e} W b; max|dq| {dq['tensionless', (16, 8)]:.4f} p, "
-          f"with the defect in the FE's rows {dq_pert:.4f} p; psi pkg - fe "
-          f"{c.sc['psi'] - c.fine.psi:.2e}, fe moved by {pert.psi - c.fine.psi:.2e}")
-    # the defect explains at least half of the difference, or there is nothing left to explain
-    # (the bilateral (16, 8)'s basis error plus the two FE solutions' errors)
-    assert dq_pert <= max(0.5 * dq["tensionless", (16, 8)],
-                          dq["bilateral", (16, 8)] + 2 * c.fe_err_q / c.P["p"]), (dq_pert, dq)
+    assert dq["tensionless", (16, 8)] < dq["tensionless", (11, 6)], dq
+    for basis in ((11, 6), (16, 8)):
+        c = cases["tensionless", basis]
+        r56, r60 = _rule_defects(c.sol, c.P, c.sc)
+        d56, d60 = r56 / c.P["W"], r60 / (c.P["W"] * c.P["b"])
+        print(f"{basis} tensionless: rule defects {d56:.2e} W, {d60:.2e} W b; "
+              f"max|dq| {dq['tensionless', basis]:.4f} p; psi pkg - fe {c.sc['psi'] - c.fine.psi:.2e}")
+        assert abs(d56) < RULE_DEFECT_TOL[0] and abs(d60) < RULE_DEFECT_TOL[1], (basis, d56, d60)

@@ -155,17 +155,17 @@ def test_the_rule_and_56(camber_deg):
     (40 x 40 against 20 x 20; the difference bounds the coarse rule's error, so the fine one's): 2.1e-7 W
     and 3.4e-7 W b at 2 deg, 2.9e-7 W and 5e-8 W b at 4 deg: assert 2e-6 (a 10x margin on the kink of
     max(q, 0) along the far side's contact line, which limits the rule to low order in the cut panels).
-    Measured (56) defect, (11, 6): +1.72e-4 W at 2 deg, +2.77e-4 W at 4 deg (at (16, 8): 1.18e-4 W and
-    4e-6 W).  This is the package's known rule defect (docs/model.md, "Not resolved yet: the tensionless
-    rows' quadrature": its Gauss points carry the contact set, the contact line between them is not
-    resolved; ~5e-4 W stated at the earlier calibration, 1.2e-4 W at (16, 8) now): assert 5e-4 W.  The
-    package's own rule holds (56) to its rows' 1e-10 (belt.moments), so the whole defect lies between
-    the two rules, i.e. in the quadrature of the clipped map."""
+    Measured (56), (11, 6): +1.6e-7 W at 2 deg, +4.4e-8 W at 4 deg, within our rule's own error: the
+    package's rows resolve the contact line (tc_belt.c, "the clipped foundation on the rule's lines";
+    docs/model.md, "Built: the tensionless rows resolve the contact line"): assert 2e-6 W, our rule's
+    bound.  (Before, with the contact set at the package's Gauss points, its rule defect was +1.72e-4 W
+    at 2 deg, +2.77e-4 W at 4 deg, 1.18e-4 W and 4e-6 W at (16, 8), and the bound 5e-4 W.)  The
+    package's own integration holds (56) to its rows' 1e-10 (belt.moments)."""
     c = case(camber_deg)
     print(f"{camber_deg} deg: (56) int int q / W - 1 = {c.q / W - 1:.3e}; rule halving {c.dq / W:.1e} W, "
           f"{c.dxq / (W * TIRE.b):.1e} W b")
     assert abs(c.dq) <= 2e-6 * W and abs(c.dxq) <= 2e-6 * W * TIRE.b
-    assert abs(c.q - W) <= 5e-4 * W
+    assert abs(c.q - W) <= 2e-6 * W
     assert c.sol.belt.moments()[0] == pytest.approx(W, rel=1e-10)
 
 
@@ -237,9 +237,10 @@ def test_57_with_the_full_ring(camber_deg, dF_docs):
 def test_60_with_the_table_ring(camber_deg):
     """(60) on the rectangle: int int x q dA + (b/2)(S1 - S2) + n_T (T + s M) = 0, the table's T and M
     at the end's twist alpha - psi (sol.ring_end), our quad springs, our rule's int int x q dA.
-    Measured: 7.85e-5 W b at 2 deg, 2.43e-5 W b at 4 deg: the package's rule defect in int int x q dA
-    (docs/model.md: 3.1e-4 W b at (11, 6) before the recalibration, 4.8e-5 W b at (16, 8) now; measured
-    here at (16, 8): 4.8e-5, 9.2e-5 W b): assert 2e-4 W b.  With int int x q dA of the package's own rule
+    Measured: -1.9e-8 W b at 2 deg, 3.7e-8 W b at 4 deg, within our rule's error (its halving bound,
+    test_the_rule_and_56): assert 2e-6 W b.  (Before the package's rows resolved the contact line, its
+    rule defect in int int x q dA: 7.85e-5, 2.43e-5 W b, 4.8e-5, 9.2e-5 W b at (16, 8), and the bound
+    2e-4 W b.)  With int int x q dA of the package's own rule
     (belt.moments) the same row closes to 1e-12 W b (assert 1e-8, the solve's 1e-10 with margin): the
     rest of the row (springs, T, M, the sign convention) is exact, the residual is the quadrature of
     the clipped map.  The terms (2 deg, N m): int int x q -31.25, (b/2)(S1 - S2) 2.89, n_T T 25.21,
@@ -252,7 +253,7 @@ def test_60_with_the_table_ring(camber_deg):
           f"terms xq {c.xq:.4f}, springs {TIRE.b / 2 * (c.S1 - c.S2):.4f}, n_T T {c.n_T * c.T:.4f}, "
           f"n_T s M {c.n_T * c.s * c.M:.4f} N m")
     assert c.n_T == 2
-    assert abs(r) <= 2e-4 * Wb
+    assert abs(r) <= 2e-6 * Wb
     assert abs(r_pkg) <= 1e-8 * Wb
 
 
@@ -263,7 +264,7 @@ def test_60_with_the_full_ring(camber_deg, dT_docs):
     7.47e-4); T_full / T_table - 1 = 0.37 %, 0.78 %, M 0.05 %, 0.11 %.  Bound: the docs' linearisation
     sizes (T_alpha 0.48 %, 0.9 % at 2, 4 deg; M_alpha <= 0.4 %), so |dT| <= c_T |T|, |dM| <= 0.004 |M|,
     the springs' difference (b/2)|dS1 - dS2| <= b 0.5 cos(alpha) K_r0 2Y |d zeta| (the law's tangent
-    below K_r0), on top of the rule defect's 2e-4 W b of test_60_with_the_table_ring."""
+    below K_r0), on top of our rule's 2e-6 W b of test_60_with_the_table_ring."""
     c = case(camber_deg)
     Wb = W * TIRE.b
     r = row60(c.xq, c.S1, c.S2, c.Tf, c.Mf, c.s, c.n_T)
@@ -271,7 +272,7 @@ def test_60_with_the_full_ring(camber_deg, dT_docs):
     print(f"{camber_deg} deg: (60) full T, M {r / Wb:.3e} W b, full zeta too {r_z / Wb:.3e} W b; "
           f"T {c.Tf / c.T - 1:.4f} M {c.Mf / c.M - 1:.4f}")
     assert abs(c.Tf / c.T - 1) <= dT_docs and abs(c.Mf / c.M - 1) <= 0.004
-    bound = 2e-4 * Wb + c.n_T * (dT_docs * abs(c.T) + 0.004 * c.s * abs(c.M))
+    bound = 2e-6 * Wb + c.n_T * (dT_docs * abs(c.T) + 0.004 * c.s * abs(c.M))
     spring = TIRE.b * 0.5 * math.cos(c.alpha) * TIRE.K_r0 * 2 * c.Y * abs(c.zf - c.zeta)
     assert abs(r) <= bound
     assert abs(r_z) <= bound + spring
@@ -311,4 +312,6 @@ def test_mirror():
     print(f"mirror: (57) {r57[0] / W:.2e} / {r57[1] / W:.2e} W, (60) {r60[0] / Wb:.3e} / {r60[1] / Wb:.3e} W b")
     assert abs(r57[0] - r57[1]) <= 1e-8 * W
     assert abs(r60[0] + r60[1]) <= 1e-8 * Wb
-    assert abs(r60[0]) > 1e-6 * Wb     # the rule defect is there on both sides, mirrored, not zero
+    # (60)'s residual is our rule's own error now (1.9e-8 W b: the package's rows resolve the contact
+    # line); before, the package's rule defect, 7.9e-5 W b, was there on both sides, mirrored
+    assert abs(r60[0]) <= 2e-6 * Wb

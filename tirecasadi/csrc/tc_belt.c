@@ -5,7 +5,7 @@
  * the assembly needs at theta0), tcg_belt_point (at one point of the rule: the chain matrix of the
  * basis' derivatives and the weak form's law), tcg_belt_px / tcg_belt_ry (the 1-D bases).  Here:
  * the loop over the Gauss rule, the tensor-product basis, the linear algebra and the tensionless
- * foundation's active set on the rule's points.
+ * foundation's contact line on the rule's lines ("the clipped foundation on the rule's lines").
  *
  * Unknowns u[TC_BELT_NU(nx, ny)]: the even y-modes' coefficients a_ik (i < nx across, k < ny:
  * L_2k along y; index i ny + k), the odd ones (L_2k+1; nx ny + i ny + k), omega1 [m], omega2
@@ -25,7 +25,16 @@
 #define NL (2 * TC_BELT_NY_MAX)
 #define NPX (3 * NXM) /* tcg_belt_px: P_i, P_i', P_i'' */
 #define NRY (3 * NL)  /* tcg_belt_ry: R_j, R_j', R_j'' */
-#define HIST 64       /* active sets remembered to detect a cycle */
+#define HIST 64       /* contact patterns remembered (full steps onto new ones) */
+#define NSAMP 4       /* a line's bracketing sample: NSAMP points per rule point along it */
+#define SEG_MAX ((TC_BELT_RULE_MAX + 2) / 2)   /* lifted intervals of a line (q has < ms roots) */
+#define SEGW (1 + 2 * SEG_MAX)                  /* a line's record: the count, then the (a, b) pairs */
+#define CUT_MAX (4 * SEG_MAX + 2)               /* the panels' ends across: the roots of q at both ends, and -+1 */
+#define VMAX ((CUT_MAX - 1) * TC_BELT_RULE_MAX)  /* virtual lines: the rule across on each panel */
+#define ROOT_F 1e-15 /* the contact line has stopped moving: the rows' change from its last move, of max |q| */
+#define CUT_Q 1e-12  /* the panels' cuts have stopped moving: q at the ends there, of max |q| (the rule across
+                         moves with a cut at first order where a panel holds an event that is not cut) */
+#define SLIVER 1e-12  /* an interval where |q| stays below this fraction of max |q| keeps its neighbour's state */
 
 int tc_belt_basis_ok(int nx, int ny) { return nx >= 1 && nx <= NXM && ny >= 1 && ny <= TC_BELT_NY_MAX; }
 
@@ -59,6 +68,21 @@ static void rule_size(int nx, int ny, int *mx, int *ms) {
 #define PT_SIZE 127
 #define NSLOT 3
 
+/* per-point data of a line the foundation's rows need (VP_*): m0, mg, the slots' h and t, and
+ * dA/(dxi ds) / W; a virtual line's interpolated from the rule's lines (each a polynomial in xi of
+ * degree < mx at fixed s: the basis' (ybar/c)^4 P_i, its 1/ybar of w_y, the slots' linear x) */
+#define VP_M0 0
+#define VP_MG 9
+#define VP_H 18
+#define VP_T 21
+#define VP_JW 24
+#define VP_SIZE 25
+typedef struct {
+  double lw;                               /* the line's weight across x its dA/(dxi ds) / W */
+  double P[NPX];                           /* tcg_belt_px at its xi */
+  double pd[TC_BELT_RULE_MAX * VP_SIZE];   /* point m's VP_* at pd + m VP_SIZE */
+} vline;
+
 static size_t a8(size_t n) { return (n + 7) & ~(size_t)7; }
 
 /* the belt's part of work, in doubles, laid out in ws (NULL base: sizes only) */
@@ -78,7 +102,6 @@ static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
   TAKE(LU, (size_t)n * n);
   TAKE(r, n);
   TAKE(pts, (size_t)w.npts * PT_SIZE);
-  TAKE(chi, w.npts);
   TAKE(sc, w.npts);
   TAKE(H, (size_t)9 * nyt * nyt);
   TAKE(Wk, (size_t)3 * nx * nyt * nyt);
@@ -89,8 +112,20 @@ static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
   TAKE(d, (size_t)6 * nbm);
   TAKE(px, (size_t)w.mx * NPX + 2 * NPX);
   TAKE(ry, (size_t)w.ms * NRY);
+  TAKE(A0, (size_t)n * n);
+  TAKE(qA, w.npts);
+  TAKE(q0, w.npts);
+  TAKE(cuts, CUT_MAX);
+  TAKE(vseg, (size_t)(CUT_MAX - 1) * w.mx * SEGW);
+  TAKE(lts, (size_t)w.ms * w.ms);
+  TAKE(smps, (size_t)(NSAMP * w.ms + 1) * 2 * w.ms);
+  TAKE(ltx, (size_t)w.mx * w.mx);
+  TAKE(smpx, (size_t)(NSAMP * w.mx + 1) * 2 * w.mx);
+  TAKE(F0, (size_t)3 * nyt * w.ms);
+  TAKE(F1, (size_t)3 * nyt * w.ms);
+  TAKE(G1, (size_t)3 * nyt * w.ms);
   TAKE(hist, HIST);
-  TAKE(chi0, w.npts);
+  TAKE(vl, (sizeof(vline) + sizeof(double) - 1) / sizeof(double));
 #undef TAKE
   w.perm = base ? (int *)(base + off) : NULL;
   off += a8((size_t)n);   /* ints in double slots */
@@ -144,30 +179,33 @@ static int point(const double *S, double xi, double s, double *pt, double *work)
 #define XV(w, l, a, i) ((w)->px[(size_t)(l) * NPX + (a) * NXM + (i)])
 #define YV(w, m, b, yk) ((w)->ry[(size_t)(m) * NRY + (b) * NL + ymode_j((w), (yk))])
 
-/* out[unknown(i, yk)] += sum over the rule's points k of sc[k] e_k . pi_(i,yk)(k), e_k the 9 values
- * at pts + off of point k and pi the products P^(a)_i R^(b)_yk: a vector of the weak form by sum
- * factorisation (per line l the s sum first, then the xi one); points with sc[k] = 0 skipped */
-static void contract_vector(belt_ws *w, int nyt, int off, const double *sc, double *out) {
-  for (int l = 0; l < w->mx; ++l) {
-    double *T = w->T;   /* T[a][yk] */
-    memset(T, 0, sizeof(double) * 3 * (size_t)nyt);
-    for (int m = 0; m < w->ms; ++m) {
-      const int k = l * w->ms + m;
-      if (sc[k] == 0.0) continue;
-      const double *e = w->pts + (size_t)k * PT_SIZE + off;
-      for (int b = 0; b < 3; ++b)
-        for (int yk = 0; yk < nyt; ++yk) {
-          const double yv = sc[k] * YV(w, m, b, yk);
-          for (int a = 0; a < 3; ++a) T[a * nyt + yk] += e[3 * b + a] * yv;
-        }
-    }
-    for (int i = 0; i < w->nx; ++i)
+/* out[unknown(i, yk)] += sum over the points m of rule line l of sc[m] e_m . pi_(i,yk)(m), e_m the 9
+ * values at pts + off of point (l, m) and pi the products P^(a)_i R^(b)_yk: the s sum first, then
+ * the xi one (sum factorisation); points with sc[m] = 0 skipped */
+static void contract_line(belt_ws *w, int nyt, int l, int off, const double *sc, double *out) {
+  double *T = w->T;   /* T[a][yk] */
+  memset(T, 0, sizeof(double) * 3 * (size_t)nyt);
+  for (int m = 0; m < w->ms; ++m) {
+    const int k = l * w->ms + m;
+    if (sc[m] == 0.0) continue;
+    const double *e = w->pts + (size_t)k * PT_SIZE + off;
+    for (int b = 0; b < 3; ++b)
       for (int yk = 0; yk < nyt; ++yk) {
-        double acc = 0.0;
-        for (int a = 0; a < 3; ++a) acc += XV(w, l, a, i) * T[a * nyt + yk];
-        out[unknown(w, i, yk)] += acc;
+        const double yv = sc[m] * YV(w, m, b, yk);
+        for (int a = 0; a < 3; ++a) T[a * nyt + yk] += e[3 * b + a] * yv;
       }
   }
+  for (int i = 0; i < w->nx; ++i)
+    for (int yk = 0; yk < nyt; ++yk) {
+      double acc = 0.0;
+      for (int a = 0; a < 3; ++a) acc += XV(w, l, a, i) * T[a * nyt + yk];
+      out[unknown(w, i, yk)] += acc;
+    }
+}
+
+/* the same over every line (sc[k] at rule point k): a vector of the weak form */
+static void contract_vector(belt_ws *w, int nyt, int off, const double *sc, double *out) {
+  for (int l = 0; l < w->mx; ++l) contract_line(w, nyt, l, off, sc + (size_t)l * w->ms, out);
 }
 
 /* the slots' trial values at a point of x [m]: h_k their part of q (q = .. + sum_k h_k u_ok), l_k of
@@ -183,38 +221,6 @@ static void slot_law(const double *S, double x, double q_end, double w_end, doub
     h[0] = Km, h[1] = Km * x, l[0] = l[1] = 0.0;
   }
   h[2] = l[2] = 0.0;
-}
-
-/* phi_v and h_v = dq/du_v of every basis function at rule point k (for the active set's updates) */
-static void point_vectors(belt_ws *w, int k, int nyt, double *vphi, double *vh) {
-  const int l = k / w->ms, m = k % w->ms;
-  const double *pt = w->pts + (size_t)k * PT_SIZE;
-  for (int i = 0; i < w->nx; ++i)
-    for (int yk = 0; yk < nyt; ++yk) {
-      double f = 0.0, h = 0.0;
-      for (int b = 0; b < 3; ++b)
-        for (int a = 0; a < 3; ++a) {
-          const double pr = XV(w, l, a, i) * YV(w, m, b, yk);
-          f += pt[PT_M0 + 3 * b + a] * pr;
-          h += pt[PT_MG + 3 * b + a] * pr;
-        }
-      vphi[unknown(w, i, yk)] = f, vh[unknown(w, i, yk)] = h;
-    }
-}
-
-/* A += sign x (the foundation's part of point k): rows t = (-phi_v, t1, t2), columns (h_w, h1, h2) */
-static void foundation_point(belt_ws *w, int nb, int k, double sign) {
-  const int N = w->n, nyt = nb / w->nx;
-  const double *pt = w->pts + (size_t)k * PT_SIZE;
-  const double wt = sign * pt[PT_WT];
-  point_vectors(w, k, nyt, w->vphi, w->vh);
-  for (int rr = 0; rr < nb + NSLOT; ++rr) {
-    const double t = rr < nb ? -w->vphi[rr] : pt[PT_T1 + (rr - nb)];
-    double *row = w->A + (size_t)slot(w, nb, rr) * N;
-    const double f = wt * t;
-    for (int cc = 0; cc < nb; ++cc) row[cc] += f * w->vh[cc];
-    for (int k = 0; k < NSLOT; ++k) row[w->nb + k] += f * pt[PT_H1 + k];
-  }
 }
 
 /* The assembly at a setup S (layout BELT_SETUP): the point laws, then by sum factorisation the
@@ -292,7 +298,6 @@ static int assemble(belt_ws *w, const double *S, int nb, double *work) {
         slot_law(S, kp[TC_BP_x], 0.0, 0.0, pt + PT_H1, lift);
       }
       pt[PT_T1] = 1.0, pt[PT_T1 + 1] = kp[TC_BP_x] / b;
-      w->chi[k] = 1.0;
     }
   /* the Galerkin block by sum factorisation: per line l, H[a][a'][yk][yk'] = sum_m sum_(b, b')
    * G'[(a,b),(a',b')] R^(b)_yk R^(b')_yk', G' = G - wt m0 mg^T (the foundation: -phi_v h_w), then
@@ -424,12 +429,590 @@ static void rule_q(belt_ws *w, int nb, const double *u, double *out) {
   }
 }
 
-/* out[i] = (A v + r)_i over the solved unknowns i < nb + NSLOT; mag[i] (may be NULL) = sum_j |A_ij v_j| + |r_i| */
-static void rows_at(const belt_ws *w, int nb, const double *v, double *out, double *mag) {
+/* ------------------------------------------------------------------ the clipped foundation on the rule's lines
+ * The tensionless foundation's part of the rows, int int_{q > 0} a q dA (a the test: -phi_v, t_k), is
+ * the all-contact integral (a polynomial: the assembly's, exact on the rule) less the lifted part,
+ * int int_{q < 0} a q dA, integrated here so that the contact line q = 0 is resolved:
+ *  - along s: on a line xi (x fixed) q(s), phi_v(s), t_k(s) and q's trial rows h_v(s), h_k(s) are
+ *    polynomials of degree < ms (the basis' R_j: 4 + j <= 2 ny + 3 < ms = 2 ny + 5; the end mode, the
+ *    slots: <= 2) and dA/(dxi ds) is constant (dA = (b/2) ybar dxi ds, ybar = ybar(x), or Y), so each is
+ *    the Lagrange interpolant of its values at the line's ms Gauss points, L_m(s) = sw_m sum_j (j + 1/2)
+ *    L_j(s_m) L_j(s) (Legendre L_j; exact by the rule's discrete orthogonality), and the lifted part of
+ *    a line is sum_(m, m') a_m B_mm' q_m', B_mm' = int L_m L_m' ds over its lifted intervals (q's roots
+ *    in s, line_lifted), exact by the ms-point Gauss rule on each interval (degree 2 ms - 2);
+ *  - across: the lifted part along a line is smooth in xi but where a lifted interval enters through
+ *    an end (q(xi, -+1) = 0: it grows as (xi - xi0)^2, or (xi - xi0)^(3/2) where q has no slope in s
+ *    there), so xi's range is cut into panels at those roots (xi_cuts), each with its own Gauss rule
+ *    through a map that clusters its points at the panel's ends (xi_lines).  Its lines are virtual:
+ *    every per-point datum the rows need (m0, mg, the slots' h and t, dA/(dxi ds)) and q itself are
+ *    polynomials in xi of degree < mx = nx + 4 at fixed s (the basis' (ybar/c)^4 P_i, w_y's 1/ybar, the
+ *    slots' linear x), interpolated exactly from the rule's lines; only tcg_belt_px is called at a
+ *    virtual line's xi.  Without a cut (nothing enters through an end) the lines are the rule's.
+ * A is then A0 (every point in contact) less the lifted part of the contact description of the law q
+ * at the rule's points (set_contact); the rows A v + r are the exact F(v) at that v.  The Newton
+ * matrix of int int_{q > 0} q v is int int_{q > 0} (dq) v: q = 0 on the contact line, so its moving
+ * ends add nothing.  Lines (and panels) not cut cost no matrix work. */
+
+/* L_j(s), j < n, with their first and second derivatives (dL, ddL may be NULL; ddL only with dL),
+ * by the three-term recurrence and L'_(j+1) = L'_(j-1) + (2 j + 1) L_j */
+static void legendre(int n, double s, double *L, double *dL, double *ddL) {
+  L[0] = 1.0;
+  if (dL) dL[0] = 0.0;
+  if (ddL) ddL[0] = 0.0;
+  if (n > 1) L[1] = s;
+  if (n > 1 && dL) dL[1] = 1.0;
+  if (n > 1 && ddL) ddL[1] = 0.0;
+  for (int j = 1; j + 1 < n; ++j) {
+    L[j + 1] = ((2 * j + 1) * s * L[j] - j * L[j - 1]) / (j + 1);
+    if (dL) dL[j + 1] = dL[j - 1] + (2 * j + 1) * L[j];
+    if (ddL) ddL[j + 1] = ddL[j - 1] + (2 * j + 1) * dL[j];
+  }
+}
+
+/* lt[m n + j] = sw_m (j + 1/2) L_j(s_m) of the n-point rule (ss, sw): q's Legendre coefficients along a
+ * line are c_j = sum_m lt[m][j] q_m, the Lagrange basis L_m(s) = sum_j lt[m][j] L_j(s) */
+static void line_table(int n, const double *ss, const double *sw, double *lt) {
+  double L[TC_BELT_RULE_MAX];
+  for (int m = 0; m < n; ++m) {
+    legendre(n, ss[m], L, NULL, NULL);
+    for (int j = 0; j < n; ++j) lt[m * n + j] = sw[m] * (j + 0.5) * L[j];
+  }
+}
+
+/* c[j] = sum_m lt[m][j] q[m]: the line's q in Legendre coefficients from its n rule values */
+static void line_coeffs(int n, const double *lt, const double *q, double *c) {
+  for (int j = 0; j < n; ++j) {
+    double acc = 0.0;
+    for (int m = 0; m < n; ++m) acc += lt[m * n + j] * q[m];
+    c[j] = acc;
+  }
+}
+
+/* q(s) from the coefficients, q'(s) into *dq and q''(s) into *ddq (may be NULL; ddq only with dq) */
+static double line_value(int n, const double *c, double s, double *dq, double *ddq) {
+  double L[TC_BELT_RULE_MAX], dL[TC_BELT_RULE_MAX], ddL[TC_BELT_RULE_MAX], v = 0.0, d = 0.0, dd = 0.0;
+  legendre(n, s, L, dq ? dL : NULL, ddq ? ddL : NULL);
+  for (int j = 0; j < n; ++j) v += c[j] * L[j];
+  if (dq) {
+    for (int j = 0; j < n; ++j) d += c[j] * dL[j];
+    *dq = d;
+  }
+  if (ddq) {
+    for (int j = 0; j < n; ++j) dd += c[j] * ddL[j];
+    *ddq = dd;
+  }
+  return v;
+}
+
+/* smp[i 2n + j] = L_j(s_i), smp[i 2n + n + j] = L_j'(s_i) at line_lifted's sample s_i = -1 + 2 i / (NSAMP n) */
+static double sample_point(int n, int i) { return i == NSAMP * n ? 1.0 : -1.0 + 2.0 * i / (NSAMP * n); }
+static void sample_table(int n, double *smp) {
+  for (int i = 0; i <= NSAMP * n; ++i) {
+    double *L = smp + (size_t)i * 2 * n;
+    legendre(n, sample_point(n, i), L, L + n, NULL);
+  }
+}
+
+/* the point of (lo, hi) where q (of = 0) or q' (of = 1) changes sign, the sign at lo being the other
+ * than at hi: Newton's method from the middle, kept in the bracket (bisection where it leaves it), to
+ * round-off for q's root; q''s (it only splits a bracket and tests q's extremum) to 1e-12 */
+static double line_root(int n, const double *c, int of, double lo, double hi) {
+  double d, dd, v = line_value(n, c, lo, &d, of ? &dd : NULL);
+  const int neg = (of ? d : v) < 0.0;
+  const double stop = of ? 1e-12 : 1e-16;
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 100; ++it) {
+    v = line_value(n, c, x, &d, of ? &dd : NULL);
+    const double f = of ? d : v, df = of ? dd : d;
+    if (f == 0.0) return x;
+    if ((f < 0.0) == neg) lo = x;
+    else hi = x;
+    double xn = df == 0.0 ? 0.5 * (lo + hi) : x - f / df;
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+    if (!(xn > lo && xn < hi) || fabs(xn - x) <= stop * (1.0 + fabs(x))) return xn;
+    x = xn;
+  }
+  return x;
+}
+
+/* The lifted intervals of a line, where q < 0 (c: q's n Legendre coefficients along it; qs: the
+ * pressure's scale, max |q|; smp: sample_table): q's roots in (-1, 1) bracketed on NSAMP n + 1 equally spaced points (a
+ * change of q's sign, or of q''s with q's extremum between of the other sign: two roots), each
+ * refined to round-off (line_root); an interval over which |q| stays below SLIVER qs takes its
+ * neighbour's state (q touches 0 there: a tangency that round-off would turn on and off, worth
+ * < SLIVER qs of the rows).  seg[0] = the count, then the pairs (a, b), -1 and 1 exactly at the ends.
+ * 1 if there are more than SEG_MAX intervals (q not a polynomial of degree < n), else 0. */
+static int line_lifted(int n, const double *c, double qs, const double *smp, double *seg) {
+  const int ns = NSAMP * n;
+  double bnd[2 * NSAMP * TC_BELT_RULE_MAX + 2], fs[NSAMP * TC_BELT_RULE_MAX + 1], gs[NSAMP * TC_BELT_RULE_MAX + 1];
+  int st[2 * NSAMP * TC_BELT_RULE_MAX + 1], nbnd = 0;
+  for (int i = 0; i <= ns; ++i) {   /* q and q' at the samples (smp: sample_table) */
+    const double *L = smp + (size_t)i * 2 * n, *dL = L + n;
+    double f = 0.0, g = 0.0;
+    for (int j = 0; j < n; ++j) f += c[j] * L[j], g += c[j] * dL[j];
+    fs[i] = f, gs[i] = g;
+  }
+  bnd[nbnd++] = -1.0;
+  for (int i = 0; i < ns; ++i) {
+    const double s0 = sample_point(n, i), s1 = sample_point(n, i + 1);
+    if ((fs[i] < 0.0) != (fs[i + 1] < 0.0)) {
+      bnd[nbnd++] = line_root(n, c, 0, s0, s1);
+    } else if ((gs[i] < 0.0) != (gs[i + 1] < 0.0)) {   /* an extremum of q between: across 0? */
+      const double sc = line_root(n, c, 1, s0, s1);
+      if ((line_value(n, c, sc, NULL, NULL) < 0.0) != (fs[i] < 0.0))
+        bnd[nbnd++] = line_root(n, c, 0, s0, sc), bnd[nbnd++] = line_root(n, c, 0, sc, s1);
+    }
+  }
+  bnd[nbnd++] = 1.0;
+  /* each interval's state (q < 0 at its middle) and depth (max |q| over its middle and samples) */
+  const int ni = nbnd - 1;
+  for (int k = 0; k < ni; ++k) {
+    const double a = bnd[k], b = bnd[k + 1], fm = line_value(n, c, 0.5 * (a + b), NULL, NULL);
+    double depth = fabs(fm);
+    for (int i = 0; i <= ns; ++i) {
+      const double si = sample_point(n, i);
+      if (si > a && si < b && fabs(fs[i]) > depth) depth = fabs(fs[i]);
+    }
+    st[k] = fm < 0.0;
+    if (!(b > a) || depth <= SLIVER * qs) st[k] = -1 - st[k];   /* undecided: its neighbour's */
+  }
+  for (int k = 0; k < ni; ++k)   /* undecided: the previous interval's state, the first the next decided one's */
+    if (st[k] < 0) {
+      int j = k + 1;
+      while (k == 0 && j < ni && st[j] < 0) ++j;
+      st[k] = k > 0 ? st[k - 1] : (j < ni ? st[j] : -1 - st[k]);
+    }
+  int nseg = 0;
+  for (int k = 0; k < ni; ++k) {
+    if (!st[k]) continue;
+    if (nseg > 0 && seg[2 * nseg] == bnd[k]) {   /* continues the previous lifted interval */
+      seg[2 * nseg] = bnd[k + 1];
+      continue;
+    }
+    if (nseg == SEG_MAX) return 1;
+    seg[1 + 2 * nseg] = bnd[k], seg[2 + 2 * nseg] = bnd[k + 1];
+    ++nseg;
+  }
+  seg[0] = nseg;
+  return 0;
+}
+
+/* B[m n + m'] = sum over seg's intervals of int L_m L_m' ds, by the n-point rule (ss, sw) on each */
+static void lifted_matrix(int n, const double *ss, const double *sw, const double *lt, const double *seg, double *B) {
+  memset(B, 0, sizeof(double) * (size_t)n * n);
+  double L[TC_BELT_RULE_MAX], lag[TC_BELT_RULE_MAX];
+  for (int k = 0; k < (int)seg[0]; ++k) {
+    const double a = seg[1 + 2 * k], b = seg[2 + 2 * k], h = 0.5 * (b - a), mid = 0.5 * (a + b);
+    for (int j = 0; j < n; ++j) {
+      legendre(n, mid + h * ss[j], L, NULL, NULL);
+      for (int m = 0; m < n; ++m) {
+        double acc = 0.0;
+        for (int i = 0; i < n; ++i) acc += lt[m * n + i] * L[i];
+        lag[m] = acc;
+      }
+      const double wj = h * sw[j];
+      for (int m = 0; m < n; ++m) {
+        const double f = wj * lag[m];
+        for (int m2 = m; m2 < n; ++m2) B[m * n + m2] += f * lag[m2];
+      }
+    }
+  }
+  for (int m = 0; m < n; ++m)   /* symmetric */
+    for (int m2 = 0; m2 < m; ++m2) B[m * n + m2] = B[m2 * n + m];
+}
+
+/* whether the contact line of a line has stopped moving: the new intervals have the old's count and
+ * ends, and at each old root r the rows' change from the line's move there, int |q| over it ~ q(r)^2
+ * / (2 |q'(r)|) (q: coefficients c), is <= ROOT_F qs (the well-conditioned form of "the roots no longer
+ * move", weighted by what the move does: a shallow root, where q enters the lifted interval without
+ * slope, must sit the closer) */
+static int seg_settled(int n, const double *c, double qs, const double *old, const double *nw) {
+  if (old[0] != nw[0]) return 0;
+  for (int k = 1; k <= 2 * (int)old[0]; ++k) {
+    const double r = old[k];
+    if (r == -1.0 || r == 1.0 || nw[k] == -1.0 || nw[k] == 1.0) {
+      if (r != nw[k]) return 0;
+      continue;
+    }
+    double d, v = line_value(n, c, r, &d, NULL);
+    if (!(v * v <= 2.0 * ROOT_F * qs * fabs(d))) return 0;
+  }
+  return 1;
+}
+
+/* the rule's nodes and weights of the n-point rule */
+static const double *rule_nodes(int n) { return TC_BELT_RULE_NODE + TC_BELT_RULE_START[n]; }
+static const double *rule_weights(int n) { return TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[n]; }
+
+/* the rule and the tables the contact line needs: along s (ms points) and across (mx), each a Lagrange
+ * table (line_table) and a bracketing sample's Legendre values (sample_table) */
+typedef struct {
+  int mx, ms;
+  const double *xs, *xw, *ss, *sw, *lts, *smps, *ltx, *smpx;
+} line_rule;
+
+/* the rule's tables for (mx, ms) into lts (ms ms), smps ((NSAMP ms + 1) 2 ms), ltx (mx mx), smpx */
+static void rule_tables(int mx, int ms, double *lts, double *smps, double *ltx, double *smpx, line_rule *R) {
+  R->mx = mx, R->ms = ms;
+  R->xs = rule_nodes(mx), R->xw = rule_weights(mx), R->ss = rule_nodes(ms), R->sw = rule_weights(ms);
+  line_table(ms, R->ss, R->sw, lts), sample_table(ms, smps), line_table(mx, R->xs, R->xw, ltx), sample_table(mx, smpx);
+  R->lts = lts, R->smps = smps, R->ltx = ltx, R->smpx = smpx;
+}
+
+static double q_scale(int n, const double *q) {
+  double qs = 0.0;
+  for (int k = 0; k < n; ++k)
+    if (fabs(q[k]) > qs) qs = fabs(q[k]);
+  return qs;
+}
+
+/* The panels across: cuts[0] = -1 < .. < cuts[nc - 1] = 1 at the roots in xi of q at the ends, q(xi, -1)
+ * and q(xi, 1) (polynomials in xi of degree < mx, from the rule's values through the s basis at -+1,
+ * found as line_lifted finds q's along a line): where a lifted interval enters the lines through an
+ * end, its integral along the line starts as (xi - xi0)^2 (or (xi - xi0)^(3/2) where q has no slope
+ * in s at the end: the clamped ends at V = 0), a kink no rule across the whole width integrates well.
+ * Not cut: an interval born inside the lines (a tangency) or two joining, which a panel's rule then
+ * integrates to its own accuracy (measured 2e-4 to 2e-3 W at the envelope's edge, 5.5-6 deg at its
+ * lowest loads, where 60-80 cm^2 lift; <= 5e-7 W up to 4 deg).  Returns nc, 0 on failure. */
+static int xi_cuts(const line_rule *R, const double *q, double qs, double *cuts) {
+  const int mx = R->mx, ms = R->ms;
+  double L[TC_BELT_RULE_MAX], Le[TC_BELT_RULE_MAX], E[TC_BELT_RULE_MAX], c[TC_BELT_RULE_MAX], seg[SEGW];
+  int nc = 0;
+  cuts[nc++] = -1.0;
+  for (int e = -1; e <= 1; e += 2) {
+    for (int j = 0; j < ms; ++j) L[j] = e > 0 || j % 2 == 0 ? 1.0 : -1.0;   /* L_j(+-1) */
+    for (int m = 0; m < ms; ++m) {
+      double acc = 0.0;
+      for (int j = 0; j < ms; ++j) acc += R->lts[m * ms + j] * L[j];
+      Le[m] = acc;
+    }
+    for (int l = 0; l < mx; ++l) {
+      double acc = 0.0;
+      for (int m = 0; m < ms; ++m) acc += Le[m] * q[l * ms + m];
+      E[l] = acc;
+    }
+    line_coeffs(mx, R->ltx, E, c);
+    if (line_lifted(mx, c, qs, R->smpx, seg)) return 0;
+    for (int k = 1; k <= 2 * (int)seg[0]; ++k)
+      if (seg[k] > -1.0 && seg[k] < 1.0) cuts[nc++] = seg[k];
+  }
+  cuts[nc++] = 1.0;
+  for (int i = 1; i < nc; ++i)   /* sorted (insertion), equal ones once */
+    for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) {
+      const double t = cuts[j];
+      cuts[j] = cuts[j - 1], cuts[j - 1] = t;
+    }
+  int k = 1;
+  for (int i = 1; i < nc; ++i)
+    if (cuts[i] > cuts[k - 1]) cuts[k++] = cuts[i];
+  return k;
+}
+
+/* the virtual lines: on each panel (nc - 1 of them) the Gauss rule of as many points as the rule across
+ * has over its width, PANEL_EXTRA more, at least PANEL_MIN and at most mx, through the map xi = mid + h
+ * (3 t - t^3) / 2 (dxi/dt = 0 at the panel's ends: where the clamped ends' q has no slope along s at V
+ * = 0, a lifted interval enters a line with the length sqrt(xi - xi0), and the line's integral grows
+ * as (xi - xi0)^(3/2), smooth in t); xi[j], the weight wx[j].  One panel: the rule's own lines. */
+#define PANEL_MIN 4
+#define PANEL_EXTRA 4
+static int xi_lines(const line_rule *R, const double *cuts, int nc, double *xi, double *wx) {
+  const int mx = R->mx;
+  int nv = 0;
+  if (nc == 2) {
+    for (int g = 0; g < mx; ++g) xi[g] = R->xs[g], wx[g] = R->xw[g];
+    return mx;
+  }
+  for (int p = 0; p + 1 < nc; ++p) {
+    const double h = 0.5 * (cuts[p + 1] - cuts[p]), mid = 0.5 * (cuts[p + 1] + cuts[p]);
+    int np = (int)ceil(mx * h) + PANEL_EXTRA;
+    np = np < PANEL_MIN ? PANEL_MIN : np > mx ? mx : np;
+    const double *g = rule_nodes(np), *gw = rule_weights(np);
+    for (int k = 0; k < np; ++k, ++nv) {
+      const double t = g[k];
+      xi[nv] = mid + h * 0.5 * (3.0 * t - t * t * t), wx[nv] = h * 1.5 * (1.0 - t * t) * gw[k];
+    }
+  }
+  return nv;
+}
+
+/* lx[l]: the Lagrange basis of the rule across at virtual line j (one panel: e_j exactly) */
+static void xi_weights(const line_rule *R, int nc, int j, double xi, double *lx) {
+  const int mx = R->mx;
+  if (nc == 2) {
+    for (int l = 0; l < mx; ++l) lx[l] = l == j ? 1.0 : 0.0;
+    return;
+  }
+  double L[TC_BELT_RULE_MAX];
+  legendre(mx, xi, L, NULL, NULL);
+  for (int l = 0; l < mx; ++l) {
+    double acc = 0.0;
+    for (int i = 0; i < mx; ++i) acc += R->ltx[l * mx + i] * L[i];
+    lx[l] = acc;
+  }
+}
+
+/* out[m] = sum_l lx[l] v[(l ms + m) stride + off]: a per-point value on a virtual line */
+static void xi_interp(const line_rule *R, const double *lx, const double *v, size_t stride, int off, double *out) {
+  for (int m = 0; m < R->ms; ++m) {
+    double acc = 0.0;
+    for (int l = 0; l < R->mx; ++l) acc += lx[l] * v[((size_t)l * R->ms + m) * stride + off];
+    out[m] = acc;
+  }
+}
+
+/* q along virtual line j (lx its weights) and its lifted intervals (seg); qv may be NULL.  1 on failure */
+static int vline_lifted(const line_rule *R, const double *lx, const double *q, double qs, double *qv, double *seg) {
+  double c[TC_BELT_RULE_MAX], qq[TC_BELT_RULE_MAX];
+  xi_interp(R, lx, q, 1, 0, qq);
+  if (qv) memcpy(qv, qq, sizeof(double) * (size_t)R->ms);
+  line_coeffs(R->ms, R->lts, qq, c);
+  return line_lifted(R->ms, c, qs, R->smps, seg);
+}
+
+/* The contact description of q (the linear law at the rule's points): its panels (cuts, nc) and the
+ * lifted intervals of each virtual line (seg, SEGW a line; nv lines); the pattern's hash (the rule
+ * points' contact states, the cuts' count, each line's intervals' count; may be NULL).  1 on failure */
+static int contact_of(const line_rule *R, const double *q, double *cuts, int *nc, double *xi, double *wx, double *seg,
+                      int *nv, uint64_t *hash) {
+  const double qs = q_scale(R->mx * R->ms, q);
+  double lx[TC_BELT_RULE_MAX];
+  *nc = xi_cuts(R, q, qs, cuts);
+  if (!*nc) return 1;
+  *nv = xi_lines(R, cuts, *nc, xi, wx);
+  uint64_t h = 1469598103934665603ULL;
+  for (int k = 0; k < R->mx * R->ms; ++k) h = (h ^ (uint64_t)(q[k] > 0.0)) * 1099511628211ULL;
+  h = (h ^ (uint64_t)*nc) * 1099511628211ULL;
+  for (int j = 0; j < *nv; ++j) {
+    xi_weights(R, *nc, j, xi[j], lx);
+    if (vline_lifted(R, lx, q, qs, NULL, seg + (size_t)j * SEGW)) return 1;
+    h = (h ^ (uint64_t)seg[(size_t)j * SEGW]) * 1099511628211ULL;
+  }
+  if (hash) *hash = h;
+  return 0;
+}
+
+/* whether q's contact line is the description's (cuts, nc; its lines' intervals seg, nv): the same
+ * count of cuts, q at the ends <= CUT_Q max |q| at each interior cut, and on each of the
+ * description's virtual lines q's intervals settled on its (seg_settled) */
+static int contact_settled(const line_rule *R, const double *q, const double *cuts, int nc, const double *seg, int nv) {
+  const double qs = q_scale(R->mx * R->ms, q);
+  double nc_cuts[CUT_MAX], xi[VMAX], wx[VMAX], lx[TC_BELT_RULE_MAX], c[TC_BELT_RULE_MAX], qv[TC_BELT_RULE_MAX],
+      sl[SEGW];
+  if (xi_cuts(R, q, qs, nc_cuts) != nc) return 0;
+  for (int k = 1; k + 1 < nc; ++k) {   /* q at both ends at the old cut: one of them ~ 0 */
+    double L[TC_BELT_RULE_MAX], Lm[TC_BELT_RULE_MAX], lo = INFINITY;
+    xi_weights(R, 3, -1, cuts[k], lx);
+    xi_interp(R, lx, q, 1, 0, qv);
+    line_coeffs(R->ms, R->lts, qv, c);
+    legendre(R->ms, 1.0, L, NULL, NULL), legendre(R->ms, -1.0, Lm, NULL, NULL);
+    double e1 = 0.0, e0 = 0.0;
+    for (int j = 0; j < R->ms; ++j) e1 += c[j] * L[j], e0 += c[j] * Lm[j];
+    lo = fmin(fabs(e1), fabs(e0));
+    if (!(lo <= CUT_Q * qs)) return 0;
+  }
+  if (xi_lines(R, cuts, nc, xi, wx) != nv) return 0;
+  for (int j = 0; j < nv; ++j) {
+    xi_weights(R, nc, j, xi[j], lx);
+    if (vline_lifted(R, lx, q, qs, qv, sl)) return 0;
+    line_coeffs(R->ms, R->lts, qv, c);
+    if (!seg_settled(R->ms, c, qs, seg + (size_t)j * SEGW, sl)) return 0;
+  }
+  return 1;
+}
+
+
+/* virtual line j (at xi, weight wx, lx its weights across) of the solve's rule into vl; 1 on failure */
+static int vline_data(belt_ws *w, const line_rule *R, int nc, int j, double xi, double wx, const double *lx, vline *vl,
+                      double *work) {
+  const int ms = w->ms, mx = w->mx;
+  const double *sw = R->sw;
+  if (nc == 2) {
+    memcpy(vl->P, w->px + (size_t)j * NPX, sizeof vl->P);
+  } else {
+    const double *in[1] = {&xi};
+    double *out[1] = {vl->P};
+    if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return 1;
+  }
+  for (int m = 0; m < ms; ++m) {
+    double *d = vl->pd + (size_t)m * VP_SIZE;
+    memset(d, 0, sizeof(double) * VP_SIZE);
+    for (int l = 0; l < mx; ++l) {
+      if (lx[l] == 0.0) continue;
+      const double *pt = w->pts + ((size_t)l * ms + m) * PT_SIZE;
+      for (int c = 0; c < 9; ++c) d[VP_M0 + c] += lx[l] * pt[PT_M0 + c], d[VP_MG + c] += lx[l] * pt[PT_MG + c];
+      for (int k = 0; k < NSLOT; ++k) d[VP_H + k] += lx[l] * pt[PT_H1 + k], d[VP_T + k] += lx[l] * pt[PT_T1 + k];
+      d[VP_JW] += lx[l] * pt[PT_WT] / (R->xw[l] * sw[m]);
+    }
+  }
+  vl->lw = wx * vl->pd[VP_JW];
+  return 0;
+}
+
+/* F0[a][yk][m] = sum_b m0[3 b + a] R^(b)_yk and F1 the same of mg at the ms points of a line (phi_(i,yk)
+ * = sum_a P^(a)_i F0[a][yk], h_(i,yk) likewise of F1); mask bit a set where F0's (F1's) a block is
+ * not zero (the foundation's test and trial are w and w_y: a = 0 only) */
+static void vline_fvectors(belt_ws *w, const vline *vl, int nyt, int *mask0, int *mask1) {
+  const int ms = w->ms;
+  *mask0 = *mask1 = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int yk = 0; yk < nyt; ++yk)
+      for (int m = 0; m < ms; ++m) {
+        const double *d = vl->pd + (size_t)m * VP_SIZE;
+        double f0 = 0.0, f1 = 0.0;
+        for (int b = 0; b < 3; ++b) {
+          const double yv = YV(w, m, b, yk);
+          f0 += d[VP_M0 + 3 * b + a] * yv, f1 += d[VP_MG + 3 * b + a] * yv;
+        }
+        const size_t e = ((size_t)a * nyt + yk) * ms + m;
+        w->F0[e] = f0, w->F1[e] = f1;
+        if (f0 != 0.0) *mask0 |= 1 << a;
+        if (f1 != 0.0) *mask1 |= 1 << a;
+      }
+}
+
+#define VPX(vl, a, i) ((vl)->P[(a) * NXM + (i)])
+
+/* A -= lw a B b^T, a line's foundation rows over its lifted matrix B (the test a = (-phi_v, t_k), the
+ * trial b = (h_v, h_k) at its points; the Galerkin block by sum factorisation: A[(i,yk),(i',yk')] +=
+ * lw sum_(a,a') P^(a)_i P^(a')_i' sum_(m,m') F0[a][yk][m] B_mm' F1[a'][yk'][m']) */
+static void vline_update(belt_ws *w, int nb, const vline *vl, const double *B) {
+  const int N = w->n, ms = w->ms, nyt = nb / w->nx;
+  const double lw = vl->lw;
+  int mask0, mask1;
+  vline_fvectors(w, vl, nyt, &mask0, &mask1);
+  /* G1[a'][yk'][m] = sum_m' B_mm' F1[a'][yk'][m'] */
+  for (size_t e = 0; e < (size_t)3 * nyt; ++e) {
+    if (!(mask1 >> (e / nyt) & 1)) continue;
+    const double *f = w->F1 + e * ms;
+    for (int m = 0; m < ms; ++m) {
+      double acc = 0.0;
+      for (int m2 = 0; m2 < ms; ++m2) acc += B[m * ms + m2] * f[m2];
+      w->G1[e * ms + m] = acc;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int a2 = 0; a2 < 3; ++a2) {
+      if (!(mask0 >> a & 1) || !(mask1 >> a2 & 1)) continue;
+      double *Hh = w->H;   /* lw sum_m F0[a][yk][m] G1[a2][yk'][m] */
+      for (int yk = 0; yk < nyt; ++yk)
+        for (int yk2 = 0; yk2 < nyt; ++yk2) {
+          const double *f = w->F0 + ((size_t)a * nyt + yk) * ms, *g = w->G1 + ((size_t)a2 * nyt + yk2) * ms;
+          double acc = 0.0;
+          for (int m = 0; m < ms; ++m) acc += f[m] * g[m];
+          Hh[(size_t)yk * nyt + yk2] = lw * acc;
+        }
+      const int ne = nyt < w->ny ? nyt : w->ny;   /* the even y-modes' columns, then the odd ones' */
+      for (int i = 0; i < w->nx; ++i)
+        for (int i2 = 0; i2 < w->nx; ++i2) {
+          const double pp = VPX(vl, a, i) * VPX(vl, a2, i2);
+          for (int yk = 0; yk < nyt; ++yk) {
+            double *Ae = w->A + (size_t)unknown(w, i, yk) * N + unknown(w, i2, 0);
+            const double *hr = Hh + (size_t)yk * nyt;
+            for (int yk2 = 0; yk2 < ne; ++yk2) Ae[yk2] += pp * hr[yk2];
+            if (nyt > ne) {
+              double *Ao = w->A + (size_t)unknown(w, i, yk) * N + unknown(w, i2, ne);
+              for (int yk2 = ne; yk2 < nyt; ++yk2) Ao[yk2 - ne] += pp * hr[yk2];
+            }
+          }
+        }
+    }
+  /* the slots: columns h_k (A[v][o_k] += lw phi_v . B h_k), rows t_k (A[o_k][v] -= lw (B t_k) . h_v),
+   * and their 3 x 3 block (A[o_r][o_k] -= lw t_r . B h_k) */
+  for (int k = 0; k < NSLOT; ++k) {
+    double vh[TC_BELT_RULE_MAX], vt[TC_BELT_RULE_MAX];
+    for (int m = 0; m < ms; ++m) {
+      double ah = 0.0, at = 0.0;
+      for (int m2 = 0; m2 < ms; ++m2) {
+        const double *d = vl->pd + (size_t)m2 * VP_SIZE;
+        ah += B[m * ms + m2] * d[VP_H + k], at += B[m * ms + m2] * d[VP_T + k];
+      }
+      vh[m] = ah, vt[m] = at;
+    }
+    for (int a = 0; a < 3; ++a) {
+      const int on0 = mask0 >> a & 1, on1 = mask1 >> a & 1;
+      if (!on0 && !on1) continue;
+      for (int yk = 0; yk < nyt; ++yk) {
+        double c0 = 0.0, c1 = 0.0;
+        const double *f0 = w->F0 + ((size_t)a * nyt + yk) * ms, *f1 = w->F1 + ((size_t)a * nyt + yk) * ms;
+        for (int m = 0; m < ms; ++m) c0 += f0[m] * vh[m], c1 += f1[m] * vt[m];
+        for (int i = 0; i < w->nx; ++i) {
+          const double px = lw * VPX(vl, a, i);
+          if (on0) w->A[(size_t)unknown(w, i, yk) * N + w->nb + k] += px * c0;
+          if (on1) w->A[(size_t)(w->nb + k) * N + unknown(w, i, yk)] -= px * c1;
+        }
+      }
+    }
+    for (int r = 0; r < NSLOT; ++r) {
+      double acc = 0.0;
+      for (int m = 0; m < ms; ++m) acc += vl->pd[(size_t)m * VP_SIZE + VP_T + r] * vh[m];
+      w->A[(size_t)(w->nb + r) * N + w->nb + k] -= lw * acc;
+    }
+  }
+}
+
+/* out -= lw a (B qv): a line's lifted part of the rows at a point whose q on the line is qv (out: the
+ * solved unknowns' rows, nb + NSLOT) */
+static void vline_rows(belt_ws *w, int nb, const vline *vl, const double *B, const double *qv, double *out) {
+  const int ms = w->ms, nyt = nb / w->nx;
+  double d[TC_BELT_RULE_MAX];
+  int mask0, mask1;
+  for (int m = 0; m < ms; ++m) {
+    double acc = 0.0;
+    for (int m2 = 0; m2 < ms; ++m2) acc += B[m * ms + m2] * qv[m2];
+    d[m] = acc;
+  }
+  vline_fvectors(w, vl, nyt, &mask0, &mask1);
+  for (int a = 0; a < 3; ++a) {   /* the Galerkin rows: -phi_v, so out_v += lw sum_m phi_v d_m */
+    if (!(mask0 >> a & 1)) continue;
+    for (int yk = 0; yk < nyt; ++yk) {
+      const double *f = w->F0 + ((size_t)a * nyt + yk) * ms;
+      double acc = 0.0;
+      for (int m = 0; m < ms; ++m) acc += f[m] * d[m];
+      for (int i = 0; i < w->nx; ++i) out[unknown(w, i, yk)] += vl->lw * VPX(vl, a, i) * acc;
+    }
+  }
+  for (int k = 0; k < NSLOT; ++k) {
+    double acc = 0.0;
+    for (int m = 0; m < ms; ++m) acc += vl->pd[(size_t)m * VP_SIZE + VP_T + k] * d[m];
+    out[nb + k] -= vl->lw * acc;
+  }
+}
+
+/* the solve's line_rule (its tables in w) */
+static line_rule ws_rule(const belt_ws *w) {
+  line_rule R = {w->mx, w->ms, rule_nodes(w->mx), rule_weights(w->mx), rule_nodes(w->ms), rule_weights(w->ms),
+                 w->lts, w->smps, w->ltx, w->smpx};
+  return R;
+}
+
+/* A = A0 less the lifted part of q's contact description (the linear law at the rule's points), which
+ * becomes the matrix's (w->cuts, ncut, vseg, nv; q kept in w->qA); then A v + r = F(v), the tensionless
+ * rows exactly, at the v whose law q is.  *hash (may be NULL): the pattern's (contact_of).  1 on failure */
+static int set_contact(belt_ws *w, int nb, const double *q, uint64_t *hash, double *work) {
+  const line_rule R = ws_rule(w);
+  const int N = w->n;
+  double xi[VMAX], wx[VMAX], lx[TC_BELT_RULE_MAX], B[TC_BELT_RULE_MAX * TC_BELT_RULE_MAX];
+  memcpy(w->A, w->A0, sizeof(double) * (size_t)N * N);
+  if (contact_of(&R, q, w->cuts, &w->ncut, xi, wx, w->vseg, &w->nv, hash)) return 1;
+  memcpy(w->qA, q, sizeof(double) * (size_t)w->npts);
+  for (int j = 0; j < w->nv; ++j) {
+    const double *seg = w->vseg + (size_t)j * SEGW;
+    if (seg[0] == 0.0) continue;   /* lines not cut cost nothing more */
+    xi_weights(&R, w->ncut, j, xi[j], lx);
+    lifted_matrix(w->ms, R.ss, R.sw, R.lts, seg, B);
+    if (vline_data(w, &R, w->ncut, j, xi[j], wx[j], lx, (vline *)w->vl, work)) return 1;
+    vline_update(w, nb, (vline *)w->vl, B);
+  }
+  return 0;
+}
+
+/* out[i] = (A v + r)_i over the solved unknowns i < nb + NSLOT (A: w->A, or w->A0: every point in
+ * contact); mag[i] (may be NULL) = sum_j |A_ij v_j| + |r_i| */
+static void rows_at(const belt_ws *w, const double *A, int nb, const double *v, double *out, double *mag) {
   const int n = nb + NSLOT, N = w->n;
   for (int i = 0; i < n; ++i) {
     const int I = slot(w, nb, i);
-    const double *Arow = w->A + (size_t)I * N;
+    const double *Arow = A + (size_t)I * N;
     double acc = w->r[I], m = fabs(w->r[I]);
     for (int j = 0; j < n; ++j) {
       const double t = Arow[slot(w, nb, j)] * v[slot(w, nb, j)];
@@ -453,7 +1036,7 @@ static int linear_solve(belt_ws *w, int nb, double *u) {
   if (tc_dense_factor(n, w->LU, w->perm)) return 1;
   for (int step = 0; step < 3; ++step) {   /* the solve, then two corrections from the rows' residual */
     if (step) {
-      rows_at(w, nb, u, rhs, NULL);
+      rows_at(w, w->A, nb, u, rhs, NULL);
       for (int i = 0; i < n; ++i) rhs[i] = -rhs[i];
     }
     if (tc_dense_lu_solve(n, w->LU, w->perm, rhs)) return 1;
@@ -471,7 +1054,7 @@ static int linear_solve(belt_ws *w, int nb, double *u) {
  * the long one makes (ybar/c)^4 span 1e5) */
 static double residual(const belt_ws *w, int nb, const double *u) {
   double res[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT], mag[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT], m = 0.0;
-  rows_at(w, nb, u, res, mag);
+  rows_at(w, w->A, nb, u, res, mag);
   for (int i = 0; i < nb + NSLOT; ++i) {
     const double rel = mag[i] > 0.0 ? fabs(res[i]) / mag[i] : fabs(res[i]);
     if (!(rel <= m)) m = rel;
@@ -479,99 +1062,93 @@ static double residual(const belt_ws *w, int nb, const double *u) {
   return m;
 }
 
-static uint64_t set_hash(const double *chi, int n) {
-  uint64_t hsh = 1469598103934665603ULL;
-  for (int k = 0; k < n; ++k) hsh = (hsh ^ (uint64_t)(chi[k] != 0.0)) * 1099511628211ULL;
-  return hsh;
-}
-
-/* F(v) = A v + r + sum over the points k whose contact state at v differs from chi of
- * (chi_k(v) - chi_k) wt_k t_k q_k(v): the tensionless rows at v, exactly, with A assembled for chi;
- * q (npts) is v's linear law at the points, out its rows (n, the solved unknowns' slots); returns
- * the scaled rows' sum of squares (the merit function of the damped Newton) */
-static double tensionless_rows(belt_ws *w, int nb, const double *v, const double *q, double *out) {
-  const int n = nb + NSLOT, nyt = nb / w->nx;
-  rows_at(w, nb, v, out, NULL);
-  for (int k = 0; k < w->npts; ++k) {
-    const double on = q[k] > 0.0 ? 1.0 : 0.0, sgn = on - w->chi[k];
-    if (sgn == 0.0) continue;
-    const double *pt = w->pts + (size_t)k * PT_SIZE, f = sgn * pt[PT_WT] * q[k];
-    point_vectors(w, k, nyt, w->vphi, w->vh);
-    for (int i = 0; i < nb; ++i) out[i] -= f * w->vphi[i];
-    for (int k2 = 0; k2 < NSLOT; ++k2) out[nb + k2] += f * pt[PT_T1 + k2];
-  }
-  double m = 0.0;
-  for (int i = 0; i < n; ++i) m += out[i] * out[i];
-  return isfinite(m) ? m : INFINITY;
-}
-
-/* The belt at a setup: bilateral, one linear solve.  Tensionless: q = max(linear law, 0) at the
- * rule's points, a piecewise-linear system solved by a damped semi-smooth Newton method: at u, the
- * contact set chi(u) = [q(u) > 0] gives the Newton matrix A(chi) (updated by the points that
- * changed), the step goes to the solution of A(chi) u' = -r (the primal-dual active set's full
- * step), taken whole until a contact set comes back (a cycle), then halved until the rows' |F|^2 falls by a factor 1 - 2e-4 t (Armijo on the merit
- * 0.5 |F|^2, for which the Newton direction descends; F exact at the trial point, tensionless_rows).  Converged when a full step lands on a point whose contact set is the
- * one it was computed with (then A u = -r exactly).  Without the damping term C_m V w_y these
- * rows are the gradient of a convex energy (bending, membrane pre-stress, the tread's
- * 0.5 K_m max(d, 0)^2, the load's work), so the damped method cannot cycle.  TC_NOT_CONVERGED:
- * singular, non-finite, a step that does not decrease |F| (stats->active_cycle = 1), or more than
- * TC_BELT_ACTIVE_MAX Newton steps. */
+/* The belt at a setup: bilateral, one linear solve.  Tensionless: q = max(linear law, 0) with its
+ * contact line resolved ("the clipped foundation on the rule's lines"): a piecewise-polynomial system,
+ * continuously differentiable (the contact line, where q = 0, moves without a jump in the rows or their
+ * derivative), solved by a damped Newton method.  At u, the contact description of u's law gives the
+ * Newton matrix A(u) (set_contact) and the rows F(u) = A(u) u + r exactly (q is linear in u); the step
+ * goes to the solution of A(u) u' = -r, taken whole onto a contact pattern not met before (the rule
+ * points' contact states, the panels' and the lines' counts: the primal-dual active set's full step,
+ * which may raise |F| on the way, as the points' active set did) or where the rows' |F|^2 falls by the
+ * factor 1 - 2e-4 t (Armijo on the merit 0.5 |F|^2, for which the Newton direction descends; F exact at
+ * the trial point), else halved until it falls.  Converged when a full step lands on a u whose contact
+ * line is the one its matrix was built with (contact_settled: on each of the matrix's lines the same
+ * intervals' count and ends, and the rows' change from each root's move, q(u)^2 / (2 |q'(u)|) at the
+ * old root, <= ROOT_F max |q|; the same count of cuts, q(u) at the ends <= CUT_Q max |q| at the old
+ * ones): then A u + r = 0 to round-off, and F(u) differs from it by that second-order change (q = 0 on
+ * the line); Newton's convergence is quadratic, so the last move is far below the tolerance, and the
+ * map's integrals (tc_belt_moments, from u's own description) meet the rows to round-off.  And the
+ * rows' componentwise backward error must be <=
+ * tol.  Without the damping term C_m V w_y these rows are the gradient of a convex energy (bending,
+ * membrane pre-stress, the tread's 0.5 K_m max(d, 0)^2, the load's work), so the damped method
+ * converges.  TC_NOT_CONVERGED: singular, non-finite, a step that does not decrease |F|
+ * (stats->active_cycle = 1), or more than TC_BELT_ACTIVE_MAX Newton steps. */
 int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double *u, double tol,
                    tc_belt_stats *st, double *work) {
-  const int nb = odd ? w->nb : w->nb / 2;
+  const int nb = odd ? w->nb : w->nb / 2, N = w->n;
   for (int a = 0; a < w->n; ++a) u[a] = 0.0;
   if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
-  int sweeps = 0, status = TC_NOT_CONVERGED, stalled = 0, full = 1, damped = 0, nh = 0;
+  line_rule R;
+  rule_tables(w->mx, w->ms, w->lts, w->smps, w->ltx, w->smpx, &R);
+  memcpy(w->A0, w->A, sizeof(double) * (size_t)N * N);
+  /* every point in contact: one panel, the rule's lines, none lifted */
+  w->ncut = 2, w->cuts[0] = -1.0, w->cuts[1] = 1.0, w->nv = w->mx;
+  for (int j = 0; j < w->nv; ++j) w->vseg[(size_t)j * SEGW] = 0.0;
+  for (int k = 0; k < w->npts; ++k) w->qA[k] = 1.0;
+  int sweeps = 0, status = TC_NOT_CONVERGED, stalled = 0, nh = 0;
   double *un = w->d, *F = w->d + w->nb + NSLOT;     /* scratch: the Newton point, the rows */
-  if (w->warm && foundation == TC_FOUNDATION_TENSIONLESS)   /* the first step from a nearby contact set */
-    for (int k = 0; k < w->npts; ++k)
-      if (w->chi0[k] == 0.0) foundation_point(w, nb, k, -1.0), w->chi[k] = 0.0;
-  if (linear_solve(w, nb, u)) goto done;         /* the bilateral solution: every point in contact */
+  if (w->warm && foundation == TC_FOUNDATION_TENSIONLESS && set_contact(w, nb, w->q0, NULL, work))   /* nearby */
+    goto done;
+  if (linear_solve(w, nb, u)) goto done;         /* the bilateral solution, or the warm start's */
   ++sweeps;
   if (foundation == TC_FOUNDATION_BILATERAL) { status = TC_CONVERGED; goto done; }
+  /* u solves A u = -r for the matrix's contact line: converged if u's own is that one (contact_settled),
+   * with A u + r = 0 to round-off and F(u) - (A u + r) of second order in the line's last move (q = 0
+   * on it); else A for u's, whose rows are then F(u) */
+  rule_q(w, nb, u, w->sc);
+  if (contact_settled(&R, w->sc, w->cuts, w->ncut, w->vseg, w->nv)) { status = TC_CONVERGED; goto done; }
+  if (set_contact(w, nb, w->sc, NULL, work)) goto done;
   for (;;) {
-    /* the contact set at u, and A for it */
-    rule_q(w, nb, u, w->sc);
-    int changed = 0;
-    for (int k = 0; k < w->npts; ++k) {
-      const double on = w->sc[k] > 0.0 ? 1.0 : 0.0;
-      if (on != w->chi[k]) {
-        foundation_point(w, nb, k, on - w->chi[k]);
-        w->chi[k] = on;
-        changed = 1;
-      }
-    }
-    /* a full step onto a point whose contact set it was computed with: A(chi) u = -r, solved */
-    if (!changed && full) { status = TC_CONVERGED; break; }
     if (sweeps >= TC_BELT_ACTIVE_MAX) break;
-    if (!damped) {            /* full steps (the primal-dual active set) until a set comes back */
-      const uint64_t hsh = set_hash(w->chi, w->npts);
-      for (int i = 0; i < nh && i < HIST; ++i) damped |= ((uint64_t *)w->hist)[i] == hsh;
-      ((uint64_t *)w->hist)[nh++ % HIST] = hsh;
-      if (!damped) {
-        if (linear_solve(w, nb, u)) break;
-        ++sweeps;
-        full = 1;
-        continue;
-      }
-    }
-    const double f0 = tensionless_rows(w, nb, u, w->sc, F);
-    /* the Newton point: A(chi) un = -r */
+    double f0 = 0.0, big = 0.0;
+    rows_at(w, w->A, nb, u, F, un);   /* F(u) and (in un, for now) its terms' sizes */
+    for (int i = 0; i < nb + NSLOT; ++i) f0 += F[i] * F[i], big = fmax(big, un[i]);
+    const double solved = (tol * big) * (tol * big);   /* rows below tol of their largest terms: solved */
+    /* the Newton point: A(u) un = -r */
     for (int i = 0; i < w->n; ++i) un[i] = u[i];
     if (linear_solve(w, nb, un)) break;
     ++sweeps;
-    /* damping: the largest t = 1, 1/2, .. with |F(u + t (un - u))| <= (1 - 1e-4 t) |F(u)| */
+    /* the step: whole if un's contact line is u's (converged, above), |F(un)|^2 falls (Armijo), is
+     * below `solved` (round-off: it need not fall) or un's contact pattern is new (the primal-dual
+     * active set's full step); else the largest t = 1/2, 1/4, .. with |F(u + t (un - u))|^2 <=
+     * (1 - 2e-4 t) |F(u)|^2.  Each trial's F exactly: A for its contact line (set_contact), the rows */
     double t = 1.0, ft = INFINITY;
     double trial[TC_BELT_NX_MAX * 2 * TC_BELT_NY_MAX + NSLOT];
+    int done_step = 0;
     for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
+      uint64_t hsh;
       for (int i = 0; i < w->n; ++i) trial[i] = u[i] + t * (un[i] - u[i]);
       rule_q(w, nb, trial, w->sc);
-      ft = tensionless_rows(w, nb, trial, w->sc, F);
-      if (ft <= (1.0 - 2e-4 * t) * f0 || ft <= 1e-6 * tol * tol) break;
+      if (t == 1.0 && contact_settled(&R, w->sc, w->cuts, w->ncut, w->vseg, w->nv)) {
+        for (int i = 0; i < w->n; ++i) u[i] = trial[i];
+        status = TC_CONVERGED, done_step = 1;
+        break;
+      }
+      if (set_contact(w, nb, w->sc, &hsh, work)) { done_step = 1; break; }
+      rows_at(w, w->A, nb, trial, F, NULL);
+      ft = 0.0;
+      for (int i = 0; i < nb + NSLOT; ++i) ft += F[i] * F[i];
+      if (!isfinite(ft)) ft = INFINITY;
+      if (ft <= (1.0 - 2e-4 * t) * f0 || ft <= solved) break;
+      if (t == 1.0 && isfinite(ft)) {   /* a contact pattern not met before: the full step */
+        int seen = 0;
+        for (int i = 0; i < nh && i < HIST; ++i) seen |= ((uint64_t *)w->hist)[i] == hsh;
+        if (!seen) { ((uint64_t *)w->hist)[nh++ % HIST] = hsh; break; }
+      }
     }
-    if (!(ft <= (1.0 - 2e-4 * t) * f0) && !(ft <= 1e-6 * tol * tol)) { stalled = 1; break; }
+    if (done_step) break;
+    if (!(ft <= (1.0 - 2e-4 * t) * f0) && !(ft <= solved) && t != 1.0) { stalled = 1; break; }
     for (int i = 0; i < w->n; ++i) u[i] = trial[i];
-    full = t == 1.0;
   }
 done:;
   const double rn = status == TC_CONVERGED ? residual(w, nb, u) : INFINITY;
@@ -580,12 +1157,17 @@ done:;
     st->active_sweeps = sweeps;
     st->active_cycle = stalled;
     int lifted = 0;
-    for (int k = 0; k < w->npts; ++k) lifted += w->chi[k] == 0.0;
+    if (foundation == TC_FOUNDATION_TENSIONLESS && sweeps > 0) {
+      rule_q(w, nb, u, w->sc);
+      for (int k = 0; k < w->npts; ++k) lifted += !(w->sc[k] > 0.0);
+    }
     st->lifted_points = lifted;
     st->residual_norm = rn;
   }
   return status;
 }
+
+void tc__belt_keep_contact(belt_ws *w) { memcpy(w->q0, w->qA, sizeof(double) * (size_t)w->npts); }
 
 /* ------------------------------------------------------------------ entry points */
 static int belt_args(const double *prepared, const double *op, int nx, int ny, int foundation, double *work) {
@@ -836,24 +1418,51 @@ int tc__belt_map(const double *S, int nx, int ny, const double *u, int n_xi, con
 }
 
 /* int int q dA, int int x q dA, int int y q dA [N, N m, N m] of the reported (clipped when
- * tensionless) q by the solve's own rule: the rows (56), (60) hold for these */
+ * tensionless) q by the solve's own integration: the rule, and when clipped the lifted part of q's
+ * contact description taken out ("the clipped foundation on the rule's lines": on each cut virtual
+ * line, the panel's weight times sum_(m, m') (jac f)_m B_mm' q_m', f = 1, x, y, every factor the
+ * interpolant across of the rule's values); the rows (56), (60) hold for these */
 int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                     double *moments, double *work) {
   double S[TC_N_BELT_SETUP];
   if (!moments || of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
   int mx, ms;
   rule_size(nx, ny, &mx, &ms);
-  const double *xs = TC_BELT_RULE_NODE + TC_BELT_RULE_START[mx], *xw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[mx];
-  const double *ss = TC_BELT_RULE_NODE + TC_BELT_RULE_START[ms], *sw = TC_BELT_RULE_WEIGHT + TC_BELT_RULE_START[ms];
+  const double *xs = rule_nodes(mx), *xw = rule_weights(mx), *ss = rule_nodes(ms), *sw = rule_weights(ms);
   const int tensionless = (foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS;
   double m0 = 0.0, m1 = 0.0, m2 = 0.0, q[TC_BELT_RULE_MAX * TC_BELT_RULE_MAX], xyj[3 * TC_BELT_RULE_MAX * TC_BELT_RULE_MAX];
   if (law_grid(S, nx, ny, u, mx, xs, ms, ss, q, NULL, xyj, work)) return TC_BAD_INPUT;
   for (int l = 0; l < mx; ++l)
     for (int m = 0; m < ms; ++m) {
       const int k = l * ms + m;
-      const double qk = tensionless && q[k] < 0.0 ? 0.0 : q[k], wt = xw[l] * sw[m] * xyj[3 * k + 2];
+      const double qk = q[k], wt = xw[l] * sw[m] * xyj[3 * k + 2];
       m0 += wt * qk, m1 += wt * xyj[3 * k] * qk, m2 += wt * xyj[3 * k + 1] * qk;
     }
+  if (tensionless) {   /* less the lifted part */
+    enum { SN = (NSAMP * TC_BELT_RULE_MAX + 1) * 2 * TC_BELT_RULE_MAX, RR = TC_BELT_RULE_MAX * TC_BELT_RULE_MAX };
+    double lts[RR], smps[SN], ltx[RR], smpx[SN], cuts[CUT_MAX], xi[VMAX], wx[VMAX], B[RR], lx[TC_BELT_RULE_MAX],
+        qv[TC_BELT_RULE_MAX], seg[SEGW], f[3][TC_BELT_RULE_MAX], jac[TC_BELT_RULE_MAX];
+    line_rule R;
+    rule_tables(mx, ms, lts, smps, ltx, smpx, &R);
+    const double qs = q_scale(mx * ms, q);
+    const int nc = xi_cuts(&R, q, qs, cuts);
+    if (!nc) return TC_BAD_INPUT;
+    const int nv = xi_lines(&R, cuts, nc, xi, wx);
+    for (int j = 0; j < nv; ++j) {
+      xi_weights(&R, nc, j, xi[j], lx);
+      if (vline_lifted(&R, lx, q, qs, qv, seg)) return TC_BAD_INPUT;
+      if (seg[0] == 0.0) continue;
+      lifted_matrix(ms, ss, sw, lts, seg, B);
+      xi_interp(&R, lx, xyj, 3, 0, f[1]), xi_interp(&R, lx, xyj, 3, 1, f[2]), xi_interp(&R, lx, xyj, 3, 2, jac);
+      for (int m = 0; m < ms; ++m) f[0][m] = 1.0;
+      for (int m = 0; m < ms; ++m) {
+        double d = 0.0;
+        for (int m2 = 0; m2 < ms; ++m2) d += B[m * ms + m2] * qv[m2];
+        const double c = wx[j] * jac[m] * d;
+        m0 -= c * f[0][m], m1 -= c * f[1][m], m2 -= c * f[2][m];
+      }
+    }
+  }
   moments[0] = m0, moments[1] = m1, moments[2] = m2;
   return TC_CONVERGED;
 }

@@ -59,10 +59,10 @@ static int junction_rows(junction *J, const double *X, double *G) {
 /* The quasi-Newton method on X over the rows of junction_rows (for the belt, the end slope, the tilt
  * and the end moment are linear unknowns, rows (56), (60) and the end mode's; the ring's response to
  * them, through zeta in the sidewall springs, F in (57) and T in (60), closes the loop).  The
- * Jacobian by forward differences (steps 1e-7 of each unknown's size: the rows are piecewise smooth,
- * a contact set changing between two points is taken as it comes), then Broyden's update along the
+ * Jacobian by forward differences (steps 1e-7 of each unknown's size: the belt's rows are continuously
+ * differentiable, its contact line integrated exactly along the rule's lines), then Broyden's update along the
  * steps taken, again by differences when a step does not lower |G|; the step halved until |G| falls,
- * theta0 kept in the table (the load positive).  Each belt solve starts its active set from the last
+ * theta0 kept in the table (the load positive).  Each belt solve starts its contact line from the last
  * accepted point's.  Without camber psi = 0 by the mirror, not solved.  X: the start on entry (its
  * end part all 0: from the belt at the ring's paper end), the root on return (TC_CONVERGED). */
 #define JUNCTION_MAX 40
@@ -92,7 +92,7 @@ static int junction_newton(junction *J, double *X, int *sweeps) {
     int small = 1;
     for (int k = 0; k < nX; ++k) g2 += G[k] * G[k], small &= fabs(G[k]) <= JUNCTION_TOL;
     if (small) break;
-    for (int k = 0; k < w->npts; ++k) w->chi0[k] = w->chi[k];   /* the active set at X */
+    tc__belt_keep_contact(w);   /* the contact line at X */
     w->warm = 1;
     if (!have_J) {
       for (int c = 0; c < nX && J->status == TC_CONVERGED; ++c) {

@@ -200,8 +200,9 @@ int tc_ring_response_full(int formulation, const double *tire, double theta0, do
  * phi_ik = (ybar^2 - y^2)^2 P_i(2x/b) L_j(y/ybar) / c^4 (P, L Legendre; i < nx, the even
  * y-modes j = 2k and, when C_m V != 0, the odd ones j = 2k + 1, k < ny), integrated exactly by a
  * Gauss-Legendre rule of (nx + 4) x (2 ny + 5) points, with the tread foundation bilateral or
- * tensionless (q = max(K_m (omega1 + omega2 x - w) + C_m V w_y, 0): an active set on the rule's
- * points).  Clamped ends: theta0 comes from (57) as in tc_solve (it depends on theta0 alone).  The prepared
+ * tensionless (q = max(K_m (omega1 + omega2 x - w) + C_m V w_y, 0): its contact line resolved in the
+ * rows, exactly along the rule's lines, across on panels cut where it enters through an end; tc_belt.c).
+ * Clamped ends: theta0 comes from (57) as in tc_solve (it depends on theta0 alone).  The prepared
  * tire must be of the consistent formulation (TC_BAD_INPUT otherwise).
  *
  * u[TC_BELT_NU(nx, ny)]: the even modes' a_ik at i ny + k [m], the odd ones' at nx ny + i ny + k
@@ -220,9 +221,9 @@ int tc_ring_response_full(int formulation, const double *tire, double theta0, do
 #define TC_BELT_NU(nx, ny) (2 * (nx) * (ny) + 4)
 
 typedef struct {
-  int active_sweeps;     /* linear solves of the active set (1 for bilateral) */
+  int active_sweeps;     /* linear solves of the tensionless Newton (1 for bilateral) */
   int lifted_points;     /* rule points out of contact at the end */
-  int active_cycle;      /* 1 if the active set came back to an earlier one (refused) */
+  int active_cycle;      /* 1 if the damped Newton stalled (no step along its direction lowers the rows) */
   double residual_norm;  /* the weak-form rows' componentwise backward error at the returned u:
                             max_i |(A u + r)_i| / (sum_j |A_ij u_j| + |r_i|) (~1e-15 when solved) */
 } tc_belt_stats;
@@ -253,8 +254,8 @@ int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, in
 /* Batched belt solves of n_points operating points (op row-major n_points x TC_N_OP), points
  * interleaved over n_threads threads (each solved alone: the results do not depend on n_threads).
  * Outputs, n_points rows: u (TC_BELT_NU), report (TC_N_REPORT; NaN unless TC_CONVERGED or
- * TC_OUT_OF_RANGE), residual_norm, the active set's sweeps, status (tc_solve_belt's).  work:
- * n_threads * tc_belt_work_size(nx, ny) doubles (n_threads clamped to TC_THREADS_MAX, as
+ * TC_OUT_OF_RANGE), residual_norm, the tensionless Newton's linear solves, status (tc_solve_belt's).
+ * work: n_threads * tc_belt_work_size(nx, ny) doubles (n_threads clamped to TC_THREADS_MAX, as
  * tc_solve_many's).  Returns TC_CONVERGED if every point did. */
 int tc_solve_belt_many(const double *prepared, int n_points, const double *op, int nx, int ny, int foundation,
                        double tol, int n_threads, double *u, double *report, double *residual_norm, int *sweeps,
