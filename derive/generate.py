@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import gzip
 import json
+import math
 import sys
 import tomllib
 from pathlib import Path
@@ -41,6 +42,20 @@ def write_ring_kernels(outdir: Path) -> None:
         (outdir / name).write_text(_env().get_template(tpl).render(**ctx))
 
 
+def _c_number(x: float) -> str:
+    return "INFINITY" if x == math.inf else repr(float(x))
+
+
+def _tire_arrays() -> list:
+    """The C initializers of the tire's bounds, ranges and derived mask (TC_TIRE_*)."""
+    T = layout.TIRE
+    return [("LOWER", [_c_number(t[3]) for t in T]), ("UPPER", [_c_number(t[4]) for t in T]),
+            ("LOWER_INCL", [str(int(t[5])) for t in T]), ("UPPER_INCL", [str(int(t[6])) for t in T]),
+            ("RANGE_LO", [_c_number(layout.TIRE_RANGE[t[0]][0]) for t in T]),
+            ("RANGE_HI", [_c_number(layout.TIRE_RANGE[t[0]][1]) for t in T]),
+            ("DERIVED_MASK", [str(int(t[0] in layout.DERIVED)) for t in T])]
+
+
 def write_layout(outdir: Path) -> None:
     """generated/layout.py and tirecasadi_layout.h from derive/layout.py."""
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
@@ -49,7 +64,10 @@ def write_layout(outdir: Path) -> None:
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),
-               constants=layout.constants(), offsets=list(layout.offsets().items()))
+               constants=layout.constants(), offsets=list(layout.offsets().items()),
+               tire_rules=[tuple(r) for r in layout.TIRE_RULES], rule_levels=list(layout.TIRE_RULE_LEVELS.items()),
+               rule_levels_dict=repr(layout.TIRE_RULE_LEVELS),
+               tire_arrays=_tire_arrays())
     (outdir / "layout.py").write_text(_env().get_template("layout.py.j2").render(**ctx).replace("inf,", "math.inf,"))
     (outdir / "tirecasadi_layout.h").write_text(_env().get_template("tirecasadi_layout.h.j2").render(**ctx))
 

@@ -65,6 +65,26 @@ TIRE_RANGE = {
 }
 assert list(TIRE_RANGE) == list(TIRE_NAMES)
 
+# The rules a tire vector must meet (C: tc_check_tire, tirecasadi/csrc/tc_tire_rules.c; codes
+# TC_TIRE_RULE_*), in the order they are checked: name, the parameter a message names ("" = the
+# parameter tc_check_tire returns), level, what the rule says.  Level "value": every tire (the
+# mathematical bounds of TIRE and the cross rules without which the equations have no meaning);
+# level "physical": a tire the model may be run on (TIRE_RANGE, D inside the belt, a speed range).
+# Python (tirecasadi.rules) keeps only the message text, keyed by the rule's name.
+TIRE_RULES = [
+    ("ok", "", "", "every rule met"),
+    ("bound", "", "value", "a parameter outside its mathematical bounds (TIRE), or not finite; sources before derived"),
+    ("r_C_below_r_D", "r_C", "value", "the carcass turning point C lies below the sidewall end D: r_C < r_D"),
+    ("b_below_a", "b", "value", "the belt width is smaller than the belt radius: b < a"),
+    ("cord_fraction", "n_c", "value", "the steel of a ply is less than the ply: n_c A_c < h/2"),
+    ("tension", "phi_D", "value", "the circumferential inflation tension (37) is positive: N_y > 0"),
+    ("range", "", "physical", "a parameter outside its physical range (TIRE_RANGE); sources before derived"),
+    ("r_D_inside_a", "r_D", "physical", "the sidewall end D lies inside the belt radius: r_D <= a"),
+    ("critical_speed", "critical_speed", "physical",
+     "the standing-wave onset V_c of the free belt (1) is at least CRITICAL_SPEED_MIN"),
+]
+TIRE_RULE_LEVELS = {"value": 1, "physical": 2}   # tc_check_tire's level argument
+
 # Derived tire parameters: each computed from its sources by one rule (the tire_derived Function,
 # derive/functions.py; docs/model.md, "Tire files"), in this order (a rule may use an earlier
 # one's value).  A tire file or Tire.replace may override one explicitly (`override = true`);
@@ -241,7 +261,8 @@ def groups() -> dict:
             "TQ": [q[0] for q in TABLE_Q], "RE": [q[0] for q in RING_END],
             "REPORT": [r[0] for r in REPORT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
             "BS": BELT_SETUP, "BP": BELT_POINT, "BQ": BELT_Q, "DERIVED": list(DERIVED),
-            "END": [e.upper() for e in END_CONDITIONS], "FOUNDATION": [f.upper() for f in FOUNDATIONS]}
+            "END": [e.upper() for e in END_CONDITIONS], "FOUNDATION": [f.upper() for f in FOUNDATIONS],
+            "TIRE_RULE": [r[0] for r in TIRE_RULES]}
 
 
 def offsets() -> dict:

@@ -201,4 +201,10 @@ def kernels(tire_names):
     for form in ("consistent", "paper"):
         out += [ring_coef(form, tire_args), inplane_interior(form), inplane_end(form),
                 outofplane_interior(form), ring_end(form)]
-    return out + [outofplane_end(end) for end in END_CONDITIONS]
+    return out + [outofplane_end(end) for end in END_CONDITIONS] + [tire_prestress(tire_args)]
+
+
+def tire_prestress(tire_args):
+    """Eqs (36), (37) from the tire vector: N_x, N_y (tc_check_tire's rule N_y > 0)."""
+    return Kernel("tire_prestress", "Eqs (36), (37): the inflation membrane forces N_x, N_y [N/m] "
+                  "from the tire vector.", list(tire_args), list(R.prestress()), ["N_x", "N_y"], coef=[])

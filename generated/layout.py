@@ -41,6 +41,19 @@ TIRE = (
 TIRE_NAMES = tuple(t[0] for t in TIRE)
 # physical ranges (lo, hi) of the tire parameters, SI
 TIRE_RANGE = {'a': (0.15, 0.6), 'b': (0.05, 0.4), 'p': (50000.0, 600000.0), 'r_C': (0.1, 0.6), 'r_D': (0.1, 0.6), 'phi_D': (0.35, 1.5708), 'D_x': (0.05, 100.0), 'D_z': (10.0, 100000.0), 'Gamma': (0.1, 10000.0), 'I': (0.0, 0.1), 'rho': (1.0, 100.0), 'K_r0': (10000.0, 100000000.0), 'kappa_r': (0.0, 0.75), 'xi_s': (0.001, 0.2), 'K_t': (10000.0, 100000000.0), 'K_s': (1000.0, 100000000.0), 'D_xx': (1.0, 10000.0), 'D_yy': (0.1, 10000.0), 'D_xy': (0.0, 10000.0), 'D_ss': (0.0, 10000.0), 'h': (0.0005, 0.01), 'E_m': (1000000.0, 100000000.0), 'alpha0': (0.17, 1.2), 'E_c': (1000000000.0, 250000000000.0), 'A_c': (1e-08, 5e-06), 'n_c': (100.0, 5000.0), 'S_k': (0.0, 10000000000.0), 'K_m': (10000000.0, 10000000000.0), 'C_m': (0.0, 10000000.0), 'G': (100000.0, 10000000.0), 'H': (0.001, 0.05)}
+# the rules of a tire vector (C tc_check_tire): name, the parameter named, level, what it says
+TIRE_RULES = (
+    ('ok', '', '', 'every rule met'),
+    ('bound', '', 'value', 'a parameter outside its mathematical bounds (TIRE), or not finite; sources before derived'),
+    ('r_C_below_r_D', 'r_C', 'value', 'the carcass turning point C lies below the sidewall end D: r_C < r_D'),
+    ('b_below_a', 'b', 'value', 'the belt width is smaller than the belt radius: b < a'),
+    ('cord_fraction', 'n_c', 'value', 'the steel of a ply is less than the ply: n_c A_c < h/2'),
+    ('tension', 'phi_D', 'value', 'the circumferential inflation tension (37) is positive: N_y > 0'),
+    ('range', '', 'physical', 'a parameter outside its physical range (TIRE_RANGE); sources before derived'),
+    ('r_D_inside_a', 'r_D', 'physical', 'the sidewall end D lies inside the belt radius: r_D <= a'),
+    ('critical_speed', 'critical_speed', 'physical', 'the standing-wave onset V_c of the free belt (1) is at least CRITICAL_SPEED_MIN'),
+)
+TIRE_RULE_LEVELS = {'value': 1, 'physical': 2}
 # derived parameters: name -> (sources, rule), in the order they are computed (tire_derived)
 DERIVED = {'D_yy': (('D_x', 'b'), "D_x / b: the ring's belt bending per unit width"), 'I': (('rho', 'b'), 'rho b^3 / 12: rotary inertia of the belt section about y'), 'D_z': (('E_c', 'A_c', 'n_c', 'h', 'E_m', 'alpha0', 'S_k', 'b'), "h E_y b^3 / 12: the belt laminate's membrane stiffness h E_y over the width"), 'D_xy': (('D_xx', 'D_yy'), '0.3 sqrt(D_xx D_yy): Poisson coupling of a cord-rubber plate'), 'D_ss': (('D_xx', 'D_yy', 'D_xy'), '(sqrt(D_xx D_yy) - D_xy) / 2: twisting stiffness (Huber)')}
 DERIVED_TOL = 0.005

@@ -27,6 +27,7 @@ RING_OOP_END_SLOPE_OUT = ("r20", "r21", "r22", "J00", "J01", "J02", "J03", "J04"
 RING_OOP_END_NORMAL_OUT = ("r20", "r21", "r22", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J010", "J011", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "J110", "J111", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "J27", "J28", "J29", "J210", "J211", "dr20_dtheta0", "dr21_dtheta0", "dr22_dtheta0",)
 RING_OOP_END_STRAIGHT_OUT = ("r20", "r21", "r22", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J010", "J011", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "J110", "J111", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "J27", "J28", "J29", "J210", "J211", "dr20_dtheta0", "dr21_dtheta0", "dr22_dtheta0",)
 RING_OOP_END_SHEAR_OUT = ("r20", "r21", "r22", "J00", "J01", "J02", "J03", "J04", "J05", "J06", "J07", "J08", "J09", "J010", "J011", "J10", "J11", "J12", "J13", "J14", "J15", "J16", "J17", "J18", "J19", "J110", "J111", "J20", "J21", "J22", "J23", "J24", "J25", "J26", "J27", "J28", "J29", "J210", "J211", "dr20_dtheta0", "dr21_dtheta0", "dr22_dtheta0",)
+TIRE_PRESTRESS_OUT = ("N_x", "N_y",)
 
 
 def ring_coef_consistent(s):
@@ -725,3 +726,14 @@ def ring_oop_end_shear(s, c):
     t21 = t7*(t13 + 1)
     t22 = 1/n_nodes
     return (f_alpha + phi_0, -t0*(t6*(-2*a*(t2 - 1) + 2*t1*v_0 - t2*t5) - u_0), -t0*(-t11*t13 - t11 + t13*t9 - t14*u_m1 + t14*u_p1 + t16*t17 + t9 - 2*u_m1 + u_m2 + 2*u_p1 - u_p2), 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, t0, 0, 0, 0, 0, 0, t18, -t1*t19, -t18, 0, -t0, t20, 0, -t20, t0, -t21, 0, t21, 0, 0, 0, -a**3*t16, 0, t19*(-a*t1 - 1/2*t1*t5 + (1/2)*t2*t22*t4/t7 - t2*v_0), 2*h*t0*t22*(3*h*t15*t17 - t10*t13 - t10 + t13*t8 - t13*u_m1 + t13*u_p1 + t8),)
+
+
+def tire_prestress(s):
+    """Eqs (36), (37): the inflation membrane forces N_x, N_y [N/m] from the tire vector."""
+    b = s[1]
+    p = s[2]
+    r_C = s[3]
+    r_D = s[4]
+    phi_D = s[5]
+    t0 = (r_C**2 - r_D**2)/r_D
+    return (-1/2*p*t0, p*r_D*(1 + t0*(1/tan(phi_D))/b),)

@@ -391,6 +391,17 @@
 #define TC_FOUNDATION_BILATERAL 0
 #define TC_FOUNDATION_TENSIONLESS 1
 
+/* TIRE_RULE indices */
+#define TC_TIRE_RULE_ok 0
+#define TC_TIRE_RULE_bound 1
+#define TC_TIRE_RULE_r_C_below_r_D 2
+#define TC_TIRE_RULE_b_below_a 3
+#define TC_TIRE_RULE_cord_fraction 4
+#define TC_TIRE_RULE_tension 5
+#define TC_TIRE_RULE_range 6
+#define TC_TIRE_RULE_r_D_inside_a 7
+#define TC_TIRE_RULE_critical_speed 8
+
 /* names in index order (for printing and parsing) */
 #define TC_TIRE_NAMES { "a", "b", "p", "r_C", "r_D", "phi_D", "D_x", "D_z", "Gamma", "I", "rho", "K_r0", "kappa_r", "xi_s", "K_t", "K_s", "D_xx", "D_yy", "D_xy", "D_ss", "h", "E_m", "alpha0", "E_c", "A_c", "n_c", "S_k", "K_m", "C_m", "G", "H" }
 #define TC_OP_NAMES { "load", "camber", "speed" }
@@ -410,6 +421,20 @@
 #define TC_DERIVED_NAMES { "D_yy", "I", "D_z", "D_xy", "D_ss" }
 #define TC_END_NAMES { "CONTINUITY", "SLOPE", "NORMAL", "STRAIGHT", "SHEAR" }
 #define TC_FOUNDATION_NAMES { "BILATERAL", "TENSIONLESS" }
+#define TC_TIRE_RULE_NAMES { "ok", "bound", "r_C_below_r_D", "b_below_a", "cord_fraction", "tension", "range", "r_D_inside_a", "critical_speed" }
+
+/* the tire parameters' mathematical bounds (derive/layout.py TIRE; *_INCL: inclusive), physical
+ * ranges (TIRE_RANGE) and which are derived (DERIVED), as initializers in TC_TIRE_* order; the
+ * levels of tc_check_tire (TIRE_RULE_LEVELS) */
+#define TC_TIRE_LOWER { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }
+#define TC_TIRE_UPPER { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, 3.141592653589793, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, 0.8, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, 1.5707963267948966, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY }
+#define TC_TIRE_LOWER_INCL { 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0, 1, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0 }
+#define TC_TIRE_UPPER_INCL { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 }
+#define TC_TIRE_RANGE_LO { 0.15, 0.05, 50000.0, 0.1, 0.1, 0.35, 0.05, 10.0, 0.1, 0.0, 1.0, 10000.0, 0.0, 0.001, 10000.0, 1000.0, 1.0, 0.1, 0.0, 0.0, 0.0005, 1000000.0, 0.17, 1000000000.0, 1e-08, 100.0, 0.0, 10000000.0, 0.0, 100000.0, 0.001 }
+#define TC_TIRE_RANGE_HI { 0.6, 0.4, 600000.0, 0.6, 0.6, 1.5708, 100.0, 100000.0, 10000.0, 0.1, 100.0, 100000000.0, 0.75, 0.2, 100000000.0, 100000000.0, 10000.0, 10000.0, 10000.0, 10000.0, 0.01, 100000000.0, 1.2, 250000000000.0, 5e-06, 5000.0, 10000000000.0, 10000000000.0, 10000000.0, 10000000.0, 0.05 }
+#define TC_TIRE_DERIVED_MASK { 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 }
+#define TC_TIRE_CHECK_VALUE 1
+#define TC_TIRE_CHECK_PHYSICAL 2
 
 /* a parameter vector: the tire (TC_N_TIRE), the operating point (TC_OP_* offsets), then the
  * readings (TC_READING_* offsets) */

@@ -1750,3 +1750,33 @@ void tc_kv_ring_oop_end_shear(const long double *s, const long double *c, long d
   out[1] = -t0*((1.0L/2.0L)*f_tan*(-2*a*(t1 - 1) + 2*v_0*sinl(theta0) - t1*(v_m1 - v_p1)/h) - u_0);
   out[2] = -t0*(2*K_s*((a)*(a)*(a)*(a))*((h)*(h)*(h))*int_u*t6 + t4*t7 + t4 - t5*t7 - t5 - t8*u_m1 + t8*u_p1 - 2*u_m1 + u_m2 + 2*u_p1 - u_p2);
 }
+
+/* Eqs (36), (37): the inflation membrane forces N_x, N_y [N/m] from the tire vector.
+ * s[31]: a, b, p, r_C, r_D, phi_D, D_x, D_z, Gamma, I, rho, K_r0, kappa_r, xi_s, K_t, K_s, D_xx, D_yy, D_xy, D_ss, h_belt, E_m, alpha0, E_c, A_c, n_c, S_k, K_m, C_m, G, H
+ * out[2]: N_x, N_y */
+void tc_k_tire_prestress(const double *s, const double *c, double *out) {
+  const double b = s[1];
+  const double p = s[2];
+  const double r_C = s[3];
+  const double r_D = s[4];
+  const double phi_D = s[5];
+  (void)s;
+  (void)c;
+  const double t0 = (((r_C)*(r_C)) - ((r_D)*(r_D)))/r_D;
+  out[0] = -1.0/2.0*p*t0;
+  out[1] = p*r_D*(1 + t0*((1.0/(tan(phi_D))))/b);
+}
+
+/* the first 2 outputs of tc_k_tire_prestress in long double */
+void tc_kv_tire_prestress(const long double *s, const long double *c, long double *out) {
+  const long double b = s[1];
+  const long double p = s[2];
+  const long double r_C = s[3];
+  const long double r_D = s[4];
+  const long double phi_D = s[5];
+  (void)s;
+  (void)c;
+  const long double t0 = (((r_C)*(r_C)) - ((r_D)*(r_D)))/r_D;
+  out[0] = -1.0L/2.0L*p*t0;
+  out[1] = p*r_D*(1 + t0*((1.0L/(tanl(phi_D))))/b);
+}

@@ -171,4 +171,10 @@ void tc_kv_ring_oop_end_straight(const long double *s, const long double *c, lon
 void tc_k_ring_oop_end_shear(const double *s, const double *c, double *out);
 void tc_kv_ring_oop_end_shear(const long double *s, const long double *c, long double *out);
 
+#define TC_K_TIRE_PRESTRESS_NS 31
+#define TC_K_TIRE_PRESTRESS_NOUT 2
+#define TC_K_TIRE_PRESTRESS_NROWS 2
+void tc_k_tire_prestress(const double *s, const double *c, double *out);
+void tc_kv_tire_prestress(const long double *s, const long double *c, long double *out);
+
 #endif

@@ -139,7 +139,10 @@ def test_ctrl_c_stops_a_long_sweep_promptly(tmp_path):
     import time
     p = subprocess.Popen([sys.executable, "-m", "tirecasadi.cli", "sweep", "--load", "1kN:6kN:0.01N",
                           "--out", str(tmp_path / "big.csv"), "--quiet", "--max-points", "1000000"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         # a shell's background job (nohup ... &) ignores SIGINT, and a child inherits
+                         # SIG_IGN (Python then installs no handler): the user's Ctrl-C is the default
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(4.0)
     t0 = time.time()
     p.send_signal(signal.SIGINT)

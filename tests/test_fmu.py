@@ -538,7 +538,8 @@ def test_derived_parameters_are_calculated_from_their_sources(fmu_path, tmp_path
 
 
 @pytest.mark.parametrize("name, factor, text", [
-    ("b", 0.5 / 0.12, "tire.b = 0.5 is outside its physical range"),
+    ("D_x", 0.04 / 4.640, "tire.D_x = 0.04 is outside its physical range"),
+    ("b", 0.5 / 0.12, "tire.b = 0.5 m must be smaller than the radius"),   # in range, but b >= a (first)
     ("r_D", 0.35 / 0.3, "lies outside the belt radius"),   # in its range, but r_D > a
 ])
 def test_bad_parameters_are_refused(fmu_path, tmp_path, tire, name, factor, text):
@@ -595,3 +596,45 @@ def test_cli_fmu_of_the_converged_belt(tmp_path):
     for bad in ("17,2", "a,b"):
         r = subprocess.run(cmd + ["--basis", bad], capture_output=True, text=True, timeout=120)
         assert r.returncode == 2 and "basis" in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+
+
+def _tire_refused(msg: str) -> bool:
+    """An FMU message of its check_tire (tc_check_tire's rules), not of a later solve."""
+    return msg.startswith(("parameter tire.", "parameters tire.", "these tire parameters give a standing-wave"))
+
+
+def test_random_tires_are_accepted_and_refused_alike(fmu_path, tmp_path, tire):
+    """Issue 19: one copy of the tire's rules (tc_check_tire).  Random tires, three sources each
+    scaled by a log-uniform factor in [1/30, 30] (about half leave a range or break a cross rule), go
+    through Python (Tire.replace, then the physical check every solve runs) and the FMU (its
+    parameters, then exitInitializationMode): both accept or both refuse, naming the same key."""
+    from tirecasadi.tire import check_physical
+    rng = np.random.default_rng(19)
+    sources = [k for k in tc.layout.TIRE_NAMES if k not in tc.layout.DERIVED]
+    verdicts = []
+    for i in range(10):
+        keys = rng.choice(sources, 3, replace=False)
+        ch = {str(k): getattr(tire, k) * float(np.exp(rng.uniform(-np.log(30), np.log(30)))) for k in keys}
+        try:
+            check_physical(tire.replace(**ch))
+            key = None
+        except tc.TireFileError as e:
+            key = e.argument
+        s = Slave(fmu_path, tmp_path, name=f"r{i}")
+        try:
+            s.fmu.setupExperiment(startTime=0.0)
+            s.fmu.enterInitializationMode()
+            s.set(**{f"tire.{k}": v for k, v in ch.items()})
+            try:
+                s.fmu.exitInitializationMode()
+            except FMICallException:
+                pass
+            refused = [m for _, _, m in s.messages if _tire_refused(m)]
+        finally:
+            s.close()
+        verdicts.append(key is not None)
+        assert (key is None) == (not refused), (ch, key, refused)
+        if key is not None:
+            named = "standing-wave" if key == "critical_speed" else f"tire.{key} "
+            assert named in refused[0], (ch, key, refused)
+    assert 2 <= sum(verdicts) <= 8, verdicts       # both kinds were drawn (the seed's)

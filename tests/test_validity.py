@@ -326,3 +326,44 @@ def test_the_side_rule_is_c_s():
     assert [bool(sides_in_envelope(a, b)) for a, b in pairs] == want
     got = sides_in_envelope(np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs]))
     assert got.tolist() == want
+
+
+@pytest.mark.parametrize("key, value, rule", [
+    ("K_m", -6e8, "bound"), ("D_xx", -300.0, "bound"), ("G", 0.0, "bound"), ("a", math.nan, "bound"),
+    ("r_C", 0.30, "r_C_below_r_D"), ("b", 0.4, "b_below_a"), ("n_c", 6000.0, "cord_fraction"),
+    ("phi_D", 0.5, "tension"), ("K_m", 2e10, "range"), ("r_D", 0.32, "r_D_inside_a"),
+    ("rho", 100.0, "critical_speed"),
+])
+def test_prepare_from_table_checks_the_tire(key, value, rule):
+    """tc_check_tire is the one copy of the tire's rules (issue 19): each rule broken by one value
+    is the rule tc_check_tire names, the TireFileError of Python's check names its key, and
+    tc_prepare_from_table refuses the tire (it took K_m = -6e8, D_xx = -300, G = 0 and solved)."""
+    from tirecasadi import rules
+    from tirecasadi.tire import check_physical
+    v = np.array(TIRE.vector())
+    v[layout.TIRE_NAMES.index(key)] = value
+    if key == "rho":
+        v[layout.TIRE_NAMES.index("K_t")] = 1e4       # a heavy belt on soft springs: V_c below 20 m/s
+    got, param, val = compiled.check_tire(v, layout.TIRE_RULE_LEVELS["physical"])
+    assert rules.RULES[got] == rule
+    named = dict(zip(layout.TIRE_NAMES, v))
+    with pytest.raises(tc.TireFileError) as e:
+        rules.check(named, "physical")
+    want = {"bound": key, "range": key, "critical_speed": "critical_speed"}.get(rule, layout.TIRE_RULES[got][1])
+    assert e.value.argument == want
+    prep = np.zeros(layout.N_PREPARED)
+    table = condensed.prepared(TIRE)[layout.PREP_TABLE:]
+    assert compiled.clib().tc_prepare_from_table(0, v.ctypes.data, np.ascontiguousarray(table).ctypes.data,
+                                                  prep.ctypes.data) == compiled.BAD_INPUT
+    assert compiled.clib().tc_prepare_from_table(0, np.array(TIRE.vector()).ctypes.data,
+                                                  np.ascontiguousarray(table).ctypes.data, prep.ctypes.data) == 0
+    changes = {key: value, "K_t": 1e4} if key == "rho" else {key: value}
+    if layout.TIRE_RULES[got][2] == "value":       # every tire's rules: no Tire breaks them
+        with pytest.raises(tc.TireFileError):
+            TIRE.replace(**changes)
+    else:                          # a Tire may lie outside the physical ranges; every solve refuses it
+        t = TIRE.replace(**changes)
+        with pytest.raises(tc.TireFileError):
+            check_physical(t)
+        with pytest.raises(tc.TireFileError):
+            tc.solve(t, 4000.0)

@@ -399,7 +399,7 @@ def cmd_tire_show(args) -> int:
     tire = _tire(args.file)
     print(f"tire: {tire.label}" + (f" ({args.file})" if args.file else " (default, tirecasadi/data/175SR14.toml)"))
     section = None
-    for key, (sec, unit, _, _, meaning) in SPEC.items():
+    for key, (sec, unit, _, meaning) in SPEC.items():
         if sec != section:
             print(f"[{sec}]")
             section = sec

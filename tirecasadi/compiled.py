@@ -40,7 +40,8 @@ GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasad
                "tirecasadi_default_tire.h")
 PACKAGE_DIR = Path(__file__).resolve().parent
 CSRC = PACKAGE_DIR / "csrc"
-DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c")
+DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c",
+            "tc_tire_rules.c")
 DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h")
 LIB_DIR = PACKAGE_DIR / "_lib"
 # setup.py reads LIB_NAME, the file tuples, CFLAGS and LDLIBS from here (as literals, with ast):
@@ -209,6 +210,8 @@ SIGNATURES = {
     "tc_ring_work_bytes": (ctypes.c_longlong, [_i]),
     "tc_ring_solve": (_i, [_i, _D, _d, _d, _i, _D, _D, _D, _D, _D, _d, _D, ctypes.POINTER(RingInfo), _V]),
     "tc_critical_speed": (_d, [_i, _D]),
+    "tc_check_tire": (_i, [_D, _i, _I, _D]),
+    "tc_tension": (_d, [_D]),
     "tc_belt_basis_ok": (_i, [_i, _i]),
     "tc_belt_load_at_theta0": (_i, [_D, _D, _i, _i, _i, _d, _D, _D, _d, ctypes.POINTER(BeltStats), _D, _D]),
     "tc_belt_load_range": (_i, [_D, _D, _i, _i, _i, _D, _d, _D]),
@@ -273,6 +276,14 @@ def _work():
 def critical_speed(formulation: int, tire) -> float:
     t = _vec(tire, layout.N_TIRE)
     return float(clib().tc_critical_speed(formulation, _p(t)))
+
+
+def check_tire(tire, level: int):
+    """(rule, param, value) of tc_check_tire: the first rule the tire vector breaks (0: none)."""
+    t = _vec(tire, layout.N_TIRE)
+    param, value = np.zeros(1, dtype=np.intc), np.zeros(1)
+    rule = int(clib().tc_check_tire(_p(t), level, _p(param), _p(value)))
+    return rule, int(param[0]), float(value[0])
 
 
 def prepare(formulation: int, tire, domain, threads: int = 2):

@@ -49,13 +49,13 @@ def critical_speed(tire_vector, formulation: str) -> float:
         return compiled.critical_speed(layout.FORMULATION_CODE[formulation], tire_vector)
     except compiled.LibraryError:
         # without the library (backend="casadi"): the default tire's V_c is in its generated table
-        if not _is_default(tire_vector):
+        if not is_default(tire_vector):
             raise
         d = _default()["tables"][formulation]
         return d[layout.TABLE_DOMAIN_NAMES.index("speed_max")] / layout.CONSTANTS["SPEED_MAX_FRACTION"]
 
 
-def _is_default(tire_vector) -> bool:
+def is_default(tire_vector) -> bool:
     d = _default()
     return np.array_equal(np.asarray(tire_vector, float), np.array([d["tire"][k] for k in layout.TIRE_NAMES]))
 
@@ -133,7 +133,7 @@ def prepared(tire, formulation: str = "consistent", readings: dict | None = None
             _MEMORY[(tire, code)] = _MEMORY[key]
             return _MEMORY[key]
         d = _default()
-        if code == layout.FORMULATION_CODE[formulation] and _is_default(vec):
+        if code == layout.FORMULATION_CODE[formulation] and is_default(vec):
             try:
                 st, prep = compiled.prepare_from_table(code, vec, d["tables"][formulation])
             except compiled.LibraryError:   # backend="casadi" without the library: the same layout

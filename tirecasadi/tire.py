@@ -10,28 +10,14 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-from . import layout, units
+from . import condensed, layout, rules, units
 from .errors import TireFileError
 
 
-def _bounds_check(lo, hi, lo_incl, hi_incl):
-    """The range check of one parameter and its text, from the schema's bounds."""
-    def check(x):
-        return (x >= lo if lo_incl else x > lo) and (x <= hi if hi_incl else x < hi)
-    if math.isinf(hi):
-        text = f"{'>=' if lo_incl else '>'} {lo:g}"
-    else:
-        text = f"in {'[' if lo_incl else '('}{lo:g}, {hi:g}{']' if hi_incl else ')'}"
-        if hi == math.pi:
-            text = text.replace(f"{hi:g}", "pi")
-        elif hi == math.pi / 2:
-            text = text.replace(f"{hi:g}", "pi/2")
-    return check, text
-
-
-# name: (section, unit, check, check text, meaning), in the parameter-vector order of the
-# compiled solver (the schema: tirecasadi.layout.TIRE, from derive/layout.py).
-SPEC = {name: (section, unit, *_bounds_check(lo, hi, li, hi_i), meaning)
+# name: (section, unit, bound text, meaning), in the parameter-vector order of the compiled
+# solver (the schema: tirecasadi.layout.TIRE, from derive/layout.py); the bounds are checked in C
+# (tirecasadi.rules: tc_check_tire)
+SPEC = {name: (section, unit, rules.bound_text(name), meaning)
         for name, section, unit, lo, hi, li, hi_i, meaning in layout.TIRE}
 PARAM_NAMES = tuple(SPEC)
 
@@ -77,7 +63,10 @@ class Tire:
     overrides: frozenset = dataclasses.field(default=frozenset(), compare=False, repr=False)
 
     def __post_init__(self):
-        validate(self)
+        # the values' types here; the rules (bounds, cross rules, ranges) are C's, run by build(),
+        # load_tire and every entry (tirecasadi.rules): a Tire does not call the library itself
+        for k in PARAM_NAMES:
+            _check_value(k, getattr(self, k))
         check_derived(self)
         object.__setattr__(self, "_vector", tuple(float(getattr(self, k)) for k in PARAM_NAMES))
 
@@ -143,11 +132,9 @@ DERIVED = layout.DERIVED
 
 
 def _check_value(k, x) -> None:
-    _, unit, check, text, _ = SPEC[k]
+    """A parameter's value is a real number (its bounds are tc_check_tire's rule)."""
     if isinstance(x, bool) or not isinstance(x, (int, float)):
-        raise TireFileError(k, f"must be a number in {unit}, got {x!r}")
-    if not math.isfinite(x) or not check(x):
-        raise TireFileError(k, f"must be {text} [{unit}], got {x!r}")
+        raise TireFileError(k, f"must be a number in {SPEC[k][1]}, got {x!r}")
 
 
 def derive_values(values: dict, overrides=()) -> dict:
@@ -174,7 +161,8 @@ def _sources(k) -> str:
 def _agrees(k, v: float, rule: float, where: str = "") -> None:
     """A derived parameter's given value v against its rule's: within DERIVED_TOL, else the
     TireFileError naming the key, its rule and its sources."""
-    if not abs(v - rule) <= layout.DERIVED_TOL * abs(rule):
+    # (a rule that is not finite comes from a source out of its bounds: tc_check_tire names the source)
+    if math.isfinite(rule) and not abs(v - rule) <= layout.DERIVED_TOL * abs(rule):
         raise TireFileError(f"{SPEC[k][0]}.{k}", f"= {v:.6g} {SPEC[k][1]}{where} contradicts its rule {DERIVED[k][1]} "
                             f"= {rule:.6g} from {_sources(k)} ({100 * (v / rule - 1):+.3g} %, tolerance "
                             f"{100 * layout.DERIVED_TOL:g} %); leave it out to derive it, or mark it "
@@ -200,22 +188,14 @@ def build(name: str, values: dict, overrides=(), notes=None) -> Tire:
                 raise TireFileError(f"{SPEC[k][0]}.{k}", "missing")
             _check_value(k, values[k])
     full = derive_values(values, overrides)
-    return Tire(name=name, notes=dict(notes or {}), overrides=overrides, **full)
+    t = Tire(name=name, notes=dict(notes or {}), overrides=overrides, **full)
+    validate(t)
+    return t
 
 
 def validate(t: Tire) -> None:
-    for k in SPEC:
-        _check_value(k, getattr(t, k))
-    if t.r_C >= t.r_D:
-        raise TireFileError("r_C", f"must be smaller than r_D = {t.r_D} m, got {t.r_C} m")
-    if t.b >= t.a:
-        raise TireFileError("b", f"belt width {t.b} m must be smaller than the radius a = {t.a} m")
-    if not t.n_c * t.A_c < t.h / 2:
-        raise TireFileError("n_c", f"n_c A_c = {t.n_c * t.A_c:.4g} m of steel per ply must be less than a ply's "
-                            f"thickness h/2 = {t.h / 2:.4g} m (cord volume fraction < 1)")
-    if t.N_y <= 0:
-        raise TireFileError("phi_D", f"gives a non-positive circumferential tension N_y = {t.N_y:.4g} N/m "
-                            "by eq (37); check phi_D, r_C, r_D, b")
+    """The rules every tire meets (tc_check_tire, level "value": bounds and cross rules)."""
+    rules.check(t, "value")
 
 
 _LIMITS: dict = {}
@@ -225,30 +205,16 @@ def speed_limit(tire, formulation) -> tuple:
     """(V_max, V_c): the model's speed limit and the standing-wave onset [m/s] (per tire)."""
     lim = _LIMITS.get((tire, formulation))
     if lim is None:
-        from . import condensed
         vc = condensed.critical_speed(tire.vector(), formulation)
         lim = _LIMITS[(tire, formulation)] = (layout.CONSTANTS["SPEED_MAX_FRACTION"] * vc, vc)
     return lim
 
 
 def check_physical(t: Tire) -> None:
-    """The physical ranges (layout TIRE_RANGE) and the derived quantities that make the model
-    meaningless: a standing-wave onset below CRITICAL_SPEED_MIN, the belt's sidewall end beyond
-    its radius (docs/model.md, "Tire files").  Run by load_tire and by every solve."""
-    # the sources before the derived values: a source out of range is named, not what it derives
-    for k in sorted(layout.TIRE_RANGE, key=lambda n: t.derived(n)):
-        lo, hi = layout.TIRE_RANGE[k]
-        x = getattr(t, k)
-        if not lo <= x <= hi:
-            raise TireFileError(k, f"{x!r} {SPEC[k][1]} is outside the physical range [{lo:g}, {hi:g}] {SPEC[k][1]} "
-                                f"of the {SPEC[k][4]} (tirecasadi.layout.TIRE_RANGE)")
-    if t.r_D > t.a:
-        raise TireFileError("r_D", f"the sidewall end D at r_D = {t.r_D} m lies outside the belt radius a = {t.a} m")
-    vc = speed_limit(t, "consistent")[1]
-    floor = layout.CONSTANTS["CRITICAL_SPEED_MIN"]
-    if not vc >= floor:
-        raise TireFileError("critical_speed", f"this tire's standing-wave onset V_c = {vc:.4g} m/s is below "
-                            f"{floor:g} m/s: its free belt (eq 1; D_x, K_r0, K_t, N_y, rho) leaves no useful speed range")
+    """The rules a tire the model runs on meets (tc_check_tire, level "physical"): also the physical
+    ranges (layout TIRE_RANGE), D inside the belt and a standing-wave onset of at least
+    CRITICAL_SPEED_MIN (docs/model.md, "Tire files").  Run by load_tire and by every solve."""
+    rules.check(t, "physical")
 
 
 def tire_template(name: str = "my tire", tire: Tire | None = None) -> str:
@@ -264,7 +230,7 @@ def tire_template(name: str = "my tire", tire: Tire | None = None) -> str:
              "# tc.calibrate(tc.load_tire(FILE), load=..., vertical_stiffness=..., contact_length=...).",
              "", "[tire]", f"name = {json.dumps(name)}"]
     section = None
-    for key, (sec, unit, _, _, meaning) in SPEC.items():
+    for key, (sec, unit, _, meaning) in SPEC.items():
         if sec != section:
             lines += ["", f"[{sec}]"]
             section = sec

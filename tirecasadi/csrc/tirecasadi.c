@@ -119,7 +119,9 @@ int tc_tire_derived(const double *tire, const int *override, double *tire_out, d
 }
 
 int tc_prepare_from_table(int formulation, const double *tire, const double *table, double *prepared) {
-  if (!formulation_ok(formulation) || !tire || !table || !prepared) return TC_BAD_INPUT;
+  if (!formulation_ok(formulation) || !tire || !table || !prepared ||
+      tc_check_tire(tire, TC_TIRE_CHECK_PHYSICAL, NULL, NULL) != TC_TIRE_RULE_ok)
+    return TC_BAD_INPUT;
   prepared[TC_PREP_FORMULATION] = formulation;
   memcpy(prepared + TC_PREP_TIRE, tire, sizeof(double) * TC_N_TIRE);
   memcpy(prepared + TC_PREP_TABLE, table, sizeof(double) * TC_N_TABLE);
@@ -201,7 +203,8 @@ static int ring_full(int formulation, const double *tire, double theta0, double 
 int tc_ring_response_full(int formulation, const double *tire, double theta0, double speed, int n,
                           int levels, double *Q, double *dQ, void *work) {
   if (!formulation_ok(formulation) || !tire || !Q || !work || tc_full_work_bytes(n, levels) < 0 ||
-      !tc__all_finite(tire, TC_N_TIRE) || !(theta0 > 0.0) || !(speed >= 0.0) || !isfinite(speed))
+      tc_check_tire(tire, TC_TIRE_CHECK_VALUE, NULL, NULL) != TC_TIRE_RULE_ok || !(theta0 > 0.0) ||
+      !(speed >= 0.0) || !isfinite(speed))
     return TC_BAD_INPUT;
   full_ws f;
   full_layout(n, levels, &f, (char *)work + full_offset());
@@ -240,7 +243,9 @@ static size_t prepare_thread_bytes(void) {
 }
 
 int tc_table_domain(int variant, const double *tire, double *domain) {
-  if (!tire || !domain || !formulation_ok(variant) || !tc__all_finite(tire, TC_N_TIRE)) return TC_BAD_INPUT;
+  if (!tire || !domain || !formulation_ok(variant) ||
+      tc_check_tire(tire, TC_TIRE_CHECK_PHYSICAL, NULL, NULL) != TC_TIRE_RULE_ok)
+    return TC_BAD_INPUT;
   /* the shear end condition (22) with the printed (6) (the paper formulation) has a pole in theta0
    * below TC_THETA0_MIN_SHEAR (docs/model.md, "Readings", "Torsion in (6)") */
   const int shear = (variant & TC_VARIANT_BASE) == TC_PAPER && tc_end_condition(variant) == TC_END_SHEAR;
@@ -327,7 +332,8 @@ int tc_prepare(int formulation, const double *tire, const double *domain, int n_
   if (!formulation_ok(formulation) || !tire || !domain || !prepared || !work || n_threads < 1 ||
       n_threads > TC_THREADS_MAX || !tc__all_finite(tire, TC_N_TIRE) || !tc__all_finite(domain, TC_N_TABLE_DOMAIN) ||
       !(domain[TC_TD_theta_min] > 0.0) || !(domain[TC_TD_theta_max] > domain[TC_TD_theta_min]) ||
-      !(domain[TC_TD_theta_max] <= 1.0) || !(domain[TC_TD_speed_max] > 0.0))
+      !(domain[TC_TD_theta_max] <= 1.0) || !(domain[TC_TD_speed_max] > 0.0) ||
+      tc_check_tire(tire, TC_TIRE_CHECK_PHYSICAL, NULL, NULL) != TC_TIRE_RULE_ok)
     return TC_BAD_INPUT;
   char *base = (char *)work;
   double *vals = (double *)(void *)base;
@@ -839,7 +845,8 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
                   int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
   const long long fb = tc_full_work_bytes(n, levels);
-  if (!formulation_ok(formulation) || !tire || !tc__all_finite(tire, TC_N_TIRE) || !tc__op_ok(op) || !z || !Q ||
+  if (!formulation_ok(formulation) || !tire || tc_check_tire(tire, TC_TIRE_CHECK_VALUE, NULL, NULL) != TC_TIRE_RULE_ok ||
+      !tc__op_ok(op) || !z || !Q ||
       !work || fb < 0 || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
   double *w = (double *)work;                       /* generated Functions' work */

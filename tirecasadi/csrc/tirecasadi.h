@@ -57,6 +57,18 @@ int tc_tire_derived(const double *tire, const int *override, double *tire_out, d
  */
 /* The ring's third end condition of a variant code (TC_END_*), or -1 if the code is invalid. */
 int tc_end_condition(int variant);
+/* ------------------------------------------------------------------ a tire's rules
+ * The rules of a tire vector (derive/layout.py TIRE_RULES, docs/model.md "Tire files"), checked in
+ * their order up to level TC_TIRE_CHECK_VALUE (the mathematical bounds and the cross rules every
+ * tire meets) or TC_TIRE_CHECK_PHYSICAL (also the physical ranges, D inside the belt and the
+ * standing-wave floor TC_CRITICAL_SPEED_MIN): returns the first rule broken (TC_TIRE_RULE_*;
+ * TC_TIRE_RULE_ok = 0 if every one holds; -1 for a NULL tire or an unknown level), *param the
+ * index (TC_TIRE_*) of the parameter it names (-1 for the critical speed) and *value the value the
+ * rule compared (the parameter, n_c A_c, N_y or V_c); param and value may be NULL.  tc_prepare and
+ * tc_prepare_from_table refuse a tire that breaks one (TC_BAD_INPUT).  tc_tension: N_y of (37). */
+int tc_check_tire(const double *tire, int level, int *param, double *value);
+double tc_tension(const double *tire);
+
 /*
  *
  * ------------------------------------------------------------------ a prepared tire

@@ -229,14 +229,8 @@ def _config_header(guid: str, model_identifier: str, description: str, starts: d
     L += [f"#define FMU_IN_{n} {k}" for k, (n, *_r) in enumerate(INPUTS)]
     L += [f"#define FMU_IN_START {{{', '.join(_c_double(starts[n]) for n, *_r in INPUTS)}}}"]
     L += [f"#define FMU_OUT_{n} {k}" for k, (n, *_r) in enumerate(OUTPUTS)]
-    # the tire parameters' bounds (schema) and physical ranges (TIRE_RANGE), order TC_TIRE_*
-    T = layout.TIRE
-    L += [_c_array("double", "FMU_TIRE_BOUND_LO", (_c_double(t[3]) for t in T)),
-          _c_array("double", "FMU_TIRE_BOUND_HI", (_c_double(t[4]) for t in T)),
-          _c_array("int", "FMU_TIRE_BOUND_LO_INCL", (str(int(t[5])) for t in T)),
-          _c_array("int", "FMU_TIRE_BOUND_HI_INCL", (str(int(t[6])) for t in T)),
-          _c_array("double", "FMU_TIRE_RANGE_LO", (_c_double(layout.TIRE_RANGE[t[0]][0]) for t in T)),
-          _c_array("double", "FMU_TIRE_RANGE_HI", (_c_double(layout.TIRE_RANGE[t[0]][1]) for t in T)),
+    # the tire's rules are the library's (tc_check_tire: its bounds and ranges from the schema header)
+    L += [
           # the derived parameters (layout DERIVED): their places and whether this tire overrides them
           _c_array("int", "FMU_DERIVED_TIRE", (f"TC_TIRE_{n}" for n in layout.DERIVED)),
           _c_array("int", "FMU_DERIVED_OVERRIDE", (str(int(n in overrides)) for n in layout.DERIVED)),

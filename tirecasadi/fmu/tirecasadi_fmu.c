@@ -366,31 +366,40 @@ static fmi2Status evaluate(Fmu *c, int at_init) {
 }
 
 /* ------------------------------------------------------------------ parameters and the table */
+/* the tire's rules: tc_check_tire (the library's one copy, shared with Python); the message
+ * text of each rule here (tirecasadi/rules.py has Python's) */
 static fmi2Status check_tire(Fmu *c, const double *t) {
   static const char *const names[TC_N_TIRE] = TC_TIRE_NAMES;
-  for (int i = 0; i < TC_N_TIRE; ++i) {
-    const double v = t[i], lo = FMU_TIRE_BOUND_LO[i], hi = FMU_TIRE_BOUND_HI[i];
-    const int in_bounds = (FMU_TIRE_BOUND_LO_INCL[i] ? v >= lo : v > lo) && (FMU_TIRE_BOUND_HI_INCL[i] ? v <= hi : v < hi);
-    if (!isfinite(v) || !in_bounds || !(v >= FMU_TIRE_RANGE_LO[i] && v <= FMU_TIRE_RANGE_HI[i]))
-      return fail(c, "parameter tire.%s = %.9g is outside its physical range [%g, %g] (tirecasadi.layout.TIRE_RANGE) "
-                  "or its bounds", names[i], v, FMU_TIRE_RANGE_LO[i], FMU_TIRE_RANGE_HI[i]);
-  }
-  /* the conditions of tirecasadi.tire.validate and check_physical */
-  if (!(t[TC_TIRE_r_C] < t[TC_TIRE_r_D]))
+  static const double LO[TC_N_TIRE] = TC_TIRE_RANGE_LO, HI[TC_N_TIRE] = TC_TIRE_RANGE_HI;
+  int i = -1;
+  double v = NAN;
+  const int rule = tc_check_tire(t, TC_TIRE_CHECK_PHYSICAL, &i, &v);
+  const char *n = i >= 0 ? names[i] : "";
+  switch (rule) {
+  case TC_TIRE_RULE_ok: return fmi2OK;
+  case TC_TIRE_RULE_bound:
+    return fail(c, "parameter tire.%s = %.9g is outside its mathematical bounds (tirecasadi.layout.TIRE) or not "
+                "finite", n, v);
+  case TC_TIRE_RULE_range:
+    return fail(c, "parameter tire.%s = %.9g is outside its physical range [%g, %g] (tirecasadi.layout.TIRE_RANGE)",
+                n, v, LO[i], HI[i]);
+  case TC_TIRE_RULE_r_C_below_r_D:
     return fail(c, "parameter tire.r_C = %.9g m must be smaller than tire.r_D = %.9g m", t[TC_TIRE_r_C], t[TC_TIRE_r_D]);
-  if (!(t[TC_TIRE_b] < t[TC_TIRE_a]))
+  case TC_TIRE_RULE_b_below_a:
     return fail(c, "parameter tire.b = %.9g m must be smaller than the radius tire.a = %.9g m", t[TC_TIRE_b], t[TC_TIRE_a]);
-  if (!(t[TC_TIRE_n_c] * t[TC_TIRE_A_c] < t[TC_TIRE_h] / 2))
+  case TC_TIRE_RULE_cord_fraction:
     return fail(c, "parameters tire.n_c tire.A_c = %.6g m of steel per ply must be less than a ply's thickness "
-                "tire.h / 2 = %.6g m", t[TC_TIRE_n_c] * t[TC_TIRE_A_c], t[TC_TIRE_h] / 2);
-  if (!(t[TC_TIRE_r_D] <= t[TC_TIRE_a]))
+                "tire.h / 2 = %.6g m", v, t[TC_TIRE_h] / 2);
+  case TC_TIRE_RULE_tension:
+    return fail(c, "parameter tire.phi_D = %.9g gives a non-positive circumferential tension N_y = %.4g N/m by "
+                "eq (37); check tire.phi_D, r_C, r_D, b", t[TC_TIRE_phi_D], v);
+  case TC_TIRE_RULE_r_D_inside_a:
     return fail(c, "parameter tire.r_D = %.9g m lies outside the belt radius tire.a = %.9g m", t[TC_TIRE_r_D], t[TC_TIRE_a]);
-  const int f = (int)c->prep_start[TC_PREP_FORMULATION];
-  const double vc = tc_critical_speed(f & TC_VARIANT_BASE, t);
-  if (!(vc >= TC_CRITICAL_SPEED_MIN))
+  case TC_TIRE_RULE_critical_speed:
     return fail(c, "these tire parameters give a standing-wave onset V_c = %.4g m/s, below %g m/s: no useful speed range",
-                vc, TC_CRITICAL_SPEED_MIN);
-  return fmi2OK;
+                v, TC_CRITICAL_SPEED_MIN);
+  default: return fail(c, "tc_check_tire refused the tire parameters (rule %d)", rule);
+  }
 }
 
 /* The prepared tire of the current parameters: the resource table if they are its tire's,
