@@ -226,6 +226,9 @@ CONSTANTS = {
     "BELT_ODD": 4,               # belt flags beside the foundation's code: the odd modes solved always
     "BELT_JUNCTION": 8,          # the consistent junction at the contact ends (ENDS "junction")
     "BELT_FLAGS": 12,            # BELT_ODD | BELT_JUNCTION
+    "CONTINUATION_STEPS": 4,     # a solve's fallback path: steps in camber, then in load (TC_CONTINUE)
+    "LOAD_START_FRACTION": 0.5,  # the load path starts at max(this x W, LOAD_START_MARGIN x the
+    "LOAD_START_MARGIN": 1.2,    # envelope's smallest load): above the load both shoulders touch
     "THREADS_MAX": 64,           # the batched entries' threads (more are clamped to it)
     "BELT_DEFAULT_FOUNDATION": 9,   # the consistent formulation's default foundation argument of
                                     # tc_solve_belt: tensionless (1) | BELT_JUNCTION (the junction ends)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import tirecasadi as tc
-from tirecasadi import compiled, inputs, layout
+from tirecasadi import compiled, condensed, inputs, layout
 from tirecasadi.solve import RESIDUAL_TOL
 
 TIRE = tc.load_tire()
@@ -238,27 +238,36 @@ def test_unconverged_is_never_returned(monkeypatch):
         assert "residual norm" in msg and "load=4000" in msg and "iterations" in msg
 
 
-def test_fallback_continuation_recovers_from_a_bad_start(sols, monkeypatch):
-    """A first solve that does not converge triggers the continuation fallback, which reaches the
-    same root (within the ring's round-off floor).  A start with theta0 outside (0, THETA0_MAX] is
-    refused (InputError('z0'), test_validity.py); inside it the structured solve (theta0 from (57)
-    first) converges from any start, so the first solve's failure is simulated here."""
-    import sys
-    mod = sys.modules["tirecasadi.solve"]
-    real, calls = mod._Runner.__call__, []
+def test_warm_starts_retry_cold_on_failure():
+    """The solve's fallbacks are C's (TC_CONTINUE, issue 19), for every entry: a warm start that
+    fails retries cold.  Plain Newton on nine (TC_NEWTON_ON_NINE) from a far start (theta0 0.79,
+    beyond the table, and the coefficients' signs flipped) needs 7 iterations, from the initial
+    guess 3: with max_iter 3 the warm start fails alone and converges with its cold retry, to the
+    cold solve's root (the same iterates: bit-equal)."""
+    prep = condensed.prepared(TIRE)
+    op = np.array([4000.0, 2 * DEG, 10.0])
+    cold = compiled.solve(prep, op, None, 1e-10, 3, newton_on_nine=True, fallbacks=False)
+    assert cold[0] == compiled.CONVERGED
+    z = cold[1].copy()
+    z[-1], z[:6] = 0.79, -2 * z[:6]
+    alone = compiled.solve(prep, op, z, 1e-10, 3, newton_on_nine=True, fallbacks=False)
+    assert alone[0] != compiled.CONVERGED
+    st, zz, rn, it, rep = compiled.solve(prep, op, z, 1e-10, 3, newton_on_nine=True)
+    assert st == compiled.CONVERGED and np.array_equal(zz, cold[1]) and it == 3 + cold[3]
 
-    def first_fails(self, op, z0):
-        calls.append(op)
-        if len(calls) == 1:
-            return compiled.NOT_CONVERGED, np.full(layout.N_Z, np.nan), np.inf, 30, None
-        return real(self, op, z0)
 
-    monkeypatch.setattr(mod._Runner, "__call__", first_fails)
-    ref = sols[(2, 60 / 3.6)]
-    s = tc.solve(TIRE, 4000.0, 2 * DEG, 60 / 3.6, basis="paper")
-    assert s.converged and s.iterations > ref.iterations and len(calls) > 2
-    assert s.theta0 == pytest.approx(ref.theta0, rel=1e-10)
-    assert s.theta0 == pytest.approx(ref.theta0, rel=1e-7)
+@pytest.mark.parametrize("deg, paths", [(2, 2), (0, 1)])
+def test_a_cold_failure_runs_the_continuations(deg, paths):
+    """A cold start that does not converge is continued in camber from the symmetric solution (with
+    camber), then in load from max(LOAD_START_FRACTION W, LOAD_START_MARGIN x the smallest load):
+    with max_iter 2 (Newton on nine needs 3 here) every path's first step fails too, so the
+    iterations count the cold solve and each path's first step: 2 (1 + paths)."""
+    prep = condensed.prepared(TIRE)
+    op = np.array([4000.0, deg * DEG, 10.0])
+    alone = compiled.solve(prep, op, None, 1e-10, 2, newton_on_nine=True, fallbacks=False)
+    st, z, rn, it, rep = compiled.solve(prep, op, None, 1e-10, 2, newton_on_nine=True)
+    assert alone[0] == st == compiled.NOT_CONVERGED and alone[3] == 2
+    assert it == 2 * (1 + paths)
 
 
 def test_lifted_region_consistent(sols):

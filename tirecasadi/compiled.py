@@ -318,9 +318,10 @@ def ring_junction(prepared, theta0: float, speed: float):
     return st, QJ
 
 
-def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False):
+def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False, fallbacks=True):
     """(status, z, residual_norm, iterations, report) of tc_solve; z0 None: the initial guess;
-    newton_on_nine: skip the structured step (TC_NEWTON_ON_NINE)."""
+    newton_on_nine: skip the structured step (TC_NEWTON_ON_NINE); fallbacks: the solve's fallback
+    path (TC_CONTINUE: a failed warm start retries cold, then the continuations in camber and load)."""
     prep, o = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP)
     # one buffer for z and the report (fewer allocations and address lookups per call)
     buf = np.empty(layout.N_Z + layout.N_REPORT)
@@ -329,7 +330,7 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False):
     w = _work()
     st = Stats()
     a = buf.ctypes.data
-    flags = int(z0 is not None) | (2 if newton_on_nine else 0)     # TC_WARM, TC_NEWTON_ON_NINE
+    flags = int(z0 is not None) | (2 if newton_on_nine else 0) | (4 if fallbacks else 0)  # TC_WARM, _NEWTON_ON_NINE, _CONTINUE
     status = clib().tc_solve(prep.ctypes.data, o.ctypes.data, a, flags, tol, max_iter,
                              ctypes.byref(st), a + 8 * layout.N_Z, w.ctypes.data)
     return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
@@ -594,15 +595,16 @@ def ring_response_full(formulation: int, tire, theta0: float, speed: float, n: i
     return st, Q, dQ
 
 
-def solve_full(formulation: int, tire, op, n: int, levels: int, z0=None, tol=1e-10, max_iter=30):
-    """(status, z, residual_norm, iterations, Q) of tc_solve_full."""
+def solve_full(formulation: int, tire, op, n: int, levels: int, z0=None, tol=1e-10, max_iter=30, fallbacks=True):
+    """(status, z, residual_norm, iterations, Q) of tc_solve_full (fallbacks: TC_CONTINUE, as solve)."""
     lib = clib()
     t, o = _vec(tire, layout.N_TIRE), _vec(op, layout.N_OP)
     z = np.zeros(layout.N_Z) if z0 is None else np.array(z0, dtype=float)
     Q = np.zeros(layout.N_Q)
     st = Stats()
     work = ctypes.create_string_buffer(max(lib.tc_full_work_bytes(n, levels), 16))
-    status = lib.tc_solve_full(formulation, _p(t), _p(o), n, levels, _p(z), int(z0 is not None), tol, max_iter,
+    status = lib.tc_solve_full(formulation, _p(t), _p(o), n, levels, _p(z), int(z0 is not None) | (4 if fallbacks else 0),
+                               tol, max_iter,
                                ctypes.byref(st), _p(Q), work)
     return status, z, st.residual_norm, st.iterations, Q
 

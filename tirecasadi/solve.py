@@ -488,25 +488,10 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
     run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
     op = np.array([load, camber, speed])
-    status, z, rn, it, Q = run(op, z0)
-    total = it
-    if status == compiled.NOT_CONVERGED:
-        # fallbacks: continuation in camber from the symmetric solution; then in load,
-        # from half the load (kept above the load at which both shoulders touch)
-        paths = [[(load, camber * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]]
-        w_lo = max(0.5 * load, 1.2 * min_load(tire, camber, speed, formulation, ends="clamped"))
-        if w_lo < load:
-            paths.append([(w_lo + f * (load - w_lo), camber) for f in (0.0, 0.25, 0.5, 0.75, 1.0)])
-        for path in paths:
-            zc = None
-            for W_k, al_k in path:
-                status, zc, rn, it, Q = run(np.array([W_k, al_k, speed]), zc)
-                total += it
-                if status not in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
-                    break
-            if status in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
-                z = zc
-                break
+    # the compiled paths run the solve's fallbacks in C (TC_CONTINUE: a failed warm start retries
+    # cold, then the continuations in camber and load; tirecasadi.h); backend="casadi", the
+    # in-process check of the compiled Functions, runs one Newton solve without them
+    status, z, rn, total, Q = run(op, z0)
     if status not in (compiled.CONVERGED, compiled.OUT_OF_RANGE):
         if run.prep is not None:
             # beyond the table's theta0 range the root is outside the model's range: say so (the load)

@@ -650,8 +650,73 @@ int tc_load_at_deflection(const double *prepared, const double *op, double defle
   return TC_CONVERGED;
 }
 
+/* ---- the fallbacks of a solve, once for every entry (TC_CONTINUE; docs/model.md, "Solve
+ * strategy"): a warm start that fails (no convergence, or a root outside the envelope: a spurious
+ * root of the extrapolated table) retries cold; a cold start that does not converge is continued in
+ * camber from the symmetric solution, in TC_CONTINUATION_STEPS steps, then in load from
+ * max(TC_LOAD_START_FRACTION W, TC_LOAD_START_MARGIN x the envelope's smallest load) (the load
+ * path needs the table's envelope: range NULL skips it).  inner(ctx, op, z, warm, stats, report)
+ * is one Newton solve. */
+typedef int (*inner_solve)(void *ctx, const double *op, double *z, int warm, tc_stats *stats, double *report);
+
+static int along(inner_solve inner, void *ctx, const double *op, double *z, int flags, tc_stats *stats,
+                 double *report, const double *prepared, double *work) {
+  tc_stats st = {0, INFINITY};
+  int total = 0, s = inner(ctx, op, z, flags, &st, report);
+  total += st.iterations;
+  if ((flags & TC_WARM) && s != TC_CONVERGED && s != TC_BAD_INPUT) {     /* retry cold */
+    s = inner(ctx, op, z, flags & ~TC_WARM, &st, report);
+    total += st.iterations;
+  }
+  double paths[2][2] = {{op[TC_OP_load], 0.0}, {NAN, op[TC_OP_camber]}};   /* (start load, start camber) */
+  for (int path = 0; path < 2 && s == TC_NOT_CONVERGED; ++path) {
+    if (path == 0 && op[TC_OP_camber] == 0.0) continue;    /* no camber to continue in */
+    double range[2];
+    if (path == 1 && prepared && tc_load_range(prepared, op, range, work) == TC_CONVERGED) {
+      const double w_lo = fmax(TC_LOAD_START_FRACTION * op[TC_OP_load], TC_LOAD_START_MARGIN * range[0]);
+      if (w_lo < op[TC_OP_load]) paths[1][0] = w_lo;
+    }
+    if (!isfinite(paths[path][0])) continue;
+    for (int k = 0; k <= TC_CONTINUATION_STEPS; ++k) {
+      const double f = (double)k / TC_CONTINUATION_STEPS;
+      const double opk[TC_N_OP] = {paths[path][0] + f * (op[TC_OP_load] - paths[path][0]),
+                                   paths[path][1] + f * (op[TC_OP_camber] - paths[path][1]), op[TC_OP_speed]};
+      s = inner(ctx, opk, z, (flags & ~TC_WARM) | (k ? TC_WARM : 0), &st, report);
+      total += st.iterations;
+      if (s != TC_CONVERGED && s != TC_OUT_OF_RANGE) break;
+    }
+  }
+  if (stats) { stats->iterations = total; stats->residual_norm = st.residual_norm; }
+  return s;
+}
+
+typedef struct {
+  const double *prepared;
+  double tol;
+  int max_iter;
+  double *work;
+} table_ctx;
+
+static int solve_table(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
+                       tc_stats *stats, double *report, double *work);
+
+static int table_inner(void *ctx, const double *op, double *z, int warm, tc_stats *stats, double *report) {
+  const table_ctx *c = (const table_ctx *)ctx;
+  return solve_table(c->prepared, op, z, warm, c->tol, c->max_iter, stats, report, c->work);
+}
+
 int tc_solve(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
              tc_stats *stats, double *report, double *work) {
+  if (!(warm & TC_CONTINUE)) return solve_table(prepared, op, z, warm, tol, max_iter, stats, report, work);
+  if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
+  if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !work || !(tol > 0.0) || max_iter < 0)
+    return TC_BAD_INPUT;
+  table_ctx c = {prepared, tol, max_iter, work};
+  return along(table_inner, &c, op, z, warm, stats, report, prepared, work);
+}
+
+static int solve_table(const double *prepared, const double *op, double *z, int warm, double tol, int max_iter,
+                       tc_stats *stats, double *report, double *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
   if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !z || !work || !(tol > 0.0) || max_iter < 0)
     return TC_BAD_INPUT;
@@ -804,12 +869,9 @@ static void *batch_worker(void *arg) {
       tc_stats st;
       if (warm) memcpy(zi, zi - TC_N_Z, sizeof(double) * TC_N_Z);
       double *rep = B->report + i * TC_N_REPORT;
-      int s = tc_solve(B->prep, op, zi, warm, B->tol, B->max_iter, &st, rep, B->work);
-      if (s == TC_NOT_CONVERGED && warm) { /* retry cold */
-        const int it0 = st.iterations;
-        s = tc_solve(B->prep, op, zi, 0, B->tol, B->max_iter, &st, rep, B->work);
-        st.iterations += it0;
-      }
+      /* the solve's fallbacks (a failed warm start retries cold, then the continuations) */
+      const int s = tc_solve(B->prep, op, zi, (warm ? TC_WARM : 0) | TC_CONTINUE, B->tol, B->max_iter, &st, rep,
+                             B->work);
       B->status[i] = s;
       B->rn[i] = st.residual_norm;
       B->iters[i] = st.iterations;
@@ -841,8 +903,35 @@ int tc_solve_many(const double *prepared, int n_points, const double *op, double
 }
 
 /* ------------------------------------------------------------------ the full ring */
+static int solve_full_once(int formulation, const double *tire, const double *op, int n, int levels, double *z,
+                           int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work);
+
+typedef struct {
+  int formulation, n, levels, max_iter;
+  const double *tire;
+  double tol, *Q;
+  void *work;
+} full_ctx;
+
+static int full_inner(void *ctx, const double *op, double *z, int warm, tc_stats *stats, double *report) {
+  const full_ctx *c = (const full_ctx *)ctx;
+  (void)report;
+  return solve_full_once(c->formulation, c->tire, op, c->n, c->levels, z, warm, c->tol, c->max_iter, stats, c->Q,
+                         c->work);
+}
+
 int tc_solve_full(int formulation, const double *tire, const double *op, int n, int levels, double *z,
                   int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work) {
+  if (!(warm & TC_CONTINUE))
+    return solve_full_once(formulation, tire, op, n, levels, z, warm, tol, max_iter, stats, Q, work);
+  if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
+  if (!tc__op_ok(op)) return TC_BAD_INPUT;
+  full_ctx c = {formulation, n, levels, max_iter, tire, tol, Q, work};
+  return along(full_inner, &c, op, z, warm, stats, NULL, NULL, NULL);     /* no table: no load path */
+}
+
+static int solve_full_once(int formulation, const double *tire, const double *op, int n, int levels, double *z,
+                           int warm, double tol, int max_iter, tc_stats *stats, double *Q, void *work) {
   if (stats) { stats->iterations = 0; stats->residual_norm = INFINITY; }
   const long long fb = tc_full_work_bytes(n, levels);
   if (!formulation_ok(formulation) || !tire || tc_check_tire(tire, TC_TIRE_CHECK_VALUE, NULL, NULL) != TC_TIRE_RULE_ok ||
@@ -855,7 +944,7 @@ int tc_solve_full(int formulation, const double *tire, const double *op, int n, 
   for (int L = 0; L < levels; ++L) memset(f.v[L], 0, sizeof(double) * (size_t)((n << L) + 3));
   double p[TC_N_PARAMS], R[TC_N_Z], Jz[TC_N_Z * TC_N_Z], JQ[TC_N_Z * TC_N_RING_Q], dQ[TC_N_RING_Q];
   tc__params(tire, op, formulation, p);
-  if (!warm) {
+  if (!(warm & TC_WARM)) {
     const double *in[1] = {p};
     double *out[1] = {z};
     if (tc__call(tcg_initial_guess, in, 1, out, 1, w)) return TC_BAD_INPUT;

@@ -109,6 +109,13 @@ int tc_ring_response(const double *prepared, double theta0, double speed, double
  * Newton on all nine).  tol: on the scaled rows, TC_RESIDUAL_TOL is the library's default. */
 #define TC_WARM 1          /* start flags of tc_solve: the start is z on entry */
 #define TC_NEWTON_ON_NINE 2 /* skip the structured step: Newton on all nine (a check of it) */
+/* the solve's fallbacks, the one copy for every entry (tc_solve, tc_solve_full, tc_solve_many, the
+ * FMU, Python): a warm start that fails (TC_NOT_CONVERGED, or TC_OUT_OF_RANGE: a spurious root
+ * of the extrapolated table) retries cold; a cold start that does not converge is continued in
+ * camber from the symmetric solution in TC_CONTINUATION_STEPS steps, then in load from
+ * max(TC_LOAD_START_FRACTION W, TC_LOAD_START_MARGIN x tc_load_range's smallest load) (tc_solve
+ * only: the full ring has no table); stats count every iteration */
+#define TC_CONTINUE 4
 #define TC_RESIDUAL_TOL 1e-10
 #define TC_MAX_ITER 30
 int tc_initial_guess(const double *prepared, const double *op, double *z, double *work);

@@ -285,20 +285,11 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
     }
   }
 #else
-  if (warm) {
-    memcpy(z, c->z, sizeof z);
-    st = tc_solve(c->prep, op, z, TC_WARM, TC_RESIDUAL_TOL, TC_MAX_ITER, &stats, rep, c->work);
-  }
-  if (st == TC_NOT_CONVERGED) /* cold */
-    st = tc_solve(c->prep, op, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &stats, rep, c->work);
-  if (st == TC_NOT_CONVERGED && continued) {
-    /* continuation in camber from the symmetric solution (as tirecasadi.solve) */
-    for (int k = 0; k <= 4; ++k) {
-      const double opk[TC_N_OP] = {Fz, op[TC_OP_camber] * k / 4.0, V};
-      st = tc_solve(c->prep, opk, z, k ? TC_WARM : 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &stats, rep, c->work);
-      if (st != TC_CONVERGED && st != TC_OUT_OF_RANGE) break;
-    }
-  }
+  /* the library's fallbacks (TC_CONTINUE: a failed warm start retries cold, then the
+   * continuations in camber and load), as every entry */
+  if (warm) memcpy(z, c->z, sizeof z);
+  st = tc_solve(c->prep, op, z, (warm ? TC_WARM : 0) | TC_CONTINUE, TC_RESIDUAL_TOL, TC_MAX_ITER, &stats, rep,
+                c->work);
 #endif
   if (st == TC_CONVERGED || (st == TC_OUT_OF_RANGE && isfinite(rep[TC_REPORT_theta0]))) { /* a root: the next warm start */
     memcpy(c->z, z, sizeof z);
@@ -333,10 +324,10 @@ static fmi2Status solve_outputs(Fmu *c, int at_init) {
       return fail(c, "tc_solve rejected the input at t = %.9g s (Fz = %.9g N, gamma = %.9g rad, V = %.9g m/s); "
                   "status = %d, %s", c->time, Fz, gamma, V, st, keep);
     return warn_eval(c, "the contact solve did not converge at t = %.9g s (Fz = %.9g N, gamma = %.6g deg, V = %.6g m/s; "
-                "residual %.3g; tried: %scold start%s; the load may be outside the model's range, tc.min_load to "
+                "residual %.3g; tried: %scold start%s, continuation in load; the load may be outside the model's range, tc.min_load to "
                 "the load at theta0 = %g); status = %d, %s",
                 c->time, Fz, gamma * 180 / M_PI, V, stats.residual_norm, warm ? "warm start, " : "",
-                continued ? ", continuation in camber" : "", TC_THETA0_MAX, c->status, keep);
+                continued ? ", continuation in camber" : "", TC_THETA0_MAX, c->status, keep);   /* and in load */
   }
   double out[FMU_N_OUT];
   if (outputs(c, op, z, rep, out)) {
