@@ -149,6 +149,9 @@ def test_ctrl_c_stops_a_long_sweep_promptly(tmp_path):
     _, err = p.communicate(timeout=30)
     assert p.returncode == 130 and "interrupted" in err
     assert time.time() - t0 < 5.0
+    # nothing half-written (issue 19): the rows so far are in big.csv.partial, and it says so
+    assert not (tmp_path / "big.csv").exists() and (tmp_path / "big.csv.partial").exists()
+    assert "big.csv.partial" in err
 
 
 

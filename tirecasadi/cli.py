@@ -356,14 +356,17 @@ def cmd_sweep(args) -> int:
     rows = (_sweep_rows_batched if args.backend == "compiled" else _sweep_rows_serial)(
         tire, args, cambers, speeds, loads)
     to_stdout = args.out == "-"
+    # nothing half-written: the rows go to OUT.partial, renamed to OUT when the sweep is complete; a
+    # sweep stopped early (Ctrl-C, an error) leaves OUT.partial and says so
+    partial = None if to_stdout else args.out + ".partial"
     if to_stdout:
         fh = contextlib.nullcontext(sys.stdout)
     else:
         try:
-            fh = open(args.out, "w", newline="")
+            fh = open(partial, "w", newline="")
         except OSError as e:
             raise CLIError(f"--out: cannot write {args.out!r}: {e}", EXIT_IO) from None
-    n_ok = 0
+    n_ok = n_rows = 0
     t0 = time.monotonic()
     bar = Progress(total, enabled=not args.quiet)
     try:
@@ -374,8 +377,17 @@ def cmd_sweep(args) -> int:
             w.writeheader()
             for row in rows:
                 w.writerow(row)
+                n_rows += 1
                 n_ok += bool(row.get("converged"))
                 bar.advance()
+        if partial:
+            os.replace(partial, args.out)
+    except BaseException:
+        bar.close()
+        if partial and os.path.exists(partial):
+            print(f"tirecasadi sweep: stopped after {n_rows} of {total} rows; they are in {partial} "
+                  f"({args.out} not written)", file=sys.stderr)
+        raise
     finally:
         bar.close()
     print(f"tirecasadi sweep: {n_ok}/{total} points converged in {time.monotonic() - t0:.2f} s, written to "
@@ -422,10 +434,7 @@ def cmd_tire_init(args) -> int:
     path = Path(args.file)
     if path.exists() and not args.force:
         raise CLIError(f"{args.file!r} exists (--force overwrites it)")
-    try:
-        path.write_text(tc.tire_template(args.name))
-    except OSError as e:
-        raise CLIError(f"cannot write {args.file!r}: {e}", EXIT_IO) from None
+    _write_all([(path, tc.tire_template(args.name))])
     print(f"wrote {args.file}: edit the values, then `tirecasadi tire calibrate {args.file} --load ... "
           "--vertical-stiffness ... --contact-length ...`")
     return 0
@@ -445,11 +454,7 @@ def cmd_tire_calibrate(args) -> int:
     r = tc.calibrate(tire, load=load, free=tuple(args.free.split(",")), **kw)
     print(r)
     if args.out:
-        text = tc.tire_template(r.tire.name, r.tire)
-        try:
-            Path(args.out).write_text(text)
-        except OSError as e:
-            raise CLIError(f"--out: cannot write {args.out!r}: {e}", EXIT_IO) from None
+        _write_all([(args.out, tc.tire_template(r.tire.name, r.tire))])
         print(f"wrote {args.out}")
     return 0 if r.success else EXIT_SOLVE
 
