@@ -55,12 +55,21 @@ int main(int argc, char **argv) {
   t0 = now();
   for (int r = 0; r < reps; ++r) {
     for (int i = 0; i < n; ++i) {
-      int s = tc_solve(prep, op + i * TC_N_OP, z, i > 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
-      if (s && i > 0) s = tc_solve(prep, op + i * TC_N_OP, z, 0, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
+      /* the library's fallbacks (TC_CONTINUE): a failed warm start retries cold */
+      tc_solve(prep, op + i * TC_N_OP, z, (i > 0 ? TC_WARM : 0) | TC_CONTINUE, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep,
+               work);
       if (r == 0) it_warm += st.iterations;
     }
   }
   const double warm = (now() - t0) / ((double)reps * n);
+  /* one call for tc.solve's Solution (tc_solve_point: the solve with its fallbacks, the clipped load
+   * fraction and the moments), cold: what tc.solve pays in C */
+  double point[TC_N_POINT];
+  t0 = now();
+  for (int r = 0; r < reps; ++r)
+    for (int i = 0; i < n; ++i)
+      tc_solve_point(prep, op + i * TC_N_OP, z, TC_CONTINUE, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, point, work);
+  const double point_us = (now() - t0) / ((double)reps * n) * 1e6;
   /* parts of a solve at the first point's solution: the load row (57) and its derivative (the
    * scalar Newton in theta0), the rows with their Jacobian in the other eight unknowns (the
    * linear step), the rows alone (the check), the table at one speed */
@@ -105,10 +114,10 @@ int main(int argc, char **argv) {
   for (int j = 0; j < k; ++j) tcg_contact_full_consistent(arg, res, NULL, w, 0);
   const double t_r = (now() - t0) / k;
   printf("{\"points\": %d, \"reps\": %d, \"fails\": %d, \"cold_us\": %.3f, \"cold_nocache_us\": %.3f, "
-         "\"warm_us\": %.3f, \"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, "
+         "\"warm_us\": %.3f, \"point_us\": %.3f, \"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, "
          "\"rows_and_jacobian_us\": %.3f, \"rows_jacobian_dq_us\": %.3f, \"rows_us\": %.3f, \"load_row_us\": %.3f, \"table_slice_us\": %.3f, "
          "\"unknowns\": %d}\n",
-         n, reps, fails, cold * 1e6, cold_nocache * 1e6, warm * 1e6, (double)it_cold / n, (double)it_warm / n,
+         n, reps, fails, cold * 1e6, cold_nocache * 1e6, warm * 1e6, point_us, (double)it_cold / n, (double)it_warm / n,
          t_rj * 1e6, t_full * 1e6, t_r * 1e6, t_load * 1e6, t_slice * 1e6, TC_N_Z);
   free(op);
   free(work);

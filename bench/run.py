@@ -124,6 +124,10 @@ def main() -> int:
     # Python, one call
     W, a, V = pts[len(pts) // 2]
     res["python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, basis="paper")) * 1e6
+    # the edge's cost (issue 19, item 6: at most 10 us): tc.solve over the one C call it makes at
+    # this point (tc_solve_point: the solve, the clipped load fraction and the moments)
+    res["c_point_us"] = c_driver([(W, a, V)])["point_us"]
+    res["python_solve_overhead_us"] = res["python_solve_us"] - res["c_point_us"]
     res["python_solve_converged_us"] = timeit(lambda: tc.solve(tire, W, a, V)) * 1e6   # the default
     # per point, the same points and start policy as the C driver's warm sweep (486 points of
     # 50 N load sweeps, warm along each sweep of 81 points): amortizes the per-call overhead

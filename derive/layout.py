@@ -150,6 +150,10 @@ REPORT = [("theta0", "rad"), ("omega1", "m"), ("omega2", "rad"),
           ("beta", "rad"), ("zeta", "m"), ("shear", "N"), ("torque", "N m"), ("moment", "N m"),
           ("buckling_ratio", "1"), ("cornering_stiffness", "N/rad")]
 
+# A solution's scalars in one C call (tc_solve_point; issue 19, speed at the edges): the report,
+# then what the map gives in closed form or by the fixed rule of pressure_fractions.
+POINT = REPORT + [("clipped_load_fraction", "1"), ("W_q", "N"), ("M_q", "N m"), ("Y_q", "N m")]
+
 # The floating-up grid's outputs (tc_pressure_grid; docs/model.md, "Pressure map"): over the
 # GRID_N x GRID_N grid in (x, s), y = ybar(x) s, edges in, trapezoidal weights.
 GRID_OUT = [("peak_pressure", "Pa"), ("lifted_area", "m^2"), ("full_grid", "1")]
@@ -245,7 +249,7 @@ def sizes() -> dict:
     return {"TIRE": len(TIRE), "OP": len(OP), "READING": len(READING),
             "PARAMS": len(TIRE) + len(OP) + len(READING), "Z": len(Z),
             "RING_Q": len(RING_Q), "RING_JUNCTION": len(RING_JUNCTION), "TABLE_Q": len(TABLE_Q),
-            "RING_END": len(RING_END), "REPORT": len(REPORT), "GRID_OUT": len(GRID_OUT),
+            "RING_END": len(RING_END), "REPORT": len(REPORT), "POINT": len(POINT), "GRID_OUT": len(GRID_OUT),
             "TABLE_THETA": TABLE_N_THETA, "TABLE_SPEED": TABLE_N_SPEED,
             "TABLE_COEF": n_coef, "TABLE_DOMAIN": len(TABLE_DOMAIN), "TABLE": table,
             # the table at one speed: sqrt(theta_min), sqrt(theta_max), then the TABLE_Q coefficients in theta
@@ -262,7 +266,7 @@ def groups() -> dict:
             "Z": [z[0] for z in Z],
             "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RJ": [q[0] for q in RING_JUNCTION],
             "TQ": [q[0] for q in TABLE_Q], "RE": [q[0] for q in RING_END],
-            "REPORT": [r[0] for r in REPORT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
+            "REPORT": [r[0] for r in REPORT], "POINT": [r[0] for r in POINT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
             "BS": BELT_SETUP, "BP": BELT_POINT, "BQ": BELT_Q, "DERIVED": list(DERIVED),
             "END": [e.upper() for e in END_CONDITIONS], "FOUNDATION": [f.upper() for f in FOUNDATIONS],
             "TIRE_RULE": [r[0] for r in TIRE_RULES]}

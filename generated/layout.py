@@ -96,6 +96,8 @@ REPORT = (
     ('cornering_stiffness', 'N/rad'),
 )
 REPORT_NAMES = tuple(r[0] for r in REPORT)
+# a solution's scalars in one C call (tc_solve_point): the report, then these
+POINT_NAMES = ("theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q", )
 GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
 TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
@@ -154,6 +156,7 @@ SIZES = {
     "TABLE_Q": 18,
     "RING_END": 4,
     "REPORT": 20,
+    "POINT": 24,
     "GRID_OUT": 3,
     "TABLE_THETA": 24,
     "TABLE_SPEED": 32,

@@ -14,6 +14,7 @@
 #define TC_N_TABLE_Q 18
 #define TC_N_RING_END 4
 #define TC_N_REPORT 20
+#define TC_N_POINT 24
 #define TC_N_GRID_OUT 3
 #define TC_N_TABLE_THETA 24
 #define TC_N_TABLE_SPEED 32
@@ -207,6 +208,32 @@
 #define TC_REPORT_moment 17
 #define TC_REPORT_buckling_ratio 18
 #define TC_REPORT_cornering_stiffness 19
+
+/* POINT indices */
+#define TC_POINT_theta0 0
+#define TC_POINT_omega1 1
+#define TC_POINT_omega2 2
+#define TC_POINT_a0 3
+#define TC_POINT_a1 4
+#define TC_POINT_a2 5
+#define TC_POINT_a3 6
+#define TC_POINT_a4 7
+#define TC_POINT_a5 8
+#define TC_POINT_deflection 9
+#define TC_POINT_camber_thrust 10
+#define TC_POINT_ybar1 11
+#define TC_POINT_ybar2 12
+#define TC_POINT_beta 13
+#define TC_POINT_zeta 14
+#define TC_POINT_shear 15
+#define TC_POINT_torque 16
+#define TC_POINT_moment 17
+#define TC_POINT_buckling_ratio 18
+#define TC_POINT_cornering_stiffness 19
+#define TC_POINT_clipped_load_fraction 20
+#define TC_POINT_W_q 21
+#define TC_POINT_M_q 22
+#define TC_POINT_Y_q 23
 
 /* GRID indices */
 #define TC_GRID_peak_pressure 0
@@ -416,6 +443,7 @@
 #define TC_TQ_NAMES { "zeta", "F", "T_alpha", "T_tan", "M_alpha", "M_tan", "zeta_rot", "F_rot", "T_alpha_rot", "T_tan_rot", "M_alpha_rot", "M_tan_rot", "zeta_mom", "F_mom", "T_alpha_mom", "T_tan_mom", "M_alpha_mom", "M_tan_mom" }
 #define TC_RE_NAMES { "zeta", "F", "T", "M" }
 #define TC_REPORT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness" }
+#define TC_POINT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q" }
 #define TC_GRID_NAMES { "peak_pressure", "lifted_area", "full_grid" }
 #define TC_TD_NAMES { "theta_min", "theta_max", "speed_max" }
 #define TC_BS_NAMES { "b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_60", "edge1_0", "edge1_1", "edge1_2", "edge1_3", "edge1_4", "edge1_5", "edge1_6", "edge1_7", "edge2_0", "edge2_1", "edge2_2", "edge2_3", "edge2_4", "edge2_5", "edge2_6", "edge2_7", "junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "anticlastic", "up57" }

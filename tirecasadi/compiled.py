@@ -192,6 +192,7 @@ SIGNATURES = {
     "tc_initial_guess": (_i, [_D, _D, _D, _D]),
     "tc_solve": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
     "tc_report": (_i, [_D, _D, _D, _D, _D]),
+    "tc_solve_point": (_i, [_D, _D, _D, _i, _d, _i, ctypes.POINTER(Stats), _D, _D]),
     "tc_report_q": (_i, [_i, _D, _D, _D, _D, _D, _D]),
     "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
     "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
@@ -334,6 +335,40 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False, f
     status = clib().tc_solve(prep.ctypes.data, o.ctypes.data, a, flags, tol, max_iter,
                              ctypes.byref(st), a + 8 * layout.N_Z, w.ctypes.data)
     return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
+
+
+def _point_buffers():
+    """This thread's (buffer [z, point], its address, Stats, byref(Stats), work address) for
+    solve_point: tc.solve's one C call, without allocations on the hot path."""
+    b = getattr(_LOCAL, "point", None)
+    if b is None:
+        buf, st = np.empty(layout.N_Z + layout.SIZES["POINT"]), Stats()
+        b = _LOCAL.point = (buf, buf.ctypes.data, st, ctypes.byref(st), _work().ctypes.data)
+    return b
+
+
+_ADDR: dict = {}     # id(prepared) -> (prepared, its address): the prepared tires are kept alive here
+
+
+def _address(a) -> int:
+    e = _ADDR.get(id(a))
+    if e is None or e[0] is not a:
+        e = _ADDR[id(a)] = (a, a.ctypes.data)
+    return e[1]
+
+
+def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30):
+    """(status, z, residual_norm, iterations, point) of tc_solve_point (with TC_CONTINUE): the
+    report, the clipped load fraction and the pressure's moments (layout POINT) in one call."""
+    buf, a, st, st_ref, w = _point_buffers()
+    o = np.array(op, dtype=float)
+    if z0 is None:
+        buf[: layout.N_Z] = 0.0
+    else:
+        buf[: layout.N_Z] = z0
+    status = clib().tc_solve_point(_address(prepared), o.ctypes.data, a, 5 if z0 is not None else 4, tol, max_iter,
+                                   st_ref, a + 8 * layout.N_Z, w)        # TC_CONTINUE | TC_WARM
+    return status, buf[: layout.N_Z].copy(), st.residual_norm, st.iterations, buf[layout.N_Z:].copy()
 
 
 def clipped_load_fraction(prepared, op, z):

@@ -66,6 +66,23 @@ def check_formulation(formulation):
 
 def check_readings(formulation, torque_ends, end_condition) -> dict:
     """The readings of (60) and of the ring's third end condition (docs/model.md, "Readings")."""
+    key = (formulation, torque_ends, end_condition)
+    try:
+        known = _READINGS_OK.get(key)
+    except TypeError:                   # an unhashable argument: checked below (and refused)
+        known = None
+    if known is not None:
+        return dict(known)
+    r = _check_readings(formulation, torque_ends, end_condition)
+    if isinstance(torque_ends, (int, type(None))) and not isinstance(torque_ends, bool):
+        _READINGS_OK[key] = dict(r)
+    return r
+
+
+_READINGS_OK: dict = {}     # (formulation, torque_ends, end_condition) -> readings, once checked
+
+
+def _check_readings(formulation, torque_ends, end_condition) -> dict:
     check_formulation(formulation)
     ends = sorted({r["torque_ends"] for r in layout.READINGS.values()})
     if torque_ends is not None and (isinstance(torque_ends, bool) or torque_ends not in ends):

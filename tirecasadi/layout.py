@@ -21,6 +21,7 @@ RING_Q_NAMES = _g.RING_Q_NAMES
 RING_END_NAMES = _g.RING_END_NAMES
 REPORT = _g.REPORT
 REPORT_NAMES = _g.REPORT_NAMES
+POINT_NAMES = _g.POINT_NAMES      # tc_solve_point's outputs: the report, then the map's scalars
 GRID_NAMES = _g.GRID_NAMES          # tc_pressure_grid's outputs (tirecasadi/pressure_grid.py)
 TABLE_DOMAIN_NAMES = _g.TABLE_DOMAIN_NAMES
 FORMULATIONS = _g.FORMULATIONS

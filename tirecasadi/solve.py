@@ -27,6 +27,7 @@ RESIDUAL_TOL = 1e-10   # on the scaled contact rows; their round-off floor is ~1
 RESIDUAL_TOL_FULL = 5e-9
 FULL_FINEST = 640      # the finest full-ring level the coupled solve accepts (nodes x 4 if extrapolated)
 MAX_ITER = 30
+_POINT_CLIPPED = layout.POINT_NAMES.index("clipped_load_fraction")
 
 
 @dataclass(frozen=True)
@@ -78,39 +79,82 @@ class Lifted:
         return self.area > 0
 
 
-@dataclass(frozen=True)
-class Solution:
-    """Converged coupled solution at one operating point (SI units)."""
+_A0 = layout.REPORT_INDEX["a0"]
+_N_COEF = 6
 
-    load: float
-    camber: float
-    speed: float
-    formulation: str
-    backend: str
-    readings: dict           # torque_ends in (60) and the ring's end_condition (docs/model.md, "Readings")
-    ring_model: str          # "table" or "full"
-    nodes: int | None        # the full ring's intervals (ring_model "full")
-    converged: bool
-    residual_norm: float
-    iterations: int
-    theta0: float
-    omega1: float            # uniform tread compression (45) [m]
-    omega2: float            # rotation about y (45) [rad]
-    coefficients: np.ndarray  # a0..a5 of f(x) (63), SI: a_k in m^(-3-k)
-    deflection: float        # delta (28) of the longer (front) side [m]
-    camber_thrust: float     # Q_x (35) [N]
-    cornering_stiffness: float  # the brush tread's C_F_alpha = (G/H) int 2 ybar^2 dx [N/rad] (rigid belt line)
-    buckling_ratio: float    # max over x of -N_y / N_cr: > 1 past the single-hump buckling load (docs/model.md)
-    clipped_load_fraction: float  # int int max(q, 0) dA / W: the load the reported (clipped) map carries
-    patch: Patch
-    ring_end: RingEnd
-    tire: Tire = field(repr=False)
-    z: np.ndarray = field(repr=False)            # the nine unknowns (layout Z; warm starts)
-    q_model: object = field(default=None, repr=False, compare=False)  # reference backend's own q(x, y)
-    basis: tuple | None = None   # (n_x, n_y) of the weak-form belt; None: the paper's scheme (67)-(70)
-    foundation: str = "bilateral"  # the tread foundation: "bilateral" or "tensionless" (q >= 0)
-    belt: object = field(default=None, repr=False, compare=False)  # the weak-form belt's state (belt.BeltState)
-    ends: str = "clamped"        # the weak-form belt's ends: "clamped" (62) or "junction" (layout ENDS)
+
+class Solution:
+    """Converged coupled solution at one operating point (SI units).
+
+    Built by one constructor from the report schema (layout REPORT, the report Function's vector):
+    every report output is a property (theta0, omega1, omega2, a0..a5, deflection, camber_thrust,
+    ybar1, ybar2, beta, zeta, shear, torque, moment, buckling_ratio, cornering_stiffness; a new
+    output of the schema is one here too), and patch, ring_end and coefficients are views of it.
+    The pressure map, the ISO view and the floating-up grid are computed on demand.  Immutable."""
+
+    converged = True    # a Solution is a converged point (a failure raises SolveError)
+
+    def __init__(self, tire, load, camber, speed, report, *, formulation, backend, readings, ring_model, nodes,
+                 residual_norm, iterations, z, extras=None, coefficients=None, patch=None, q_model=None,
+                 basis=None, foundation="bilateral", belt=None, ends="clamped"):
+        # extras: tc_solve_point's after the report (layout POINT: clipped_load_fraction, W_q, M_q, Y_q),
+        # a clipped load fraction alone, or None (computed on demand); coefficients, patch: the
+        # weak-form belt's and the reference backend's own (else the report's)
+        self.__dict__.update(
+            tire=tire, load=load, camber=camber, speed=speed, _report=report, formulation=formulation,
+            backend=backend, readings=readings, ring_model=ring_model, nodes=nodes, residual_norm=residual_norm,
+            iterations=iterations, z=z, _extras=extras, _coefficients=coefficients, _patch=patch, q_model=q_model,
+            basis=basis, foundation=foundation, belt=belt, ends=ends)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"a Solution is immutable (cannot set {name!r})")
+
+    def __repr__(self) -> str:
+        head = f"load={self.load!r}, camber={self.camber!r}, speed={self.speed!r}, formulation={self.formulation!r}"
+        outs = ", ".join(f"{k}={getattr(self, k)!r}" for k in ("theta0", "omega1", "omega2", "deflection",
+                                                                "camber_thrust", "clipped_load_fraction"))
+        return f"Solution({head}, {outs}, basis={self.basis!r}, ends={self.ends!r})"
+
+    @property
+    def report(self) -> dict:
+        """The report Function's outputs by name (layout REPORT, SI)."""
+        return dict(zip(layout.REPORT_NAMES, self._report))
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """a0..a5 of f(x) (63), SI: a_k in m^(-3-k) (the weak-form belt: its own basis's)."""
+        c = self._coefficients
+        return np.array(self._report[_A0:_A0 + _N_COEF]) if c is None else c
+
+    @cached_property
+    def patch(self) -> Patch:
+        """The trapezoidal contact patch (27), (32), (53) of the report (ybar1, ybar2, beta, c = a theta0)."""
+        if self._patch is not None:
+            return self._patch
+        r = self._report
+        return Patch(ybar1=r[_I["ybar1"]], ybar2=r[_I["ybar2"]], width=self.tire.b, beta=r[_I["beta"]],
+                     c=self.tire.a * r[_I["theta0"]])
+
+    @cached_property
+    def ring_end(self) -> RingEnd:
+        """The ring at the contact end as the contact part saw it (the report's zeta, shear, torque, moment)."""
+        r = self._report
+        return RingEnd(r[_I["zeta"]], r[_I["shear"]], r[_I["torque"]], r[_I["moment"]])
+
+    @cached_property
+    def clipped_load_fraction(self) -> float:
+        """int int max(q, 0) dA / W: the load the reported (clipped) map carries."""
+        e = self._extras
+        if e is None:
+            from . import functions
+            return float(np.asarray(functions.get("pressure_fractions")(self.z, self.params)).ravel()[0])
+        return float(e) if np.ndim(e) == 0 else float(e[0])
+
+    @property
+    def moments(self):
+        """(int int q dA, int int x q dA, int int y q dA) [N, N m, N m] from tc_solve_point, or None."""
+        e = self._extras
+        return None if e is None or np.ndim(e) == 0 else e[1:4]
 
     @property
     def params(self) -> np.ndarray:
@@ -155,6 +199,8 @@ class Solution:
         from . import functions, iso
         if self.belt is not None:
             W_q, M_q, Y_q = (float(v) for v in self.belt.moments())
+        elif self.moments is not None:
+            W_q, M_q, Y_q = (float(v) for v in self.moments)
         elif self.z.size:
             W_q, M_q, Y_q = (float(v) for v in np.asarray(functions.get("pressure_moments")(self.z, self.params)).ravel())
         else:   # the reference backend: its own q, by quadrature
@@ -245,6 +291,18 @@ class Solution:
         return out
 
 
+_I = layout.REPORT_INDEX
+
+
+def _report_property(i, name, unit):
+    return property(lambda self: self._report[i], doc=f"{name} [{unit}]: the report's (layout REPORT)")
+
+
+for _i, (_name, _unit) in enumerate(layout.REPORT):     # one property per output of the schema
+    if not hasattr(Solution, _name):
+        setattr(Solution, _name, _report_property(_i, _name, _unit))
+
+
 # ------------------------------------------------------------------ runners
 def _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate):
     inputs.check_tire(tire)
@@ -284,8 +342,12 @@ class _Runner:
         if ring == "table" or camber != 0:
             prep = condensed.prepared(tire, formulation, readings)
         self.prep = prep if ring == "table" else None
-        self.tv = np.array(tire.vector())
         self.tol = RESIDUAL_TOL if ring == "table" else RESIDUAL_TOL_FULL
+
+    @cached_property
+    def tv(self):
+        """The tire vector (the full ring's and the in-process paths'; the table's is in prep)."""
+        return np.array(self.tire.vector())
 
     def initial_guess(self, op):
         from . import inprocess
@@ -298,10 +360,11 @@ class _Runner:
         op = np.asarray(op, float)
         if self.backend == "compiled":
             if self.ring == "table":
-                st, z, rn, it, rep = compiled.solve(self.prep, op, z0, self.tol, MAX_ITER)
-                if st == compiled.OUT_OF_RANGE and not math.isfinite(rep[layout.REPORT_INDEX["theta0"]]):
+                # one C call: the report, the clipped load fraction and the moments (layout POINT)
+                st, z, rn, it, point = compiled.solve_point(self.prep, op, z0, self.tol, MAX_ITER)
+                if st == compiled.OUT_OF_RANGE and not math.isfinite(point[layout.REPORT_INDEX["theta0"]]):
                     st = compiled.NOT_CONVERGED  # no root inside the envelope: solve() names the load's range
-                return st, z, rn, it, rep        # the report stands for Q: report() takes it as is
+                return st, z, rn, it, point      # the point stands for Q: report() takes it as is
             st, z, rn, it, Q = compiled.solve_full(self.f, self.tv, op, self.n, self.levels, z0,
                                                    self.tol, MAX_ITER)
             if st == compiled.BAD_INPUT:
@@ -316,8 +379,11 @@ class _Runner:
         st = compiled.CONVERGED if (math.isfinite(rn) and rn <= self.tol) else compiled.NOT_CONVERGED
         return st, z, rn, it, Q
 
-    def clipped_load_fraction(self, op, z):
-        """int int max(q, 0) dA / W (C: tc_clipped_load_fraction; in process the same Function)."""
+    def clipped_load_fraction(self, op, z, Q=None):
+        """int int max(q, 0) dA / W (C: tc_clipped_load_fraction, or tc_solve_point's; in process the
+        same Function)."""
+        if self.backend == "compiled" and self.ring == "table" and Q is not None:
+            return float(Q[_POINT_CLIPPED])
         if self.backend == "compiled" and self.prep is not None:
             st, f = compiled.clipped_load_fraction(self.prep, op, z)
             if st != compiled.CONVERGED:
@@ -328,7 +394,7 @@ class _Runner:
 
     def report(self, op, z, Q):
         if self.backend == "compiled" and self.ring == "table":
-            return Q                     # tc_solve returned the report of z
+            return Q[: layout.N_REPORT]  # tc_solve_point returned the report of z
         if self.backend == "compiled":
             st, rep = compiled.report_q(self.f, self.tv, op, z, Q)
             if st != compiled.CONVERGED:
@@ -419,6 +485,8 @@ def _envelope_error(tire, load, camber, speed, formulation, prep, readings):
 def _op_si(load, camber, speed, inclination):
     """load, camber, speed in SI from numbers or pint quantities; camber from the ISO inclination
     gamma = -camber when that is given instead (docs/model.md, conventions)."""
+    if inclination is None and type(load) is float and type(camber) is float and type(speed) is float:
+        return load, camber, speed      # plain SI numbers: nothing to convert
     load, camber, speed = (inputs.si(n, v) for n, v in (("load", load), ("camber", camber), ("speed", speed)))
     if inclination is not None:
         if not (isinstance(camber, (int, float)) and camber == 0):
@@ -501,21 +569,20 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         raise SolveError("coupled Newton solve", rn, run.tol,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
     report = run.report(op, z, Q)
-    r = dict(zip(layout.REPORT_NAMES, (float(v) for v in report)))
-    lo, hi = condensed.theta0_range(run.prep) if run.prep is not None else (0.0, layout.THETA0_MAX)
-    if status == compiled.OUT_OF_RANGE or not (sides_in_envelope(r["ybar1"], r["ybar2"]) and lo <= r["theta0"] <= hi):
+    r_list = report.tolist()
+    r = dict(zip(layout.REPORT_NAMES, r_list))
+    if status == compiled.OUT_OF_RANGE:
         raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
-    patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
-    clipped = run.clipped_load_fraction(op, z)
+    if not (backend == "compiled" and ring == "table"):   # (the table's C solve checked it: tc__in_range)
+        lo, hi = condensed.theta0_range(run.prep) if run.prep is not None else (0.0, layout.THETA0_MAX)
+        if not (sides_in_envelope(r["ybar1"], r["ybar2"]) and lo <= r["theta0"] <= hi):
+            raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
+    clipped = run.clipped_load_fraction(op, z, Q)
     _warn_pressure_map(clipped, load, camber, speed)
-    return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
-                    readings=readings, ring_model=ring, nodes=n, converged=True, residual_norm=float(rn), iterations=int(total),
-                    theta0=r["theta0"], omega1=r["omega1"], omega2=r["omega2"],
-                    coefficients=np.array([r[f"a{k}"] for k in range(6)]), deflection=r["deflection"],
-                    camber_thrust=r["camber_thrust"], cornering_stiffness=r["cornering_stiffness"],
-                    buckling_ratio=r["buckling_ratio"], clipped_load_fraction=clipped, patch=patch,
-                    ring_end=RingEnd(r["zeta"], r["shear"], r["torque"], r["moment"]), tire=tire,
-                    z=np.asarray(z, float))
+    extras = Q[layout.N_REPORT:] if backend == "compiled" and ring == "table" else clipped
+    return Solution(tire, load, camber, speed, r_list, formulation=formulation, backend=backend, readings=readings,
+                    ring_model=ring, nodes=n, residual_norm=float(rn), iterations=int(total), z=np.asarray(z, float),
+                    extras=extras)
 
 
 def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0, ends):
@@ -550,26 +617,22 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
     if st != compiled.CONVERGED:
         raise SolveError("contact belt weak form", stats.residual_norm, RESIDUAL_TOL,
                          {"load": load, "camber": camber, "speed": speed, "status": st})
-    r = dict(zip(layout.REPORT_NAMES, (float(v) for v in report)))
+    r_list = [float(v) for v in report]
+    r = dict(zip(layout.REPORT_NAMES, r_list))
     state = belt.BeltState(tire, op, basis, foundation, u, readings, ends)
+    patch = None
     if ends == "junction":
         # the map's domain: the rectangle between the end sections (where q > 0 inside it is the contact)
         Y = tire.a * r["theta0"]
         patch = Patch(ybar1=Y, ybar2=Y, width=tire.b, beta=0.0, c=Y)
-    else:
-        patch = Patch(ybar1=r["ybar1"], ybar2=r["ybar2"], width=tire.b, beta=r["beta"], c=tire.a * r["theta0"])
     clipped = float(state.moments(clip=True)[0]) / load       # 1 to round-off where tensionless
     if foundation == "bilateral":
         _warn_pressure_map(clipped, load, camber, speed)
-    return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend=backend,
-                    readings=readings, ring_model=ring, nodes=None, converged=True,
-                    residual_norm=float(stats.residual_norm), iterations=int(stats.active_sweeps),
-                    theta0=r["theta0"], omega1=r["omega1"], omega2=r["omega2"],
-                    coefficients=state.coefficients(), deflection=r["deflection"],
-                    camber_thrust=r["camber_thrust"], cornering_stiffness=r["cornering_stiffness"],
-                    buckling_ratio=r["buckling_ratio"], clipped_load_fraction=clipped, patch=patch,
-                    ring_end=RingEnd(r["zeta"], r["shear"], r["torque"], r["moment"]), tire=tire,
-                    z=np.zeros(0), basis=basis, foundation=foundation, belt=state, ends=ends)
+    return Solution(tire, load, camber, speed, r_list, formulation=formulation, backend=backend, readings=readings,
+                    ring_model=ring, nodes=None, residual_norm=float(stats.residual_norm),
+                    iterations=int(stats.active_sweeps), z=np.zeros(0), extras=clipped,
+                    coefficients=state.coefficients(), patch=patch, basis=basis, foundation=foundation, belt=state,
+                    ends=ends)
 
 
 def _junction_envelope(formulation, ends):
@@ -725,17 +788,16 @@ def _solve_reference(tire, load, camber, speed, formulation, n, readings):
     patch = Patch(ybar1=float(r["ybar1"]), ybar2=float(r["ybar2"]), width=tire.b, beta=float(r["beta"]),
                   c=float(r["c"]))
     rg = reference.solve_ring_reference(tire, r["theta0"], camber, speed, nodes=n)
-    return Solution(load=load, camber=camber, speed=speed, formulation=formulation, backend="reference",
-                    readings=readings, ring_model="full", nodes=n, converged=True, residual_norm=float(r["residual_norm"]),
-                    iterations=int(r.get("iterations", -1)),
-                    theta0=float(r["theta0"]), omega1=float(r["omega1"]), omega2=float(r["omega2"]),
-                    coefficients=np.asarray(r["coefficients"], float), deflection=float(r["deflection"]),
-                    camber_thrust=float(r["camber_thrust"]), cornering_stiffness=float(r["cornering_stiffness"]),
-                    buckling_ratio=float(r["buckling_ratio"]),
-                    clipped_load_fraction=float(r["clipped_load_fraction"]),
-                    patch=patch,
-                    ring_end=RingEnd(rg["zeta"], rg["shear"], rg["torque"], rg["moment"]), tire=tire,
-                    z=np.array([]), q_model=r["pressure"])
+    # the report's schema from the reference's own values (its ring's end, its coefficients)
+    own = {**{k: r[k] for k in r if k in layout.REPORT_INDEX},
+           **{f"a{k}": float(v) for k, v in enumerate(np.asarray(r["coefficients"], float))},
+           **{k: float(rg[k]) for k in ("zeta", "shear", "torque", "moment")}}
+    rep = [float(own.get(k, math.nan)) for k in layout.REPORT_NAMES]
+    return Solution(tire, load, camber, speed, rep, formulation=formulation, backend="reference", readings=readings,
+                    ring_model="full", nodes=n, residual_norm=float(r["residual_norm"]),
+                    iterations=int(r.get("iterations", -1)), z=np.array([]),
+                    extras=float(r["clipped_load_fraction"]), coefficients=np.asarray(r["coefficients"], float),
+                    patch=patch, q_model=r["pressure"])
 
 
 # ------------------------------------------------------------------ batched

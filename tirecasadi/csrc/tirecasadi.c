@@ -847,6 +847,18 @@ int tc_pressure_moments(const double *prepared, const double *op, const double *
   return of_solution(tcg_pressure_moments, prepared, op, z, moments, 3, work);
 }
 
+int tc_solve_point(const double *prepared, const double *op, double *z, int flags, double tol, int max_iter,
+                   tc_stats *stats, double *point, double *work) {
+  if (!point) return TC_BAD_INPUT;
+  for (int i = 0; i < TC_N_POINT; ++i) point[i] = NAN;
+  const int st = tc_solve(prepared, op, z, flags, tol, max_iter, stats, point, work);
+  if (st != TC_CONVERGED) return st;
+  if (tc_clipped_load_fraction(prepared, op, z, point + TC_POINT_clipped_load_fraction, work) != TC_CONVERGED ||
+      tc_pressure_moments(prepared, op, z, point + TC_POINT_W_q, work) != TC_CONVERGED)
+    return TC_NOT_CONVERGED;
+  return TC_CONVERGED;
+}
+
 /* ------------------------------------------------------------------ batch */
 typedef struct {
   int n_points, block, max_iter, thread, n_threads;

@@ -124,6 +124,12 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
 /* report (may be NULL): on TC_CONVERGED or TC_OUT_OF_RANGE, the outputs of the returned z
  * (as tc_report), NaN if TC_OUT_OF_RANGE came without a converged point. */
 
+/* A solution's scalars in one call (tc.solve's): tc_solve, then on TC_CONVERGED the clipped load
+ * fraction (tc_clipped_load_fraction) and the pressure's moments (tc_pressure_moments) after the
+ * report: point[TC_N_POINT] (layout POINT, TC_POINT_*), NaN where not computed. */
+int tc_solve_point(const double *prepared, const double *op, double *z, int flags, double tol, int max_iter,
+                   tc_stats *stats, double *point, double *work);
+
 /* The envelope's patch rule (docs/model.md, "Envelope"): 1 if the short side's half length is
  * positive and at least TC_SIDE_RATIO_MIN of the long side's (the clamped ends' trapezoid (53), the
  * junction's kinematic sides), else 0: below it the pressure is ill-conditioned in the load. */
