@@ -22,7 +22,7 @@ fmpy = pytest.importorskip("fmpy", reason="fmpy is not installed (pip install fm
 
 import tirecasadi as tc  # noqa: E402
 from tirecasadi import layout  # noqa: E402
-from tirecasadi.fmu import INPUTS, OUTPUTS, STATUS, build_fmu  # noqa: E402
+from tirecasadi.fmu import INPUTS, OUTPUTS, REPORT_OUTPUTS, STATUS, build_fmu  # noqa: E402
 from fmpy import read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from ctypes import byref  # noqa: E402
@@ -57,7 +57,9 @@ def expected(tire, Fz, gamma, V, **belt) -> dict:
     return {"deflection": s.deflection, "Fy": v.Fy, "Mx": v.Mx, "contact_length": v.contact_length,
             "contact_width": v.contact_width, "contact_area": v.contact_area, "cop_x": v.center_of_pressure[0],
             "cop_y": v.center_of_pressure[1], "peak_pressure": s.peak_pressure, "lifted_area": s.lifted.area,
-            "clipped_load_fraction": s.clipped_load_fraction, "load": float(Fz)}
+            "clipped_load_fraction": s.clipped_load_fraction, "load": float(Fz),
+            # the report schema's scalars (tirecasadi.fmu.REPORT_OUTPUTS): what tc.solve reports
+            **{f"report.{k}": s.report[k] for k in REPORT_OUTPUTS}}
 
 
 def signal(t, Fz, gamma, V):
@@ -118,7 +120,11 @@ class Slave:
 def natural_scale(Fz, b) -> dict:
     """Absolute floors of the comparison where an output crosses zero (at gamma = 0): Mx against
     Fz b, the centre of pressure against b, Fy against 1e-3 Fz (about its value per degree)."""
-    return {"Mx": Fz * b, "cop_x": b, "cop_y": b, "Fy": 1e-3 * Fz}
+    # the report's: those that vanish at gamma = 0 against their natural units (a camber thrust, an
+    # end torque or moment of Fz b, a taper and a rotation of a milliradian, a deflection scale of b)
+    rep = {"report.camber_thrust": 1e-3 * Fz, "report.torque": Fz * b, "report.moment": Fz * b,
+           "report.beta": 1e-3, "report.omega2": 1e-3, "report.omega1": 1e-3 * b, "report.shear": 1e-3 * Fz}
+    return {"Mx": Fz * b, "cop_x": b, "cop_y": b, "Fy": 1e-3 * Fz, **rep}
 
 
 def assert_close(got: dict, want: dict, scale: dict | None = None, rtol=RTOL):

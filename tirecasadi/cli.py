@@ -123,23 +123,37 @@ def pressure_grid(sol, nx: int = 41, ns: int = 41):
     return X, Y, sol.pressure(X, Y), sol.pressure(X, Y, clip=False) < 0
 
 
+# an SI unit's column suffix (the tables' names: theta0_rad, omega1_m, camber_thrust_N, ...)
+_SUFFIX = {"1": "", "rad": "_rad", "m": "_m", "N": "_N", "m/s": "_m_s", "N m": "_Nm", "N/rad": "_N_per_rad",
+           "Pa": "_Pa", "m^2": "_m2"}
+
+
+def column(name: str, unit: str) -> str:
+    """The table column of an output with its SI unit (load_N, theta0_rad, zeta_m, buckling_ratio)."""
+    return name + _SUFFIX[unit]
+
+
+def _report_columns():
+    """(column, name) of the report's scalars (layout REPORT without the coefficients a_k), the schema's."""
+    import tirecasadi as tc
+    return [(column(k, dict(tc.layout.REPORT)[k]), k) for k in tc.Batch.FIELDS if k in dict(tc.layout.REPORT)]
+
+
 def scalars(sol) -> dict:
-    return {
-        "load_N": sol.load, "camber_rad": sol.camber, "speed_m_s": sol.speed,
-        "formulation": sol.formulation, "backend": sol.backend,
-        "converged": sol.converged, "residual_norm": sol.residual_norm, "iterations": sol.iterations,
-        "theta0_rad": sol.theta0, "omega1_m": sol.omega1, "omega2_rad": sol.omega2,
-        "basis": "paper" if sol.basis is None else list(sol.basis), "foundation": sol.foundation, "ends": sol.ends,
-        "coefficients_SI": np.asarray(sol.coefficients, float).tolist(),
-        "deflection_m": sol.deflection, "camber_thrust_N": sol.camber_thrust,
-        "cornering_stiffness_N_per_rad": sol.cornering_stiffness,
-        "ybar1_m": sol.patch.ybar1, "ybar2_m": sol.patch.ybar2, "width_m": sol.patch.width,
-        "beta_rad": sol.patch.beta, "patch_area_m2": sol.patch.area,
-        "peak_pressure_Pa": sol.peak_pressure, "lifted_area_m2": sol.lifted.area,
-        "buckling_ratio": sol.buckling_ratio, "clipped_load_fraction": sol.clipped_load_fraction,
-        "lifted_fraction": sol.lifted.fraction,
-        "ring_zeta_m": sol.ring_end.zeta, "ring_shear_N": sol.ring_end.shear, "ring_torque_Nm": sol.ring_end.torque,
-    }
+    """A solution's scalars by column: the operating point and the report from the schema (layout OP,
+    REPORT), then the run's and the map's."""
+    import tirecasadi as tc
+    out = {column(k, u): getattr(sol, k) for k, u, _ in tc.layout.OP}
+    out.update(formulation=sol.formulation, backend=sol.backend, converged=sol.converged,
+               residual_norm=sol.residual_norm, iterations=sol.iterations,
+               basis="paper" if sol.basis is None else list(sol.basis), foundation=sol.foundation, ends=sol.ends)
+    rep = sol.report
+    out.update({col: rep[k] for col, k in _report_columns()})
+    out.update({"coefficients_SI": np.asarray(sol.coefficients, float).tolist(), "width_m": sol.patch.width,
+                "patch_area_m2": sol.patch.area, "peak_pressure_Pa": sol.peak_pressure,
+                "lifted_area_m2": sol.lifted.area, "clipped_load_fraction": sol.clipped_load_fraction,
+                "lifted_fraction": sol.lifted.fraction})
+    return out
 
 
 SUMMARY = [("theta0", "theta0_rad", "rad", 1.0, ".5f"), ("deflection delta", "deflection_m", "mm", 1e3, ".3f"),
@@ -234,9 +248,15 @@ def _write_all(outputs):
         raise CLIError(f"cannot write output: {e}", EXIT_IO) from None
 
 
-SWEEP_FIELDS = ["load_N", "camber_rad", "speed_m_s", "converged", "theta0_rad", "omega1_m", "omega2_rad",
-                "deflection_m", "camber_thrust_N", "ybar1_m", "ybar2_m", "peak_pressure_Pa",
-                "lifted_area_m2", "clipped_load_fraction", "iterations", "residual_norm", "error"]
+def _sweep_fields():
+    """The sweep CSV's columns: the operating point, converged, the report's scalars (the schema's),
+    the map's, the run's."""
+    import tirecasadi as tc
+    return ([column(k, u) for k, u, _ in tc.layout.OP] + ["converged"] + [c for c, _ in _report_columns()]
+            + ["peak_pressure_Pa", "lifted_area_m2", "clipped_load_fraction", "iterations", "residual_norm", "error"])
+
+
+SWEEP_FIELDS = _sweep_fields()
 
 
 def _clock(seconds: float) -> str:
@@ -302,16 +322,14 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                 for W in loads:
                     yield {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": False, "error": str(e)}
                 continue
+            rep, cols = b.report, _report_columns()
             for i, W in enumerate(loads):
                 row = {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": bool(b.converged[i]),
                        "residual_norm": float(b.residual_norm[i]), "iterations": int(b.iterations[i]),
                        "error": b.reason[i]}
                 if b.converged[i]:
-                    for f, arr in (("theta0_rad", b.theta0), ("omega1_m", b.omega1), ("omega2_rad", b.omega2),
-                                   ("deflection_m", b.deflection), ("camber_thrust_N", b.camber_thrust),
-                                   ("ybar1_m", b.ybar1), ("ybar2_m", b.ybar2),
-                                   ("clipped_load_fraction", b.clipped_load_fraction)):
-                        row[f] = float(arr[i])
+                    row.update({c: float(rep[k][i]) for c, k in cols})
+                    row["clipped_load_fraction"] = float(b.clipped_load_fraction[i])
                     stats = stats or pressure_grid.for_tire(tire, args.formulation)
                     if b.basis is None:
                         row["peak_pressure_Pa"], row["lifted_area_m2"] = stats(W, al, V, b.z[i])

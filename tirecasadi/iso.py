@@ -31,6 +31,11 @@ class IsoView:
     center_of_pressure: tuple    # (X, Y) = (int int X q, int int Y q) / W [m]
 
 
+# the view's units, by field (the tables' iso_* columns; the centre of pressure as its X and Y)
+UNITS = {"Fz": "N", "Fy": "N", "Mx": "N m", "My": "N m", "inclination": "rad", "contact_length": "m",
+         "contact_width": "m", "contact_area": "m^2", "center_of_pressure_x": "m", "center_of_pressure_y": "m"}
+
+
 def camber_from_inclination(gamma):
     """The paper's camber alpha of an ISO inclination angle gamma (alpha = -gamma)."""
     return -gamma

@@ -15,6 +15,7 @@ DERIVED = _g.DERIVED              # derived tire parameters: name -> (sources, r
 DERIVED_TOL = _g.DERIVED_TOL
 TIRE_RULES = _g.TIRE_RULES        # the rules of a tire vector (C tc_check_tire; tirecasadi/rules.py)
 TIRE_RULE_LEVELS = _g.TIRE_RULE_LEVELS
+OP = _g.OP                        # the operating point: (name, SI unit, meaning)
 OP_NAMES = _g.OP_NAMES
 Z_NAMES = _g.Z_NAMES
 RING_Q_NAMES = _g.RING_Q_NAMES

@@ -15,7 +15,7 @@ from functools import cached_property
 
 import numpy as np
 
-from . import compiled, condensed, inputs, layout
+from . import compiled, condensed, inputs, iso, layout
 from .errors import InputError, PressureMapWarning, SolveError
 from .ring import RingSolution, solve_ring
 from .tire import Tire
@@ -196,7 +196,7 @@ class Solution:
     @cached_property
     def iso(self) -> "iso.IsoView":
         """The solution in ISO 8855 / TYDEX-W axes (tirecasadi/iso.py; docs/model.md, conventions)."""
-        from . import functions, iso
+        from . import functions
         if self.belt is not None:
             W_q, M_q, Y_q = (float(v) for v in self.belt.moments())
         elif self.moments is not None:
@@ -211,7 +211,6 @@ class Solution:
 
     def pressure_iso(self, X, Y, clip: bool = True):
         """The contact pressure [Pa] at ISO points (X forward, Y left) [m] (pressure at x = -Y, y = X)."""
-        from . import iso
         return self.pressure(*iso.paper_points(X, Y), clip=clip)
 
     def membrane_force_y(self, x, y):
@@ -801,43 +800,46 @@ def _solve_reference(tire, load, camber, speed, formulation, n, readings):
 
 
 # ------------------------------------------------------------------ batched
-@dataclass(frozen=True)
+_REPORT_SCALARS = tuple(n for n in layout.REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit()))
+
+
 class Batch:
-    """Results of tc.solve_many, arrays of the broadcast shape (NaN where not converged)."""
+    """Results of tc.solve_many, arrays of the broadcast shape (NaN where not converged).
 
-    load: np.ndarray
-    camber: np.ndarray
-    speed: np.ndarray
-    theta0: np.ndarray
-    omega1: np.ndarray
-    omega2: np.ndarray
-    coefficients: np.ndarray   # shape + (6,)
-    deflection: np.ndarray
-    camber_thrust: np.ndarray
-    cornering_stiffness: np.ndarray
-    buckling_ratio: np.ndarray
-    clipped_load_fraction: np.ndarray
-    ybar1: np.ndarray
-    ybar2: np.ndarray
-    converged: np.ndarray      # bool
-    residual_norm: np.ndarray
-    iterations: np.ndarray
-    reason: np.ndarray         # "" where converged, else why not
-    z: np.ndarray = field(repr=False)   # shape + (9,): the unknowns (layout Z), warm starts; the belt's u
-    tire: Tire | None = field(default=None, repr=False, compare=False)
-    readings: dict | None = field(default=None, repr=False, compare=False)
-    basis: tuple | None = None          # the weak-form belt's basis (None: the paper's scheme)
-    foundation: str = "bilateral"
-    ends: str = "clamped"               # the weak-form belt's ends (layout ENDS)
+    Built by one constructor from the report schema (layout REPORT): every report output is an
+    array property (theta0, omega1, ..., ybar1, ybar2, beta, zeta, shear, torque, moment, ...; a new
+    output of the schema is one here too), as on Solution.  Immutable."""
 
-    FIELDS = ("theta0", "omega1", "omega2", "deflection", "camber_thrust", "cornering_stiffness", "buckling_ratio",
-              "clipped_load_fraction", "ybar1", "ybar2", "converged", "residual_norm", "iterations", "reason")
+    # the per-point columns of the tables (to_pandas, to_xarray): the report's scalars, then these
+    FIELDS = _REPORT_SCALARS + ("clipped_load_fraction", "converged", "residual_norm", "iterations", "reason")
+
+    def __init__(self, load, camber, speed, report, *, coefficients, clipped_load_fraction, converged, residual_norm,
+                 iterations, reason, z, tire=None, readings=None, basis=None, foundation="bilateral", ends="clamped"):
+        # report: shape + (N_REPORT,), NaN where not converged; coefficients: shape + (6,) (the paper's
+        # scheme) or shape + (2, n_x, n_y) (the weak-form belt's); z: shape + (9,) or the belt's u
+        self.__dict__.update(load=load, camber=camber, speed=speed, _report=report, coefficients=coefficients,
+                             clipped_load_fraction=clipped_load_fraction, converged=converged,
+                             residual_norm=residual_norm, iterations=iterations, reason=reason, z=z, tire=tire,
+                             readings=readings, basis=basis, foundation=foundation, ends=ends)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"a Batch is immutable (cannot set {name!r})")
+
+    def __repr__(self) -> str:
+        n, ok = self.load.size, int(np.sum(self.converged))
+        return (f"Batch({n} points of shape {self.load.shape}, {ok} converged, basis={self.basis!r}, "
+                f"ends={self.ends!r}; arrays: {', '.join(self.FIELDS)})")
+
+    @property
+    def report(self) -> dict:
+        """name -> array of the batch's shape, the report's outputs (layout REPORT, SI)."""
+        return {k: self._report[..., i] for i, k in enumerate(layout.REPORT_NAMES)}
 
     @cached_property
     def iso(self) -> "iso.IsoView":
         """ISO 8855 / TYDEX-W view of every point (arrays of the batch's shape; NaN where not
         converged), from the same closed-form moments as Solution.iso."""
-        from . import functions, iso
+        from . import functions
         shape = self.load.shape
         ok = self.converged.ravel()
         if self.basis is not None:
@@ -867,10 +869,18 @@ class Batch:
         cols = {"load": self.load, "camber": self.camber, "speed": self.speed}
         cols.update({k: getattr(self, k) for k in self.FIELDS})
         v = self.iso
-        cols.update({f"iso_{k}": getattr(v, k) for k in ("Fz", "Fy", "Mx", "My", "inclination", "contact_length",
-                                                          "contact_width", "contact_area")})
+        cols.update({f"iso_{k}": getattr(v, k) for k in iso.UNITS if not k.startswith("center_of_pressure")})
         cols["iso_center_of_pressure_x"], cols["iso_center_of_pressure_y"] = v.center_of_pressure
         return {k: np.broadcast_to(np.asarray(a), self.load.shape) for k, a in cols.items()}
+
+    @staticmethod
+    def units() -> dict:
+        """The tables' units by column, from the schema (layout OP, REPORT) and the ISO view's."""
+        u = {o: unit for o, unit, _ in layout.OP}
+        u.update({k: unit for k, unit in layout.REPORT if k in Batch.FIELDS})
+        u.update(clipped_load_fraction="1", residual_norm="1", iterations="1", converged="", reason="")
+        u.update({f"iso_{k}": unit for k, unit in iso.UNITS.items()})
+        return u
 
     def to_pandas(self):
         """One row per point (pandas, the optional extra `tirecasadi[tables]`)."""
@@ -878,7 +888,10 @@ class Batch:
             import pandas as pd
         except ImportError:
             raise ImportError("Batch.to_pandas needs pandas: pip install 'tirecasadi[tables]'") from None
-        return pd.DataFrame({k: a.ravel() for k, a in self._columns().items()})
+        df = pd.DataFrame({k: a.ravel() for k, a in self._columns().items()})
+        df.attrs["units"] = {k: u for k, u in self.units().items() if k in df.columns}
+        df.attrs["tire"] = self.tire.label if self.tire else ""
+        return df
 
     def to_xarray(self):
         """An xarray Dataset: dims (load, camber, speed) when the batch is a grid (each input
@@ -901,16 +914,21 @@ class Batch:
             coords = {k: ("point", cols[k].ravel()) for k in ("load", "camber", "speed")}
             data = {k: (dims, a.ravel()) for k, a in cols.items() if k not in ("load", "camber", "speed")}
         ds = xr.Dataset(data, coords=coords)
-        units = {"load": "N", "camber": "rad", "speed": "m/s", "theta0": "rad", "omega1": "m", "omega2": "rad",
-                 "deflection": "m", "camber_thrust": "N", "cornering_stiffness": "N/rad", "ybar1": "m", "ybar2": "m", "iso_Fz": "N", "iso_Fy": "N",
-                 "iso_Mx": "N m", "iso_My": "N m", "iso_inclination": "rad", "iso_contact_length": "m",
-                 "iso_contact_width": "m", "iso_contact_area": "m^2", "iso_center_of_pressure_x": "m",
-                 "iso_center_of_pressure_y": "m"}
+        units = self.units()
         for k, u in units.items():
             if k in ds.variables:
                 ds[k].attrs["units"] = u
         ds.attrs.update({"tire": self.tire.label if self.tire else "", "frame": "paper (iso_* fields: ISO 8855)"})
         return ds
+
+
+def _batch_property(i, name, unit):
+    return property(lambda self: self._report[..., i], doc=f"{name} [{unit}] per point (layout REPORT)")
+
+
+for _i, (_name, _unit) in enumerate(layout.REPORT):     # one array property per output of the schema
+    if not hasattr(Batch, _name):
+        setattr(Batch, _name, _batch_property(_i, _name, _unit))
 
 
 def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",
@@ -974,9 +992,6 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
         lo, hi = ranges[key]
         reason[i] = f"no solution inside the model's envelope: the load must be in [{lo:.0f}, {hi:.0f}] N here"
 
-    def out(a):
-        return np.where(ok, a, np.nan).reshape(shape)
-
     clipped = np.full(W.shape, np.nan)
     if basis is not None:
         from . import belt
@@ -990,14 +1005,9 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
                 clipped[i] = compiled.clipped_load_fraction(prep, ops[i], z[i])[1]
         ia = layout.REPORT_INDEX["a0"]
         coeffs = np.where(ok[:, None], rep[:, ia: ia + 6], np.nan).reshape(shape + (6,))
-    return Batch(load=W.reshape(shape), camber=al.reshape(shape), speed=V.reshape(shape),
-                 theta0=out(col["theta0"]), omega1=out(col["omega1"]), omega2=out(col["omega2"]),
-                 coefficients=coeffs, deflection=out(col["deflection"]),
-                 camber_thrust=out(col["camber_thrust"]), cornering_stiffness=out(col["cornering_stiffness"]),
-                 buckling_ratio=out(col["buckling_ratio"]),
-                 clipped_load_fraction=clipped.reshape(shape),
-                 ybar1=out(col["ybar1"]), ybar2=out(col["ybar2"]),
-                 converged=ok.reshape(shape), residual_norm=rn.reshape(shape),
-                 iterations=it.reshape(shape).astype(int), reason=reason.reshape(shape),
-                 z=z.reshape(shape + (z.shape[1],)), tire=tire, readings=readings, basis=basis,
-                 foundation=foundation or "bilateral", ends=ends)
+    report = np.where(ok[:, None], rep, np.nan).reshape(shape + (layout.N_REPORT,))
+    return Batch(W.reshape(shape), al.reshape(shape), V.reshape(shape), report, coefficients=coeffs,
+                 clipped_load_fraction=clipped.reshape(shape), converged=ok.reshape(shape),
+                 residual_norm=rn.reshape(shape), iterations=it.reshape(shape).astype(int),
+                 reason=reason.reshape(shape), z=z.reshape(shape + (z.shape[1],)), tire=tire, readings=readings,
+                 basis=basis, foundation=foundation or "bilateral", ends=ends)

@@ -82,6 +82,12 @@ OUTPUTS = (
     ("load", "N", "vertical load Fz of the solution: the input Fz, or with use_deflection_input the load at the "
      "input delta"),
 )
+# then every scalar of the report schema (layout REPORT without the quintic's coefficients a_k, which
+# the weak-form belt does not have; the paper's frame, docs/model.md), as report.<name>, in the
+# schema's order: a new output of the schema is an FMU output too
+REPORT_OUTPUTS = tuple(n for n in layout.REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit()))
+OUTPUTS += tuple((f"report.{n}", u, f"{n} of the solution's report (the paper's frame and sign conventions, "
+                  "docs/model.md; layout REPORT)") for n, u in layout.REPORT if n in REPORT_OUTPUTS)
 STATUS = ("status", "tc_solve status of the last evaluation: 0 converged, 1 not converged, 2 bad input, "
           "3 outside the envelope, -1 not evaluated yet")
 STATUS_NONE = -1
@@ -160,7 +166,7 @@ def _variables(tire_vector, speed_max: float | None = None, starts: dict | None 
         var(name, VR_INPUT0 + k, "input", "continuous", desc, unit=unit, start=start, lo=lo, hi=hi,
             display={"gamma": "deg", "V": "km/h"}.get(name))
     for k, (name, unit, desc) in enumerate(OUTPUTS):
-        var(name, VR_OUTPUT0 + k, "output", "continuous", desc, unit=unit, initial="calculated")
+        var(name, VR_OUTPUT0 + k, "output", "continuous", desc, unit=fmi_unit(unit), initial="calculated")
     var(STATUS[0], VR_STATUS, "output", "discrete", STATUS[1], type_="Integer", initial="calculated")
     var(USE_DEFLECTION[0], VR_USE_DEFLECTION, "parameter", "fixed", USE_DEFLECTION[1], type_="Boolean",
         initial="exact")
@@ -228,7 +234,10 @@ def _config_header(guid: str, model_identifier: str, description: str, starts: d
          f"#define FMU_BELT_FOUNDATION {belt[1] if belt else 0}"]
     L += [f"#define FMU_IN_{n} {k}" for k, (n, *_r) in enumerate(INPUTS)]
     L += [f"#define FMU_IN_START {{{', '.join(_c_double(starts[n]) for n, *_r in INPUTS)}}}"]
-    L += [f"#define FMU_OUT_{n} {k}" for k, (n, *_r) in enumerate(OUTPUTS)]
+    L += [f"#define FMU_OUT_{n} {k}" for k, (n, *_r) in enumerate(OUTPUTS) if "." not in n]
+    L += [f"#define FMU_OUT_REPORT0 {[o[0] for o in OUTPUTS].index('report.' + REPORT_OUTPUTS[0])}",
+          f"#define FMU_N_REPORT_OUT {len(REPORT_OUTPUTS)}",
+          _c_array("int", "FMU_REPORT_INDEX", (f"TC_REPORT_{n}" for n in REPORT_OUTPUTS))]
     # the tire's rules are the library's (tc_check_tire: its bounds and ranges from the schema header)
     L += [
           # the derived parameters (layout DERIVED): their places and whether this tire overrides them

@@ -178,6 +178,7 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
   out[FMU_OUT_lifted_area] = grid[TC_GRID_lifted_area];
   out[FMU_OUT_clipped_load_fraction] = clipped;
   out[FMU_OUT_load] = op[TC_OP_load];
+  for (int k = 0; k < FMU_N_REPORT_OUT; ++k) out[FMU_OUT_REPORT0 + k] = rep[FMU_REPORT_INDEX[k]];  /* the schema's */
   for (int k = 0; k < FMU_N_OUT; ++k)
     if (!isfinite(out[k])) return 1;
   return 0;
