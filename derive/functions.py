@@ -187,7 +187,9 @@ class Model:
         (Cfa,) = cx.cornering_stiffness(b, c, tanb, prm["G"], prm["H"])
         delta = self.deflection(prm, theta0, re[0])
         ratio = self.buckling_ratio(prm, c, tanb, formulation, re[3])
-        return ca.vertcat(theta0, omega1, omega2, *coeffs, delta, Qx, y1, y2, beta, *re, ratio, Cfa)
+        out = ca.vertcat(theta0, omega1, omega2, *coeffs, delta, Qx, y1, y2, beta, *re, ratio, Cfa)
+        assert out.shape[0] == len(layout.REPORT), "report_rows does not match layout REPORT"
+        return out
 
     def deflection(self, prm, theta0, zeta):
         """Eq (28): delta of the longer side, a function of theta0 (and the ring's zeta at it)."""
@@ -401,6 +403,8 @@ class Model:
         delta = ca.if_else(j, (a * (1 - ca.cos(theta0)) + zeta + sigma * lift) * ca.cos(al), delta_c)
         ratio = self.buckling_ratio(prm, c, tanb, "consistent", M)
         report = ca.vertcat(theta0, 0, 0, *([0] * 6), delta, Qx, y1, y2, ca.atan(tanb), zeta, F, T, M, ratio, Cfa)
+        # the junction's report is the schema's too: a new REPORT output needs its value here as well
+        assert report.shape[0] == len(layout.REPORT), "the junction's report (belt_setup_rows) does not match layout REPORT"
         return setup, report
 
     def belt_point_rows(self, xi, s, S):

@@ -66,16 +66,15 @@ def check_formulation(formulation):
 
 def check_readings(formulation, torque_ends, end_condition) -> dict:
     """The readings of (60) and of the ring's third end condition (docs/model.md, "Readings")."""
-    key = (formulation, torque_ends, end_condition)
-    try:
-        known = _READINGS_OK.get(key)
-    except TypeError:                   # an unhashable argument: checked below (and refused)
-        known = None
+    # the cache holds exact types only (True == 1 and hashes alike, but True is refused)
+    plain = (type(formulation) is str and (torque_ends is None or type(torque_ends) is int)
+             and (end_condition is None or type(end_condition) is str))
+    known = _READINGS_OK.get((formulation, torque_ends, end_condition)) if plain else None
     if known is not None:
         return dict(known)
     r = _check_readings(formulation, torque_ends, end_condition)
-    if isinstance(torque_ends, (int, type(None))) and not isinstance(torque_ends, bool):
-        _READINGS_OK[key] = dict(r)
+    if plain:
+        _READINGS_OK[(formulation, torque_ends, end_condition)] = dict(r)
     return r
 
 

@@ -1,12 +1,16 @@
-"""generated/ is exactly what derive/ makes, stamped, small, and the runtime needs no sympy."""
+"""Code-generation tests (apart from the behaviour tests): generated/ is exactly what derive/ makes
+(compare-or-update, like SymForce's: TIRECASADI_UPDATE_GENERATED=1 writes the fresh files instead of
+failing), stamped, small, the runtime needs no sympy, and the ctypes signatures are the headers'."""
 import filecmp
 import gzip
 import json
+import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parent.parent.parent
 GEN = ROOT / "generated"
 KINDS = (".py", ".c", ".h", ".json", ".gz")
 
@@ -20,7 +24,12 @@ def test_regenerate_is_identical(tmp_path):
     fresh = sorted(p.name for p in out.iterdir() if p.is_file())
     assert committed == fresh
     match, mismatch, errors = filecmp.cmpfiles(GEN, out, fresh, shallow=False)
-    assert not mismatch and not errors, f"stale generated files: {mismatch + errors}; run `make regenerate`"
+    if (mismatch or errors) and os.environ.get("TIRECASADI_UPDATE_GENERATED") == "1":
+        for name in mismatch + errors:                     # update: the fresh files replace the stale
+            shutil.copy2(out / name, GEN / name)
+        return
+    assert not mismatch and not errors, (f"stale generated files: {mismatch + errors}; run `make regenerate` "
+                                         "(or this test with TIRECASADI_UPDATE_GENERATED=1)")
 
 
 def test_every_generated_file_is_stamped():
