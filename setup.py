@@ -4,21 +4,15 @@
 tirecasadi/csrc/*.c (the copies in the build tree, i.e. exactly the shipped sources) into
 tirecasadi/_lib/libtirecasadi.so with its source hash beside it (libtirecasadi.sha256), as
 tirecasadi.compiled.build does in a checkout: same files, flags (-O2 -fPIC), link (-shared -lm
--lpthread) and hash.  Those are read from tirecasadi/compiled.py as literals (ast): setup.py
-imports nothing of the package (no numpy at build time).  The library is loaded by ctypes, it
+-lpthread) and hash, by the one helper tirecasadi/_build.py (standard library only), loaded by
+its path: setup.py imports nothing else of the package (no numpy at build time).  The library is loaded by ctypes, it
 is not a CPython extension module: the wheel is tagged py3-none-<platform> (not pure, any
 CPython 3, this OS and architecture).  An editable install (make setup) compiles nothing here:
 the checkout builds tirecasadi/_lib/ itself (python -m tirecasadi.compiled build).
 """
 from __future__ import annotations
 
-import ast
-import hashlib
-import os
-import shlex
-import shutil
-import subprocess
-import tempfile
+import importlib.util
 from pathlib import Path
 
 from setuptools import Distribution, setup
@@ -30,61 +24,25 @@ except ImportError:  # pragma: no cover
     from wheel.bdist_wheel import bdist_wheel as _bdist_wheel
 
 ROOT = Path(__file__).resolve().parent
-_NAMES = ("LIB_NAME", "GENERATED_C", "GENERATED_H", "DRIVER_C", "DRIVER_H", "CFLAGS", "LDLIBS")
-
-
-def compiled_constants(path: Path = ROOT / "tirecasadi" / "compiled.py") -> dict:
-    """The build's file lists and flags, as tirecasadi/compiled.py defines them."""
-    out = {}
-    for node in ast.parse(path.read_text()).body:
-        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
-            if node.targets[0].id in _NAMES:
-                out[node.targets[0].id] = ast.literal_eval(node.value)
-    missing = set(_NAMES) - set(out)
-    if missing:
-        raise RuntimeError(f"setup.py: {path} no longer defines {sorted(missing)} as literals")
-    return out
+def _recipe():
+    """tirecasadi/_build.py, the one compile recipe and helper (standard library only), loaded by its
+    path: setup.py imports no runtime module (numpy, casadi need not be installed to build)."""
+    spec = importlib.util.spec_from_file_location("_tirecasadi_build", ROOT / "tirecasadi" / "_build.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def build_library(package: Path, verbose: bool = True) -> Path:
-    """Compile package/generated/*.c and package/csrc/*.c into package/_lib/ (+ .sha256)."""
-    c = compiled_constants()
+    """Compile package/generated/*.c and package/csrc/*.c into package/_lib/ (+ .sha256), as
+    tirecasadi.compiled.build does (the same helper, sources and hash)."""
+    b = _recipe()
     gen, csrc = package / "generated", package / "csrc"
-    srcs = [gen / n for n in c["GENERATED_C"]] + [csrc / n for n in c["DRIVER_C"]]
-    headers = [gen / n for n in c["GENERATED_H"]] + [csrc / n for n in c["DRIVER_H"]]
-    cc_env = os.environ.get("CC")
-    cc = shlex.split(cc_env) if cc_env else [shutil.which("cc") or shutil.which("gcc") or ""]
-    if not cc[0]:
-        raise RuntimeError("building tirecasadi needs a C compiler (none found: install one or set CC)")
-    dest = package / "_lib" / c["LIB_NAME"]
-    dest.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory() as tmp:
-        procs, objs = [], []
-        try:
-            for src in srcs:                       # objects in parallel, as compiled.build
-                obj = Path(tmp) / (src.stem + ".o")
-                cmd = [*cc, *c["CFLAGS"], "-I", str(gen), "-I", str(csrc), "-c", str(src), "-o", str(obj)]
-                if verbose:
-                    print(" ".join(cmd))
-                procs.append((subprocess.Popen(cmd), cmd))
-                objs.append(str(obj))
-            failed = [cmd for p, cmd in procs if p.wait() != 0]
-            if failed:
-                raise RuntimeError(f"compiling the generated C failed: {' '.join(failed[0])}")
-            out = Path(tmp) / dest.name
-            cmd = [*cc, "-shared", *objs, "-o", str(out), *c["LDLIBS"]]
-            if verbose:
-                print(" ".join(cmd))
-            subprocess.run(cmd, check=True)
-        except OSError as e:
-            for p, _ in procs:
-                p.wait()
-            raise RuntimeError(f"building tirecasadi needs a C compiler: {cc[0]!r} does not run ({e})") from None
-        shutil.copyfile(out, dest)
-    h = hashlib.sha256()                           # = tirecasadi.compiled._digest() of the installed package
-    for path in srcs + headers:
-        h.update(path.read_bytes())
-    dest.with_suffix(".sha256").write_text(h.hexdigest() + "\n")
+    try:
+        dest = b.compile_shared(b.sources(gen, csrc), [gen, csrc], package / "_lib" / b.LIB_NAME, verbose=verbose)
+    except RuntimeError as e:
+        raise RuntimeError(f"building tirecasadi needs a C compiler and compiles the generated C: {e}") from None
+    dest.with_suffix(".sha256").write_text(b.digest(b.sources(gen, csrc) + b.headers(gen, csrc)) + "\n")
     return dest
 
 

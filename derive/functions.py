@@ -2,7 +2,7 @@
 
 Build time only.  Every Function here is defined once and written twice by
 derive/generate.py: serialized into ``generated/functions.json.gz`` (evaluated in process by
-the runtime) and code-generated into ``generated/tirecasadi_functions.c`` (called by the
+the runtime) and code-generated into ``generated/tcg_<name>.c``, one file per Function (called by the
 hand-written C driver).  Both carry the same operations.
 
 * ``contact_<form>(z, p, Q) -> R``: the nine contact rows (56)-(70) at the scaled

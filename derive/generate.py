@@ -94,7 +94,7 @@ def write_expr_module(outdir: Path, filename: str, source: str, title: str, gens
     return path
 
 
-def write_functions(outdir: Path) -> None:
+def write_functions(outdir: Path) -> list:
     """generated/functions.json.gz (serialized, for the runtime; gzip without a time stamp, so
     byte-identical run to run) and tirecasadi_functions.{c,h}."""
     from . import functions
@@ -103,15 +103,42 @@ def write_functions(outdir: Path) -> None:
     doc = json.dumps({"generated": STAMP, "casadi": ca.__version__,
                       "functions": {k: f.serialize() for k, f in sorted(fns.items())}}, sort_keys=True, indent=0) + "\n"
     (outdir / "functions.json.gz").write_bytes(gzip.compress(doc.encode(), compresslevel=9, mtime=0))
-    cg = ca.CodeGenerator("tirecasadi_functions.c", {"with_header": True, "with_export": False})
-    for k in model.kernels(fns):
+    # one C file per Function (tcg_<name>.c/.h: a regeneration's diff reads Function by Function),
+    # an umbrella header, and the registry of their names, arities and work sizes
+    kernels = model.kernels(fns)
+    for k in kernels:
+        cg = ca.CodeGenerator(f"{k.name()}.c", {"with_header": True, "with_export": False})
         cg.add(k)
-    cg.generate(str(outdir) + "/")
-    for ext in ("c", "h"):
-        path = outdir / f"tirecasadi_functions.{ext}"
-        path.write_text(f"/* GENERATED FILE - DO NOT EDIT. Written by derive/generate.py (derive/functions.py) "
-                        f"with CasADi {ca.__version__}: the contact rows, ring table, report, pressure and "
-                        f"initial guess for tirecasadi/csrc/tirecasadi.c. */\n" + path.read_text())
+        cg.generate(str(outdir) + "/")
+        for ext in ("c", "h"):
+            path = outdir / f"{k.name()}.{ext}"
+            path.write_text(f"/* GENERATED FILE - DO NOT EDIT. Written by derive/generate.py (derive/functions.py) "
+                            f"with CasADi {ca.__version__}: the Function {k.name()} for tirecasadi/csrc "
+                            f"(tirecasadi_functions.h, tirecasadi_registry.h). */\n" + path.read_text())
+    families = {}
+    for k in kernels:
+        for i, form in enumerate(layout.FORMULATIONS):
+            if k.name().endswith("_" + form):
+                families.setdefault(k.name()[len("tcg_"):-len(form) - 1], [None] * len(layout.FORMULATIONS))[i] = k.name()
+    assert all(None not in v for v in families.values()), families
+    ctx = dict(casadi_version=ca.__version__, kernels=[(k.name(), k.n_in(), k.n_out(), k.sz_arg(), k.sz_res(), k.sz_iw(),
+                                                        k.sz_w()) for k in kernels],
+               families=sorted(families.items()))
+    for tpl, name in (("tirecasadi_functions.h.j2", "tirecasadi_functions.h"),
+                      ("tirecasadi_registry.h.j2", "tirecasadi_registry.h")):
+        (outdir / name).write_text(_env().get_template(tpl).render(**ctx))
+    return [k.name() for k in kernels]
+
+
+def write_manifest(outdir: Path, functions: list) -> None:
+    """generated/c_sources.json: the generated C and headers (tirecasadi/_build.py compiles and
+    hashes exactly these, not whatever else a build tree holds)."""
+    c = sorted([f"{n}.c" for n in functions] + ["tirecasadi_ring_kernels.c"])
+    h = sorted([f"{n}.h" for n in functions] + ["tirecasadi_ring_kernels.h", "tirecasadi_layout.h",
+                "tirecasadi_belt_rules.h", "tirecasadi_functions.h", "tirecasadi_registry.h",
+                "tirecasadi_default_tire.h"])
+    doc = {"generated": STAMP, "c": c, "h": h}
+    (outdir / "c_sources.json").write_text(json.dumps(doc, indent=1) + "\n")
 
 
 def default_tire_values(outdir: Path) -> list:
@@ -171,7 +198,7 @@ def main(argv=None) -> int:
     write_layout(outdir)
     write_belt_rules(outdir)
     write_ring_kernels(outdir)
-    write_functions(outdir)
+    write_manifest(outdir, write_functions(outdir))
     write_default_tire(outdir)
     return 0
 

@@ -2,18 +2,15 @@
 
 Build time only.  Compiles a temporary library from the generated C of ``outdir`` and
 the hand-written driver (tirecasadi/csrc/*.c, C sources only: no runtime Python module is
-imported; the sources and flags read from tirecasadi/compiled.py, the one recipe) and calls
+imported; the sources, flags and helper of tirecasadi/_build.py, the one recipe) and calls
 ``tc_table_domain`` and ``tc_prepare``, so the default tire and the
 C example need no build step.  The build is deterministic: every table node is solved
 from the same warm-start chain whatever the thread count.
 """
 from __future__ import annotations
 
-import ast
 import ctypes
-import os
-import shutil
-import subprocess
+import importlib.util
 import tempfile
 from pathlib import Path
 
@@ -23,34 +20,20 @@ ROOT = Path(__file__).resolve().parent.parent
 CSRC = ROOT / "tirecasadi" / "csrc"
 
 
-def build_recipe(path: Path = ROOT / "tirecasadi" / "compiled.py") -> dict:
-    """The library's one compile recipe (its sources and flags), read as literals from the runtime's
-    tirecasadi/compiled.py, as setup.py reads it (derive imports no runtime module)."""
-    names = ("GENERATED_C", "DRIVER_C", "CFLAGS", "LDLIBS")
-    out = {n.targets[0].id: ast.literal_eval(n.value) for n in ast.parse(path.read_text()).body
-           if isinstance(n, ast.Assign) and len(n.targets) == 1 and isinstance(n.targets[0], ast.Name)
-           and n.targets[0].id in names}
-    if set(out) != set(names):
-        raise RuntimeError(f"derive/table.py: {path} no longer defines {sorted(set(names) - set(out))} as literals")
-    return out
+def _recipe():
+    """tirecasadi/_build.py, the library's one compile recipe and helper (standard library only),
+    loaded by its path (derive imports no runtime module), as setup.py loads it."""
+    spec = importlib.util.spec_from_file_location("_tirecasadi_build", ROOT / "tirecasadi" / "_build.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def compile_library(gendir: Path, dest: Path) -> Path:
-    """The library from gendir's C and the driver, objects compiled in parallel, the runtime's
-    flags (-O2 -fPIC: the table must be the one the installed library would build)."""
-    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
-    r = build_recipe()
-    srcs = [gendir / s for s in r["GENERATED_C"]] + [CSRC / s for s in r["DRIVER_C"]]
-    procs, objs = [], []
-    for src in srcs:
-        obj = dest.parent / (src.stem + ".o")
-        procs.append(subprocess.Popen([cc, *r["CFLAGS"], "-I", str(gendir), "-I", str(CSRC), "-c", str(src),
-                                       "-o", str(obj)]))
-        objs.append(str(obj))
-    if any(p.wait() != 0 for p in procs):
-        raise RuntimeError("compiling the generated C failed")
-    subprocess.run([cc, "-shared", *objs, "-o", str(dest), *r["LDLIBS"]], check=True)
-    return dest
+    """The library from gendir's C and the driver, by the runtime's helper and flags (the table must
+    be the one the installed library would build)."""
+    b = _recipe()
+    return b.compile_shared(b.sources(gendir, CSRC), [gendir, CSRC], dest)
 
 
 def default_tables(gendir: Path, tire: list) -> dict:

@@ -117,7 +117,7 @@ def test_wheel_carries_the_library_and_the_package_data(wheel, tmp_path):
     assert "Root-Is-Purelib: false" in meta
     for name in (LIB, "tirecasadi/_lib/libtirecasadi.sha256", "tirecasadi/data/175SR14.toml",
                  "tirecasadi/generated/default_tire.json", "tirecasadi/generated/functions.json.gz",
-                 "tirecasadi/generated/tirecasadi_layout.h", "tirecasadi/generated/tirecasadi_functions.c",
+                 "tirecasadi/generated/tirecasadi_layout.h", "tirecasadi/generated/tirecasadi_registry.h", "tirecasadi/generated/tcg_contact_full_consistent.c",
                  "tirecasadi/csrc/tirecasadi.h", "tirecasadi/csrc/tc_ring.h", "tirecasadi/compiled.py"):
         assert name in names, name
     assert not [n for n in names if n.endswith(".o") or ".data/" in n], "objects or non-root files in the wheel"

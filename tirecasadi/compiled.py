@@ -18,12 +18,8 @@ argument marshalling only, caller-owned buffers, the int status passed back.
 from __future__ import annotations
 
 import ctypes
-import hashlib
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 import threading
 import warnings
 from functools import lru_cache
@@ -32,22 +28,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import layout
+from . import _build, layout
 
-LIB_NAME = "libtirecasadi.so"
-GENERATED_C = ("tirecasadi_functions.c", "tirecasadi_ring_kernels.c")
-GENERATED_H = ("tirecasadi_functions.h", "tirecasadi_ring_kernels.h", "tirecasadi_layout.h", "tirecasadi_belt_rules.h",
-               "tirecasadi_default_tire.h")
 PACKAGE_DIR = Path(__file__).resolve().parent
 CSRC = PACKAGE_DIR / "csrc"
-DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c",
-            "tc_tire_rules.c")
-DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h")
 LIB_DIR = PACKAGE_DIR / "_lib"
-# setup.py reads LIB_NAME, the file tuples, CFLAGS and LDLIBS from here (as literals, with ast):
-# the wheel's library is compiled and hashed exactly as build() and _digest() do.
-CFLAGS = ["-O2", "-fPIC"]   # -O2: as fast as -O3 here (docs/sources.md)
-LDLIBS = ["-lm", "-lpthread"]
+# the one compile recipe (tirecasadi/_build.py, also setup.py's, the FMU's and derive/table.py's)
+LIB_NAME, CFLAGS, LDLIBS, DRIVER_C, DRIVER_H = _build.LIB_NAME, _build.CFLAGS, _build.LDLIBS, _build.DRIVER_C, _build.DRIVER_H
 # (backend='casadi' is no way around it yet: loading a tire checks its critical speed, and every
 # backend takes the ring table, through this library)
 NO_LIBRARY = ("no compiled library: install tirecasadi from a wheel (pip install .), run `make setup` in a checkout, "
@@ -65,15 +52,11 @@ def generated_dir() -> Path:
 
 
 def sources() -> list[Path]:
-    gen = generated_dir()
-    return [gen / name for name in GENERATED_C] + [CSRC / name for name in DRIVER_C]
+    return _build.sources(generated_dir(), CSRC)
 
 
 def _digest() -> str:
-    h = hashlib.sha256()
-    for path in sources() + [generated_dir() / n for n in GENERATED_H] + [CSRC / n for n in DRIVER_H]:
-        h.update(path.read_bytes())
-    return h.hexdigest()
+    return _build.digest(sources() + _build.headers(generated_dir(), CSRC))
 
 
 def library_path() -> Path:
@@ -97,36 +80,11 @@ def _recorded_digest(lib: Path) -> str | None:
 
 
 def build(dest: Path | None = None, cc: str | None = None, verbose: bool = False) -> Path:
-    """Compile the generated C and the driver into one shared library (objects in parallel),
-    its source hash beside it (.sha256).  setup.py does the same for a wheel."""
+    """Compile the generated C and the driver into one shared library (objects in parallel,
+    tirecasadi/_build.py), its source hash beside it (.sha256).  setup.py does the same for a wheel."""
     dest = Path(dest) if dest else library_path()
-    cc = cc or os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
-    if not cc:
-        raise RuntimeError("no C compiler found (install one or set CC)")
-    dest.parent.mkdir(parents=True, exist_ok=True)
-    inc = ["-I", str(generated_dir()), "-I", str(CSRC)]
-    with tempfile.TemporaryDirectory(dir=dest.parent) as tmp:
-        objs, procs = [], []
-        try:
-            for src in sources():
-                obj = Path(tmp) / (src.stem + ".o")
-                cmd = [cc, *CFLAGS, *inc, "-c", str(src), "-o", str(obj)]
-                if verbose:
-                    print(" ".join(cmd), file=sys.stderr)
-                procs.append((subprocess.Popen(cmd), cmd))
-                objs.append(obj)
-            failed = [cmd for proc, cmd in procs if proc.wait() != 0]
-            if failed:
-                raise RuntimeError(f"compilation failed: {' '.join(failed[0])}")
-            out = Path(tmp) / dest.name
-            subprocess.run([cc, "-shared", *map(str, objs), "-o", str(out), *LDLIBS], check=True)
-        except OSError as e:   # the compiler itself does not run (CC names no program)
-            for proc, _ in procs:
-                proc.wait()
-            raise RuntimeError(f"C compiler {cc!r} does not run ({e.strerror or e}); set CC") from None
-        except subprocess.CalledProcessError as e:
-            raise RuntimeError(f"linking failed: {' '.join(map(str, e.cmd))}") from None
-        os.replace(out, dest)
+    _build.compile_shared(sources(), [generated_dir(), CSRC], dest, cc=cc, verbose=verbose,
+                          echo=lambda line: print(line, file=sys.stderr))
     dest.with_suffix(".sha256").write_text(_digest() + "\n")
     return dest
 

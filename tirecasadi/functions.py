@@ -1,7 +1,7 @@
 """The model's casadi.Functions, evaluated in process (generated/functions.json.gz).
 
 derive/functions.py defines each Function once; ``make regenerate`` serializes them here
-and code-generates the same Functions into generated/tirecasadi_functions.c for the C
+and code-generates the same Functions into generated/tcg_<name>.c (one file per Function; tirecasadi_registry.h) for the C
 driver.  The runtime composes them (tirecasadi.inprocess) and never rebuilds them.
 """
 from __future__ import annotations

@@ -37,11 +37,12 @@ def test_every_generated_file_is_stamped():
         if p.suffix in (".py", ".c", ".h"):
             head = p.read_text()[:400]
             assert "GENERATED FILE - DO NOT EDIT" in head and "derive/generate.py" in head, p.name
-    for name in ("default_tire.json", "functions.json.gz"):
+    for name in ("default_tire.json", "functions.json.gz", "c_sources.json"):
         raw = (GEN / name).read_bytes()
         doc = json.loads(gzip.decompress(raw) if name.endswith(".gz") else raw)
         assert doc["generated"].startswith("GENERATED FILE - DO NOT EDIT"), name
-    assert "CasADi 3.8.2" in (GEN / "tirecasadi_functions.c").read_text()[:400]
+    for p in GEN.glob("tcg_*.c"):                # one file per generated Function
+        assert "CasADi 3.8.2" in p.read_text()[:400], p.name
     assert "sympy 1.14.0" in (GEN / "ring_expr.py").read_text()[:400]
 
 
@@ -111,3 +112,14 @@ def test_ctypes_signatures_match_the_headers():
         assert len(decls) == len(args), (name, decls, args)
         for i, (d, a) in enumerate(zip(decls, args)):
             assert kind(d) is a, (name, i, d, a)
+
+
+def test_the_manifest_lists_the_generated_c():
+    """generated/c_sources.json (what tirecasadi/_build.py compiles and hashes) names exactly the
+    generated C and headers: one tcg_<name>.c/.h per Function of the registry, and the rest."""
+    doc = json.loads((GEN / "c_sources.json").read_text())
+    assert sorted(p.name for p in GEN.glob("*.c")) == doc["c"]
+    assert sorted(p.name for p in GEN.glob("*.h")) == doc["h"]
+    reg = (GEN / "tirecasadi_registry.h").read_text()
+    names = [n[:-2] for n in doc["c"] if n.startswith("tcg_")]
+    assert f"#define TCG_N_FUNCTIONS {len(names)}" in reg and all(f'{{"{n}", {n}_work' in reg for n in names)

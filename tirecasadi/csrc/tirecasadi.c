@@ -1,7 +1,7 @@
 /* tirecasadi.c - the hand-written driver over the generated Functions (see tirecasadi.h).
  *
  * The physics is all in generated code: the contact rows with their Jacobian, the ring
- * table, the report, the pressure and the initial guess (generated/tirecasadi_functions.c,
+ * table, the report, the pressure and the initial guess (generated/tcg_<name>.c, one per Function,
  * from derive/functions.py) and the ring's node kernels (tc_ring.c).  Here: the Newton
  * loops, the table build, argument checks and the batch. */
 #include "tirecasadi.h"
@@ -15,26 +15,19 @@
 #include "tc_linalg.h"
 #include "tc_ring.h"
 #include "tirecasadi_functions.h"
-
-typedef int (*cwork)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
+#include "tirecasadi_registry.h"
 
 #define MAX_ARG 64
-/* every generated Function the driver calls (their work sizes make tc_work_size) */
-static const cwork WORKS[] = {
-    tcg_contact_lin_consistent_work, tcg_contact_lin_paper_work,
-    tcg_contact_full_consistent_work, tcg_contact_full_paper_work,
-    tcg_load_row_consistent_work, tcg_load_row_paper_work,
-    tcg_report_consistent_work, tcg_report_paper_work, tcg_pressure_work, tcg_pressure_fractions_work,
-    tcg_pressure_moments_work,
-    tcg_initial_guess_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work, tcg_ring_table_junction_work,
-    tcg_short_side_theta0_work,
-    tcg_deflection_row_work, tcg_belt_setup_work, tcg_belt_point_work, tcg_belt_coords_work, tcg_belt_px_work,
-    tcg_belt_ry_work, tcg_belt_q_work, tcg_tire_derived_work};
-#define NF ((int)(sizeof WORKS / sizeof WORKS[0]))
-static const cfun CONTACT_FULL[2] = {tcg_contact_full_consistent, tcg_contact_full_paper};
-static const cfun LOAD_ROW[2] = {tcg_load_row_consistent, tcg_load_row_paper};
-static const cfun CONTACT_LIN[2] = {tcg_contact_lin_consistent, tcg_contact_lin_paper};
-static const cfun REPORT[2] = {tcg_report_consistent, tcg_report_paper};
+/* the generated Functions' registry (generated/tirecasadi_registry.h: names, arities, work sizes)
+ * and their per-formulation families, indexed by the formulation code */
+static const tcg_entry REGISTRY[TCG_N_FUNCTIONS] = TCG_REGISTRY;
+static const cfun CONTACT_FULL[2] = TCG_CONTACT_FULL;
+static const cfun LOAD_ROW[2] = TCG_LOAD_ROW;
+static const cfun CONTACT_LIN[2] = TCG_CONTACT_LIN;
+static const cfun REPORT[2] = TCG_REPORT;
+#if TCG_SZ_ARG_MAX > MAX_ARG || TCG_SZ_RES_MAX > MAX_ARG
+#error "a generated Function needs more arguments than MAX_ARG"
+#endif
 
 /* work = [slice cache | the generated Functions' work]; the cache holds the table at the last
  * speed, tagged by that speed, the table's domain and 8 of its coefficients (the slice depends
@@ -44,10 +37,10 @@ static const cfun REPORT[2] = {tcg_report_consistent, tcg_report_paper};
 
 long long tc_work_size(void) {
   long long m = 0;
-  for (int k = 0; k < NF; ++k) {
+  for (int k = 0; k < TCG_N_FUNCTIONS; ++k) {   /* each Function's own query, against its registry entry */
     casadi_int na, nr, niw, nw;
-    WORKS[k](&na, &nr, &niw, &nw);
-    if (na > MAX_ARG || nr > MAX_ARG || niw > 0) return -1; /* not expected of these Functions */
+    REGISTRY[k].work(&na, &nr, &niw, &nw);
+    if (na != REGISTRY[k].sz_arg || nr != REGISTRY[k].sz_res || niw > 0) return -1;   /* no integer work passed */
     if (nw > m) m = nw;
   }
   return m + CACHE_SIZE;

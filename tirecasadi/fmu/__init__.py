@@ -26,7 +26,6 @@ import math
 import os
 import platform
 import shutil
-import subprocess
 import sys
 import tempfile
 import uuid
@@ -35,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import compiled, layout
+from .. import _build, compiled, layout
 
 FMU_DIR = Path(__file__).resolve().parent
 WRAPPER_C = "tirecasadi_fmu.c"
@@ -264,38 +263,16 @@ def _sources() -> list[Path]:
 
 
 def _compile(tmp: Path, so: Path, cc: str, verbose: bool) -> None:
-    """The shared library: each source to an object (in parallel), linked with only fmi2* exported."""
-    inc = ["-I", str(tmp), "-I", str(compiled.generated_dir()), "-I", str(compiled.CSRC), "-I", str(FMI2_DIR)]
-    flags = [*compiled.CFLAGS, "-fvisibility=hidden"]
-    objs, procs = [], []
+    """The shared library by the one compile helper (tirecasadi/_build.py): each source to an
+    object (in parallel), hidden visibility, linked with only fmi2* exported."""
+    script = tmp / "exports.map"
+    script.write_text("{ global: fmi2*; local: *; };\n")
     try:
-        for src in _sources():
-            obj = tmp / (src.stem + ".o")
-            cmd = [cc, *flags, *inc, "-c", str(src), "-o", str(obj)]
-            if verbose:
-                print(" ".join(cmd), file=sys.stderr)
-            procs.append((subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True), cmd))
-            objs.append(obj)
-        failed = []
-        for proc, cmd in procs:
-            _, err = proc.communicate()
-            if proc.returncode != 0:
-                failed.append((cmd, err))
-        if failed:
-            cmd, err = failed[0]
-            raise FMUBuildError(f"compilation failed: {' '.join(cmd)}\n{err}")
-        script = tmp / "exports.map"
-        script.write_text("{ global: fmi2*; local: *; };\n")
-        cmd = [cc, "-shared", *map(str, objs), "-o", str(so), f"-Wl,--version-script={script}", *compiled.LDLIBS]
-        if verbose:
-            print(" ".join(cmd), file=sys.stderr)
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            raise FMUBuildError(f"linking failed: {' '.join(cmd)}\n{r.stderr}")
-    except OSError as e:
-        for proc, _ in procs:
-            proc.wait()
-        raise FMUBuildError(f"C compiler {cc!r} does not run ({e.strerror or e}); set CC") from None
+        _build.compile_shared(_sources(), [tmp, compiled.generated_dir(), compiled.CSRC, FMI2_DIR], so, cc=cc,
+                              cflags=("-fvisibility=hidden",), ldflags=(f"-Wl,--version-script={script}",),
+                              verbose=verbose, echo=lambda line: print(line, file=sys.stderr))
+    except RuntimeError as e:
+        raise FMUBuildError(str(e)) from None
 
 
 def _guid(prep: np.ndarray, model_identifier: str) -> str:

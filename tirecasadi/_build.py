@@ -1,0 +1,113 @@
+"""The one compile recipe and helper of the C library (standard library only).
+
+setup.py (the wheel), tirecasadi.compiled (a checkout's build), tirecasadi.fmu (the FMU's binary)
+and derive/table.py (the default tire's table) all compile through ``compile_shared``: the same
+sources, flags and parallel objects.  setup.py and derive/ load this file by its path (they import
+no runtime module); the runtime imports it as tirecasadi._build.
+"""
+from __future__ import annotations
+
+import os
+import shlex
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+LIB_NAME = "libtirecasadi.so"
+# the hand-written driver (tirecasadi/csrc); the generated sources are every generated/*.c (one
+# file per generated Function, tcg_<name>.c, and the ring's kernels): generated_sources()
+DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c",
+            "tc_tire_rules.c")
+DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h")
+CFLAGS = ("-O2", "-fPIC")   # -O2: as fast as -O3 here (docs/sources.md)
+LDLIBS = ("-lm", "-lpthread")
+
+
+MANIFEST = "c_sources.json"   # generated/: the generated C and headers (derive/generate.py writes it)
+
+
+def _manifest(gendir: Path) -> dict:
+    import json
+    return json.loads((Path(gendir) / MANIFEST).read_text())
+
+
+def generated_sources(gendir: Path) -> list[Path]:
+    """The generated C of gendir's manifest (one file per Function, the ring kernels): the files
+    derive/generate.py wrote, not whatever else a build tree holds."""
+    return [Path(gendir) / n for n in _manifest(gendir)["c"]]
+
+
+def generated_headers(gendir: Path) -> list[Path]:
+    return [Path(gendir) / n for n in _manifest(gendir)["h"]]
+
+
+def sources(gendir: Path, csrc: Path) -> list[Path]:
+    """Every source of the library: the generated C, then the driver."""
+    return generated_sources(gendir) + [Path(csrc) / n for n in DRIVER_C]
+
+
+def headers(gendir: Path, csrc: Path) -> list[Path]:
+    return generated_headers(gendir) + [Path(csrc) / n for n in DRIVER_H]
+
+
+def compiler(cc: str | None = None) -> list[str]:
+    """The C compiler command: cc, else $CC (may carry flags), else cc or gcc on the PATH."""
+    if cc:
+        return shlex.split(cc)
+    env = os.environ.get("CC")
+    if env:
+        return shlex.split(env)
+    found = shutil.which("cc") or shutil.which("gcc")
+    if not found:
+        raise RuntimeError("no C compiler found (install one or set CC)")
+    return [found]
+
+
+def compile_shared(srcs, includes, dest: Path, cc=None, cflags=(), ldflags=(), verbose: bool = False,
+                   echo=None) -> Path:
+    """Compile srcs (objects in parallel, CFLAGS + cflags, -I each of includes) and link them into
+    the shared library dest (+ LDLIBS + ldflags); written to a temporary file, then renamed."""
+    cmd0 = compiler(cc)
+    dest = Path(dest)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    inc = [a for d in includes for a in ("-I", str(d))]
+    with tempfile.TemporaryDirectory(dir=dest.parent) as tmp:
+        objs, procs = [], []
+        try:
+            for src in srcs:
+                obj = Path(tmp) / (Path(src).stem + ".o")
+                cmd = [*cmd0, *CFLAGS, *cflags, *inc, "-c", str(src), "-o", str(obj)]
+                if verbose:
+                    (echo or print)(" ".join(cmd))
+                procs.append((subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True), cmd))
+                objs.append(str(obj))
+            failed = []
+            for proc, cmd in procs:
+                _, err = proc.communicate()
+                if proc.returncode != 0:
+                    failed.append((cmd, err))
+            if failed:
+                raise RuntimeError(f"compilation failed: {' '.join(failed[0][0])}\n{failed[0][1]}")
+            out = Path(tmp) / dest.name
+            link = [*cmd0, "-shared", *objs, "-o", str(out), *LDLIBS, *ldflags]
+            if verbose:
+                (echo or print)(" ".join(link))
+            r = subprocess.run(link, capture_output=True, text=True)
+            if r.returncode != 0:
+                raise RuntimeError(f"linking failed: {' '.join(link)}\n{r.stderr}")
+        except OSError as e:   # the compiler itself does not run (CC names no program)
+            for proc, _ in procs:
+                proc.wait()
+            raise RuntimeError(f"C compiler {cmd0[0]!r} does not run ({e.strerror or e}); set CC") from None
+        os.replace(out, dest)
+    return dest
+
+
+def digest(paths) -> str:
+    """sha256 over the files' bytes, in order (the library's source hash)."""
+    import hashlib
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(Path(p).read_bytes())
+    return h.hexdigest()
