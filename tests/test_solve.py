@@ -229,8 +229,8 @@ def test_too_small_load_is_a_clear_error():
 
 def test_unconverged_is_never_returned(monkeypatch):
     import sys
-    monkeypatch.setattr(sys.modules["tirecasadi.solve"], "RESIDUAL_TOL", 1e-30)
-    monkeypatch.setattr(sys.modules["tirecasadi.solve"], "RESIDUAL_TOL_FULL", 1e-30)
+    monkeypatch.setattr(sys.modules["tirecasadi.backends"], "RESIDUAL_TOL", 1e-30)      # the backends' tolerances
+    monkeypatch.setattr(sys.modules["tirecasadi.backends"], "RESIDUAL_TOL_FULL", 1e-30)
     for backend, ring in (("compiled", "table"), ("casadi", "table"), ("compiled", "full")):
         with pytest.raises(tc.SolveError) as e:
             tc.solve(TIRE, 4000.0, DEG, 10.0, backend=backend, ring=ring, basis="paper")

@@ -15,19 +15,13 @@ from functools import cached_property
 
 import numpy as np
 
-from . import compiled, condensed, inputs, iso, layout
+from . import backends, compiled, condensed, inputs, iso, layout
+from .backends import MAX_ITER, RESIDUAL_TOL, RESIDUAL_TOL_FULL  # noqa: F401 (the API's tolerances)
 from .errors import InputError, PressureMapWarning, SolveError
 from .ring import RingSolution, solve_ring
 from .tire import Tire
 
-RESIDUAL_TOL = 1e-10   # on the scaled contact rows; their round-off floor is ~1e-15 with the table
-# With the full FD ring the rows inherit its round-off: Q's noise grows as n^6 (measured
-# ~1e-10 relative at 480 intervals, ~1e-8 at 960, long double), through F/W and zeta into the
-# load and moment rows: up to ~2e-10 with the finest level at 640 intervals.  5e-9 is 25x that.
-RESIDUAL_TOL_FULL = 5e-9
 FULL_FINEST = 640      # the finest full-ring level the coupled solve accepts (nodes x 4 if extrapolated)
-MAX_ITER = 30
-_POINT_CLIPPED = layout.POINT_NAMES.index("clipped_load_fraction")
 
 
 @dataclass(frozen=True)
@@ -326,83 +320,6 @@ def _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapo
     return n
 
 
-class _Runner:
-    """One Newton solve of z at an operating point for a (backend, ring) choice:
-    __call__(op, z0) -> (status, z, residual norm, iterations, Q)."""
-
-    def __init__(self, tire, formulation, backend, ring, n, extrapolate, readings, camber=1.0):
-        self.tire, self.formulation, self.backend, self.ring = tire, formulation, backend, ring
-        self.n, self.levels = n, (layout.TABLE_LEVELS if extrapolate else 1)
-        self.readings = readings
-        self.f = layout.variant_code(formulation, readings)
-        # the table of this tire and readings exists for ring="full" with camber too: its build
-        # checks that the free belt's out-of-plane response is regular over the model's domain (no
-        # pole, docs/model.md "Readings"); without camber that response does not enter (T = M = 0)
-        if ring == "table" or camber != 0:
-            prep = condensed.prepared(tire, formulation, readings)
-        self.prep = prep if ring == "table" else None
-        self.tol = RESIDUAL_TOL if ring == "table" else RESIDUAL_TOL_FULL
-
-    @cached_property
-    def tv(self):
-        """The tire vector (the full ring's and the in-process paths'; the table's is in prep)."""
-        return np.array(self.tire.vector())
-
-    def initial_guess(self, op):
-        from . import inprocess
-        return inprocess.evaluate("initial_guess", self.P(op))[0].ravel()
-
-    def P(self, op):
-        return np.array(layout.param_vector(self.tv, op, self.readings))
-
-    def __call__(self, op, z0):
-        op = np.asarray(op, float)
-        if self.backend == "compiled":
-            if self.ring == "table":
-                # one C call: the report, the clipped load fraction and the moments (layout POINT)
-                st, z, rn, it, point = compiled.solve_point(self.prep, op, z0, self.tol, MAX_ITER)
-                if st == compiled.OUT_OF_RANGE and not math.isfinite(point[layout.REPORT_INDEX["theta0"]]):
-                    st = compiled.NOT_CONVERGED  # no root inside the envelope: solve() names the load's range
-                return st, z, rn, it, point      # the point stands for Q: report() takes it as is
-            st, z, rn, it, Q = compiled.solve_full(self.f, self.tv, op, self.n, self.levels, z0,
-                                                   self.tol, MAX_ITER)
-            if st == compiled.BAD_INPUT:
-                raise InputError("z0" if z0 is not None else "load",
-                                 "the compiled solver rejected the input (non-finite start or parameters)")
-            return st, z, rn, it, Q
-        from . import inprocess
-        z0 = self.initial_guess(op) if z0 is None else np.asarray(z0, float)
-        data = self.prep[layout.PREP_TABLE:] if self.ring == "table" else np.zeros(0)
-        z, rn, it, Q = inprocess.solve(self.formulation, self.ring, self.P(op), data, z0, self.n or 0,
-                                       self.readings["end_condition"])
-        st = compiled.CONVERGED if (math.isfinite(rn) and rn <= self.tol) else compiled.NOT_CONVERGED
-        return st, z, rn, it, Q
-
-    def clipped_load_fraction(self, op, z, Q=None):
-        """int int max(q, 0) dA / W (C: tc_clipped_load_fraction, or tc_solve_point's; in process the
-        same Function)."""
-        if self.backend == "compiled" and self.ring == "table" and Q is not None:
-            return float(Q[_POINT_CLIPPED])
-        if self.backend == "compiled" and self.prep is not None:
-            st, f = compiled.clipped_load_fraction(self.prep, op, z)
-            if st != compiled.CONVERGED:
-                raise SolveError("pressure map of a converged point", math.nan, 0.0, {"status": st})
-            return f
-        from . import inprocess
-        return float(inprocess.evaluate("pressure_fractions", z, self.P(op))[0].ravel()[0])
-
-    def report(self, op, z, Q):
-        if self.backend == "compiled" and self.ring == "table":
-            return Q[: layout.N_REPORT]  # tc_solve_point returned the report of z
-        if self.backend == "compiled":
-            st, rep = compiled.report_q(self.f, self.tv, op, z, Q)
-            if st != compiled.CONVERGED:
-                raise SolveError("report of a converged point", math.nan, 0.0, {"status": st})
-            return rep
-        from . import inprocess
-        return inprocess.evaluate(f"report_{self.formulation}", z, self.P(op), Q)[0].ravel()
-
-
 def _warn_pressure_map(clipped, load, camber, speed):
     """PressureMapWarning past CLIP_WARN: the clipped map carries more than (1 + CLIP_WARN) W."""
     if clipped > 1 + layout.CONSTANTS["CLIP_WARN"]:
@@ -553,7 +470,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                 raise InputError(name, "the reference backend solves (57) by its own bracket and its ring at "
                                  "`nodes` intervals: it takes no start z0 and no extrapolation")
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
-    run = _Runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
+    run = backends.runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
     op = np.array([load, camber, speed])
     # the compiled paths run the solve's fallbacks in C (TC_CONTINUE: a failed warm start retries
     # cold, then the continuations in camber and load; tirecasadi.h); backend="casadi", the
@@ -572,13 +489,14 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     r = dict(zip(layout.REPORT_NAMES, r_list))
     if status == compiled.OUT_OF_RANGE:
         raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
-    if not (backend == "compiled" and ring == "table"):   # (the table's C solve checked it: tc__in_range)
+    if not run.checks_envelope:          # (the table's C solve checked it: tc__in_range)
         lo, hi = condensed.theta0_range(run.prep) if run.prep is not None else (0.0, layout.THETA0_MAX)
         if not (sides_in_envelope(r["ybar1"], r["ybar2"]) and lo <= r["theta0"] <= hi):
             raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
     clipped = run.clipped_load_fraction(op, z, Q)
     _warn_pressure_map(clipped, load, camber, speed)
-    extras = Q[layout.N_REPORT:] if backend == "compiled" and ring == "table" else clipped
+    extras = run.extras(Q)
+    extras = clipped if extras is None else extras
     return Solution(tire, load, camber, speed, r_list, formulation=formulation, backend=backend, readings=readings,
                     ring_model=ring, nodes=n, residual_norm=float(rn), iterations=int(total), z=np.asarray(z, float),
                     extras=extras)
