@@ -138,3 +138,18 @@ def test_calibrate_free_is_validated():
         else:
             with pytest.raises(tc.InputError):
                 tc.calibrate(TIRE, vertical_stiffness=1.75e5, free=free)
+
+
+def test_min_load_both_shoulders_checks_its_arguments():
+    """The both-shoulders helper checks what tc.solve checks (issue 19: every public entry): a camber
+    string, a camber beyond 6 deg, a speed beyond V_max and a non-Tire name their argument."""
+    for kw, name in (({"camber": "2deg"}, "camber"), ({"camber": 0.2}, "camber"),
+                     ({"camber": 0.02, "speed": 1e3}, "speed")):
+        with pytest.raises(tc.InputError) as e:
+            tc.min_load_both_shoulders(TIRE, **kw)
+        assert e.value.argument == name
+    with pytest.raises(tc.InputError) as e:
+        tc.min_load_both_shoulders("175SR14", 0.02)
+    assert e.value.argument == "tire"
+    # ybar2 = 0 lies below the trapezoid's envelope (ybar2 = SIDE_RATIO_MIN ybar1), at 1.56 kN at 2 deg
+    assert 0 < tc.min_load_both_shoulders(TIRE, 2 * DEG) < tc.min_load(TIRE, 2 * DEG, ends="clamped")

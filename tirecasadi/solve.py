@@ -612,6 +612,10 @@ def load_from_theta0(tire, theta0, camber=0.0, speed=0.0, formulation="consisten
 
 def _side_ratio_load(tire, camber, speed, formulation, ratio):
     from . import inprocess
+    inputs.check_tire(tire)
+    inputs.check_formulation(formulation)
+    camber, speed = inputs.si("camber", camber), inputs.si("speed", speed)
+    inputs.check_camber_speed(camber, speed, tire, formulation)     # the helpers' checks, as tc.solve's
     if camber == 0:
         return 0.0
     P = np.array(layout.param_vector(tire.vector(), [1.0, float(camber), float(speed)], layout.READINGS[formulation]))
