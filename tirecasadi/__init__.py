@@ -14,7 +14,7 @@ __all__ = ["belt", "InputError", "PressureMapWarning", "SolveError", "SpeedError
            "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "load_range", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load", "min_load_both_shoulders", "solve_many", "Batch", "tire_template",
            "calibrate", "CalibrationResult"]
-__version__ = "0.1.0"
+from ._version import __version__  # noqa: E402
 
 
 def __getattr__(name):

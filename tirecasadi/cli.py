@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__
+from ._version import __version__
 
 EXIT_INPUT, EXIT_SOLVE, EXIT_IO, EXIT_PARTIAL, EXIT_PIPE = 2, 3, 4, 5, 141
 MAX_POINTS = 1_000_000          # a sweep's default point limit (--max-points raises it)

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from . import compiled, layout
+from ._version import __version__
 from .errors import SolveError, SpeedError
 
 _MEMORY: dict = {}
@@ -38,7 +39,6 @@ def _default() -> dict:
 @lru_cache(maxsize=None)
 def library_key() -> str:
     """What a cached table depends on besides the tire: the generated and driver C, the layout."""
-    from . import __version__
     return f"{__version__}-{compiled._digest()[:16]}"
 
 

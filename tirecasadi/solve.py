@@ -15,7 +15,7 @@ from functools import cached_property
 
 import numpy as np
 
-from . import backends, compiled, condensed, inputs, iso, layout
+from . import backends, belt, compiled, condensed, inputs, iso, layout
 from .backends import MAX_ITER, RESIDUAL_TOL, RESIDUAL_TOL_FULL  # noqa: F401 (the API's tolerances)
 from .errors import InputError, PressureMapWarning, SolveError
 from .ring import RingSolution, solve_ring
@@ -450,9 +450,9 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
     readings = inputs.check_readings(formulation, torque_ends, end_condition)
     load, camber, speed = float(load), float(camber), float(speed)
-    from . import belt
     # the paper scheme's own options select it when no belt is asked for (docs/model.md, "Formulations")
-    own = [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
+    own = () if backend == "compiled" and ring == "table" and z0 is None else \
+        [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
     chosen = belt.choose(formulation, basis, foundation, own)
     ends = belt.check_ends(ends, chosen is not None)
     if chosen is not None:
@@ -486,10 +486,10 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
     report = run.report(op, z, Q)
     r_list = report.tolist()
-    r = dict(zip(layout.REPORT_NAMES, r_list))
     if status == compiled.OUT_OF_RANGE:
         raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
     if not run.checks_envelope:          # (the table's C solve checked it: tc__in_range)
+        r = dict(zip(layout.REPORT_NAMES, r_list))
         lo, hi = condensed.theta0_range(run.prep) if run.prep is not None else (0.0, layout.THETA0_MAX)
         if not (sides_in_envelope(r["ybar1"], r["ybar2"]) and lo <= r["theta0"] <= hi):
             raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
@@ -505,7 +505,6 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
 def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0, ends):
     """The weak-form contact belt (tirecasadi/belt.py, tc_solve_belt) on a basis and foundation
     that belt.choose checked."""
-    from . import belt
     hint = " (without basis, or with basis='paper', the paper's scheme (67)-(70) runs there)"
     if backend != "compiled":
         raise InputError("backend", "the converged contact belt runs in the compiled library (backend='compiled')"
@@ -556,7 +555,6 @@ def _junction_envelope(formulation, ends):
     """The weak-form belt whose envelope a helper gives: (basis, code) for the junction ends, whose
     theta0 follows from the belt (C tc_belt_load_*), or None for (57) alone (the paper's scheme and
     the clamped ends: theta0 depends on the load alone)."""
-    from . import belt
     ends = belt.check_ends(ends, formulation == "consistent")
     return (belt.DEFAULT_BASIS, belt.code("tensionless", ends)) if ends == "junction" else None
 
@@ -765,7 +763,6 @@ class Batch:
         shape = self.load.shape
         ok = self.converged.ravel()
         if self.basis is not None:
-            from . import belt
             m = np.full((3, ok.size), np.nan)
             ops = np.column_stack([self.load.ravel(), self.camber.ravel(), self.speed.ravel()])
             u = self.z.reshape(ok.size, -1)
@@ -882,7 +879,6 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     W, al, V = W.ravel(), al.ravel(), V.ravel()
     prep = condensed.prepared(tire, formulation, readings)
     ops = np.column_stack([W, al, V])
-    from . import belt
     chosen = belt.choose(formulation, basis, foundation)
     ends = belt.check_ends(ends, chosen is not None)
     basis, foundation = chosen if chosen is not None else (None, None)
@@ -916,7 +912,6 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
 
     clipped = np.full(W.shape, np.nan)
     if basis is not None:
-        from . import belt
         nx, ny = basis
         for i in np.flatnonzero(ok):
             clipped[i] = belt.BeltState(tire, ops[i], basis, foundation, z[i], readings, ends).moments(clip=True)[0] / W[i]

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _build, compiled, layout
+from .._version import __version__
 
 FMU_DIR = Path(__file__).resolve().parent
 WRAPPER_C = "tirecasadi_fmu.c"
@@ -293,7 +294,7 @@ def build_fmu(out_path, tire=None, *, model_identifier: str = "tirecasadi", cc: 
     ``ends`` as in tc.solve ("junction", the default, or "clamped").
     Needs a C compiler (about 6 s); Linux x86-64 only.  Returns the path written.  Raises
     FMUBuildError if it cannot be built here."""
-    from .. import __version__, condensed, inputs
+    from .. import condensed, inputs
     from ..tire import load_tire, tire_template
 
     from ..errors import InputError
