@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import tirecasadi as tc
+from tirecasadi import compiled
 
 ROOT = Path(__file__).resolve().parent.parent
 TIRE = tc.load_tire()
@@ -124,15 +125,17 @@ def test_embed_example_prepares_a_tire_in_c(tmp_path, monkeypatch):
 
 
 def test_driver_sizes_work_for_every_function_it_calls():
-    """tc_work_size is the max over the WORKS list: every generated Function the driver calls
-    (directly or through a table such as CONTACT_TABLE) must be in it, or a call could write
-    past the caller's work array."""
+    """tc_work_size is the max over the generated registry (generated/tirecasadi_registry.h, one
+    entry per generated Function): every generated Function the hand-written C calls (directly or
+    through a family such as TCG_CONTACT_FULL) must be in it, or a call could write past the
+    caller's work array; and the size tc_work_size returns covers each Function's own query."""
     import re
-    src = (ROOT / "tirecasadi" / "csrc" / "tirecasadi.c").read_text()
-    works = set(re.findall(r"(tcg_\w+)_work\b", src))
-    called = set(re.findall(r"\b(tcg_\w+)\b(?!_work)", src)) - {w + "_work" for w in works}
-    called = {c for c in called if not c.endswith("_work")}
-    assert called and called <= works, called - works
+    reg = (ROOT / "generated" / "tirecasadi_registry.h").read_text()
+    registered = set(re.findall(r'\{"(tcg_\w+)", ', reg))
+    src = "".join(p.read_text() for p in (ROOT / "tirecasadi" / "csrc").glob("*.c"))
+    called = {c for c in re.findall(r"\b(tcg_\w+)\b", src) if not c.endswith("_work") and c != "tcg_entry"}
+    assert called and called <= registered, called - registered
+    assert compiled.work_size() > 0        # -1 if an entry's query disagreed with the registry
 
 
 def test_threads_beyond_the_cap_are_the_cap():
