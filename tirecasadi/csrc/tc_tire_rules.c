@@ -58,5 +58,6 @@ int tc_check_tire(const double *tire, int level, int *param, double *value) {
    * takes its own speed range from its own V_c, tc_table_domain) */
   const double vc = tc_critical_speed(TC_CONSISTENT, t);
   if (!(vc >= TC_CRITICAL_SPEED_MIN)) return broken(TC_TIRE_RULE_critical_speed, -1, vc, param, value);
+  if (value) *value = vc;   /* the last value compared: V_c (tc_table_domain takes it, one scan) */
   return TC_TIRE_RULE_ok;
 }

@@ -236,13 +236,16 @@ static size_t prepare_thread_bytes(void) {
 }
 
 int tc_table_domain(int variant, const double *tire, double *domain) {
+  double vc_consistent = NAN;
   if (!tire || !domain || !formulation_ok(variant) ||
-      tc_check_tire(tire, TC_TIRE_CHECK_PHYSICAL, NULL, NULL) != TC_TIRE_RULE_ok)
+      tc_check_tire(tire, TC_TIRE_CHECK_PHYSICAL, NULL, &vc_consistent) != TC_TIRE_RULE_ok)
     return TC_BAD_INPUT;
   /* the shear end condition (22) with the printed (6) (the paper formulation) has a pole in theta0
    * below TC_THETA0_MIN_SHEAR (docs/model.md, "Readings", "Torsion in (6)") */
   const int shear = (variant & TC_VARIANT_BASE) == TC_PAPER && tc_end_condition(variant) == TC_END_SHEAR;
-  const double vc = tc_critical_speed(variant & TC_VARIANT_BASE, tire);
+  /* the consistent formulation's V_c is the rule's (one scan); the paper's its own */
+  const double vc = (variant & TC_VARIANT_BASE) == TC_CONSISTENT ? vc_consistent
+                                                                  : tc_critical_speed(variant & TC_VARIANT_BASE, tire);
   if (!(vc > 0.0) || !isfinite(vc)) return TC_BAD_INPUT;
   domain[TC_TD_theta_min] = shear ? TC_THETA0_MIN_SHEAR : TC_THETA0_MIN;
   domain[TC_TD_theta_max] = TC_THETA0_MAX;

@@ -64,7 +64,8 @@ int tc_end_condition(int variant);
  * standing-wave floor TC_CRITICAL_SPEED_MIN): returns the first rule broken (TC_TIRE_RULE_*;
  * TC_TIRE_RULE_ok = 0 if every one holds; -1 for a NULL tire or an unknown level), *param the
  * index (TC_TIRE_*) of the parameter it names (-1 for the critical speed) and *value the value the
- * rule compared (the parameter, n_c A_c, N_y or V_c); param and value may be NULL.  tc_prepare and
+ * rule compared (the parameter, n_c A_c, N_y or V_c; with every rule met at level physical, the
+ * consistent free belt's V_c); param and value may be NULL.  tc_prepare and
  * tc_prepare_from_table refuse a tire that breaks one (TC_BAD_INPUT).  tc_tension: N_y of (37). */
 int tc_check_tire(const double *tire, int level, int *param, double *value);
 double tc_tension(const double *tire);
