@@ -9,13 +9,14 @@ rows = f'''| C driver, cold solve (default guess) | {cd['cold_us']:.1f} µs | �
 | C driver, warm solve, previous point 1 kN away | {cd['warm_us']:.1f} µs | ≤ 10 µs | {m(cd['warm_us'] <= 10)} |
 | C driver, warm solve, previous point 50 N away | {fs['warm_us']:.1f} µs | ≤ 10 µs | {m(fs['warm_us'] <= 10)} |
 | Python `tc.solve`, one call | {r['python_solve_us']:.0f} µs | ≤ 100 µs | {m(r['python_solve_us'] <= 100)} |
+| `tc.solve` over its one C call (`tc_solve_point` {r['c_point_us']:.1f} µs: the solve, clipped fraction, moments) | {r['python_solve_overhead_us']:.1f} µs | ≤ 10 µs | {m(r['python_solve_overhead_us'] <= 10)} (the argument checks, the ctypes call, the Solution) |
 | Python `tc.solve_many`, per point, 1 thread (the 50 N sweeps) | {r['python_solve_many_threads1_us_per_point']:.1f} µs | ≤ 1.5× C driver (same sweeps) | {'met' if r['ratios']['python_batch_over_c_driver'] <= 1.5 else 'not met'} ({r['ratios']['python_batch_over_c_driver']:.2f}×) |
 | `tc.solve_many` throughput, 2 cores | {r['solve_many_points_per_minute']/1e6:.1f} M points/min | ≥ 3 M/min | {m(r['solve_many_points_per_minute'] >= 3e6)} ({r['solve_many_sweep']['points']} points; {r['solve_many_sweep']['bytes_per_point']} B of unknowns per point) |
 | reference backend (NumPy/SciPy) | {r['reference_solve_us']/1e3:.0f} ms | ≥ 300× compiled | {m(r['ratios']['reference_over_compiled'] >= 300)} ({r['ratios']['reference_over_compiled']:.0f}×) |
 | in-process CasADi (`backend="casadi"`) | {r['casadi_solve_us']/1e3:.1f} ms | | |
 | `ring="full"`, 320 intervals | {r['full_ring_solve_ms']:.1f} ms | | |
 | ring table of another tire (2 threads) | {r['table_build_s']:.2f} s | ≤ 2 s | {m(r['table_build_s'] <= 2)} |
-| generated C / library | {r['generated_c_bytes']/1e6:.2f} MB / {r['library_bytes']/1e6:.2f} MB | ≤ 1 MB | {m(r['generated_c_bytes'] <= 1e6)} (was 18 MB / 11 MB) |
+| generated code (+ the default table's data) / library | {r['generated_c_bytes']/1e6:.2f} MB (+ {r.get('generated_data_bytes', 0)/1e6:.2f} MB) / {r['library_bytes']/1e6:.2f} MB | ≤ 1 MB | {m(r['generated_c_bytes'] <= 1e6)} (was 18 MB / 11 MB) |
 | compile of the generated C (2 cores) | {r['compile_s']:.1f} s | ≤ 15 s | {m(r['compile_s'] <= 15)} (was 84 s) |
 | `make regenerate` | {r['regenerate_s']:.0f} s | ≤ 60 s | {m(r['regenerate_s'] <= 60)} |
 | `import tirecasadi` | {r['import_tirecasadi_s']*1e3:.0f} ms | | |

@@ -202,7 +202,11 @@ def main() -> int:
                          text=True, check=True).stderr.strip().splitlines()[-1]
     res["import_tirecasadi_s"] = int(out.split("|")[1]) * 1e-6
     res["library_bytes"] = compiled.library_path().stat().st_size
-    res["generated_c_bytes"] = sum(p.stat().st_size for p in (ROOT / "generated").glob("*.[ch]"))
+    # the budget is the generated code's (tests/codegen/test_generated.py); the default tire's table
+    # header is data, counted apart
+    data = ROOT / "generated" / "tirecasadi_default_tire.h"
+    res["generated_c_bytes"] = sum(p.stat().st_size for p in (ROOT / "generated").glob("*.[ch]") if p != data)
+    res["generated_data_bytes"] = data.stat().st_size
     res["bench_s"] = time.perf_counter() - t_start
     (ROOT / "bench" / "results.json").write_text(json.dumps(res, indent=1) + "\n")
 
