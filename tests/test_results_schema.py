@@ -15,7 +15,7 @@ from tirecasadi import cli, layout
 from tirecasadi.fmu import OUTPUTS, REPORT_OUTPUTS
 
 TIRE = tc.load_tire()
-SCALARS = [n for n in layout.REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit())]
+SCALARS = [n for n in layout.REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit())]   # (its own copy: the check)
 
 
 @pytest.mark.parametrize("kw", [{"basis": "paper"}, {}, {"ends": "clamped"}])

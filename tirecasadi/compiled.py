@@ -45,6 +45,7 @@ class LibraryError(RuntimeError):
     """No usable compiled library (none shipped, none buildable, or it does not load)."""
 
 CONVERGED, NOT_CONVERGED, BAD_INPUT, OUT_OF_RANGE = 0, 1, 2, 3
+TC_WARM, TC_NEWTON_ON_NINE, TC_CONTINUE = 1, 2, 4     # tc_solve's flags (csrc/tirecasadi.h)
 
 
 def generated_dir() -> Path:
@@ -138,7 +139,7 @@ class RingInfo(ctypes.Structure):
 
 
 # the C API as ctypes sees it: (result, [arguments]) by name, checked against the headers' prototypes
-# (tests/test_generated.py::test_ctypes_signatures_match_the_headers)
+# (tests/codegen/test_generated.py::test_ctypes_signatures_match_the_headers)
 SIGNATURES = {
     "tc_work_size": (ctypes.c_longlong, []),
     "tc_prepare_work_bytes": (ctypes.c_longlong, [_i]),
@@ -289,7 +290,7 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False, f
     w = _work()
     st = Stats()
     a = buf.ctypes.data
-    flags = int(z0 is not None) | (2 if newton_on_nine else 0) | (4 if fallbacks else 0)  # TC_WARM, _NEWTON_ON_NINE, _CONTINUE
+    flags = (TC_WARM if z0 is not None else 0) | (TC_NEWTON_ON_NINE if newton_on_nine else 0) | (TC_CONTINUE if fallbacks else 0)
     status = clib().tc_solve(prep.ctypes.data, o.ctypes.data, a, flags, tol, max_iter,
                              ctypes.byref(st), a + 8 * layout.N_Z, w.ctypes.data)
     return status, buf[: layout.N_Z], st.residual_norm, st.iterations, buf[layout.N_Z:]
@@ -305,16 +306,6 @@ def _point_buffers():
     return b
 
 
-_ADDR: dict = {}     # id(prepared) -> (prepared, its address): the prepared tires are kept alive here
-
-
-def _address(a) -> int:
-    e = _ADDR.get(id(a))
-    if e is None or e[0] is not a:
-        e = _ADDR[id(a)] = (a, a.ctypes.data)
-    return e[1]
-
-
 def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30):
     """(status, z, residual_norm, iterations, point) of tc_solve_point (with TC_CONTINUE): the
     report, the clipped load fraction and the pressure's moments (layout POINT) in one call."""
@@ -324,8 +315,9 @@ def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30):
         buf[: layout.N_Z] = 0.0
     else:
         buf[: layout.N_Z] = z0
-    status = clib().tc_solve_point(_address(prepared), o.ctypes.data, a, 5 if z0 is not None else 4, tol, max_iter,
-                                   st_ref, a + 8 * layout.N_Z, w)        # TC_CONTINUE | TC_WARM
+    flags = TC_CONTINUE | (TC_WARM if z0 is not None else 0)
+    status = clib().tc_solve_point(prepared.ctypes.data, o.ctypes.data, a, flags, tol, max_iter, st_ref,
+                                   a + 8 * layout.N_Z, w)
     return status, buf[: layout.N_Z].copy(), st.residual_norm, st.iterations, buf[layout.N_Z:].copy()
 
 
@@ -596,7 +588,8 @@ def solve_full(formulation: int, tire, op, n: int, levels: int, z0=None, tol=1e-
     Q = np.zeros(layout.N_Q)
     st = Stats()
     work = ctypes.create_string_buffer(max(lib.tc_full_work_bytes(n, levels), 16))
-    status = lib.tc_solve_full(formulation, _p(t), _p(o), n, levels, _p(z), int(z0 is not None) | (4 if fallbacks else 0),
+    status = lib.tc_solve_full(formulation, _p(t), _p(o), n, levels, _p(z),
+                               (TC_WARM if z0 is not None else 0) | (TC_CONTINUE if fallbacks else 0),
                                tol, max_iter,
                                ctypes.byref(st), _p(Q), work)
     return status, z, st.residual_norm, st.iterations, Q

@@ -22,6 +22,9 @@ RING_Q_NAMES = _g.RING_Q_NAMES
 RING_END_NAMES = _g.RING_END_NAMES
 REPORT = _g.REPORT
 REPORT_NAMES = _g.REPORT_NAMES
+# the report's scalars: every output but the quintic's coefficients a0..a5 (which the weak-form
+# belt does not have): Batch's columns, the CLI's, the FMU's report.* outputs
+REPORT_SCALARS = tuple(n for n in REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit()))
 POINT_NAMES = _g.POINT_NAMES      # tc_solve_point's outputs: the report, then the map's scalars
 GRID_NAMES = _g.GRID_NAMES          # tc_pressure_grid's outputs (tirecasadi/pressure_grid.py)
 TABLE_DOMAIN_NAMES = _g.TABLE_DOMAIN_NAMES

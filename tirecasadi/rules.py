@@ -80,3 +80,10 @@ def check(tire, level: str = "physical") -> None:
         raise AssertionError(f"tc_check_tire refused its arguments (level {level!r})")   # pragma: no cover
     if rule:
         raise _message(RULES[rule], param, value, v)
+
+
+def critical_speed(tire) -> float | None:
+    """The consistent free belt's V_c [m/s] as the physical check found it (tc_check_tire returns it
+    with every rule met: one critical-speed scan serves the rule and the speed limit), else None."""
+    rule, _, value = _check(tuple(float(getattr(tire, k)) for k in layout.TIRE_NAMES), LEVELS["physical"])
+    return value if rule == 0 and math.isfinite(value) else None

@@ -287,13 +287,16 @@ class Solution:
 _I = layout.REPORT_INDEX
 
 
-def _report_property(i, name, unit):
-    return property(lambda self: self._report[i], doc=f"{name} [{unit}]: the report's (layout REPORT)")
+def _report_properties(cls, item, what):
+    """One property per output of the report schema (layout REPORT) on cls: item(report, i)."""
+    def prop(i, name, unit):
+        return property(lambda self: item(self._report, i), doc=f"{name} [{unit}]{what} (layout REPORT)")
+    for i, (name, unit) in enumerate(layout.REPORT):
+        if not hasattr(cls, name):
+            setattr(cls, name, prop(i, name, unit))
 
 
-for _i, (_name, _unit) in enumerate(layout.REPORT):     # one property per output of the schema
-    if not hasattr(Solution, _name):
-        setattr(Solution, _name, _report_property(_i, _name, _unit))
+_report_properties(Solution, lambda r, i: r[i], "")
 
 
 # ------------------------------------------------------------------ runners
@@ -720,9 +723,6 @@ def _solve_reference(tire, load, camber, speed, formulation, n, readings):
 
 
 # ------------------------------------------------------------------ batched
-_REPORT_SCALARS = tuple(n for n in layout.REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit()))
-
-
 class Batch:
     """Results of tc.solve_many, arrays of the broadcast shape (NaN where not converged).
 
@@ -731,7 +731,7 @@ class Batch:
     output of the schema is one here too), as on Solution.  Immutable."""
 
     # the per-point columns of the tables (to_pandas, to_xarray): the report's scalars, then these
-    FIELDS = _REPORT_SCALARS + ("clipped_load_fraction", "converged", "residual_norm", "iterations", "reason")
+    FIELDS = layout.REPORT_SCALARS + ("clipped_load_fraction", "converged", "residual_norm", "iterations", "reason")
 
     def __init__(self, load, camber, speed, report, *, coefficients, clipped_load_fraction, converged, residual_norm,
                  iterations, reason, z, tire=None, readings=None, basis=None, foundation="bilateral", ends="clamped"):
@@ -841,13 +841,7 @@ class Batch:
         return ds
 
 
-def _batch_property(i, name, unit):
-    return property(lambda self: self._report[..., i], doc=f"{name} [{unit}] per point (layout REPORT)")
-
-
-for _i, (_name, _unit) in enumerate(layout.REPORT):     # one array property per output of the schema
-    if not hasattr(Batch, _name):
-        setattr(Batch, _name, _batch_property(_i, _name, _unit))
+_report_properties(Batch, lambda r, i: r[..., i], " per point")
 
 
 def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",

@@ -210,7 +210,8 @@ def speed_limit(tire, formulation) -> tuple:
     """(V_max, V_c): the model's speed limit and the standing-wave onset [m/s] (per tire)."""
     lim = _LIMITS.get((tire, formulation))
     if lim is None:
-        vc = condensed.critical_speed(tire.vector(), formulation)
+        vc = rules.critical_speed(tire) if formulation == "consistent" else None   # the rule's own scan
+        vc = condensed.critical_speed(tire.vector(), formulation) if vc is None else vc
         lim = _LIMITS[(tire, formulation)] = (layout.CONSTANTS["SPEED_MAX_FRACTION"] * vc, vc)
     return lim
 

@@ -123,3 +123,12 @@ def test_the_manifest_lists_the_generated_c():
     reg = (GEN / "tirecasadi_registry.h").read_text()
     names = [n[:-2] for n in doc["c"] if n.startswith("tcg_")]
     assert f"#define TCG_N_FUNCTIONS {len(names)}" in reg and all(f'{{"{n}", {n}_work' in reg for n in names)
+
+
+def test_solve_flags_match_the_header():
+    """compiled's TC_WARM, TC_NEWTON_ON_NINE, TC_CONTINUE are the header's #defines."""
+    import re
+    from tirecasadi import compiled
+    text = (ROOT / "tirecasadi" / "csrc" / "tirecasadi.h").read_text()
+    for name in ("TC_WARM", "TC_NEWTON_ON_NINE", "TC_CONTINUE"):
+        assert int(re.search(rf"#define {name} (\d+)", text).group(1)) == getattr(compiled, name), name

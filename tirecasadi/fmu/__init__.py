@@ -85,7 +85,7 @@ OUTPUTS = (
 # then every scalar of the report schema (layout REPORT without the quintic's coefficients a_k, which
 # the weak-form belt does not have; the paper's frame, docs/model.md), as report.<name>, in the
 # schema's order: a new output of the schema is an FMU output too
-REPORT_OUTPUTS = tuple(n for n in layout.REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit()))
+REPORT_OUTPUTS = layout.REPORT_SCALARS
 OUTPUTS += tuple((f"report.{n}", u, f"{n} of the solution's report (the paper's frame and sign conventions, "
                   "docs/model.md; layout REPORT)") for n, u in layout.REPORT if n in REPORT_OUTPUTS)
 STATUS = ("status", "tc_solve status of the last evaluation: 0 converged, 1 not converged, 2 bad input, "
