@@ -18,6 +18,7 @@ hand-written C driver).  Both carry the same operations.
 from __future__ import annotations
 
 import importlib.util
+import math
 from pathlib import Path
 
 import casadi as ca
@@ -198,48 +199,92 @@ class Model:
         (delta,) = self.cx.deflection(a, ca.fmax(y1, y2), zeta, al)
         return delta
 
+    def map_state(self, z, P):
+        """What q (48) with w_bar (61) needs of a solution at every point: a0..a5 [SI], omega1,
+        omega2, c, tan(beta) of the patch (27), (53), K_m, C_m V and b (the map's invariants)."""
+        prm = self._prm(P)
+        coeffs, omega1, omega2, theta0 = unscale(z, prm["a"], prm["b"])
+        _, c, _, _, tanb = self.cx.patch_geometry(prm["a"], prm["b"], theta0, prm["camber"])
+        return [*coeffs, omega1, omega2, c, tanb, prm["K_m"], prm["C_m"] * prm["speed"], prm["b"]]
+
+    @staticmethod
+    def _state(S):
+        return {"coeffs": [S[k] for k in range(6)], "omega1": S[6], "omega2": S[7], "c": S[8], "tanb": S[9], "K_m": S[10],
+                "CV": S[11], "b": S[12]}
+
+    def wbar_at(self, S, x, y):
+        """Eq (61): w_bar(x, y), w_bar_y and whether (x, y) is inside the patch (32), (53), of map_state S."""
+        s = self._state(S)
+        w, wy = self.cx.wbar_value(*s["coeffs"], s["c"], s["tanb"], x, y)
+        inside = ca.logic_and(ca.fabs(x) <= s["b"] / 2, ca.fabs(y) <= s["c"] - s["tanb"] * x)
+        return w, wy, inside
+
+    def pressure_at(self, S, x, y):
+        """Eq (48): the model's q(x, y) = K_m (omega1 + omega2 x - w) + C_m V w_y (unclipped) and
+        whether (x, y) is inside the patch, of map_state S."""
+        s = self._state(S)
+        w, wy, inside = self.wbar_at(S, x, y)
+        return s["K_m"] * (s["omega1"] + s["omega2"] * x - w) + s["CV"] * wy, inside
+
     def wbar_rows(self, z, P, x, y, with_slope=False):
         """Eq (61): w_bar(x, y) (and w_bar_y) and whether (x, y) is inside the patch (32), (53)."""
-        prm = self._prm(P)
-        a, b = prm["a"], prm["b"]
-        coeffs, _, _, theta0 = unscale(z, a, b)
-        _, c, _, _, tanb = self.cx.patch_geometry(a, b, theta0, prm["camber"])
-        w, wy = self.cx.wbar_value(*coeffs, c, tanb, x, y)
-        inside = ca.logic_and(ca.fabs(x) <= b / 2, ca.fabs(y) <= c - tanb * x)
+        w, wy, inside = self.wbar_at(self.map_state(z, P), x, y)
         return (w, wy, inside) if with_slope else (w, inside)
 
     def pressure_rows(self, z, P, x, y):
         """Eq (48): the model's q(x, y) (unclipped) and whether (x, y) is inside the patch."""
-        prm = self._prm(P)
-        _, omega1, omega2, _ = unscale(z, prm["a"], prm["b"])
-        w, wy, inside = self.wbar_rows(z, P, x, y, with_slope=True)
-        return prm["K_m"] * (omega1 + omega2 * x - w) + prm["C_m"] * prm["speed"] * wy, inside
+        return self.pressure_at(self.map_state(z, P), x, y)
 
     def pressure_fractions(self, n=PRESSURE_NODES):
         """clipped_load_fraction = int int max(q, 0) dA / W by n x n Gauss-Legendre in (x, s),
         y = ybar(x) s (the clipped q has a kink where q = 0: the rule's error there is ~1e-4,
-        docs/model.md, "Pressure map").  One column x_i of the rule is a Function (its n values
-        of q share f(x) and ybar(x)), mapped over the n columns: a loop in the generated C."""
+        docs/model.md, "Pressure map").  One column x_i of the rule is a Function of the map's
+        invariants (map_state, computed once) and xi: q's form along it gives its n values from four
+        (the nodes pair as +-s_j); it is mapped over the n columns, a loop in the generated C."""
         from .contact import gauss_legendre
         nodes, weights = gauss_legendre(n)
         nodes, weights = [float(v) for v in nodes], [float(v) for v in weights]
-        z, P, xi = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P), ca.SX.sym("xi")
-        prm = self._prm(P)
-        _, _, _, theta0 = unscale(z, prm["a"], prm["b"])
-        _, c, _, _, tanb = self.cx.patch_geometry(prm["a"], prm["b"], theta0, prm["camber"])
-        x = prm["b"] / 2 * xi
-        yb = c - tanb * x
-        # one column x of the rule: the n values of q at y = ybar(x) s_j share f(x), ybar(x) (CSE)
+        n_s = len(self.map_state(ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P)))
+        S, xi = ca.SX.sym("S", n_s), ca.SX.sym("xi")
+        st = self._state(S)
+        x = st["b"] / 2 * xi
+        yb = st["c"] - st["tanb"] * x
+        # one column x of the rule.  Along it q (48) with (61) is A + B (1 - s^2)^2 + C s (1 - s^2)
+        # in s = y / ybar(x) (w = f (ybar^2 - y^2)^2, w_y = -4 f y (ybar^2 - y^2)): A, B, C from q at
+        # s = 1, 0, +-1/2 (the model's own q; checked at other s below), then the n values of q at the
+        # rule's nodes, which pair as +-s_j: q(+-s) = E +- O, E = A + B (1 - s^2)^2, O = C s (1 - s^2)
+        q_at = [self.pressure_at(S, x, yb * s)[0] for s in (1.0, 0.0, 0.5, -0.5)]
+        A, B, C = q_at[0], q_at[1] - q_at[0], (q_at[2] - q_at[3]) * (4.0 / 3.0)
+        self._check_row_form(S, xi, x, yb, A, B, C)
+        pairs = [(sj, wj) for sj, wj in zip(nodes, weights) if sj > 0]
+        assert n % 2 == 0 and len(pairs) == n // 2, "the rule's nodes pair as +-s_j (n even)"
         col = 0
-        for sj, wj in zip(nodes, weights):
-            q, _ = self.pressure_rows(z, P, x, yb * sj)
-            col += wj * ca.fmax(q, 0)
-        column = ca.Function("pressure_column", [z, P, xi], [col * prm["b"] / 2 * yb], {"cse": True})
+        for sj, wj in pairs:
+            E, O = A + B * (1 - sj * sj) ** 2, C * (sj * (1 - sj * sj))
+            col += wj * (ca.fmax(E + O, 0) + ca.fmax(E - O, 0))
+        # the column takes the map's invariants (computed once, outside the loop over the columns)
+        column = ca.Function("pressure_column", [S, xi], [col * st["b"] / 2 * yb], {"cse": True})
+        zS, PS = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P)
+        state = ca.Function("map_state", [zS, PS], [ca.vertcat(*self.map_state(zS, PS))], {"cse": True})
         zM, PM = ca.MX.sym("z", N_Z), ca.MX.sym("p", N_P)
-        vals = column.map(n)(zM, PM, ca.DM([nodes]))
+        vals = column.map(n)(state(zM, PM), ca.DM([nodes]))
         sums = ca.mtimes(vals, ca.DM(weights))
         load = PM[IDX["load"]]
         return ca.Function("pressure_fractions", [zM, PM], [sums / load], ["z", "p"], ["clipped_load_fraction"])
+
+    def _check_row_form(self, S, xi, x, yb, A, B, C):
+        """The build's check that the model's q on a column is A + B (1 - s^2)^2 + C s (1 - s^2) in s
+        (the form pressure_fractions' rule relies on): both at a generic map state and xi (any finite
+        values: the identity is algebraic) and s off the four points A, B, C came from."""
+        s = ca.SX.sym("s")
+        q, _ = self.pressure_at(S, x, yb * s)
+        gap = ca.Function("row_form", [S, xi, s], [q - (A + B * (1 - s * s) ** 2 + C * s * (1 - s * s)), q])
+        sv_ = [0.7 + 0.3 * math.sin(1.3 * k) for k in range(S.numel())]
+        for xv, sv in ((0.31, 0.77), (-0.83, -0.29), (0.05, 0.93), (0.6, -0.61)):
+            d, qv = (float(v) for v in gap(sv_, xv, sv))
+            # round-off of q's ~20 operations on values of q's size: 1e-10 relative is far above it
+            # and far below any term of q that does not have the form
+            assert abs(d) <= 1e-10 * max(abs(qv), 1.0), f"q is not A + B (1-s^2)^2 + C s (1-s^2) along a column: {d}"
 
     def pressure_moments_rows(self, z, P):
         """int int q dA, int int x q dA, int int y q dA [N, N m, N m] of the model's q (48) over the

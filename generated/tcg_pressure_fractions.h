@@ -32,10 +32,10 @@ const casadi_int* tcg_pressure_fractions_sparsity_in(casadi_int i);
 const casadi_int* tcg_pressure_fractions_sparsity_out(casadi_int i);
 int tcg_pressure_fractions_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int tcg_pressure_fractions_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define tcg_pressure_fractions_SZ_ARG 8
+#define tcg_pressure_fractions_SZ_ARG 6
 #define tcg_pressure_fractions_SZ_RES 3
 #define tcg_pressure_fractions_SZ_IW 0
-#define tcg_pressure_fractions_SZ_W 1106
+#define tcg_pressure_fractions_SZ_W 366
 void tcg_pressure_fractions_casadi_version(int* major, int* minor, int* patch);
 int tcg_pressure_fractions_casadi_int_size(void);
 int tcg_pressure_fractions_casadi_real_size(void);

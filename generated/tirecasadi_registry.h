@@ -32,7 +32,7 @@ typedef struct {
     {"tcg_report_consistent", tcg_report_consistent_work, 3, 1, 6, 2}, \
     {"tcg_report_paper", tcg_report_paper_work, 3, 1, 6, 2}, \
     {"tcg_pressure", tcg_pressure_work, 4, 2, 8, 4}, \
-    {"tcg_pressure_fractions", tcg_pressure_fractions_work, 2, 1, 8, 3}, \
+    {"tcg_pressure_fractions", tcg_pressure_fractions_work, 2, 1, 6, 3}, \
     {"tcg_pressure_moments", tcg_pressure_moments_work, 2, 1, 4, 2}, \
     {"tcg_initial_guess", tcg_initial_guess_work, 1, 1, 2, 2}, \
     {"tcg_ring_table_speed", tcg_ring_table_speed_work, 2, 1, 34, 2}, \
