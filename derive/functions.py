@@ -200,17 +200,20 @@ class Model:
         return delta
 
     def map_state(self, z, P):
-        """What q (48) with w_bar (61) needs of a solution at every point: a0..a5 [SI], omega1,
-        omega2, c, tan(beta) of the patch (27), (53), K_m, C_m V and b (the map's invariants)."""
+        """What q (48) with w_bar (61) needs of a solution at every point (layout MAP_STATE): a0..a5
+        [SI], omega1, omega2, c, tan(beta) of the patch (27), (53), K_m, C_m V and b."""
         prm = self._prm(P)
         coeffs, omega1, omega2, theta0 = unscale(z, prm["a"], prm["b"])
         _, c, _, _, tanb = self.cx.patch_geometry(prm["a"], prm["b"], theta0, prm["camber"])
-        return [*coeffs, omega1, omega2, c, tanb, prm["K_m"], prm["C_m"] * prm["speed"], prm["b"]]
+        S = [*coeffs, omega1, omega2, c, tanb, prm["K_m"], prm["C_m"] * prm["speed"], prm["b"]]
+        assert len(S) == len(layout.MAP_STATE)
+        return S
 
     @staticmethod
     def _state(S):
-        return {"coeffs": [S[k] for k in range(6)], "omega1": S[6], "omega2": S[7], "c": S[8], "tanb": S[9], "K_m": S[10],
-                "CV": S[11], "b": S[12]}
+        s = {name: S[i] for i, (name, _) in enumerate(layout.MAP_STATE)}
+        return {"coeffs": [s[f"a{k}"] for k in range(6)], "omega1": s["omega1"], "omega2": s["omega2"],
+                "c": s["c"], "tanb": s["tan_beta"], "K_m": s["K_m"], "CV": s["C_m_V"], "b": s["b"]}
 
     def wbar_at(self, S, x, y):
         """Eq (61): w_bar(x, y), w_bar_y and whether (x, y) is inside the patch (32), (53), of map_state S."""
@@ -244,18 +247,11 @@ class Model:
         from .contact import gauss_legendre
         nodes, weights = gauss_legendre(n)
         nodes, weights = [float(v) for v in nodes], [float(v) for v in weights]
-        n_s = len(self.map_state(ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P)))
-        S, xi = ca.SX.sym("S", n_s), ca.SX.sym("xi")
+        S, xi = ca.SX.sym("S", len(layout.MAP_STATE)), ca.SX.sym("xi")
         st = self._state(S)
-        x = st["b"] / 2 * xi
-        yb = st["c"] - st["tanb"] * x
-        # one column x of the rule.  Along it q (48) with (61) is A + B (1 - s^2)^2 + C s (1 - s^2)
-        # in s = y / ybar(x) (w = f (ybar^2 - y^2)^2, w_y = -4 f y (ybar^2 - y^2)): A, B, C from q at
-        # s = 1, 0, +-1/2 (the model's own q; checked at other s below), then the n values of q at the
-        # rule's nodes, which pair as +-s_j: q(+-s) = E +- O, E = A + B (1 - s^2)^2, O = C s (1 - s^2)
-        q_at = [self.pressure_at(S, x, yb * s)[0] for s in (1.0, 0.0, 0.5, -0.5)]
-        A, B, C = q_at[0], q_at[1] - q_at[0], (q_at[2] - q_at[3]) * (4.0 / 3.0)
-        self._check_row_form(S, xi, x, yb, A, B, C)
+        A, B, C, yb = self.column_form(S, xi)
+        # the n values of q on the column from its form: the nodes pair as +-s_j, q(+-s) = E +- O,
+        # E = A + B (1 - s^2)^2, O = C s (1 - s^2)
         pairs = [(sj, wj) for sj, wj in zip(nodes, weights) if sj > 0]
         assert n % 2 == 0 and len(pairs) == n // 2, "the rule's nodes pair as +-s_j (n even)"
         col = 0
@@ -264,13 +260,46 @@ class Model:
             col += wj * (ca.fmax(E + O, 0) + ca.fmax(E - O, 0))
         # the column takes the map's invariants (computed once, outside the loop over the columns)
         column = ca.Function("pressure_column", [S, xi], [col * st["b"] / 2 * yb], {"cse": True})
-        zS, PS = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P)
-        state = ca.Function("map_state", [zS, PS], [ca.vertcat(*self.map_state(zS, PS))], {"cse": True})
         zM, PM = ca.MX.sym("z", N_Z), ca.MX.sym("p", N_P)
-        vals = column.map(n)(state(zM, PM), ca.DM([nodes]))
+        vals = column.map(n)(self.map_state_function()(zM, PM), ca.DM([nodes]))
         sums = ca.mtimes(vals, ca.DM(weights))
         load = PM[IDX["load"]]
         return ca.Function("pressure_fractions", [zM, PM], [sums / load], ["z", "p"], ["clipped_load_fraction"])
+
+    def map_state_function(self):
+        zS, PS = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P)
+        return ca.Function("map_state", [zS, PS], [ca.vertcat(*self.map_state(zS, PS))], ["z", "p"], ["S"],
+                           {"cse": True})
+
+    def column_form(self, S, xi):
+        """A column x = xi b/2 of the map (layout COLUMN_FORM): along it q (48) with (61) is
+        A + B (1 - s^2)^2 + C s (1 - s^2) in s = y / ybar(x) (w = f (ybar^2 - y^2)^2, w_y = -4 f y
+        (ybar^2 - y^2)), so A, B, C follow from the model's own q at s = 1, 0, +-1/2 (the form is
+        checked at other s, _check_row_form); and ybar(x) (32)."""
+        st = self._state(S)
+        x = st["b"] / 2 * xi
+        yb = st["c"] - st["tanb"] * x
+        q_at = [self.pressure_at(S, x, yb * s)[0] for s in (1.0, 0.0, 0.5, -0.5)]
+        A, B, C = q_at[0], q_at[1] - q_at[0], (q_at[2] - q_at[3]) * (4.0 / 3.0)
+        self._check_row_form(S, xi, x, yb, A, B, C)
+        return A, B, C, yb
+
+    def pressure_columns(self, n):
+        """The map's columns at the n Gauss-Legendre nodes in xi = 2x/b and at the edges xi = +-1
+        (tc_pressure_extrema): their forms (4 x (n + 2)), the nodes and the weights (0 at the edges),
+        one column Function mapped over them (a loop in the C)."""
+        from .contact import gauss_legendre
+        nodes, weights = gauss_legendre(n)
+        inner = sorted((float(v), float(w)) for v, w in zip(nodes, weights))
+        xis = [-1.0] + [v for v, _ in inner] + [1.0]          # ascending: the C brackets between neighbours
+        ws = [0.0] + [w for _, w in inner] + [0.0]
+        S, xi = ca.SX.sym("S", len(layout.MAP_STATE)), ca.SX.sym("xi")
+        column = ca.Function("pressure_column_form", [S, xi], [ca.vertcat(*self.column_form(S, xi))], ["S", "xi"],
+                             ["form"], {"cse": True})
+        SM = ca.MX.sym("S", len(layout.MAP_STATE))
+        forms = column.map(n + 2)(SM, ca.DM([xis]))
+        return column, ca.Function("pressure_columns", [SM], [forms, ca.DM([xis]), ca.DM([ws])], ["S"],
+                                   ["forms", "xi", "weights"])
 
     def _check_row_form(self, S, xi, x, yb, A, B, C):
         """The build's check that the model's q on a column is A + B (1 - s^2)^2 + C s (1 - s^2) in s
@@ -561,6 +590,9 @@ class Model:
                                                 ["z", "p", "Q"], ["report"])
         # apart from the report: ~5 us in C, which the solve's hot path does not pay
         out["pressure_fractions"] = self.pressure_fractions()
+        # the map's extremes from the solution (tc_pressure_extrema): its invariants, then its columns
+        out["map_state"] = self.map_state_function()
+        out["pressure_column_form"], out["pressure_columns"] = self.pressure_columns(layout.CONSTANTS["MAP_COLUMNS"])
         out["pressure_moments"] = ca.Function("pressure_moments", [z, P], [self.pressure_moments_rows(z, P)],
                                               ["z", "p"], ["moments"])
         q, inside = self.pressure_rows(z, P, x, y)
@@ -645,6 +677,7 @@ class Model:
         ks.append(ca.Function("tcg_deflection_row", [th, P, sl], [d, ca.jacobian(d, th)],
                               ["theta0", "p", "slice"], ["delta", "ddelta_dtheta0"], {"cse": True}))
         for name in ("report_consistent", "report_paper", "pressure", "pressure_fractions", "pressure_moments",
+                     "map_state", "pressure_column_form", "pressure_columns",
                      "initial_guess", "ring_table_speed", "ring_table_theta", "ring_table_junction", "short_side_theta0",
                      "tire_derived"):
             f = fns[name]

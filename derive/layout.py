@@ -158,6 +158,18 @@ POINT = REPORT + [("clipped_load_fraction", "1"), ("W_q", "N"), ("M_q", "N m"), 
 # GRID_N x GRID_N grid in (x, s), y = ybar(x) s, edges in, trapezoidal weights.
 GRID_OUT = [("peak_pressure", "Pa"), ("lifted_area", "m^2"), ("full_grid", "1")]
 
+# The map's invariants (the map_state Function): what q (48) with w_bar (61) needs of a solution at
+# every point -- f's coefficients, omega1, omega2, the patch's c and tan(beta), K_m, C_m V, b.
+MAP_STATE = [("a0", "1/m^3"), ("a1", "1/m^4"), ("a2", "1/m^5"), ("a3", "1/m^6"), ("a4", "1/m^7"), ("a5", "1/m^8"),
+             ("omega1", "m"), ("omega2", "rad"), ("c", "m"), ("tan_beta", "1"), ("K_m", "Pa/m"), ("C_m_V", "Pa"),
+             ("b", "m")]
+# A column x of the map (the pressure_column_form Function): q = A + B (1 - s^2)^2 + C s (1 - s^2)
+# along y = ybar(x) s, and ybar(x) (32).
+COLUMN_FORM = [("A", "Pa"), ("B", "Pa"), ("C", "Pa"), ("ybar", "m")]
+# The map's extremes from the solution itself (tc_pressure_extrema; docs/model.md, "Pressure map"):
+# the largest q (clipped at 0, as the reported map), the smallest (unclipped) and the area where q < 0.
+MAP_EXTREMA = [("peak_pressure", "Pa"), ("min_pressure", "Pa"), ("lifted_area", "m^2")]
+
 # The condensed ring: Chebyshev in sqrt(theta0) over [theta_min, theta_max] and in V^2 over
 # [0, speed_max^2] (docs/model.md, "The condensed ring": T and M have a branch point at
 # theta0 = 0, which sqrt removes; V_c^2 is the nearest singularity in V^2).
@@ -215,6 +227,7 @@ CONSTANTS = {
     "SIDE_RATIO_MIN": 0.05,      # envelope: the short side's half length >= this x the long side's
                                  # (below, the solution's pressure is ill-conditioned in the load)
     "SPEED_MAX_FRACTION": 0.8,   # V_max = this x the standing-wave onset V_c (unique solutions)
+    "MAP_COLUMNS": 24,           # Gauss-Legendre columns across the belt (and its two edges) of tc_pressure_extrema
     "GRID_N": 201,               # the floating-up grid: GRID_N x GRID_N points over the patch
     "GRID_CHECK_TOL": 1e-9,      # its interpolation's check at 21 grid points, relative to max |q|
                                  # at the nodes (the interpolation is exact: ~1e-13 in practice)
@@ -250,6 +263,7 @@ def sizes() -> dict:
             "PARAMS": len(TIRE) + len(OP) + len(READING), "Z": len(Z),
             "RING_Q": len(RING_Q), "RING_JUNCTION": len(RING_JUNCTION), "TABLE_Q": len(TABLE_Q),
             "RING_END": len(RING_END), "REPORT": len(REPORT), "POINT": len(POINT), "GRID_OUT": len(GRID_OUT),
+            "MAP_STATE": len(MAP_STATE), "COLUMN_FORM": len(COLUMN_FORM), "MAP_EXTREMA": len(MAP_EXTREMA),
             "TABLE_THETA": TABLE_N_THETA, "TABLE_SPEED": TABLE_N_SPEED,
             "TABLE_COEF": n_coef, "TABLE_DOMAIN": len(TABLE_DOMAIN), "TABLE": table,
             # the table at one speed: sqrt(theta_min), sqrt(theta_max), then the TABLE_Q coefficients in theta
@@ -267,6 +281,7 @@ def groups() -> dict:
             "ROW": ROWS, "RQ": [q[0] for q in RING_Q], "RJ": [q[0] for q in RING_JUNCTION],
             "TQ": [q[0] for q in TABLE_Q], "RE": [q[0] for q in RING_END],
             "REPORT": [r[0] for r in REPORT], "POINT": [r[0] for r in POINT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
+            "MS": [m[0] for m in MAP_STATE], "CF": [m[0] for m in COLUMN_FORM], "MX": [m[0] for m in MAP_EXTREMA],
             "BS": BELT_SETUP, "BP": BELT_POINT, "BQ": BELT_Q, "DERIVED": list(DERIVED),
             "END": [e.upper() for e in END_CONDITIONS], "FOUNDATION": [f.upper() for f in FOUNDATIONS],
             "TIRE_RULE": [r[0] for r in TIRE_RULES]}

@@ -99,6 +99,7 @@ REPORT_NAMES = tuple(r[0] for r in REPORT)
 # a solution's scalars in one C call (tc_solve_point): the report, then these
 POINT_NAMES = ("theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q", )
 GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
+MAP_EXTREMA_NAMES = ("peak_pressure", "min_pressure", "lifted_area", )
 TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
 FOUNDATIONS = ('bilateral', 'tensionless')
@@ -119,6 +120,7 @@ CONSTANTS = {
     "CLIP_WARN": 0.05,
     "SIDE_RATIO_MIN": 0.05,
     "SPEED_MAX_FRACTION": 0.8,
+    "MAP_COLUMNS": 24,
     "GRID_N": 201,
     "GRID_CHECK_TOL": 1e-09,
     "VARIANT_BASE": 3,
@@ -158,6 +160,9 @@ SIZES = {
     "REPORT": 20,
     "POINT": 24,
     "GRID_OUT": 3,
+    "MAP_STATE": 13,
+    "COLUMN_FORM": 4,
+    "MAP_EXTREMA": 3,
     "TABLE_THETA": 24,
     "TABLE_SPEED": 32,
     "TABLE_COEF": 13824,

@@ -114,7 +114,7 @@ static const casadi_real casadi_c1[24] =
 static const casadi_real casadi_zeros[35] = 
   {0.};
 
-/* map_state:(i0[9],i1[35])->(o0[13]) */
+/* map_state:(z[9],p[35])->(S[13]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;

@@ -16,6 +16,9 @@
 #define TC_N_REPORT 20
 #define TC_N_POINT 24
 #define TC_N_GRID_OUT 3
+#define TC_N_MAP_STATE 13
+#define TC_N_COLUMN_FORM 4
+#define TC_N_MAP_EXTREMA 3
 #define TC_N_TABLE_THETA 24
 #define TC_N_TABLE_SPEED 32
 #define TC_N_TABLE_COEF 13824
@@ -44,6 +47,7 @@
 #define TC_CLIP_WARN 0.05
 #define TC_SIDE_RATIO_MIN 0.05
 #define TC_SPEED_MAX_FRACTION 0.8
+#define TC_MAP_COLUMNS 24
 #define TC_GRID_N 201
 #define TC_GRID_CHECK_TOL 1e-09
 #define TC_VARIANT_BASE 3
@@ -244,6 +248,32 @@
 #define TC_TD_theta_min 0
 #define TC_TD_theta_max 1
 #define TC_TD_speed_max 2
+
+/* MS indices */
+#define TC_MS_a0 0
+#define TC_MS_a1 1
+#define TC_MS_a2 2
+#define TC_MS_a3 3
+#define TC_MS_a4 4
+#define TC_MS_a5 5
+#define TC_MS_omega1 6
+#define TC_MS_omega2 7
+#define TC_MS_c 8
+#define TC_MS_tan_beta 9
+#define TC_MS_K_m 10
+#define TC_MS_C_m_V 11
+#define TC_MS_b 12
+
+/* CF indices */
+#define TC_CF_A 0
+#define TC_CF_B 1
+#define TC_CF_C 2
+#define TC_CF_ybar 3
+
+/* MX indices */
+#define TC_MX_peak_pressure 0
+#define TC_MX_min_pressure 1
+#define TC_MX_lifted_area 2
 
 /* BS indices */
 #define TC_BS_b 0
@@ -446,6 +476,9 @@
 #define TC_POINT_NAMES { "theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q" }
 #define TC_GRID_NAMES { "peak_pressure", "lifted_area", "full_grid" }
 #define TC_TD_NAMES { "theta_min", "theta_max", "speed_max" }
+#define TC_MS_NAMES { "a0", "a1", "a2", "a3", "a4", "a5", "omega1", "omega2", "c", "tan_beta", "K_m", "C_m_V", "b" }
+#define TC_CF_NAMES { "A", "B", "C", "ybar" }
+#define TC_MX_NAMES { "peak_pressure", "min_pressure", "lifted_area" }
 #define TC_BS_NAMES { "b", "c", "tan_beta", "D_xx", "D_yy", "D_xy", "D_ss", "N_x", "N_y0", "N_B", "GA_H", "rhoV2", "K_m", "C_mV", "p", "W", "M_60", "edge1_0", "edge1_1", "edge1_2", "edge1_3", "edge1_4", "edge1_5", "edge1_6", "edge1_7", "edge2_0", "edge2_1", "edge2_2", "edge2_3", "edge2_4", "edge2_5", "edge2_6", "edge2_7", "junction", "end_const", "edge1_end", "edge2_end", "T_psi", "sigma", "anticlastic", "up57" }
 #define TC_BP_NAMES { "M_0_0", "M_0_1", "M_0_2", "M_0_3", "M_0_4", "M_0_5", "M_0_6", "M_0_7", "M_0_8", "M_1_0", "M_1_1", "M_1_2", "M_1_3", "M_1_4", "M_1_5", "M_1_6", "M_1_7", "M_1_8", "M_2_0", "M_2_1", "M_2_2", "M_2_3", "M_2_4", "M_2_5", "M_2_6", "M_2_7", "M_2_8", "M_3_0", "M_3_1", "M_3_2", "M_3_3", "M_3_4", "M_3_5", "M_3_6", "M_3_7", "M_3_8", "M_4_0", "M_4_1", "M_4_2", "M_4_3", "M_4_4", "M_4_5", "M_4_6", "M_4_7", "M_4_8", "M_5_0", "M_5_1", "M_5_2", "M_5_3", "M_5_4", "M_5_5", "M_5_6", "M_5_7", "M_5_8", "C_0_0", "C_0_1", "C_0_2", "C_0_3", "C_0_4", "C_0_5", "C_1_1", "C_1_2", "C_1_3", "C_1_4", "C_1_5", "C_2_2", "C_2_3", "C_2_4", "C_2_5", "C_3_3", "C_3_4", "C_3_5", "C_4_4", "C_4_5", "C_5_5", "g_0", "g_1", "g_2", "g_3", "g_4", "g_5", "x", "y", "jac", "end_0", "end_1", "end_2", "end_3", "end_4", "end_5" }
 #define TC_BQ_NAMES { "lq_0", "lq_1", "lq_2", "lq_3", "lq_4", "lq_5", "lq_6", "lq_7", "lq_8", "w_0", "w_1", "w_2", "w_3", "w_4", "w_5", "w_6", "w_7", "w_8", "x", "lq_end", "w_end" }

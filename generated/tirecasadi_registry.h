@@ -17,9 +17,9 @@ typedef struct {
   long long sz_arg, sz_res;
 } tcg_entry;
 
-#define TCG_N_FUNCTIONS 24
+#define TCG_N_FUNCTIONS 27
 #define TCG_SZ_ARG_MAX 34
-#define TCG_SZ_RES_MAX 4
+#define TCG_SZ_RES_MAX 5
 
 #define TCG_REGISTRY { \
     {"tcg_contact_full_consistent", tcg_contact_full_consistent_work, 3, 3, 3, 3}, \
@@ -34,6 +34,9 @@ typedef struct {
     {"tcg_pressure", tcg_pressure_work, 4, 2, 8, 4}, \
     {"tcg_pressure_fractions", tcg_pressure_fractions_work, 2, 1, 6, 3}, \
     {"tcg_pressure_moments", tcg_pressure_moments_work, 2, 1, 4, 2}, \
+    {"tcg_map_state", tcg_map_state_work, 2, 1, 4, 2}, \
+    {"tcg_pressure_column_form", tcg_pressure_column_form_work, 2, 1, 4, 2}, \
+    {"tcg_pressure_columns", tcg_pressure_columns_work, 1, 3, 5, 5}, \
     {"tcg_initial_guess", tcg_initial_guess_work, 1, 1, 2, 2}, \
     {"tcg_ring_table_speed", tcg_ring_table_speed_work, 2, 1, 34, 2}, \
     {"tcg_ring_table_theta", tcg_ring_table_theta_work, 2, 2, 4, 4}, \

@@ -436,7 +436,7 @@ def test_grid_stats_is_solution_grid(load, camber, speed, formulation):
         sol = tc.solve(tire, load, al, V, formulation=formulation, basis="paper")
     gs = GridStats(tire, formulation)
     args = (load, al, V, sol.z)
-    Q = gs.evaluate(*args)[1]
+    (gpeak, garea), Q = gs.evaluate(*args)
     assert gs.full_grid_points == 0
     lf = sol.lifted
     S = np.linspace(-1, 1, GridStats.N) * (1 - 1e-13)
@@ -444,15 +444,20 @@ def test_grid_stats_is_solution_grid(load, camber, speed, formulation):
     ref = sol.pressure(lf.x, Y, clip=False)
     # interpolation of a polynomial from its Chebyshev nodes: exact to round-off (~1e-13)
     assert np.max(np.abs(Q - ref)) <= 1e-9 * np.max(np.abs(ref))
-    peak, area = gs(*args)
-    assert peak == pytest.approx(sol.peak_pressure, rel=1e-9)
-    assert peak == pytest.approx(float(np.max(np.maximum(ref, 0))), rel=1e-9)
+    assert gpeak == pytest.approx(float(np.max(np.maximum(ref, 0))), rel=1e-9)
     interior = lf.mask[:, 1:-1]
     assert np.array_equal(Q[:, 1:-1] < 0, interior)
-    # the lifted area against its own trapezoidal sum over ref's sign (the edges taken inside)
+    # the grid's lifted area against its own trapezoidal sum over ref's sign (the edges taken inside)
     dA = np.outer(gs.wx * sol.patch.ybar(gs.xs), gs.ws)
-    assert area == pytest.approx(float(np.sum(dA * (ref < 0))), rel=1e-12, abs=1e-12)
-    assert area == pytest.approx(lf.area, rel=1e-12, abs=1e-12)
+    assert garea == pytest.approx(float(np.sum(dA * (ref < 0))), rel=1e-12, abs=1e-12)
+    # the sweep's (GridStats called) and the Solution's peak and area come from the solution itself
+    # (tc_pressure_extrema, tests/test_pressure_extrema.py): the peak at least the grid's and within
+    # its spacing's reach (q_xx h^2 / 2 with h = b / 200: ~1e-4), the area within the grid
+    # trapezoid's error on an indicator (O(h) at the boundary of the lifted part: ~2 %)
+    peak, area = gs(*args)
+    assert (peak, area) == (sol.peak_pressure, lf.area)
+    assert gpeak * (1 - 1e-12) <= peak <= gpeak * (1 + 1e-3)
+    assert area == pytest.approx(garea, rel=2e-2, abs=1e-7)
     full = GridStats(tire, formulation, check_tol=-1.0)      # the check fails: the whole grid
     Q2 = full.evaluate(*args)[1]
     assert full.full_grid_points == 1

@@ -18,7 +18,7 @@ LIB_NAME = "libtirecasadi.so"
 # the hand-written driver (tirecasadi/csrc); the generated sources are every generated/*.c (one
 # file per generated Function, tcg_<name>.c, and the ring's kernels): generated_sources()
 DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c",
-            "tc_tire_rules.c")
+            "tc_tire_rules.c", "tc_pressure_extrema.c")
 DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h")
 CFLAGS = ("-O2", "-fPIC")   # -O2: as fast as -O3 here (docs/sources.md)
 LDLIBS = ("-lm", "-lpthread")

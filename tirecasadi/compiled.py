@@ -156,6 +156,7 @@ SIGNATURES = {
     "tc_pressure": (_i, [_D, _D, _D, _i, _D, _D, _D, _I, _D]),
     "tc_clipped_load_fraction": (_i, [_D, _D, _D, _D, _D]),
     "tc_pressure_moments": (_i, [_D, _D, _D, _D, _D]),
+    "tc_pressure_extrema": (_i, [_D, _D, _D, _D, _D]),
     "tc_load_range": (_i, [_D, _D, _D, _D]),
     "tc_table_domain": (_i, [_i, _D, _D]),
     "tc_sides_ok": (_i, [_d, _d]),
@@ -297,28 +298,35 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False, f
 
 
 def _point_buffers():
-    """This thread's (buffer [z, point], its address, Stats, byref(Stats), work address) for
-    solve_point: tc.solve's one C call, without allocations on the hot path."""
+    """This thread's (buffer [op, z, point], its address, Stats, byref(Stats), work address,
+    tc_solve_point) for solve_point: tc.solve's one C call, without allocations on the hot path."""
     b = getattr(_LOCAL, "point", None)
     if b is None:
-        buf, st = np.empty(layout.N_Z + layout.SIZES["POINT"]), Stats()
-        b = _LOCAL.point = (buf, buf.ctypes.data, st, ctypes.byref(st), _work().ctypes.data)
+        buf, st = np.empty(layout.N_OP + layout.N_Z + layout.SIZES["POINT"]), Stats()
+        b = _LOCAL.point = (buf, buf.ctypes.data, st, ctypes.byref(st), _work().ctypes.data, clib().tc_solve_point)
     return b
 
 
-def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30):
+_Z0, _Z1 = layout.N_OP, layout.N_OP + layout.N_Z    # the buffer's z
+
+
+def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, address=None):
     """(status, z, residual_norm, iterations, point) of tc_solve_point (with TC_CONTINUE): the
-    report, the clipped load fraction and the pressure's moments (layout POINT) in one call."""
-    buf, a, st, st_ref, w = _point_buffers()
-    o = np.array(op, dtype=float)
+    report, the clipped load fraction and the pressure's moments (layout POINT) in one call.
+    ``op`` is (load, camber, speed); ``address`` prepared's (tc.solve's runner keeps it: a numpy
+    array's .ctypes costs about a microsecond a call)."""
+    buf, a, st, st_ref, w, fn = _point_buffers()
+    buf[0], buf[1], buf[2] = op
     if z0 is None:
-        buf[: layout.N_Z] = 0.0
+        buf[_Z0:_Z1] = 0.0
+        flags = TC_CONTINUE
     else:
-        buf[: layout.N_Z] = z0
-    flags = TC_CONTINUE | (TC_WARM if z0 is not None else 0)
-    status = clib().tc_solve_point(prepared.ctypes.data, o.ctypes.data, a, flags, tol, max_iter, st_ref,
-                                   a + 8 * layout.N_Z, w)
-    return status, buf[: layout.N_Z].copy(), st.residual_norm, st.iterations, buf[layout.N_Z:].copy()
+        buf[_Z0:_Z1] = z0
+        flags = TC_CONTINUE | TC_WARM
+    status = fn(prepared.ctypes.data if address is None else address, a, a + 8 * _Z0, flags, tol, max_iter,
+                st_ref, a + 8 * _Z1, w)
+    out = buf[_Z0:].copy()
+    return status, out[: layout.N_Z], st.residual_norm, st.iterations, out[layout.N_Z:]
 
 
 def clipped_load_fraction(prepared, op, z):
@@ -334,6 +342,15 @@ def pressure_moments(prepared, op, z):
     prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
     out, w = np.zeros(3), _work()
     st = clib().tc_pressure_moments(_p(prep), _p(o), _p(zz), _p(out), _p(w))
+    return st, out
+
+
+def pressure_extrema(prepared, op, z):
+    """(status, out) of tc_pressure_extrema: the peak pressure, the smallest q and the lifted area
+    (layout MAP_EXTREMA_NAMES)."""
+    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
+    out, w = np.full(layout.SIZES["MAP_EXTREMA"], np.nan), _work()
+    st = clib().tc_pressure_extrema(_p(prep), _p(o), _p(zz), _p(out), _p(w))
     return st, out
 
 

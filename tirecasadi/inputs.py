@@ -169,6 +169,11 @@ def check_theta0(theta0):
 
 def check_operating_point(load, camber, speed, tire, formulation):
     """One operating point (tc.solve): real scalars, then the rules of _ranges."""
+    if type(load) is float and type(camber) is float and type(speed) is float:
+        # plain floats inside the rules of _ranges (NaN fails every comparison): nothing to say
+        if load > 0 and -layout.CAMBER_MAX <= camber <= layout.CAMBER_MAX and 0 <= speed <= \
+                speed_limit(tire, formulation)[0] and load < math.inf:
+            return
     for name, v in (("load", load), ("camber", camber), ("speed", speed)):
         check_real(name, v)
     _ranges(float(load), abs(float(camber)), float(speed), float(speed), tire, formulation)

@@ -1,7 +1,9 @@
 """The floating-up grid: the model's pressure on the GRID_N x GRID_N grid over the patch
 (x uniform across the belt, y = ybar(x) s with s uniform, trapezoidal weights, the edges
-s = +-1 in the patch) that gives Solution.lifted, Solution.peak_pressure, the sweep's peak
-pressure and lifted area, and the FMU's.
+s = +-1 in the patch) that gives Solution.lifted's region, and the converged belt's peak
+pressure and lifted area.  The paper scheme's peak pressure and lifted area (Solution's, the
+sweep's through PressureGrid.__call__, the FMU's) come from the solution itself
+(tc_pressure_extrema, csrc/tc_pressure_extrema.c).
 
 It is computed in C, once for every caller (tc_pressure_grid, csrc/tc_pressure_grid.c): on
 the grid q (48) is a polynomial of degree 9 in x and 4 in s, so it is interpolated exactly
@@ -19,6 +21,7 @@ from . import layout
 
 N = layout.CONSTANTS["GRID_N"]
 _OUT = {n: i for i, n in enumerate(layout.GRID_NAMES)}
+_MX = {n: i for i, n in enumerate(layout.MAP_EXTREMA_NAMES)}
 
 
 class PressureGrid:
@@ -64,8 +67,14 @@ class PressureGrid:
         return (float(out[_OUT["peak_pressure"]]), float(out[_OUT["lifted_area"]])), Q
 
     def __call__(self, load, camber, speed, z):
-        """(peak pressure [Pa], lifted area [m^2]) at a converged point."""
-        return self.evaluate(load, camber, speed, z, with_q=False)[0]
+        """(peak pressure [Pa], lifted area [m^2]) at a converged point of the paper's scheme: from
+        the solution itself (tc_pressure_extrema, as Solution.peak_pressure and Solution.lifted.area),
+        not the grid."""
+        from . import compiled
+        st, out = compiled.pressure_extrema(self.prep, (load, camber, speed), z)
+        if st != 0:
+            raise ValueError(f"tc_pressure_extrema returned status {st}")
+        return float(out[_MX["peak_pressure"]]), float(out[_MX["lifted_area"]])
 
 
 def axes(b: float, n: int = N):

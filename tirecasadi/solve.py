@@ -94,11 +94,12 @@ class Solution:
         # extras: tc_solve_point's after the report (layout POINT: clipped_load_fraction, W_q, M_q, Y_q),
         # a clipped load fraction alone, or None (computed on demand); coefficients, patch: the
         # weak-form belt's and the reference backend's own (else the report's)
-        self.__dict__.update(
-            tire=tire, load=load, camber=camber, speed=speed, _report=report, formulation=formulation,
-            backend=backend, readings=readings, ring_model=ring_model, nodes=nodes, residual_norm=residual_norm,
-            iterations=iterations, z=z, _extras=extras, _coefficients=coefficients, _patch=patch, q_model=q_model,
-            basis=basis, foundation=foundation, belt=belt, ends=ends)
+        d = self.__dict__     # (stores one by one: half the cost of one update with 21 keywords)
+        d["tire"], d["load"], d["camber"], d["speed"], d["_report"] = tire, load, camber, speed, report
+        d["formulation"], d["backend"], d["readings"], d["ring_model"] = formulation, backend, readings, ring_model
+        d["nodes"], d["residual_norm"], d["iterations"], d["z"], d["_extras"] = nodes, residual_norm, iterations, z, extras
+        d["_coefficients"], d["_patch"], d["q_model"], d["basis"] = coefficients, patch, q_model, basis
+        d["foundation"], d["belt"], d["ends"] = foundation, belt, ends
 
     def __setattr__(self, name, value):
         raise AttributeError(f"a Solution is immutable (cannot set {name!r})")
@@ -247,15 +248,43 @@ class Solution:
         return Q, np.repeat(xs[:, None], ss.size, 1), yb[:, None] * ss[None, :], dA, stats
 
     @cached_property
+    def _extrema(self):
+        """(peak pressure, smallest q, lifted area) from the solution itself (tc_pressure_extrema:
+        exact along each column, docs/model.md "Pressure map"), or None where the grid gives them
+        (the weak-form belt, the reference backend, no library)."""
+        if self.belt is not None or not self.z.size:
+            return None
+        try:
+            prep = condensed.prepared(self.tire, self.formulation)
+            st, out = compiled.pressure_extrema(prep, (self.load, self.camber, self.speed), self.z)
+        except compiled.LibraryError:
+            return None
+        if st != compiled.CONVERGED:
+            raise SolveError("the map's extremes (tc_pressure_extrema)", math.nan, 0.0, {"status": st})
+        return tuple(float(v) for v in out)
+
+    @cached_property
     def lifted(self) -> Lifted:
-        """Floating-up region: q < 0 on the 201 x 201 grid in (x, s), y = ybar(x) s (edges in)."""
+        """Floating-up region, where q < 0: its area (the exact measure, tc_pressure_extrema, where
+        the paper's scheme has it; else on the grid) and the region on the 201 x 201 grid in (x, s),
+        y = ybar(x) s (edges in), computed on demand."""
         Q, X, Y, _dA, (_peak, area) = self._grid
+        e = self._extrema
+        area = area if e is None else e[2]
         return Lifted(area=area, fraction=area / self.patch.area, x=X, y=Y, mask=Q < 0)
 
     @property
     def peak_pressure(self) -> float:
-        """Largest (clipped) q over the grid [Pa]."""
-        return self._grid[4][0]
+        """Largest (clipped) q over the patch [Pa]: from the solution itself (tc_pressure_extrema),
+        the weak-form belt's and the reference backend's over the grid."""
+        e = self._extrema
+        return self._grid[4][0] if e is None else e[0]
+
+    @property
+    def min_pressure(self) -> float:
+        """Smallest q (48) over the patch, unclipped [Pa] (< 0 where the belt floats up)."""
+        e = self._extrema
+        return float(np.min(self._grid[0])) if e is None else e[1]
 
     def wbar(self, x, y):
         """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""
@@ -474,7 +503,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                                  "`nodes` intervals: it takes no start z0 and no extrapolation")
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
     run = backends.runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
-    op = np.array([load, camber, speed])
+    op = (load, camber, speed)
     # the compiled paths run the solve's fallbacks in C (TC_CONTINUE: a failed warm start retries
     # cold, then the continuations in camber and load; tirecasadi.h); backend="casadi", the
     # in-process check of the compiled Functions, runs one Newton solve without them

@@ -68,8 +68,12 @@ class CompiledTable(_Backend):
 
     checks_envelope = True     # tc_solve's status says the envelope (tc__in_range)
 
+    def __init__(self, *args):
+        super().__init__(*args)
+        self.address = self.prep.ctypes.data      # the prepared tire lives in condensed's cache
+
     def __call__(self, op, z0):
-        st, z, rn, it, point = compiled.solve_point(self.prep, op, z0, self.tol, MAX_ITER)
+        st, z, rn, it, point = compiled.solve_point(self.prep, op, z0, self.tol, MAX_ITER, self.address)
         if st == compiled.OUT_OF_RANGE and not math.isfinite(point[layout.REPORT_INDEX["theta0"]]):
             st = compiled.NOT_CONVERGED      # no root inside the envelope: solve() names the load's range
         return st, z, rn, it, point          # the point stands for Q: report() takes it as is
@@ -123,6 +127,14 @@ BACKENDS = {("compiled", "table"): CompiledTable, ("compiled", "full"): Compiled
             ("casadi", "table"): InProcess, ("casadi", "full"): InProcess}
 
 
+_RUNNERS: dict = {}    # the backends made, by their choice (as condensed's cache keeps the prepared tires)
+
+
 def runner(tire, formulation, backend, ring, n, extrapolate, readings, camber=1.0) -> _Backend:
-    """The backend of a (backend, ring) choice (checked by the caller)."""
-    return BACKENDS[(backend, ring)](tire, formulation, ring, n, extrapolate, readings, camber)
+    """The backend of a (backend, ring) choice (checked by the caller), made once per choice."""
+    key = (tire, layout.variant_code(formulation, readings), backend, ring, n, extrapolate,
+           ring == "table" or camber != 0)
+    run = _RUNNERS.get(key)
+    if run is None:
+        run = _RUNNERS[key] = BACKENDS[(backend, ring)](tire, formulation, ring, n, extrapolate, readings, camber)
+    return run

@@ -7,6 +7,8 @@
 #ifndef TC_DRIVER_H
 #define TC_DRIVER_H
 
+#include <stddef.h>
+
 #include "tirecasadi.h"
 #include "tirecasadi_functions.h"
 

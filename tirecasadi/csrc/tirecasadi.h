@@ -179,6 +179,14 @@ int tc_clipped_load_fraction(const double *prepared, const double *op, const dou
 int tc_pressure_moments(const double *prepared, const double *op, const double *z, double *moments,
                         double *work);
 
+/* The map's extremes from the solution itself (tc_pressure_extrema.c; docs/model.md, "Pressure
+ * map"): out[TC_N_MAP_EXTREMA] (TC_MX_*) = the peak pressure max(q, 0) [Pa], the smallest q [Pa]
+ * (unclipped: < 0 where the belt floats up) and the lifted area, where q < 0 [m^2].  Exact to
+ * round-off along each column x (q is a quartic in y / ybar(x)); across the belt TC_MAP_COLUMNS
+ * Gauss-Legendre columns and the edges, the extremes polished by Brent's method.  About 5 us;
+ * out untouched on error. */
+int tc_pressure_extrema(const double *prepared, const double *op, const double *z, double *out, double *work);
+
 /* The floating-up grid (tc_pressure_grid.c; docs/model.md, "Pressure map"): q on TC_GRID_N x
  * TC_GRID_N points over the patch, x uniform across the belt (row i), y = ybar(x) s with s
  * uniform in [-1, 1] (column j; the edges belong to the patch), trapezoidal weights.

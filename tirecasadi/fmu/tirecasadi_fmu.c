@@ -11,9 +11,10 @@
  * tc_belt_moments, tc_belt_pressure_grid):
  *   Mx, centre of pressure: the closed-form moments of q (tc_pressure_moments)
  *     (exact: q is a polynomial of degree 9 in x and 4 in y/ybar);
- *   peak pressure, lifted area: on Solution.peak_pressure's and Solution.lifted's grid
- *     (tc_pressure_grid, csrc/tc_pressure_grid.c);
- *   clipped load fraction: tc_clipped_load_fraction.
+ *   peak pressure, lifted area: as Solution.peak_pressure and Solution.lifted.area, from the
+ *     solution itself (tc_pressure_extrema, csrc/tc_pressure_extrema.c; the converged belt: its
+ *     grid, tc_belt_pressure_grid);
+ *   clipped load fraction: tc_clipped_load_fraction (the closed-form load where q >= 0).
  * An evaluation that fails leaves the outputs at their last valid values, sets `status` and
  * logs why: fmi2Error for bad input (Fz <= 0, V < 0 or non-finite), fmi2Warning outside the
  * envelope (TC_OUT_OF_RANGE) or when the solve does not converge.
@@ -157,12 +158,16 @@ static int outputs(Fmu *c, const double *op, const double *z, const double *rep,
     return 1;
   clipped = mclip[0] / op[TC_OP_load];
 #else
+  /* the paper's scheme: the map's extremes from the solution itself (tc_pressure_extrema); where
+   * q >= 0 everywhere the clipped map is q, whose load is the closed-form moment (the 24 x 24 rule
+   * of tc_clipped_load_fraction is exact there too, to round-off) */
+  double ext[TC_N_MAP_EXTREMA];
   if (tc_pressure_moments(c->prep, op, z, mom, c->work) != TC_CONVERGED) return 1;
-  if (tc_pressure_grid(c->prep, op, z, c->grid, grid, NULL, c->work) != TC_CONVERGED) return 1;
-  if (grid[TC_GRID_full_grid])
-    info(c, "peak pressure: q is not the expected polynomial on the grid; all %d points were evaluated",
-         TC_GRID_N * TC_GRID_N);
-  if (tc_clipped_load_fraction(c->prep, op, z, &clipped, c->work) != TC_CONVERGED) return 1;
+  if (tc_pressure_extrema(c->prep, op, z, ext, c->work) != TC_CONVERGED) return 1;
+  grid[TC_GRID_peak_pressure] = ext[TC_MX_peak_pressure];
+  grid[TC_GRID_lifted_area] = ext[TC_MX_lifted_area];
+  if (ext[TC_MX_min_pressure] >= 0.0) clipped = mom[0] / op[TC_OP_load];
+  else if (tc_clipped_load_fraction(c->prep, op, z, &clipped, c->work) != TC_CONVERGED) return 1;
 #endif
   const double W = mom[0], M = mom[1], Y = mom[2];
 
