@@ -19,9 +19,36 @@ LIB_NAME = "libtirecasadi.so"
 # file per generated Function, tcg_<name>.c, and the ring's kernels): generated_sources()
 DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c",
             "tc_tire_rules.c")
-DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h")
+DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h",
+            "tc_glibc_floor.h")
 CFLAGS = ("-O2", "-fPIC")   # -O2: as fast as -O3 here (docs/sources.md)
 LDLIBS = ("-lm", "-lpthread")
+
+# The glibc floor (the wheel's manylinux_2_17 tag, the FMU's binary): on x86-64 glibc Linux every
+# object is compiled with csrc/tc_glibc_floor.h forced in, which binds the few libc/libm functions
+# whose default symbol version is newer (pthread_create@GLIBC_2.34, pow@GLIBC_2.29, ...) to their
+# GLIBC_2.2.5 version, and libpthread.so.0 is linked as NEEDED (pthread_create is found there on
+# glibc < 2.34; on 2.34+ it is an empty stub, which -lpthread alone no longer records).
+GLIBC_FLOOR = (2, 17)
+FLOOR_H = Path(__file__).resolve().parent / "csrc" / "tc_glibc_floor.h"
+
+
+def glibc_x86_64() -> bool:
+    """True on x86-64 Linux with glibc: where the floor's flags apply (nothing elsewhere)."""
+    import platform
+    import sys
+    try:
+        libc = os.confstr("CS_GNU_LIBC_VERSION") or ""
+    except (AttributeError, ValueError, OSError):
+        libc = ""
+    return sys.platform.startswith("linux") and platform.machine() == "x86_64" and libc.startswith("glibc")
+
+
+def floor_flags() -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(cflags, ldflags) of the glibc floor on this machine: empty off x86-64 glibc."""
+    if not glibc_x86_64():
+        return (), ()
+    return ("-include", str(FLOOR_H)), ("-Wl,--no-as-needed", "-l:libpthread.so.0")
 
 
 MANIFEST = "c_sources.json"   # generated/: the generated C and headers (derive/generate.py writes it)
@@ -65,10 +92,14 @@ def compiler(cc: str | None = None) -> list[str]:
 
 
 def compile_shared(srcs, includes, dest: Path, cc=None, cflags=(), ldflags=(), verbose: bool = False,
-                   echo=None) -> Path:
-    """Compile srcs (objects in parallel, CFLAGS + cflags, -I each of includes) and link them into
-    the shared library dest (+ LDLIBS + ldflags); written to a temporary file, then renamed."""
+                   echo=None, glibc_floor: bool = True) -> Path:
+    """Compile srcs (objects in parallel, CFLAGS + the glibc floor's + cflags, -I each of includes)
+    and link them into the shared library dest (+ LDLIBS + the floor's + ldflags); written to a
+    temporary file, then renamed.  glibc_floor=False leaves the floor out (only
+    tests/test_portability.py does, to compare with a library bound to the newest versions)."""
     cmd0 = compiler(cc)
+    floor_c, floor_ld = floor_flags() if glibc_floor else ((), ())
+    cflags, ldflags = (*floor_c, *cflags), (*floor_ld, *ldflags)
     dest = Path(dest)
     dest.parent.mkdir(parents=True, exist_ok=True)
     inc = [a for d in includes for a in ("-I", str(d))]
