@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 LIB := tirecasadi/_lib/libtirecasadi.so
 GEN_C := $(wildcard generated/*.c generated/*.h tirecasadi/csrc/*.c tirecasadi/csrc/*.h)
 
-.PHONY: setup test demo regenerate figures calibrate bench fuzz fmu embed-example clean
+.PHONY: setup test demo regenerate figures calibrate bench fuzz fmu embed-example wheel clean
 
 setup: $(VENV)/.installed $(LIB)
 
@@ -45,6 +45,16 @@ fmu: setup
 	mkdir -p build
 	$(VENV)/bin/tirecasadi fmu --out build/tirecasadi.fmu
 
+# The wheel to publish: pip wheel builds it (setup.py compiles the library with _build.py's glibc
+# floor), auditwheel repair retags it manylinux_2_17 (it refuses if a binary needs a newer glibc)
+# into dist/, and auditwheel show prints the verdict.  build/lib is cleared first (no stale files).
+WHEEL_PLAT ?= manylinux_2_17_x86_64
+wheel: setup
+	rm -rf build/lib build/bdist.* build/wheel dist/tirecasadi-*.whl
+	$(PY) -m pip wheel . --no-deps --no-build-isolation -q -w build/wheel
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/auditwheel repair --plat $(WHEEL_PLAT) -w dist build/wheel/tirecasadi-*.whl
+	$(VENV)/bin/auditwheel show dist/tirecasadi-*.whl
+
 fuzz: setup
 	$(PY) bench/fuzz.py 100000
 
@@ -58,4 +68,4 @@ regenerate: setup
 	$(PY) -m derive.generate
 
 clean:
-	rm -rf $(VENV) tirecasadi/_lib build *.egg-info
+	rm -rf $(VENV) tirecasadi/_lib build dist *.egg-info
