@@ -3,11 +3,11 @@
 ``pip install .`` / ``pip wheel .`` run build_py, which here also compiles generated/*.c and
 tirecasadi/csrc/*.c (the copies in the build tree, i.e. exactly the shipped sources) into
 tirecasadi/_lib/libtirecasadi.so with its source hash beside it (libtirecasadi.sha256), as
-tirecasadi.compiled.build does in a checkout: same files, flags (-O2 -fPIC), link (-shared -lm
--lpthread) and hash, by the one helper tirecasadi/_build.py (standard library only), loaded by
+tirecasadi.compiled.build does in a checkout: same files, flags (-O2 -fPIC, and the glibc floor:
+manylinux_2_17, see make wheel), link (-shared -lm -lpthread) and hash, by the one helper tirecasadi/_build.py (standard library only), loaded by
 its path: setup.py imports nothing else of the package (no numpy at build time).  The library is loaded by ctypes, it
 is not a CPython extension module: the wheel is tagged py3-none-<platform> (not pure, any
-CPython 3, this OS and architecture).  An editable install (make setup) compiles nothing here:
+CPython 3, this OS and architecture; make wheel's auditwheel repair retags it manylinux_2_17_x86_64).  An editable install (make setup) compiles nothing here:
 the checkout builds tirecasadi/_lib/ itself (python -m tirecasadi.compiled build).
 """
 from __future__ import annotations
