@@ -4,16 +4,17 @@ Model: Hiraoka-type spring-bedded belt ring with a trapezoidal contact belt
 (see docs/model.md for the paper, notation and equation map).  SI units.
 """
 from . import belt
-from .errors import InputError, PressureMapWarning, SolveError, SpeedError, TireFileError
+from .errors import (CalibrationError, CalibrationWarning, InputError, PressureMapWarning, SolveError, SpeedError,
+                     TireFileError)
 from .ring import RingSolution, critical_speed, solve_ring, speed_max
 from .solve import (Batch, Lifted, Patch, RingEnd, Solution, load_at_deflection, load_from_theta0, load_range,
                     min_load, min_load_both_shoulders, solve, solve_many)
 from .tire import Tire, load_tire, tire_template
 
-__all__ = ["belt", "InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
+__all__ = ["belt", "CalibrationError", "CalibrationWarning", "InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
            "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "load_range", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load", "min_load_both_shoulders", "solve_many", "Batch", "tire_template",
-           "calibrate", "CalibrationResult"]
+           "calibrate", "CalibrationResult", "tire_from_tir"]
 from ._version import __version__  # noqa: E402
 
 
@@ -22,4 +23,7 @@ def __getattr__(name):
     if name in ("calibrate", "CalibrationResult"):
         from . import calibration
         return getattr(calibration, name)
+    if name == "tire_from_tir":
+        from . import tir
+        return tir.tire_from_tir
     raise AttributeError(f"module 'tirecasadi' has no attribute {name!r}")

@@ -28,6 +28,20 @@ class TireFileError(InputError):
     """A tire file with an unknown, missing or non-physical key."""
 
 
+class CalibrationError(ValueError):
+    """tc.calibrate could not meet its targets: the message names each unmet target (achieved
+    against target), the free parameters at the bounds of their physical ranges and the model's
+    bound that limits the fit when one does; ``result`` is the CalibrationResult (its tire is not
+    a fit to the targets), ``unmet`` {metric: (achieved, target)}, ``at_bounds`` {parameter:
+    (value, "lower" | "upper", bound)}."""
+
+    def __init__(self, message: str, result=None):
+        self.result = result
+        self.unmet = dict(getattr(result, "unmet", {}) or {})
+        self.at_bounds = dict(getattr(result, "at_bounds", {}) or {})
+        super().__init__(message)
+
+
 class SolveError(RuntimeError):
     """Newton did not reach the residual tolerance; the result is not returned."""
 
@@ -44,3 +58,8 @@ class SolveError(RuntimeError):
 class PressureMapWarning(UserWarning):
     """The reported (clipped) pressure map does not carry the load: the model's q < 0 over part
     of the patch (floating-up), and clipping it to 0 adds load (docs/model.md, "Pressure map")."""
+
+
+class CalibrationWarning(UserWarning):
+    """tc.calibrate(..., strict=False) returned a fit that does not meet its targets (the same
+    text as CalibrationError's)."""

@@ -61,6 +61,9 @@ class Tire:
     notes: dict = dataclasses.field(default_factory=dict, compare=False, repr=False)
     # the derived parameters (layout DERIVED) set explicitly instead of computed by their rule
     overrides: frozenset = dataclasses.field(default=frozenset(), compare=False, repr=False)
+    # where the values come from, as text (a .tir file's mapping, a calibration's targets and
+    # achieved values); a tire file keeps it as [tire] provenance
+    provenance: str = dataclasses.field(default="", compare=False, repr=False)
 
     def __post_init__(self):
         # the values' types here; the rules (bounds, cross rules, ranges) are C's, run by build(),
@@ -91,6 +94,7 @@ class Tire:
         parameter sets it as an override; giving it None derives it again."""
         name = changes.pop("name", self.name)
         notes = changes.pop("notes", self.notes)
+        provenance = changes.pop("provenance", self.provenance)
         unknown = sorted(set(changes) - set(PARAM_NAMES))
         if unknown:
             raise TypeError(f"replace() got unknown parameter(s) {unknown}")
@@ -103,7 +107,7 @@ class Tire:
                     continue
                 overrides.add(k)
             values[k] = v
-        return build(name, values, overrides, notes)
+        return build(name, values, overrides, notes, provenance)
 
     def derived(self, key: str) -> bool:
         """Whether `key` is computed by its rule (layout DERIVED), not set explicitly."""
@@ -183,7 +187,7 @@ def check_derived(t: Tire) -> None:
             _agrees(k, values[k], rule[k])
 
 
-def build(name: str, values: dict, overrides=(), notes=None) -> Tire:
+def build(name: str, values: dict, overrides=(), notes=None, provenance: str = "") -> Tire:
     """A Tire from its parameters: the sources checked, the derived parameters computed unless
     overridden (a derived value given in `values` but not an override is replaced by its rule's)."""
     overrides = frozenset(overrides)
@@ -193,7 +197,7 @@ def build(name: str, values: dict, overrides=(), notes=None) -> Tire:
                 raise TireFileError(f"{SPEC[k][0]}.{k}", "missing")
             _check_value(k, values[k])
     full = derive_values(values, overrides)
-    t = Tire(name=name, notes=dict(notes or {}), overrides=overrides, **full)
+    t = Tire(name=name, notes=dict(notes or {}), overrides=overrides, provenance=str(provenance or ""), **full)
     validate(t)
     return t
 
@@ -229,12 +233,18 @@ def tire_template(name: str = "my tire", tire: Tire | None = None) -> str:
     range and the default's source note.  `tirecasadi tire init FILE` writes it."""
     base = load_tire()
     values = base if tire is None else tire
-    lines = [f"# tirecasadi tire file (template written from the default {base.label}).",
+    source = f"the default {base.label}" if tire is None else tire.label
+    lines = [f"# tirecasadi tire file (template written from {source}).",
              "# Replace the values with your tire's; any unit of the right dimension works",
              '# (e.g. { value = 180, unit = "kPa" }).  Keep the keys.  Then fit the free',
              "# parameters to your measurements: tirecasadi tire calibrate FILE --load ... or",
              "# tc.calibrate(tc.load_tire(FILE), load=..., vertical_stiffness=..., contact_length=...).",
-             "", "[tire]", f"name = {json.dumps(name)}"]
+             ""]
+    if tire is not None and tire.provenance:
+        lines += ["# provenance:"] + [f"#   {line}" for line in tire.provenance.splitlines()] + [""]
+    lines += ["[tire]", f"name = {json.dumps(name)}"]
+    if tire is not None and tire.provenance:
+        lines.append(f"provenance = {json.dumps(tire.provenance)}")
     section = None
     for key, (sec, unit, _, meaning) in SPEC.items():
         if sec != section:
@@ -242,10 +252,12 @@ def tire_template(name: str = "my tire", tire: Tire | None = None) -> str:
             section = sec
         lo, hi = layout.TIRE_RANGE[key]
         lines.append(f"# {meaning}; physical range [{lo:g}, {hi:g}] {unit}")
-        note = base.notes.get(key, "")
-        if note:
-            lines.append(f"#   default's source: {note}")
-        entry = f'{key} = {{ value = {getattr(values, key)!r}, unit = "{unit}"'
+        if tire is None:
+            note = base.notes.get(key, "")
+            if note:
+                lines.append(f"#   default's source: {note}")
+        note = tire.notes.get(key, "") if tire is not None else ""
+        entry = f'{key} = {{ value = {getattr(values, key)!r}, unit = "{unit}"' + (f", note = {json.dumps(note)}" if note else "")
         if key in DERIVED and values.derived(key):
             lines.append(f"#   derived: {DERIVED[key][1]} (from {_sources(key)}); to set it, uncomment:")
             lines.append(f"# {entry}, override = true }}")
@@ -305,6 +317,9 @@ def tire_from_dict(doc: dict, where: str = "<dict>") -> Tire:
     doc = dict(doc)
     meta = doc.pop("tire", {})
     name = meta.get("name", "unnamed") if isinstance(meta, dict) else "unnamed"
+    provenance = meta.get("provenance", "") if isinstance(meta, dict) else ""
+    if not isinstance(provenance, str):
+        raise TireFileError("tire.provenance", f"must be a string, got {provenance!r}")
     values, notes, overrides = {}, {}, set()
     for section, entries in doc.items():
         if not isinstance(entries, dict):
@@ -341,7 +356,7 @@ def tire_from_dict(doc: dict, where: str = "<dict>") -> Tire:
     if missing:
         raise TireFileError(missing[0], f"missing from {where} (missing: {', '.join(missing)})")
     given = {k: values[k] for k in DERIVED if k in values and k not in overrides}
-    t = build(name, values, overrides, notes)
+    t = build(name, values, overrides, notes, provenance)
     for k, v in given.items():       # a derived value written without override must agree with its rule
         _check_value(k, v)
         _agrees(k, v, getattr(t, k), f" in {where}")
