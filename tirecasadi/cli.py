@@ -469,12 +469,15 @@ def cmd_tire_calibrate(args) -> int:
         kw["vertical_stiffness"] = quantity(args.vertical_stiffness, "vertical_stiffness")
     if args.contact_length is not None:
         kw["contact_length"] = quantity(args.contact_length, "contact_length")
-    r = tc.calibrate(tire, load=load, free=tuple(args.free.split(",")), **kw)
+    try:
+        r = tc.calibrate(tire, load=load, free=tuple(args.free.split(",")), ends=args.ends, **kw)
+    except tc.CalibrationError as e:      # no fitted file: the message on stderr, exit 3
+        raise CLIError(f"{e}" + (f"\n  no file written ({args.out})" if args.out else ""), EXIT_SOLVE) from None
     print(r)
-    if args.out:
+    if args.out:      # the file's provenance says what it was fitted to and what it achieves
         _write_all([(args.out, tc.tire_template(r.tire.name, r.tire))])
         print(f"wrote {args.out}")
-    return 0 if r.success else EXIT_SOLVE
+    return 0
 
 
 def _default_basis():
@@ -655,7 +658,11 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--contact-length", dest="contact_length", default=None,
                    help="measured contact patch length, a quantity like '140 mm'")
     q.add_argument("--free", default="K_t,D_x", help="comma-separated parameters to fit (default: K_t,D_x)")
-    q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML)")
+    q.add_argument("--ends", default=None, choices=["junction", "clamped"],
+                   help="the contact belt's ends the measurements are modelled with (default: junction, "
+                   "~2 s a trial; clamped: the paper's scheme with the full ring, ~0.1 s a trial)")
+    q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML), only when every "
+                   "measurement is met (else exit 3, the reason on stderr, no file)")
     q.set_defaults(func=cmd_tire_calibrate)
     p = sub.add_parser("fmu", help="write an FMI 2.0 FMU (co-simulation, model exchange) of the compiled solver (Linux x86-64)",
                        formatter_class=fmt, epilog=EXIT_CODES,
