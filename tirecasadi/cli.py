@@ -1,4 +1,4 @@
-"""The `tirecasadi` command line: solve, sweep, figures, tire show.
+"""The `tirecasadi` command line: solve, sweep, figures, tire show / init / calibrate / from-tir.
 
 Quantities with units are parsed by pint at this edge only ("4 kN", "2 deg",
 "60 km/h"); a bare number is SI.  Every error is one line on stderr and a
@@ -480,6 +480,43 @@ def cmd_tire_calibrate(args) -> int:
     return 0
 
 
+def cmd_tire_from_tir(args) -> int:
+    """A tire file from a TYDEX / PAC2002 / MF 6.x property file (tc.tire_from_tir; docs/tir.md)."""
+    import tirecasadi as tc
+    out = Path(args.out)
+    if out.exists() and not args.force:
+        raise CLIError(f"--out: {args.out!r} exists (--force overwrites it)")
+    pressure = None
+    if args.pressure is not None:
+        text = args.pressure.strip()
+        try:
+            pressure = float(text)              # a bare number: Pa (SI)
+        except ValueError:
+            if not _NUMBER.match(text):
+                raise CLIError(f"--pressure: {text!r} needs a number before its unit (e.g. 220 kPa)") from None
+            from . import units
+            try:
+                pressure = units.registry().Quantity(text)
+            except Exception as e:  # noqa: BLE001 - pint raises many kinds for malformed text
+                raise CLIError(f"--pressure: cannot read {text!r} as a quantity ({type(e).__name__})") from None
+    try:
+        tire = tc.tire_from_tir(args.file, pressure=pressure, ends=args.ends, name=args.name)
+    except tc.CalibrationError as e:
+        raise CLIError(f"{args.file}: {e}\n  no file written ({args.out})", EXIT_SOLVE) from None
+    except tc.InputError as e:
+        if e.argument == "path":
+            raise CLIError(f"FILE: {str(e).split(': ', 1)[1]}") from None
+        if e.argument == "pressure":
+            raise CLIError(f"--pressure: {str(e).split(': ', 1)[1]}") from None
+        raise
+    print(f"tire {tire.label} from {args.file}:")
+    for line in tire.provenance.splitlines():
+        print(f"  {line}")
+    _write_all([(out, tc.tire_template(tire.name, tire))])
+    print(f"wrote {args.out}")
+    return 0
+
+
 def _default_basis():
     from .belt import DEFAULT_BASIS
     return DEFAULT_BASIS
@@ -664,6 +701,20 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML), only when every "
                    "measurement is met (else exit 3, the reason on stderr, no file)")
     q.set_defaults(func=cmd_tire_calibrate)
+    q = tsub.add_parser("from-tir", help="a tire file from a TYDEX / PAC2002 / MF 6.x property file (.tir)",
+                        formatter_class=fmt, epilog=EXIT_CODES,
+                        description="Map the .tir file's dimensions to the model's geometry (docs/tir.md), take the "
+                        "pressure from NOMPRES (or --pressure), fit K_t to its VERTICAL_STIFFNESS at FNOMIN "
+                        "(tc.tire_from_tir) and write the tire file with its provenance.")
+    q.add_argument("file", metavar="FILE", help="the .tir property file")
+    q.add_argument("--out", required=True, metavar="TOML", help="the tire file to write; required")
+    q.add_argument("--pressure", default=None,
+                   help="inflation pressure, a quantity like '220 kPa' (a bare number is Pa); default: the file's NOMPRES")
+    q.add_argument("--name", default=None, help="the tire's name (default: the file's stem)")
+    q.add_argument("--ends", default=None, choices=["junction", "clamped"],
+                   help="the contact belt's ends of the fit (default: junction; clamped is ~20x faster)")
+    q.add_argument("--force", action="store_true", help="overwrite --out if it exists")
+    q.set_defaults(func=cmd_tire_from_tir)
     p = sub.add_parser("fmu", help="write an FMI 2.0 FMU (co-simulation, model exchange) of the compiled solver (Linux x86-64)",
                        formatter_class=fmt, epilog=EXIT_CODES,
                        description="Write an FMI 2.0 co-simulation and model-exchange FMU (binaries/linux64): inputs Fz, gamma (ISO "

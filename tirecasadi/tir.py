@@ -178,7 +178,7 @@ def _pressure(tf: TirFile, pressure, f_pressure: float):
             except ValueError:
                 continue
             unit = {"pa": "pascal", "kpa": "kilopascal", "bar": "bar", "psi": "psi"}[m.group(1).lower()]
-            return float(units.registry().Quantity(v, unit).m_as("pascal")), f"the header comment '{c}'"
+            return float(units.registry().Quantity(v, unit).m_as("pascal")), f"the header comment '{' '.join(c.split())}'"
     raise InputError("NOMPRES", f"missing from {tf.path} (an MF 6.x key of [OPERATING_CONDITIONS]; PAC2002 "
                      "files have none): give the inflation pressure, tire_from_tir(path, pressure=...) [Pa] "
                      "or --pressure")
@@ -221,8 +221,8 @@ def contact_length(tf: TirFile, deflection: float, r0: float, f_length: float = 
 def tire_from_tir(path, pressure=None, *, ends: str | None = None, name: str | None = None):
     """A Tire from a TYDEX / PAC2002 / MF 6.x property file (docs/tir.md): the geometry from the file's
     dimensions, the pressure from `pressure` [Pa or a pint quantity] or NOMPRES, the stiffness fitted by
-    tc.calibrate to VERTICAL_STIFFNESS at FNOMIN (K_t; with the MF-Swift contact length too, K_t and
-    D_x), every other parameter the default tire's.  `ends`: tc.calibrate's (default: the model's
+    tc.calibrate to VERTICAL_STIFFNESS at FNOMIN (K_t and D_x; with the MF-Swift contact length too
+    when the file has it), every other parameter the default tire's.  `ends`: tc.calibrate's (default: the model's
     default, the junction).  The Tire's provenance names the file, its key values, the rules, the fit's
     residuals and the file's camber stiffness beside the model's.  Raises InputError (a bad file or
     key, naming it), TireFileError (a mapped tire outside the model's ranges: the C rules' message)
@@ -276,12 +276,14 @@ def tire_from_tir(path, pressure=None, *, ends: str | None = None, name: str | N
     except TireFileError as e:
         raise TireFileError(e.argument, f"{str(e).split(': ', 1)[-1]} (the tire mapped from {tf.path} by "
                             "docs/tir.md's rules is outside the model's ranges)") from None
+    # K_t and D_x, as tc.calibrate's default: with the stiffness alone the pair is under-determined and
+    # the fit moves both from the default tire's values (K_t alone cannot soften the 185/80R14 on the
+    # junction ends: at its lower bound it stays 3 % too stiff, docs/tir.md)
     targets = {"vertical_stiffness": kz}
-    free = ("K_t",)
+    free = ("K_t", "D_x")
     length = contact_length(tf, fz / kz, r0)
     if length is not None:
         targets["contact_length"] = length
-        free = ("K_t", "D_x")
     r = calibrate(start, load=fz, free=free, ends=ends, **targets)
     t = r.tire
     extra = []
