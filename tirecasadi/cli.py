@@ -416,7 +416,7 @@ def cmd_sweep(args) -> int:
 def cmd_figures(args) -> int:
     from . import figures
     try:
-        paths = figures.write_all(Path(args.out), _tire(args.tire))
+        paths = figures.write_all(Path(args.out), _tire(args.tire), axes=args.axes, source=args.tire)
     except OSError as e:
         raise CLIError(f"--out: cannot write figures to {args.out!r}: {e}", EXIT_IO) from None
     for p in paths:
@@ -615,13 +615,18 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("figures", help="write the paper's figures as PNG files", formatter_class=fmt,
                        description="Write the paper's Figs 8-11 (load against deflection, the membrane force "
-                       "N_y, the pressure along the patch at 10 and 60 km/h), the camber thrust and a "
-                       "pressure map as PNG files into a directory (axes in mm, kN, kN/m, N, deg, km/h).",
+                       "N_y, the pressure along the patch at a low and a high speed), the camber thrust and a "
+                       "pressure map as PNG files into a directory (axes in mm, kN, kN/m, N, deg, km/h), for "
+                       "any tire: loads and speeds are fractions of the tire's own envelope (W_max/3 and "
+                       "0.05, 0.3 V_max: 4 kN, 10 and 60 km/h for the default tire; tirecasadi/figures.py).",
                        epilog=EXIT_CODES)
     p.add_argument("--out", required=True, metavar="DIR",
                    help="directory for the PNG files (created if missing); required")
     p.add_argument("--tire", default=None, metavar="FILE",
                    help="tire parameter file, TOML (default: the built-in 175SR14 at 0.18 MPa)")
+    p.add_argument("--axes", default="iso", choices=("iso", "paper"),
+                   help="the pressure map's axes: iso (default: ISO 8855 seen from above, X forward, Y left) "
+                   "or paper (the paper's y along, x across)")
     p.set_defaults(func=cmd_figures)
 
     p = sub.add_parser("tire", help="tire parameters (tirecasadi tire show)", formatter_class=fmt,

@@ -56,6 +56,12 @@ def paper_points(X, Y):
     return -Y, X
 
 
+def iso_points(x, y):
+    """(X, Y) in ISO axes of paper points (x, y): the inverse of paper_points."""
+    x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+    return y, -x
+
+
 def quadrature_moments(pressure, c, tan_beta, b, n=16):
     """int int q, int int x q, int int y q by n x n Gauss-Legendre in (x, s), y = ybar(x) s, of any
     pressure(x, y) (the reference backend's own q; q is a polynomial of degree <= 13 in x and 8
