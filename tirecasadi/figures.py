@@ -30,6 +30,7 @@ of the tire's own envelope, so that the default tire gets the paper's values:
 from __future__ import annotations
 
 import functools
+import inspect
 import math
 import warnings
 from dataclasses import dataclass
@@ -247,10 +248,13 @@ def fig8_load_deflection(tire, path, *, name=None, quick=False):
         color = f"C{k}"
         wmin = tc.min_load_both_shoulders(tire, al)
         for V in speeds:
-            lo, hi = _load_range(tire, al, V / 3.6)   # the envelope's loads (docs/model.md)
-            loads = np.linspace(max(FIG8_LOAD_MIN * op.load, 1.001 * lo), min(LOAD_SWEEP_MAX * op.load, 0.999 * hi),
-                                7 if quick else 23)
+            n = 6 if quick else 23
+            loads = np.linspace(FIG8_LOAD_MIN * op.load, LOAD_SWEEP_MAX * op.load, n)
             b = tc.solve_many(tire, loads, al, V / 3.6)
+            if not np.all(b.converged):     # an end outside the envelope (docs/model.md): just inside it
+                lo, hi = _load_range(tire, al, V / 3.6)
+                loads = np.linspace(max(loads[0], 1.001 * lo), min(loads[-1], 0.999 * hi), n)
+                b = tc.solve_many(tire, loads, al, V / 3.6)
             ok = np.asarray(b.converged, bool)
             d = np.asarray(b.deflection, float)[ok]
             data[(round(al / DEG, 6), V)] = (loads[ok], d)
@@ -269,15 +273,22 @@ def fig8_load_deflection(tire, path, *, name=None, quick=False):
 
 
 def _diverging_norm(values):
-    """A colour norm centred on zero with symmetric limits +-M, M the round tick at or above max |v|,
-    and its round ticks (TwoSlopeNorm(0, -M, M))."""
+    """A colour norm centred on zero with symmetric limits +-M and its round ticks (TwoSlopeNorm(0, -M,
+    M)): M the smallest n x step >= max |v| with step 1, 2, 2.5 or 5 x a power of ten and 2 <= n <= 6
+    (5 to 13 ticks; the larger step where two give the same M)."""
     from matplotlib.colors import TwoSlopeNorm
-    from matplotlib.ticker import MaxNLocator
     m = max(abs(float(np.nanmin(values))), abs(float(np.nanmax(values))), 1e-12)
-    ticks = MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10], symmetric=True).tick_values(-m, m)
-    M = float(ticks[-1])
-    ticks = ticks[(ticks >= -M - 1e-9 * M) & (ticks <= M * (1 + 1e-9))]
-    return TwoSlopeNorm(vcenter=0.0, vmin=-M, vmax=M), ticks
+    e = math.floor(math.log10(m))
+    best = None
+    for k in (e - 1, e, e + 1):
+        for f in (1, 2, 2.5, 5):
+            step = f * 10.0 ** k
+            n = math.ceil(m / step * (1 - 1e-12))
+            if 2 <= n <= 6 and (best is None or n * step <= best[0] * best[1] * (1 + 1e-12)):
+                best = (n, step)
+    n, step = best
+    ticks = step * np.arange(-n, n + 1)
+    return TwoSlopeNorm(vcenter=0.0, vmin=float(ticks[0]), vmax=float(ticks[-1])), ticks
 
 
 def _membrane_map(fig, ax, s, Yk, Xk, Nk, norm, ticks):
@@ -367,7 +378,13 @@ def _lines_point(tire, load, camber):
 def _pressure_lines(tire, speed_kmh, load, camber, n=401, model=None):
     """Eq (48) along y at the x of line_x(tire): {x: (y, unclipped q)} [m, Pa] and the solution, of the
     converged belt (model None) or of model's solve arguments (PAPER_SCHEME: the paper's scheme)."""
-    s = tc.solve(tire, load, camber, speed_kmh / 3.6, **(CONVERGED if model is None else model))
+    return _pressure_lines_cached(tire, float(speed_kmh), float(load), float(camber), n,
+                                  tuple(sorted((CONVERGED if model is None else model).items())))
+
+
+@functools.lru_cache(maxsize=32)
+def _pressure_lines_cached(tire, speed_kmh, load, camber, n, model):
+    s = tc.solve(tire, load, camber, speed_kmh / 3.6, **dict(model))
     lines = {}
     for x in line_x(tire):
         y = float(s.patch.ybar(x)) * np.linspace(-1, 1, n) * EDGE
@@ -557,7 +574,7 @@ def write_all(out: Path, tire=None, *, axes="iso", name=None, source=None, quick
     out.mkdir(parents=True, exist_ok=True)
     paths = []
     for fname, fn in FIGURES.items():
-        kw = {"axes": axes} if fn is fig_pressure_map else {}
+        kw = {"axes": axes} if "axes" in inspect.signature(fn).parameters else {}
         fn(tire, out / fname, name=name, quick=quick, **kw)
         paths.append(out / fname)
     return paths
