@@ -27,3 +27,8 @@ def __getattr__(name):
         from . import tir
         return tir.tire_from_tir
     raise AttributeError(f"module 'tirecasadi' has no attribute {name!r}")
+
+
+def __dir__():
+    """The module's names with the lazily loaded ones (calibrate, CalibrationResult, tire_from_tir)."""
+    return sorted(set(globals()) | set(__all__))

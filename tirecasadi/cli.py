@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import layout
 from ._version import __version__
 
 EXIT_INPUT, EXIT_SOLVE, EXIT_IO, EXIT_PARTIAL, EXIT_PIPE = 2, 3, 4, 5, 141
@@ -42,6 +43,9 @@ class CLIError(Exception):
 _NOTES: list = []         # notes for stderr after a command that ran (the bare-number load)
 
 
+CAMBER_LIMIT = layout.CAMBER_MAX    # rad (6 deg)
+
+
 def quantity(text: str, what: str) -> float:
     """Parse "4 kN" / "2 deg" / "60 km/h" (or a bare SI number) into SI: a number and a unit of
     the right dimension (for the camber an angle unit: "2 percent" is not an angle)."""
@@ -56,6 +60,13 @@ def quantity(text: str, what: str) -> float:
         if what == "load" and v != 0 and not _NOTES:
             _NOTES.append(f"tirecasadi: note: --load {text} is read as {v:g} N (SI); give a unit "
                           f"(e.g. '{text} kN') to say what you mean")
+        if what in ("camber", "inclination") and v != 0:
+            hint = (f"--{what} {text} is read as {v:g} rad = {math.degrees(v):.4g} deg (SI); give a unit "
+                    f"(e.g. '{text} deg') to say what you mean")
+            if abs(v) > CAMBER_LIMIT:        # a bare number in degrees, surely: say so in the error
+                raise CLIError(f"{hint}; |{what}| must be <= {math.degrees(CAMBER_LIMIT):.3g} deg")
+            if hint not in _NOTES:
+                _NOTES.append("tirecasadi: note: " + hint)
         return v
     if not _NUMBER.match(text):
         raise CLIError(f"--{what}: {text!r} needs a number before its unit (e.g. 4 kN, 2 deg, 60 km/h)")
@@ -109,9 +120,15 @@ def value_range(text: str, what: str, max_points: int = MAX_POINTS) -> list[floa
 
 
 # ------------------------------------------------------------------ commands
-def _tire(path):
+def _tire(path, option="--tire"):
+    """The tire of a tire-file option (its errors name the option, not load_tire's argument)."""
     import tirecasadi as tc
-    return tc.load_tire(path)
+    try:
+        return tc.load_tire(path)
+    except tc.InputError as e:
+        if e.argument == "path":
+            raise CLIError(f"{option}: {str(e).split(': ', 1)[1]}") from None
+        raise
 
 
 def pressure_grid(sol, nx: int = 41, ns: int = 41):
@@ -153,7 +170,20 @@ def scalars(sol) -> dict:
                 "patch_area_m2": sol.patch.area, "peak_pressure_Pa": sol.peak_pressure,
                 "lifted_area_m2": sol.lifted.area, "clipped_load_fraction": sol.clipped_load_fraction,
                 "lifted_fraction": sol.lifted.fraction})
+    out.update(iso_columns(sol.iso))
     return out
+
+
+def iso_columns(v) -> dict:
+    """The ISO 8855 view's columns (iso_Fz_N, iso_Fy_N, iso_Mx_Nm, ..., iso_center_of_pressure_x_m),
+    from tirecasadi.iso's fields and units; works on a Solution's view and on one row of a Batch's."""
+    from . import iso
+    vals = {k: getattr(v, k) for k in iso.UNITS if not k.startswith("center_of_pressure")}
+    vals["center_of_pressure_x"], vals["center_of_pressure_y"] = v.center_of_pressure
+    return {column("iso_" + k, u): float(vals[k]) for k, u in iso.UNITS.items()}
+
+
+
 
 
 SUMMARY = [("theta0", "theta0_rad", "rad", 1.0, ".5f"), ("deflection delta", "deflection_m", "mm", 1e3, ".3f"),
@@ -168,6 +198,16 @@ SUMMARY = [("theta0", "theta0_rad", "rad", 1.0, ".5f"), ("deflection delta", "de
            ("-N_y / N_cr (max)", "buckling_ratio", "", 1.0, ".3f"),
            ("load carried by the clipped map / W", "clipped_load_fraction", "", 1.0, ".4f"),
            ("Newton iterations", "iterations", "", 1, "d"), ("residual norm", "residual_norm", "", 1.0, ".2e")]
+# the ISO 8855 / TYDEX-W view (X forward, Y left, Z up; tirecasadi/iso.py): forces and moments of
+# the road on the tire from the pressure, the patch
+SUMMARY_ISO = [("Fz", "iso_Fz_N", "N", 1.0, ".1f"), ("Fy", "iso_Fy_N", "N", 1.0, ".3f"),
+               ("Mx (overturning)", "iso_Mx_Nm", "N m", 1.0, ".4f"), ("My", "iso_My_Nm", "N m", 1.0, ".4f"),
+               ("inclination gamma", "iso_inclination_rad", "deg", 180 / math.pi, ".4g"),
+               ("contact length (along X)", "iso_contact_length_m", "mm", 1e3, ".2f"),
+               ("contact width (along Y)", "iso_contact_width_m", "mm", 1e3, ".2f"),
+               ("contact area", "iso_contact_area_m2", "cm^2", 1e4, ".2f"),
+               ("centre of pressure X", "iso_center_of_pressure_x_m", "mm", 1e3, ".3f"),
+               ("centre of pressure Y", "iso_center_of_pressure_y_m", "mm", 1e3, ".3f")]
 
 
 FRAME = ("paper: x across the belt (side 1 at x = -b/2, the longer side for camber > 0), y along the "
@@ -193,33 +233,58 @@ def compact_json(doc: dict) -> str:
                                for k, v in doc.items()) + "\n}\n"
 
 
+def _camber_of(args, ranged=False):
+    """The paper's camber from --camber or the ISO inclination --inclination (gamma = -alpha), one
+    value or (ranged) a list."""
+    inc, cam = getattr(args, "inclination", None), "0" if args.camber is None else args.camber
+    if inc is None:
+        return value_range(cam, "camber", args.max_points) if ranged else quantity(cam, "camber")
+    if args.camber is not None:
+        raise CLIError("--inclination: give the paper's --camber or the ISO --inclination, not both")
+    if ranged:
+        return [-g for g in value_range(inc, "inclination", args.max_points)]
+    return -quantity(inc, "inclination")
+
+
 def cmd_solve(args) -> int:
     import tirecasadi as tc
     tire = _tire(args.tire)
-    load, camber, speed = (quantity(getattr(args, k), k) for k in ("load", "camber", "speed"))
+    load, speed = (quantity(getattr(args, k), k) for k in ("load", "speed"))
+    camber = _camber_of(args)
     sol = tc.solve(tire, load, camber, speed, formulation=args.formulation, backend=args.backend,
                    basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
     sc = scalars(sol)
-    print(f"tirecasadi solve: {tire.label}, W = {load:.6g} N, camber = {math.degrees(camber):.4g} deg, "
-          f"V = {speed * 3.6:.4g} km/h ({args.formulation}, {args.backend}, "
+    # a '-' output takes standard output: the summary goes to stderr then (stdout stays the file's)
+    text = sys.stderr if "-" in (args.json, args.csv) else sys.stdout
+    print(f"tirecasadi solve: {tire.label}, W = {load:.6g} N, camber = {math.degrees(camber):.4g} deg "
+          f"(ISO inclination {math.degrees(-camber):.4g} deg), V = {speed * 3.6:.4g} km/h ({args.formulation}, "
+          f"{args.backend}, "
           f"{'the paper scheme' if sol.basis is None else f'the converged belt {sol.basis}, {sol.foundation}'}"
-          f"{', junction ends' if sol.ends == 'junction' else ''})")
-    for label, key, unit, f, fmt in SUMMARY:
-        val = sc[key] * f if fmt != "d" else int(sc[key])
-        print(f"  {label:<28} {val:{fmt}} {unit}")
+          f"{', junction ends' if sol.ends == 'junction' else ''})", file=text)
+    blocks = [("paper's frame (x across, side 1 at x = -b/2; y along the travel)", SUMMARY),
+              ("ISO 8855 (X forward, Y left, Z up; road on tire)", SUMMARY_ISO)]
+    for title, rows in (blocks if args.frame == "paper" else blocks[::-1]):
+        print(f" {title}:", file=text)
+        for label, key, unit, f, fmt in rows:
+            val = sc[key] * f if fmt != "d" else int(sc[key])
+            print(f"  {label:<28} {val:{fmt}} {unit}", file=text)
     X, Y, Q, L = pressure_grid(sol)
+    if args.frame == "iso":      # the grid's points in ISO axes (X = y, Y = -x)
+        from .iso import iso_points
+        X, Y = iso_points(X, Y)
+    gx, gy = ("X_m", "Y_m") if args.frame == "iso" else ("x_m", "y_m")
     outputs = []
+    prov = dict(provenance(tire, args.tire), frame_of_the_grid=args.frame)
     if args.json:
-        doc = dict(provenance(tire, args.tire), **sc, readings=sol.readings,
-                   pressure_grid={"x_m": X.tolist(), "y_m": Y.tolist(), "pressure_Pa": Q.tolist(),
-                                  "lifted": L.tolist()})
+        doc = dict(prov, **sc, readings=sol.readings,
+                   pressure_grid={gx: X.tolist(), gy: Y.tolist(), "pressure_Pa": Q.tolist(), "lifted": L.tolist()})
         outputs.append((args.json, compact_json(doc)))
     if args.csv:
         buf = io.StringIO(newline="")
-        for k, v in dict(provenance(tire, args.tire), **sc).items():
+        for k, v in dict(prov, **sc).items():
             buf.write(f"# {k} = {v}\n")
         w = csv.writer(buf)
-        w.writerow(["x_m", "y_m", "pressure_Pa", "lifted"])
+        w.writerow([gx, gy, "pressure_Pa", "lifted"])
         for row in zip(X.ravel(), Y.ravel(), Q.ravel(), L.ravel()):
             w.writerow([f"{row[0]:.6e}", f"{row[1]:.6e}", f"{row[2]:.6e}", int(row[3])])
         outputs.append((args.csv, buf.getvalue()))
@@ -229,11 +294,17 @@ def cmd_solve(args) -> int:
 
 def _write_all(outputs):
     """Write every (path, text) or none: each to a temporary file beside it, then all renamed (a
-    failing second file left the first written, as if the command had worked)."""
+    failing second file left the first written, as if the command had worked).  A path '-' is
+    standard output, written after the files (at most one output may take it)."""
     import tempfile
+    to_stdout = [text for path, text in outputs if str(path) == "-"]
+    if len(to_stdout) > 1:
+        raise CLIError("only one output can be '-' (standard output)")
     done = []
     try:
         for path, text in outputs:
+            if str(path) == "-":
+                continue
             target = Path(path)
             fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent if str(target.parent) else ".")
             done.append((tmp, target))
@@ -241,6 +312,9 @@ def _write_all(outputs):
                 fh.write(text)
         for tmp, target in done:
             os.replace(tmp, target)
+        for text in to_stdout:
+            sys.stdout.write(text)
+            sys.stdout.flush()
     except OSError as e:
         for tmp, _ in done:
             if os.path.exists(tmp):
@@ -252,7 +326,9 @@ def _sweep_fields():
     """The sweep CSV's columns: the operating point, converged, the report's scalars (the schema's),
     the map's, the run's."""
     import tirecasadi as tc
+    from . import iso
     return ([column(k, u) for k, u, _ in tc.layout.OP] + ["converged"] + [c for c, _ in _report_columns()]
+            + [column("iso_" + k, u) for k, u in iso.UNITS.items()]
             + ["peak_pressure_Pa", "lifted_area_m2", "clipped_load_fraction", "iterations", "residual_norm", "error"])
 
 
@@ -329,6 +405,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                        "error": b.reason[i]}
                 if b.converged[i]:
                     row.update({c: float(rep[k][i]) for c, k in cols})
+                    row.update(iso_columns(_batch_row_iso(b.iso, i)))
                     row["clipped_load_fraction"] = float(b.clipped_load_fraction[i])
                     stats = stats or pressure_grid.for_tire(tire, args.formulation)
                     if b.basis is None:
@@ -338,6 +415,13 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                         (row["peak_pressure_Pa"], row["lifted_area_m2"]), _ = stats.evaluate_belt(
                             condensed.prepared(tire, args.formulation), (W, al, V), b.basis, code, b.z[i], False)
                 yield row
+
+
+def _batch_row_iso(v, i):
+    """Point i of a Batch's ISO view (its arrays) as a view of one point."""
+    from . import iso
+    return iso.IsoView(**{k: getattr(v, k)[i] for k in iso.IsoView.__dataclass_fields__ if k != "center_of_pressure"},
+                       center_of_pressure=(v.center_of_pressure[0][i], v.center_of_pressure[1][i]))
 
 
 def _sweep_rows_serial(tire, args, cambers, speeds, loads):
@@ -366,7 +450,7 @@ def cmd_sweep(args) -> int:
     import tirecasadi as tc
     tire = _tire(args.tire)
     loads = value_range(args.load, "load", args.max_points)
-    cambers = value_range(args.camber, "camber", args.max_points)
+    cambers = _camber_of(args, ranged=True)
     speeds = value_range(args.speed, "speed", args.max_points)
     total = len(loads) * len(cambers) * len(speeds)
     if total > args.max_points:
@@ -426,7 +510,7 @@ def cmd_figures(args) -> int:
 
 def cmd_tire_show(args) -> int:
     from .tire import DERIVED, SPEC
-    tire = _tire(args.file)
+    tire = _tire(args.file, "FILE")
     print(f"tire: {tire.label}" + (f" ({args.file})" if args.file else " (default, tirecasadi/data/175SR14.toml)"))
     section = None
     for key, (sec, unit, _, meaning) in SPEC.items():
@@ -450,19 +534,24 @@ def cmd_tire_init(args) -> int:
     """Write a commented tire file (tc.tire_template) to start one's own tire from."""
     import tirecasadi as tc
     path = Path(args.file)
-    if path.exists() and not args.force:
+    if args.file != "-" and path.exists() and not args.force:
         raise CLIError(f"{args.file!r} exists (--force overwrites it)")
-    _write_all([(path, tc.tire_template(args.name))])
+    _write_all([(args.file, tc.tire_template(args.name))])
     print(f"wrote {args.file}: edit the values, then `tirecasadi tire calibrate {args.file} --load ... "
-          "--vertical-stiffness ... --contact-length ...`")
+          "--vertical-stiffness ... --contact-length ...`", file=_talk(args.file))
     return 0
+
+
+def _talk(*outputs):
+    """Where a command's messages go: stderr when one of its outputs is '-' (stdout is the file's)."""
+    return sys.stderr if "-" in outputs else sys.stdout
 
 
 def cmd_tire_calibrate(args) -> int:
     """Fit K_t and D_x (or --free) to measurements (tc.calibrate) and print the residuals;
     --out writes the fitted tire file."""
     import tirecasadi as tc
-    tire = _tire(args.file)
+    tire = _tire(args.file, "FILE")
     load = quantity(args.load, "load")
     kw = {}
     if args.vertical_stiffness is not None:
@@ -473,10 +562,10 @@ def cmd_tire_calibrate(args) -> int:
         r = tc.calibrate(tire, load=load, free=tuple(args.free.split(",")), ends=args.ends, **kw)
     except tc.CalibrationError as e:      # no fitted file: the message on stderr, exit 3
         raise CLIError(f"{e}" + (f"\n  no file written ({args.out})" if args.out else ""), EXIT_SOLVE) from None
-    print(r)
+    print(r, file=_talk(args.out))
     if args.out:      # the file's provenance says what it was fitted to and what it achieves
         _write_all([(args.out, tc.tire_template(r.tire.name, r.tire))])
-        print(f"wrote {args.out}")
+        print(f"wrote {args.out}", file=_talk(args.out))
     return 0
 
 
@@ -484,7 +573,7 @@ def cmd_tire_from_tir(args) -> int:
     """A tire file from a TYDEX / PAC2002 / MF 6.x property file (tc.tire_from_tir; docs/tir.md)."""
     import tirecasadi as tc
     out = Path(args.out)
-    if out.exists() and not args.force:
+    if args.out != "-" and out.exists() and not args.force:
         raise CLIError(f"--out: {args.out!r} exists (--force overwrites it)")
     pressure = None
     if args.pressure is not None:
@@ -509,11 +598,12 @@ def cmd_tire_from_tir(args) -> int:
         if e.argument == "pressure":
             raise CLIError(f"--pressure: {str(e).split(': ', 1)[1]}") from None
         raise
-    print(f"tire {tire.label} from {args.file}:")
+    talk = _talk(args.out)
+    print(f"tire {tire.label} from {args.file}:", file=talk)
     for line in tire.provenance.splitlines():
-        print(f"  {line}")
-    _write_all([(out, tc.tire_template(tire.name, tire))])
-    print(f"wrote {args.out}")
+        print(f"  {line}", file=talk)
+    _write_all([(args.out, tc.tire_template(tire.name, tire))])
+    print(f"wrote {args.out}", file=talk)
     return 0
 
 
@@ -535,15 +625,25 @@ def _basis(text):
 
 def cmd_fmu(args) -> int:
     """Write an FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver (tirecasadi.fmu.build_fmu; docs/fmu.md)."""
+    import tempfile
     from . import fmu
-    try:
-        path = fmu.build_fmu(args.out, _tire(args.tire), model_identifier=args.model_identifier,
-                             basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
-    except fmu.FMUBuildError as e:          # no C compiler, not Linux x86-64, compilation failed
-        raise CLIError(f"fmu: {e}", EXIT_IO) from None
-    except OSError as e:
-        raise CLIError(f"cannot write {args.out!r}: {e}", EXIT_IO) from None
-    print(path)
+    to_stdout = args.out == "-"      # the .fmu's bytes on standard output (built in a temporary directory)
+    tmp = tempfile.TemporaryDirectory() if to_stdout else contextlib.nullcontext(None)
+    with tmp as where:
+        out = Path(where) / f"{args.model_identifier}.fmu" if to_stdout else args.out
+        try:
+            path = fmu.build_fmu(out, _tire(args.tire), model_identifier=args.model_identifier,
+                                 basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
+        except fmu.FMUBuildError as e:          # no C compiler, not Linux x86-64, compilation failed
+            raise CLIError(f"fmu: {e}", EXIT_IO) from None
+        except OSError as e:
+            raise CLIError(f"cannot write {args.out!r}: {e}", EXIT_IO) from None
+        if to_stdout:
+            sys.stdout.flush()
+            sys.stdout.buffer.write(Path(path).read_bytes())
+            sys.stdout.buffer.flush()
+        else:
+            print(path)
     return 0
 
 
@@ -578,6 +678,11 @@ CAMBER_HELP = ("camber angle alpha, like '2 deg' or '-2deg' (a bare number is ra
 SPEED_HELP = ("rolling speed V, like '60 km/h' (a bare number is m/s); at most tc.speed_max(tire), "
               "0.8 x the standing-wave onset (181 km/h for the default tire)")
 RANGE_HELP = "; 'start:stop:step' (stop included, each part with units) or one value"
+INCLINATION_HELP = ("the ISO 8855 inclination angle gamma = -alpha, like '-2 deg', instead of --camber (gamma > 0: "
+                    "the wheel's top leans to -Y, the right; docs/model.md, Conventions)")
+FRAME_HELP = ("the frame the text output leads with and the pressure grid's points are in: paper (default: x "
+              "across the belt, y along the travel) or iso (ISO 8855: X forward, Y left); both sets of "
+              "scalars are always written")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -616,15 +721,19 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Solve one operating point (load, camber, speed) and print the scalars "
                        "in readable units (mm, kPa, mrad).\n" + UNITS, epilog=EXIT_CODES)
     p.add_argument("--load", required=True, metavar="LOAD", help=LOAD_HELP + "; required")
-    p.add_argument("--camber", default="0", metavar="ANGLE", help=CAMBER_HELP + "; default 0")
+    p.add_argument("--camber", default=None, metavar="ANGLE", help=CAMBER_HELP + "; default 0")
+    p.add_argument("--inclination", default=None, metavar="ANGLE", help=INCLINATION_HELP)
     p.add_argument("--speed", default="0", metavar="SPEED", help=SPEED_HELP + "; default 0")
+    p.add_argument("--frame", default="paper", choices=("paper", "iso"), help=FRAME_HELP)
     p.add_argument("--json", default=None, metavar="FILE",
-                   help="also write the scalars (SI: N, m, rad, Pa, m^2, m/s), provenance (version, tire "
-                   "name and parameter hash, frame, units) and the 41 x 41 pressure grid (x_m, y_m [m], "
-                   "pressure_Pa [Pa], lifted) as compact JSON")
+                   help="also write the scalars (SI: N, m, rad, Pa, m^2, m/s; the paper's and the ISO view's, "
+                   "iso_Fz_N, iso_Fy_N, iso_Mx_Nm, ...), provenance (version, tire "
+                   "name and parameter hash, frame, units) and the 41 x 41 pressure grid (x_m, y_m [m], or "
+                   "X_m, Y_m with --frame iso; pressure_Pa [Pa], lifted) as compact JSON ('-': standard output)")
     p.add_argument("--csv", default=None, metavar="FILE",
-                   help="also write the 41 x 41 pressure grid as CSV (x_m, y_m [m], pressure_Pa [Pa], "
-                   "lifted 0/1), the scalars and provenance as '# key = value' lines")
+                   help="also write the 41 x 41 pressure grid as CSV (x_m, y_m [m], or X_m, Y_m with --frame "
+                   "iso; pressure_Pa [Pa], lifted 0/1), the scalars and provenance as '# key = value' lines "
+                   "('-': standard output)")
     common(p)
     p.set_defaults(func=cmd_solve)
 
@@ -639,9 +748,11 @@ def build_parser() -> argparse.ArgumentParser:
                        "ETA) is drawn on stderr when it is a terminal.\n" + UNITS, epilog=EXIT_CODES)
     p.add_argument("--load", required=True, metavar="RANGE", help="loads W" + RANGE_HELP + ", e.g. 1kN:6kN:0.5kN "
                    "(a bare number is N); required")
-    p.add_argument("--camber", default="0", metavar="RANGE", help="camber angles alpha" + RANGE_HELP +
+    p.add_argument("--camber", default=None, metavar="RANGE", help="camber angles alpha" + RANGE_HELP +
                    ", e.g. -2deg:2deg:1deg (a bare number is rad; alpha > 0: side 1 at x = -b/2 is the "
                    "longer side); default 0")
+    p.add_argument("--inclination", default=None, metavar="RANGE", help="ISO 8855 inclination angles gamma"
+                   + RANGE_HELP + " (gamma = -alpha), instead of --camber")
     p.add_argument("--speed", default="0", metavar="RANGE", help="rolling speeds V" + RANGE_HELP +
                    ", e.g. 0:60km/h:30km/h (a bare number is m/s); default 0")
     p.add_argument("--out", required=True, metavar="FILE",
@@ -685,7 +796,7 @@ def build_parser() -> argparse.ArgumentParser:
     q = tsub.add_parser("init", help="write a commented tire file to start from", formatter_class=fmt,
                         description="Write a tire file with every key, its unit (any unit of the same "
                         "dimension is accepted), its physical range and the default's source.", epilog=EXIT_CODES)
-    q.add_argument("file", metavar="FILE", help="the tire file to write (TOML)")
+    q.add_argument("file", metavar="FILE", help="the tire file to write (TOML; '-': standard output)")
     q.add_argument("--name", default="my tire", help="the tire's name in the file (default: 'my tire')")
     q.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
     q.set_defaults(func=cmd_tire_init)
@@ -712,7 +823,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "pressure from NOMPRES (or --pressure), fit K_t to its VERTICAL_STIFFNESS at FNOMIN "
                         "(tc.tire_from_tir) and write the tire file with its provenance.")
     q.add_argument("file", metavar="FILE", help="the .tir property file")
-    q.add_argument("--out", required=True, metavar="TOML", help="the tire file to write; required")
+    q.add_argument("--out", required=True, metavar="TOML", help="the tire file to write ('-': standard output); required")
     q.add_argument("--pressure", default=None,
                    help="inflation pressure, a quantity like '220 kPa' (a bare number is Pa); default: the file's NOMPRES")
     q.add_argument("--name", default=None, help="the tire's name (default: the file's stem)")
@@ -726,7 +837,7 @@ def build_parser() -> argparse.ArgumentParser:
                        "inclination), V; outputs deflection, Fy, Mx, contact length/width/area, centre of pressure, "
                        "peak pressure, lifted area, clipped load fraction, status; one parameter per tire parameter "
                        "(docs/fmu.md). Needs a C compiler and jinja2.")
-    p.add_argument("--out", required=True, metavar="FILE", help="the .fmu file to write")
+    p.add_argument("--out", required=True, metavar="FILE", help="the .fmu file to write ('-': standard output)")
     p.add_argument("--tire", default=None, metavar="FILE",
                    help="tire parameter file, TOML (default: the built-in 175SR14 at 0.18 MPa)")
     p.add_argument("--model-identifier", dest="model_identifier", default="tirecasadi", metavar="ID",

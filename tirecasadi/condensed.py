@@ -82,6 +82,26 @@ def cache_dir() -> Path:
     return Path(base) / "tirecasadi"
 
 
+def writable_cache() -> Path | None:
+    """The cache directory if tables can be written there (made if missing), else None (they stay in
+    memory).  It is made below an existing home or XDG_CACHE_HOME, never the home itself: a HOME
+    that points at a missing directory gets no directory made for it (TIRECASADI_CACHE, the
+    user's own choice, is made with its parents)."""
+    d = cache_dir()
+    try:
+        if not d.is_dir():
+            if os.environ.get("TIRECASADI_CACHE"):
+                d.mkdir(parents=True, exist_ok=True)
+            else:
+                base = d.parent
+                if not (base.is_dir() or base.parent.is_dir()):
+                    return None
+                d.mkdir(parents=True, exist_ok=True)
+        return d if os.access(d, os.W_OK) else None
+    except OSError:
+        return None
+
+
 def _key(tire_vector, code: int) -> str:
     h = hashlib.sha256()
     h.update(np.asarray(tire_vector, dtype="<f8").tobytes())
@@ -95,8 +115,10 @@ def build(tire_vector, code: int, threads: int = 2) -> np.ndarray:
     dom = domain(tire_vector, formulation, readings["end_condition"])
     if not math.isfinite(dom[2]) or dom[2] <= 0:
         raise SpeedError(0.0, dom[2] / layout.CONSTANTS["SPEED_MAX_FRACTION"])
+    where = writable_cache()
+    note = f"once; cached in {where}" if where else "kept in memory only: the cache directory cannot be written"
     timer = threading.Timer(PROGRESS_AFTER, lambda: print("tirecasadi: building the ring table of this tire "
-                                               "(once; cached) ...", file=sys.stderr, flush=True))
+                                               f"({note}) ...", file=sys.stderr, flush=True))
     timer.start()
     try:
         st, prep = compiled.prepare(code, tire_vector, dom, threads)
@@ -153,7 +175,8 @@ def prepared(tire, formulation: str = "consistent", readings: dict | None = None
             if prep is None:
                 prep = build(vec, code)
                 try:
-                    path.parent.mkdir(parents=True, exist_ok=True)
+                    if writable_cache() is None:
+                        raise OSError("no writable cache")
                     tmp = path.with_suffix(f".{os.getpid()}.tmp.npy")
                     np.save(tmp, prep)
                     os.replace(tmp, path)

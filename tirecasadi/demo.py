@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 
@@ -66,5 +67,16 @@ def main() -> int:
     return 0
 
 
+def run() -> int:
+    """main, quiet when the reader closes the pipe (`python -m tirecasadi.demo | head`), as the CLI."""
+    from .cli import _quiet_pipe
+    try:
+        code = main()
+        sys.stdout.flush()
+        return code
+    except BrokenPipeError:
+        return _quiet_pipe()
+
+
 if __name__ == "__main__":
-    raise SystemExit(main())
+    raise SystemExit(run())

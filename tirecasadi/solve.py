@@ -919,7 +919,9 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     no_root = out_of_range & np.isnan(col["theta0"])     # no root inside the envelope (tc_load_range)
     shoulder = out_of_range & ~no_root & ~sides_in_envelope(col["ybar1"], col["ybar2"])
     reason[out_of_range] = "theta0 outside the ring table's range"
-    reason[shoulder] = "load too small for the camber (short side below SIDE_RATIO_MIN of the long side)"
+    reason[shoulder] = (f"load too small for the camber: the patch's short side is below "
+                        f"{100 * layout.CONSTANTS['SIDE_RATIO_MIN']:g} % of the long side (tc.min_load gives the "
+                        "envelope's lower end)")
     if ends == "junction":
         # the junction's theta0 follows from the belt: its envelope is found on the junction
         reason[shoulder] = (f"load too small for the camber (the far side's kinematic half length below "
