@@ -361,6 +361,19 @@ def _warn_pressure_map(clipped, load, camber, speed):
             f"(Solution.clipped_load_fraction; the model's q carries W)"), stacklevel=3)
 
 
+def _warn_batch_pressure_map(clipped, W, al, V):
+    """solve_many's PressureMapWarning, one for the batch: the points whose clipped map carries more
+    than (1 + CLIP_WARN) W (known where the clipped fraction is: pressure_map=True, the belt)."""
+    over = np.flatnonzero(np.nan_to_num(clipped, nan=0.0) > 1 + layout.CONSTANTS["CLIP_WARN"])
+    if over.size:
+        i = over[np.argmax(clipped[over])]
+        warnings.warn(PressureMapWarning(
+            f"at {over.size} of {clipped.size} points the model's q < 0 over part of the patch; the reported "
+            f"(clipped) pressure carries up to {clipped[i]:.3f} W (load {W[i]:.6g} N, camber "
+            f"{math.degrees(al[i]):.3g} deg, speed {V[i]:.6g} m/s; Batch.clipped_load_fraction per point)"),
+            stacklevel=3)
+
+
 def sides_in_envelope(ybar1, ybar2):
     """The envelope's patch condition: the short side's half length positive and at least
     SIDE_RATIO_MIN of the long side's (docs/model.md, "Envelope").  Works on arrays.  C's
@@ -842,25 +855,36 @@ class Batch:
         return df
 
     def to_xarray(self):
-        """An xarray Dataset: dims (load, camber, speed) when the batch is a grid (each input
-        varying along one axis of a 3-D batch, e.g. solve_many(t, W[:, None, None],
-        al[None, :, None], V[None, None, :])), else dim "point" (optional extra `tirecasadi[tables]`)."""
+        """An xarray Dataset with the batch's shape: an axis along which exactly one input (load,
+        camber, speed) varies, and the others are constant, is named after it with that input as its
+        coordinate (solve_many(t, W[:, None], al[None, :], V): dims (load, camber)); other axes are
+        dim_0, dim_1, ... with the inputs as coordinates on all axes; a 0-d batch has none
+        (optional extra `tirecasadi[tables]`)."""
         try:
             import xarray as xr
         except ImportError:
             raise ImportError("Batch.to_xarray needs xarray: pip install 'tirecasadi[tables]'") from None
         cols = self._columns()
-        grid = self.load.ndim == 3 and all(
-            np.all(a == a[tuple(slice(None) if i == ax else slice(0, 1) for i in range(3))])
-            for a, ax in ((self.load, 0), (self.camber, 1), (self.speed, 2)))
-        if grid:
-            dims = ("load", "camber", "speed")
-            coords = {"load": self.load[:, 0, 0], "camber": self.camber[0, :, 0], "speed": self.speed[0, 0, :]}
-            data = {k: (dims, a) for k, a in cols.items() if k not in dims}
-        else:
-            dims = ("point",)
-            coords = {k: ("point", cols[k].ravel()) for k in ("load", "camber", "speed")}
-            data = {k: (dims, a.ravel()) for k, a in cols.items() if k not in ("load", "camber", "speed")}
+        inputs_ = {"load": self.load, "camber": self.camber, "speed": self.speed}
+        nd = self.load.ndim
+
+        def varies(a, ax):      # a varies along axis ax (it has more than one value there)
+            return a.shape[ax] > 1 and not np.all(a == np.take(a, [0], axis=ax))
+
+        dims, coords = [], {}
+        for ax in range(nd):
+            along = [k for k, a in inputs_.items() if varies(a, ax)]
+            only = (len(along) == 1 and not any(varies(inputs_[along[0]], o) for o in range(nd) if o != ax)
+                    and along[0] not in dims)
+            dims.append(along[0] if only else f"dim_{ax}")
+        dims = tuple(dims)
+        for k, a in inputs_.items():
+            if k in dims:
+                ax = dims.index(k)
+                coords[k] = (k, a[tuple(slice(None) if o == ax else 0 for o in range(nd))])
+            else:
+                coords[k] = (dims, a)
+        data = {k: (dims, a) for k, a in cols.items() if k not in inputs_}
         ds = xr.Dataset(data, coords=coords)
         units = self.units()
         for k, u in units.items():
@@ -947,6 +971,7 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
                 clipped[i] = compiled.clipped_load_fraction(prep, ops[i], z[i])[1]
         ia = layout.REPORT_INDEX["a0"]
         coeffs = np.where(ok[:, None], rep[:, ia: ia + 6], np.nan).reshape(shape + (6,))
+    _warn_batch_pressure_map(clipped, W, al, V)
     report = np.where(ok[:, None], rep, np.nan).reshape(shape + (layout.N_REPORT,))
     return Batch(W.reshape(shape), al.reshape(shape), V.reshape(shape), report, coefficients=coeffs,
                  clipped_load_fraction=clipped.reshape(shape), converged=ok.reshape(shape),

@@ -87,6 +87,27 @@ class Tire:
         """Parameter vector in PARAM_NAMES order (input of the compiled solver)."""
         return list(self._vector)
 
+    def to_toml(self, path=None) -> str:
+        """The tire file of this tire (tire_template: every key with its value, unit, range and note;
+        the derived parameters that are overrides written as such), which load_tire reads back equal.
+        Written to ``path`` when given (through a temporary file beside it)."""
+        text = tire_template(self.name, self)
+        if path is not None:
+            import os
+            import tempfile
+            from pathlib import Path
+            target = Path(path)
+            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent if str(target.parent) else ".")
+            try:
+                with os.fdopen(fd, "w", newline="") as fh:
+                    fh.write(text)
+                os.replace(tmp, target)
+            except BaseException:
+                if os.path.exists(tmp):
+                    os.unlink(tmp)
+                raise
+        return text
+
     def replace(self, **changes) -> "Tire":
         """A copy with some parameters changed (validated).  The derived parameters (layout
         DERIVED: D_yy, I, D_z, D_xy, D_ss) follow their sources: replace(D_x=...) updates D_yy
