@@ -60,7 +60,7 @@ def write_layout(outdir: Path) -> None:
     """generated/layout.py and tirecasadi_layout.h from derive/layout.py."""
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
                reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
-               ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA,
+               ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA, variants=_variant_rows(),
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),
@@ -178,6 +178,19 @@ def write_default_tire(outdir: Path) -> None:
     ctx = dict(tire=list(zip(layout.TIRE_NAMES, map(c_double, tire))),
                tables=[(f.upper(), [c_double(v) for v in tables["tables"][f]]) for f in layout.FORMULATIONS[:1]])
     (outdir / "tirecasadi_default_tire.h").write_text(_env().get_template("default_tire.h.j2").render(**ctx))
+
+
+def _variant_rows() -> dict:
+    """The variant table as the templates render it: the Python dict, and per code < 64 the C's
+    formulation code (-1: not a variant code), torque_ends and end condition index (-1)."""
+    t = layout.variant_table()
+    rows = {"py": repr(t), "form": [], "torque": [], "end": []}
+    for code in range(64):
+        f, torque, end = t.get(code, (None, -1, None))
+        rows["form"].append(-1 if f is None else layout.FORMULATIONS.index(f))
+        rows["torque"].append(torque)
+        rows["end"].append(-1 if end is None else layout.END_CONDITIONS.index(end))
+    return rows
 
 
 def main(argv=None) -> int:

@@ -255,6 +255,29 @@ CONSTANTS = {
 ENDS = ("clamped", "junction")
 
 
+def variant_table() -> dict:
+    """The variant codes, the one place their bit layout (CONSTANTS VARIANT_*) is read: code ->
+    (formulation, torque_ends, end condition) for every valid code below 64.  Rendered into the C
+    header (TC_VARIANT_*_OF, indexed by the code) and generated/layout.py (VARIANTS); the
+    canonical code of a reading set, the one tirecasadi.layout.variant_code gives, is the smallest
+    (the end field 0 for the formulation's own end condition, the torque flag unset for its own)."""
+    C = CONSTANTS
+    table = {}
+    for code in range(64):
+        if code & ~(C["VARIANT_BASE"] | C["VARIANT_TORQUE"] | C["VARIANT_END"]):
+            continue
+        base = code & C["VARIANT_BASE"]
+        if base >= len(FORMULATIONS):
+            continue
+        f, other = FORMULATIONS[base], FORMULATIONS[base ^ 1]
+        e = (code & C["VARIANT_END"]) >> C["VARIANT_END_SHIFT"]
+        if e > len(END_CONDITIONS):
+            continue
+        torque = READINGS[other if code & C["VARIANT_TORQUE"] else f]["torque_ends"]
+        table[code] = (f, torque, END_CONDITIONS[e - 1] if e else READINGS[f]["end_condition"])
+    return table
+
+
 def sizes() -> dict:
     """Named sizes (also the C macros TC_N_<NAME>)."""
     n_coef = len(TABLE_Q) * TABLE_N_THETA * TABLE_N_SPEED

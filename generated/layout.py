@@ -100,6 +100,8 @@ REPORT_NAMES = tuple(r[0] for r in REPORT)
 POINT_NAMES = ("theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q", )
 GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
 MAP_EXTREMA_NAMES = ("peak_pressure", "min_pressure", "lifted_area", )
+# the variant codes: code -> (formulation, torque_ends, end condition) (derive/layout.py variant_table)
+VARIANTS = {0: ('consistent', 2, 'continuity'), 1: ('paper', 1, 'shear'), 4: ('consistent', 1, 'continuity'), 5: ('paper', 2, 'shear'), 8: ('consistent', 2, 'continuity'), 9: ('paper', 1, 'continuity'), 12: ('consistent', 1, 'continuity'), 13: ('paper', 2, 'continuity'), 16: ('consistent', 2, 'slope'), 17: ('paper', 1, 'slope'), 20: ('consistent', 1, 'slope'), 21: ('paper', 2, 'slope'), 24: ('consistent', 2, 'normal'), 25: ('paper', 1, 'normal'), 28: ('consistent', 1, 'normal'), 29: ('paper', 2, 'normal'), 32: ('consistent', 2, 'straight'), 33: ('paper', 1, 'straight'), 36: ('consistent', 1, 'straight'), 37: ('paper', 2, 'straight'), 40: ('consistent', 2, 'shear'), 41: ('paper', 1, 'shear'), 44: ('consistent', 1, 'shear'), 45: ('paper', 2, 'shear')}
 TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
 FOUNDATIONS = ('bilateral', 'tensionless')

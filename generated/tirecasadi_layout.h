@@ -80,6 +80,15 @@
 #define TC_TORQUE_ENDS_PAPER 1
 #define TC_END_DEFAULT_PAPER TC_END_SHEAR
 
+/* the variant codes (derive/layout.py variant_table, the one reading of the bit layout): per code
+ * below TC_N_VARIANT_CODES its formulation (TC_CONSISTENT, TC_PAPER; -1: not a variant code), its
+ * torque_ends and its ring end condition (TC_END_*; -1), as initializers of tables indexed by the
+ * code (tc_ring.c: tc_end_condition, tc__formulation_of, tc__torque_ends_of) */
+#define TC_N_VARIANT_CODES 64
+#define TC_VARIANT_FORMULATION_OF { 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
+#define TC_VARIANT_TORQUE_ENDS_OF { 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
+#define TC_VARIANT_END_OF { 0, 4, -1, -1, 0, 4, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1, 1, 1, -1, -1, 1, 1, -1, -1, 2, 2, -1, -1, 2, 2, -1, -1, 3, 3, -1, -1, 3, 3, -1, -1, 4, 4, -1, -1, 4, 4, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
+
 /* TIRE indices */
 #define TC_TIRE_a 0
 #define TC_TIRE_b 1

@@ -106,3 +106,36 @@ def test_shear_condition_range_is_named():
             tc.solve(TIRE, W, 0.0, 0.0, formulation="paper")
         assert e.value.argument == "load"
     assert tc.solve(TIRE, 3500.0, 0.0, 0.0, formulation="paper").theta0 > layout.CONSTANTS["THETA0_MIN_SHEAR"]
+
+
+def test_the_variant_table_is_one_for_python_and_c():
+    """The variant codes' readings exist once (derive/layout.py variant_table), rendered for Python
+    (layout.VARIANTS) and C (TC_VARIANT_*_OF): every code below 64 decodes alike in both, every
+    reading set has one code, and the bit layout the table was built from holds for it
+    (formulation code in VARIANT_BASE, the torque flag, 1 + the end condition in VARIANT_END)."""
+    C = layout.CONSTANTS
+    lib = compiled.clib()
+    seen = set()
+    for code in range(64):
+        v = layout.VARIANTS.get(code)
+        end_c = lib.tc_end_condition(code)
+        if v is None:
+            assert end_c == -1, code
+            continue
+        f, torque, end = v
+        assert end_c == layout.END_CONDITIONS.index(end), code
+        assert code & C["VARIANT_BASE"] == layout.FORMULATION_CODE[f]
+        own = layout.READINGS[f]
+        assert bool(code & C["VARIANT_TORQUE"]) == (torque != own["torque_ends"])
+        field = (code & C["VARIANT_END"]) >> C["VARIANT_END_SHIFT"]
+        assert field == 0 and end == own["end_condition"] or field == 1 + layout.END_CONDITIONS.index(end)
+        canonical = layout.variant_code(f, {"torque_ends": torque, "end_condition": end})
+        assert layout.readings_of_code(canonical) == (f, {"torque_ends": torque, "end_condition": end})
+        seen.add(canonical)
+    n_ends = {r["torque_ends"] for r in layout.READINGS.values()}
+    assert len(seen) == len(layout.FORMULATIONS) * len(n_ends) * len(layout.END_CONDITIONS)
+    assert lib.tc_end_condition(-1) == -1 and lib.tc_end_condition(64) == -1
+    # a table's variant drops the torque reading only
+    for code in seen:
+        f, _, end = layout.VARIANTS[code]
+        assert layout.VARIANTS[layout.table_code(code)] == (f, layout.READINGS[f]["torque_ends"], end)

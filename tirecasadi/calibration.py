@@ -37,6 +37,7 @@ DEFAULT_TARGETS = {"load": 4000.0, "vertical_stiffness": 175e3, "contact_length"
 METRICS = ("vertical_stiffness", "contact_length")
 TOL = 1e-3              # a measurement is met when |achieved / target - 1| < TOL
 BOUND_TOL = 1e-4        # a free parameter is at a bound when within this relative distance of it
+PENALTY = 1e3           # the residual of a trial tire that cannot be solved (far above any reachable one)
 UNITS = {"vertical_stiffness": ("N/mm", 1e-3), "contact_length": ("mm", 1e3)}
 
 
@@ -194,11 +195,22 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
             raise CalibrationError(f"calibration of {', '.join(free)} stopped: the trial tire with {pt} cannot be "
                                    f"solved at W = {load:.6g} N (ends={ends!r}): {e}") from e
 
+    refused = []
+
     def res(p):
-        m = trial(p)
+        # a trial tire the model cannot solve (e.g. its free belt's response has a pole in the table's
+        # domain) is stepped back from: a residual far above any reachable one makes the trust region
+        # reject the step and shrink (the least-squares iterates stay on solvable tires)
+        try:
+            m = trial(p)
+        except CalibrationError as e:
+            if len(refused) < 1000:
+                refused.append(str(e))
+            return [PENALTY] * len(targets)
         return [m[k] / targets[k] - 1 for k in targets]
 
     p0 = np.clip(np.log([getattr(tire, k) for k in free]), lo + 1e-9, hi - 1e-9)
+    trial(p0)                    # the starting tire itself must solve (else the CalibrationError says why)
     out = least_squares(res, p0, x_scale=1.0, diff_step=1e-4, bounds=(lo, hi))
     fitted = _with(tire, free, out.x)
     m = trial(out.x)
@@ -211,8 +223,11 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
             if abs(x - b) <= BOUND_TOL:
                 at_bounds[k] = (getattr(fitted, k), side, layout.TIRE_RANGE[k][0 if side == "lower" else 1])
     limits = ()
+    if refused:
+        limits += (f"{len(refused)} trial tire(s) could not be solved and were stepped back from (the first: "
+                   f"{refused[0].split(': ', 1)[-1][:200]})",)
     if "contact_length" in targets and not abs(resid["contact_length"]) < TOL and resid["contact_length"] < 0:
-        limits = (_contact_length_bound(fitted, load, targets["contact_length"], achieved["contact_length"]),)
+        limits += (_contact_length_bound(fitted, load, targets["contact_length"], achieved["contact_length"]),)
     r = CalibrationResult(tire=fitted, free=free, targets=targets, achieved=achieved, residuals=resid, success=ok,
                           load=load, ends=ends, at_bounds=at_bounds, limits=limits)
     # the fitted tire says what it was fitted to, and how well (its file's notes and provenance)

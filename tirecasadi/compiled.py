@@ -142,6 +142,7 @@ class RingInfo(ctypes.Structure):
 # (tests/codegen/test_generated.py::test_ctypes_signatures_match_the_headers)
 SIGNATURES = {
     "tc_work_size": (ctypes.c_longlong, []),
+    "tc_end_condition": (_i, [_i]),
     "tc_prepare_work_bytes": (ctypes.c_longlong, [_i]),
     "tc_prepare": (_i, [_i, _D, _D, _i, _D, _V]),
     "tc_prepare_from_table": (_i, [_i, _D, _D, _D]),
@@ -298,24 +299,42 @@ def solve(prepared, op, z0=None, tol=1e-10, max_iter=30, newton_on_nine=False, f
 
 
 def _point_buffers():
-    """This thread's (buffer [op, z, point], its address, Stats, byref(Stats), work address,
-    tc_solve_point) for solve_point: tc.solve's one C call, without allocations on the hot path."""
+    """This thread's (buffer [op, z, point], Stats, and tc_solve_point's pointer arguments made
+    once: op, z, byref(Stats), point, work) for solve_point: tc.solve's one C call, without
+    allocations or argument conversions on the hot path."""
     b = getattr(_LOCAL, "point", None)
     if b is None:
         buf, st = np.empty(layout.N_OP + layout.N_Z + layout.SIZES["POINT"]), Stats()
-        b = _LOCAL.point = (buf, buf.ctypes.data, st, ctypes.byref(st), _work().ctypes.data, clib().tc_solve_point)
+        a = buf.ctypes.data
+        ptrs = (ctypes.c_void_p(a), ctypes.c_void_p(a + 8 * _Z0), ctypes.byref(st), ctypes.c_void_p(a + 8 * _Z1),
+                ctypes.c_void_p(_work().ctypes.data))
+        b = _LOCAL.point = (buf, st, ptrs, _untyped("tc_solve_point"))
     return b
+
+
+@lru_cache(maxsize=None)
+def _untyped(name):
+    """The C function without ctypes' per-call argument conversion: for the hot path, whose caller
+    passes ctypes objects of SIGNATURES[name]'s types (c_void_p, byref, int, float as double)."""
+    fn = ctypes.CDLL(str(ensure_library()))[name]       # the same loaded library (dlopen counts)
+    fn.restype = SIGNATURES[name][0]
+    return fn
 
 
 _Z0, _Z1 = layout.N_OP, layout.N_OP + layout.N_Z    # the buffer's z
 
 
-def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, address=None):
+def address(array) -> ctypes.c_void_p:
+    """A numpy array's data pointer as a ctypes argument (the caller keeps the array alive)."""
+    return ctypes.c_void_p(array.ctypes.data)
+
+
+def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, prepared_address=None):
     """(status, z, residual_norm, iterations, point) of tc_solve_point (with TC_CONTINUE): the
     report, the clipped load fraction and the pressure's moments (layout POINT) in one call.
-    ``op`` is (load, camber, speed); ``address`` prepared's (tc.solve's runner keeps it: a numpy
-    array's .ctypes costs about a microsecond a call)."""
-    buf, a, st, st_ref, w, fn = _point_buffers()
+    ``op`` is (load, camber, speed); ``prepared_address`` prepared's (address(prepared): tc.solve's
+    runner keeps it, a numpy array's .ctypes costs about a microsecond a call)."""
+    buf, st, (o, z, st_ref, point, w), fn = _point_buffers()
     buf[0], buf[1], buf[2] = op
     if z0 is None:
         buf[_Z0:_Z1] = 0.0
@@ -323,8 +342,8 @@ def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, address=None):
     else:
         buf[_Z0:_Z1] = z0
         flags = TC_CONTINUE | TC_WARM
-    status = fn(prepared.ctypes.data if address is None else address, a, a + 8 * _Z0, flags, tol, max_iter,
-                st_ref, a + 8 * _Z1, w)
+    status = fn(address(prepared) if prepared_address is None else prepared_address, o, z, flags, ctypes.c_double(tol),
+                int(max_iter), st_ref, point, w)
     out = buf[_Z0:].copy()
     return status, out[: layout.N_Z], st.residual_norm, st.iterations, out[layout.N_Z:]
 

@@ -141,7 +141,7 @@ def prepared(tire, formulation: str = "consistent", readings: dict | None = None
     fast = _MEMORY.get((tire, code))
     if fast is not None:
         return fast
-    table_code = code & ~layout.CONSTANTS["VARIANT_TORQUE"]
+    table_code = layout.table_code(code)
     if table_code != code:
         prep = prepared(tire, formulation, {**(readings or {}), "torque_ends": layout.READINGS[formulation]["torque_ends"]}).copy()
         prep[layout.PREP_FORMULATION] = code

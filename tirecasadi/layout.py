@@ -70,30 +70,29 @@ def readings(formulation: str, torque_ends=None, end_condition=None) -> dict:
     return r
 
 
+VARIANTS = _g.VARIANTS   # variant code -> (formulation, torque_ends, end condition) (derive/layout.py)
+_CANONICAL: dict = {}
+for _code, _v in sorted(VARIANTS.items()):
+    _CANONICAL.setdefault(_v, _code)       # the smallest code of a reading set is its one code
+
+
 def variant_code(formulation: str, r: dict) -> int:
-    """The C variant code: the formulation's code, TC_VARIANT_TORQUE if torque_ends is the other
-    formulation's, and in the field TC_VARIANT_END 1 + the end condition's index in
-    END_CONDITIONS if it is not the formulation's own (0 if it is: one code per variant)."""
-    code = FORMULATION_CODE[formulation]
-    d = READINGS[formulation]
-    if r["torque_ends"] != d["torque_ends"]:
-        code |= CONSTANTS["VARIANT_TORQUE"]
-    if r["end_condition"] != d["end_condition"]:
-        code |= (1 + END_CONDITIONS.index(r["end_condition"])) << CONSTANTS["VARIANT_END_SHIFT"]
-    return code
+    """The C variant code of a formulation and its readings (the schema's table, VARIANTS: the
+    formulation's code with its readings' flags; one code per variant)."""
+    return _CANONICAL[(formulation, r["torque_ends"], r["end_condition"])]
 
 
 def readings_of_code(code: int) -> tuple:
     """(formulation, readings) of a C variant code: the inverse of variant_code."""
-    base = code & CONSTANTS["VARIANT_BASE"]
-    formulation, other = FORMULATIONS[base], FORMULATIONS[base ^ 1]
-    r = dict(READINGS[formulation])
-    if code & CONSTANTS["VARIANT_TORQUE"]:
-        r["torque_ends"] = READINGS[other]["torque_ends"]
-    e = (code & CONSTANTS["VARIANT_END"]) >> CONSTANTS["VARIANT_END_SHIFT"]
-    if e:
-        r["end_condition"] = END_CONDITIONS[e - 1]
-    return formulation, r
+    f, torque, end = VARIANTS[code]
+    return f, {"torque_ends": torque, "end_condition": end}
+
+
+def table_code(code: int) -> int:
+    """The variant code of the ring table a variant uses: the table depends on the end condition
+    (the ring), not on torque_ends (the contact rows)."""
+    f, _, end = VARIANTS[code]
+    return _CANONICAL[(f, READINGS[f]["torque_ends"], end)]
 
 
 def param_vector(tire_vector, op, r: dict):

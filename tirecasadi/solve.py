@@ -443,6 +443,9 @@ def _envelope_error(tire, load, camber, speed, formulation, prep, readings):
     return None
 
 
+_PLANS: dict = {}    # tc.solve's checked options -> (nodes, readings, belt choice, ends, backend or None)
+
+
 def _op_si(load, camber, speed, inclination):
     """load, camber, speed in SI from numbers or pint quantities; camber from the ISO inclination
     gamma = -camber when that is given instead (docs/model.md, conventions)."""
@@ -492,14 +495,35 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     Raises SolveError (never an unconverged result), InputError naming a bad argument.
     """
     load, camber, speed = _op_si(load, camber, speed, inclination)
-    n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
-    readings = inputs.check_readings(formulation, torque_ends, end_condition)
+    # the options' checks and choices, made once per choice of options (the operating point is
+    # checked every call); a choice with a value of another type (a list basis, True for 1) is not
+    # kept and checked each time
+    # (the int-like options' types are in the key: True == 1 hashes alike, but only 1 is a node count)
+    key = (tire, backend, formulation, ring, nodes, extrapolate, torque_ends, end_condition, basis, foundation, ends,
+           type(nodes), type(extrapolate), type(torque_ends),
+           tuple(map(type, basis)) if type(basis) is tuple else type(basis))
+    try:
+        plan = _PLANS.get(key) if z0 is None and backend != "reference" else None
+    except TypeError:            # an unhashable option (a list basis): checked each time
+        plan, key = None, None
+    if plan is not None:
+        inputs.check_operating_point(load, camber, speed, tire, formulation)
+        n, readings, chosen, ends, run = plan
+        readings = dict(readings)
+    else:
+        n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
+        readings = inputs.check_readings(formulation, torque_ends, end_condition)
+        # the paper scheme's own options select it when no belt is asked for (docs/model.md, "Formulations")
+        own = () if backend == "compiled" and ring == "table" and z0 is None else \
+            [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
+        chosen = belt.choose(formulation, basis, foundation, own)
+        ends = belt.check_ends(ends, chosen is not None)
+        run = None
+        if z0 is None and backend != "reference" and key is not None:
+            if chosen is None and ring == "table":    # (ring="full": the runner depends on camber != 0)
+                run = backends.runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
+            _PLANS[key] = (n, dict(readings), chosen, ends, run)
     load, camber, speed = float(load), float(camber), float(speed)
-    # the paper scheme's own options select it when no belt is asked for (docs/model.md, "Formulations")
-    own = () if backend == "compiled" and ring == "table" and z0 is None else \
-        [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
-    chosen = belt.choose(formulation, basis, foundation, own)
-    ends = belt.check_ends(ends, chosen is not None)
     if chosen is not None:
         return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0, ends)
     if z0 is not None:
@@ -515,7 +539,8 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                 raise InputError(name, "the reference backend solves (57) by its own bracket and its ring at "
                                  "`nodes` intervals: it takes no start z0 and no extrapolation")
         return _solve_reference(tire, load, camber, speed, formulation, n, readings)
-    run = backends.runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
+    if run is None:
+        run = backends.runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
     op = (load, camber, speed)
     # the compiled paths run the solve's fallbacks in C (TC_CONTINUE: a failed warm start retries
     # cold, then the continuations in camber and load; tirecasadi.h); backend="casadi", the

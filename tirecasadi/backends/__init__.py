@@ -70,7 +70,7 @@ class CompiledTable(_Backend):
 
     def __init__(self, *args):
         super().__init__(*args)
-        self.address = self.prep.ctypes.data      # the prepared tire lives in condensed's cache
+        self.address = compiled.address(self.prep)      # the prepared tire lives in condensed's cache
 
     def __call__(self, op, z0):
         st, z, rn, it, point = compiled.solve_point(self.prep, op, z0, self.tol, MAX_ITER, self.address)

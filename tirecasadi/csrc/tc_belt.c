@@ -1172,7 +1172,7 @@ void tc__belt_keep_contact(belt_ws *w) { memcpy(w->q0, w->qA, sizeof(double) * (
 /* ------------------------------------------------------------------ entry points */
 static int belt_args(const double *prepared, const double *op, int nx, int ny, int foundation, double *work) {
   if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !work || !tc_belt_basis_ok(nx, ny)) return 0;
-  if (((int)prepared[TC_PREP_FORMULATION] & TC_VARIANT_BASE) != TC_CONSISTENT) return 0;
+  if (tc__formulation_of((int)prepared[TC_PREP_FORMULATION]) != TC_CONSISTENT) return 0;
   const int f = foundation & ~TC_BELT_FLAGS;
   return f == TC_FOUNDATION_BILATERAL || f == TC_FOUNDATION_TENSIONLESS;
 }

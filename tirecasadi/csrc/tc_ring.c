@@ -40,16 +40,17 @@ static const kernels_t KERNELS[2][TC_N_END] = {KROW(consistent), KROW(paper)};
 #error "KERNELS is indexed by the formulation code and the end condition (layout END_CONDITIONS)"
 #endif
 
-int tc_end_condition(int variant) {
-  if ((variant & ~(TC_VARIANT_BASE | TC_VARIANT_TORQUE | TC_VARIANT_END)) != 0) return -1;
-  const int base = variant & TC_VARIANT_BASE;
-  if (base != TC_CONSISTENT && base != TC_PAPER) return -1;
-  const int e = (variant & TC_VARIANT_END) >> TC_VARIANT_END_SHIFT;
-  if (e > TC_N_END) return -1;
-  return e ? e - 1 : (base == TC_CONSISTENT ? TC_END_DEFAULT_CONSISTENT : TC_END_DEFAULT_PAPER);
-}
+/* the variant codes' readings, from the schema's table (generated/tirecasadi_layout.h) */
+static const signed char FORMULATION_OF[TC_N_VARIANT_CODES] = TC_VARIANT_FORMULATION_OF;
+static const signed char TORQUE_ENDS_OF[TC_N_VARIANT_CODES] = TC_VARIANT_TORQUE_ENDS_OF;
+static const signed char END_OF[TC_N_VARIANT_CODES] = TC_VARIANT_END_OF;
+
+static int code_in(int variant) { return variant >= 0 && variant < TC_N_VARIANT_CODES && FORMULATION_OF[variant] >= 0; }
+int tc_end_condition(int variant) { return code_in(variant) ? END_OF[variant] : -1; }
+int tc__formulation_of(int variant) { return code_in(variant) ? FORMULATION_OF[variant] : -1; }
+int tc__torque_ends_of(int variant) { return code_in(variant) ? TORQUE_ENDS_OF[variant] : -1; }
 static int variant_ok(int f) { return tc_end_condition(f) >= 0; }
-static const kernels_t *kernels_of(int f) { return &KERNELS[f & TC_VARIANT_BASE][tc_end_condition(f)]; }
+static const kernels_t *kernels_of(int f) { return &KERNELS[tc__formulation_of(f)][tc_end_condition(f)]; }
 
 /* output layouts of the kernels (generated; the same for both formulations) */
 #define IPE_J TC_K_RING_IP_END_CONSISTENT_J

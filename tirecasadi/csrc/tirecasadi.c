@@ -63,15 +63,13 @@ int tc__all_finite(const double *x, int n) {
 }
 
 /* ------------------------------------------------------------------ prepared tires */
-/* a variant code: the formulation (TC_CONSISTENT, TC_PAPER) plus TC_VARIANT_* reading flags */
+/* a variant code: the formulation (TC_CONSISTENT, TC_PAPER) and its readings, from the schema's
+ * table (tc__formulation_of, tc__torque_ends_of, tc_end_condition in tc_ring.c) */
 static int formulation_ok(int f) { return tc_end_condition(f) >= 0; }
-#define BASE(f) ((f) & TC_VARIANT_BASE)
+#define BASE(f) tc__formulation_of(f)
 
 /* the readings of a variant code after the operating point in p (layout READING) */
-static double torque_ends(int f) {
-  static const double ends[2] = {TC_TORQUE_ENDS_CONSISTENT, TC_TORQUE_ENDS_PAPER};
-  return ends[(f & TC_VARIANT_TORQUE) ? 1 - BASE(f) : BASE(f)];
-}
+static double torque_ends(int f) { return tc__torque_ends_of(f); }
 
 /* the cheap checks of a prepared tire on every call (formulation code, table domain); the
  * full check (every value finite) is done once, when it is prepared */
@@ -123,7 +121,7 @@ int tc_prepare_from_table(int formulation, const double *tire, const double *tab
 
 /* the junction of the ring and the contact belt (its RING_JUNCTION columns) is the consistent
  * formulation's: the paper's keeps (12), (13) at (0, 0) */
-static int has_junction(int formulation) { return (formulation & TC_VARIANT_BASE) == TC_CONSISTENT; }
+static int has_junction(int formulation) { return tc__formulation_of(formulation) == TC_CONSISTENT; }
 
 /* Richardson extrapolation over levels of n, 2n, 4n intervals (error c2 h^2 + c4 h^4 + ...) */
 static void richardson(int levels, const double q[3][TC_N_TABLE_Q], double *out, int n) {
@@ -242,10 +240,10 @@ int tc_table_domain(int variant, const double *tire, double *domain) {
     return TC_BAD_INPUT;
   /* the shear end condition (22) with the printed (6) (the paper formulation) has a pole in theta0
    * below TC_THETA0_MIN_SHEAR (docs/model.md, "Readings", "Torsion in (6)") */
-  const int shear = (variant & TC_VARIANT_BASE) == TC_PAPER && tc_end_condition(variant) == TC_END_SHEAR;
+  const int shear = tc__formulation_of(variant) == TC_PAPER && tc_end_condition(variant) == TC_END_SHEAR;
   /* the consistent formulation's V_c is the rule's (one scan); the paper's its own */
-  const double vc = (variant & TC_VARIANT_BASE) == TC_CONSISTENT ? vc_consistent
-                                                                  : tc_critical_speed(variant & TC_VARIANT_BASE, tire);
+  const double vc = tc__formulation_of(variant) == TC_CONSISTENT ? vc_consistent
+                                                                : tc_critical_speed(tc__formulation_of(variant), tire);
   if (!(vc > 0.0) || !isfinite(vc)) return TC_BAD_INPUT;
   domain[TC_TD_theta_min] = shear ? TC_THETA0_MIN_SHEAR : TC_THETA0_MIN;
   domain[TC_TD_theta_max] = TC_THETA0_MAX;

@@ -53,7 +53,8 @@ int tc_tire_derived(const double *tire, const int *override, double *tire_out, d
  * (60): 2 consistent, 1 paper) and in the field TC_VARIANT_END the ring's third end condition:
  * (1 + TC_END_*) << TC_VARIANT_END_SHIFT, or 0 for the formulation's own (TC_END_DEFAULT_*:
  * continuity consistent, the shear condition (22) paper).  A table depends on TC_VARIANT_END
- * (the ring), not on TC_VARIANT_TORQUE (the contact rows).
+ * (the ring), not on TC_VARIANT_TORQUE (the contact rows).  The valid codes and their readings are
+ * the schema's table (derive/layout.py variant_table: TC_VARIANT_*_OF in tirecasadi_layout.h).
  */
 /* The ring's third end condition of a variant code (TC_END_*), or -1 if the code is invalid. */
 int tc_end_condition(int variant);
