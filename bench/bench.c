@@ -70,6 +70,30 @@ int main(int argc, char **argv) {
     for (int i = 0; i < n; ++i)
       tc_solve_point(prep, op + i * TC_N_OP, z, TC_CONTINUE, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, point, work);
   const double point_us = (now() - t0) / ((double)reps * n) * 1e6;
+  /* the paper-scheme FMU's step in C (tirecasadi_fmu.c outputs()): the warm solve along the sweep,
+   * then the moments, the map's extremes (tc_pressure_extrema) and, where q < 0 somewhere, the
+   * clipped load fraction; and the extremes alone at each point's solution */
+  double mom[3], ext[TC_N_MAP_EXTREMA], frac;
+  double t_ext = 0.0;
+  t0 = now();
+  for (int r = 0; r < reps; ++r)
+    for (int i = 0; i < n; ++i) {
+      tc_solve(prep, op + i * TC_N_OP, z, (i > 0 ? TC_WARM : 0) | TC_CONTINUE, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep,
+               work);
+      tc_pressure_moments(prep, op + i * TC_N_OP, z, mom, work);
+      tc_pressure_extrema(prep, op + i * TC_N_OP, z, ext, work);
+      if (ext[TC_MX_min_pressure] < 0.0) tc_clipped_load_fraction(prep, op + i * TC_N_OP, z, &frac, work);
+    }
+  const double fmu_step_us = (now() - t0) / ((double)reps * n) * 1e6;
+  int lifted = 0;
+  for (int i = 0; i < n; ++i) {
+    tc_solve(prep, op + i * TC_N_OP, z, TC_CONTINUE, TC_RESIDUAL_TOL, TC_MAX_ITER, &st, rep, work);
+    const double t1 = now();
+    for (int r = 0; r < reps; ++r) tc_pressure_extrema(prep, op + i * TC_N_OP, z, ext, work);
+    t_ext += now() - t1;
+    lifted += ext[TC_MX_lifted_area] > 0.0;
+  }
+  const double extrema_us = t_ext / ((double)reps * n) * 1e6;
   /* parts of a solve at the first point's solution: the load row (57) and its derivative (the
    * scalar Newton in theta0), the rows with their Jacobian in the other eight unknowns (the
    * linear step), the rows alone (the check), the table at one speed */
@@ -114,10 +138,12 @@ int main(int argc, char **argv) {
   for (int j = 0; j < k; ++j) tcg_contact_full_consistent(arg, res, NULL, w, 0);
   const double t_r = (now() - t0) / k;
   printf("{\"points\": %d, \"reps\": %d, \"fails\": %d, \"cold_us\": %.3f, \"cold_nocache_us\": %.3f, "
-         "\"warm_us\": %.3f, \"point_us\": %.3f, \"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, "
+         "\"warm_us\": %.3f, \"point_us\": %.3f, \"fmu_step_us\": %.3f, \"extrema_us\": %.3f, \"lifted_points\": %d, "
+         "\"cold_iterations_mean\": %.3f, \"warm_iterations_mean\": %.3f, "
          "\"rows_and_jacobian_us\": %.3f, \"rows_jacobian_dq_us\": %.3f, \"rows_us\": %.3f, \"load_row_us\": %.3f, \"table_slice_us\": %.3f, "
          "\"unknowns\": %d}\n",
-         n, reps, fails, cold * 1e6, cold_nocache * 1e6, warm * 1e6, point_us, (double)it_cold / n, (double)it_warm / n,
+         n, reps, fails, cold * 1e6, cold_nocache * 1e6, warm * 1e6, point_us, fmu_step_us, extrema_us, lifted,
+         (double)it_cold / n, (double)it_warm / n,
          t_rj * 1e6, t_full * 1e6, t_r * 1e6, t_load * 1e6, t_slice * 1e6, TC_N_Z);
   free(op);
   free(work);

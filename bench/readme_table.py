@@ -9,7 +9,8 @@ rows = f'''| C driver, cold solve (default guess) | {cd['cold_us']:.1f} µs | �
 | C driver, warm solve, previous point 1 kN away | {cd['warm_us']:.1f} µs | ≤ 10 µs | {m(cd['warm_us'] <= 10)} |
 | C driver, warm solve, previous point 50 N away | {fs['warm_us']:.1f} µs | ≤ 10 µs | {m(fs['warm_us'] <= 10)} |
 | Python `tc.solve`, one call | {r['python_solve_us']:.0f} µs | ≤ 100 µs | {m(r['python_solve_us'] <= 100)} |
-| `tc.solve` over its one C call (`tc_solve_point` {r['c_point_us']:.1f} µs: the solve, clipped fraction, moments) | {r['python_solve_overhead_us']:.1f} µs | ≤ 10 µs | {m(r['python_solve_overhead_us'] <= 10)} (the argument checks, the ctypes call, the Solution) |
+| `tc.solve` over its one C call (`tc_solve_point` {r['c_point_us']:.1f} µs: the solve, clipped fraction, moments) | {r['python_solve_overhead_us']:.1f} µs | | (the argument checks, the ctypes call, the Solution) |
+| `tc.solve` over the bare C solve (`tc_solve` cold at that point, {r.get('c_solve_at_point_us', float('nan')):.1f} µs) | {r.get('python_solve_over_c_solve_us', float('nan')):.1f} µs | ≤ 10 µs | {m(r.get('python_solve_over_c_solve_us', 99) <= 10)} (the clipped fraction and moments in C, ~3 µs, then Python) |
 | Python `tc.solve_many`, per point, 1 thread (the 50 N sweeps) | {r['python_solve_many_threads1_us_per_point']:.1f} µs | ≤ 1.5× C driver (same sweeps) | {'met' if r['ratios']['python_batch_over_c_driver'] <= 1.5 else 'not met'} ({r['ratios']['python_batch_over_c_driver']:.2f}×) |
 | `tc.solve_many` throughput, 2 cores | {r['solve_many_points_per_minute']/1e6:.1f} M points/min | ≥ 3 M/min | {m(r['solve_many_points_per_minute'] >= 3e6)} ({r['solve_many_sweep']['points']} points; {r['solve_many_sweep']['bytes_per_point']} B of unknowns per point) |
 | reference backend (NumPy/SciPy) | {r['reference_solve_us']/1e3:.0f} ms | ≥ 300× compiled | {m(r['ratios']['reference_over_compiled'] >= 300)} ({r['ratios']['reference_over_compiled']:.0f}×) |
@@ -21,6 +22,8 @@ rows = f'''| C driver, cold solve (default guess) | {cd['cold_us']:.1f} µs | �
 | `make regenerate` | {r['regenerate_s']:.0f} s | ≤ 60 s | {m(r['regenerate_s'] <= 60)} |
 | `import tirecasadi` | {r['import_tirecasadi_s']*1e3:.0f} ms | | |
 | FMU `doStep` (fmpy, setReal + doStep; the default FMU, junction ends) | {r.get('fmu_dostep_us', float('nan'))/1e3:.1f} ms | | |
+| FMU `doStep` (fmpy, setReal + doStep; the paper-scheme FMU) | {r.get('fmu_paper_dostep_us', float('nan')):.0f} µs | | (fmpy's Python calls included) |
+| paper-scheme FMU step in C over its warm solve (the ramp 2→6 kN, −2→2°: {r['c_fmu_ramp']['fmu_step_us']:.1f} µs against {r['c_fmu_ramp']['warm_us']:.1f} µs) | {r['c_fmu_ramp']['fmu_step_us'] - r['c_fmu_ramp']['warm_us']:.1f} µs | ≤ 10 µs | {m(r['c_fmu_ramp']['fmu_step_us'] - r['c_fmu_ramp']['warm_us'] <= 10)} (moments, `tc_pressure_extrema` {r['c_fmu_ramp']['extrema_us']:.1f} µs, {r['c_fmu_ramp']['lifted_points']} of {r['c_fmu_ramp']['points']} points lifted) |
 '''
 # the converged contact belt (issue 17): cold C solves per basis, the batch, the Python call
 _default = r["belt_default_basis"] if "belt_default_basis" in r else [11, 6]

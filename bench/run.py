@@ -77,14 +77,15 @@ def c_belt(points, bases=BELT_BASES, reps=3):
     return _run_c("bench_belt.c", points, [str(reps)] + [str(v) for bs in bases for v in bs])
 
 
-def fmu_dostep_us(steps: int = 300) -> float:
-    """The FMU's fmi2DoStep [us] (docs/fmu.md): built once, driven by fmpy's FMU2Slave with a
-    load ramp 2 -> 6 kN and a camber sweep -2 -> 2 deg over the steps."""
+def fmu_dostep_us(steps: int = 300, basis=None) -> float:
+    """The FMU's fmi2DoStep [us] (docs/fmu.md): built once (basis as build_fmu's: None the default
+    FMU, "paper" the paper's scheme), driven by fmpy's FMU2Slave with a load ramp 2 -> 6 kN and a
+    camber sweep -2 -> 2 deg over the steps."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
     from tirecasadi.fmu import build_fmu
     with tempfile.TemporaryDirectory() as tmp:
-        path = build_fmu(Path(tmp) / "t.fmu")
+        path = build_fmu(Path(tmp) / "t.fmu", basis=basis)
         md = read_model_description(str(path))
         vr = {v.name: v.valueReference for v in md.modelVariables}
         d = extract(str(path), unzipdir=str(Path(tmp) / "x"))
@@ -126,8 +127,11 @@ def main() -> int:
     res["python_solve_us"] = timeit(lambda: tc.solve(tire, W, a, V, basis="paper")) * 1e6
     # the edge's cost (issue 19, item 6: at most 10 us): tc.solve over the one C call it makes at
     # this point (tc_solve_point: the solve, the clipped load fraction and the moments)
-    res["c_point_us"] = c_driver([(W, a, V)])["point_us"]
+    at = c_driver([(W, a, V)])
+    res["c_point_us"] = at["point_us"]
+    res["c_solve_at_point_us"] = at["cold_us"]        # the bare C solve (tc_solve, cold) at this point
     res["python_solve_overhead_us"] = res["python_solve_us"] - res["c_point_us"]
+    res["python_solve_over_c_solve_us"] = res["python_solve_us"] - res["c_solve_at_point_us"]
     res["python_solve_converged_us"] = timeit(lambda: tc.solve(tire, W, a, V)) * 1e6   # the default
     # per point, the same points and start policy as the C driver's warm sweep (486 points of
     # 50 N load sweeps, warm along each sweep of 81 points): amortizes the per-call overhead
@@ -159,6 +163,11 @@ def main() -> int:
     res["table_build_s"] = time.perf_counter() - t0
 
     res["fmu_dostep_us"] = fmu_dostep_us()
+    res["fmu_paper_dostep_us"] = fmu_dostep_us(basis="paper")
+    # the paper-scheme FMU's step in C along the same ramp (its outputs() beyond the warm solve:
+    # the moments, tc_pressure_extrema and, where q < 0, the clipped fraction)
+    ramp = [(2000.0 + 4000.0 * k / 300, math.radians(-2 + 4 * k / 300), 10.0) for k in range(300)]
+    res["c_fmu_ramp"] = c_driver(ramp)
 
     # the converged contact belt (docs/model.md, "The contact belt's weak form")
     res["c_belt"] = c_belt(pts)

@@ -128,7 +128,7 @@ def test_grid_batch_as_xarray_and_pandas():
     df = b.to_pandas()
     assert len(df) == 12 and set(["load", "camber", "speed", "iso_Fy", "converged"]) <= set(df.columns)
     flat = tc.solve_many(TIRE, [3000.0, 4000.0, 5000.0], 0.01).to_xarray()
-    assert dict(flat.sizes) == {"point": 3}
+    assert dict(flat.sizes) == {"load": 3}      # the axis the one varying input spans is named after it
 
 
 def test_c_entry_of_the_moments_equals_the_function():

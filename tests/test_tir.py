@@ -94,7 +94,7 @@ def test_chrono_pac2002_files_map_and_meet_their_vertical_stiffness(name):
     # fit's tolerance 1e-3 and the table's error
     s = tc.solve(t, v["FNOMIN"], ends="clamped", basis="paper")
     assert v["FNOMIN"] / s.deflection == pytest.approx(v["VERTICAL_STIFFNESS"], rel=2e-3)
-    assert t.K_t != tc.load_tire().K_t                # fitted (with D_x) from the default's values
+    assert t.K_r0 != tc.load_tire().K_r0 and t.K_t == tc.load_tire().K_t   # K_r0 fitted, the rest kept
     prov = t.provenance
     assert name in prov and "targets met" in prov and "contact length: not fitted" in prov
     assert "camber stiffness" in prov and "not fitted" in prov

@@ -221,8 +221,8 @@ def contact_length(tf: TirFile, deflection: float, r0: float, f_length: float = 
 def tire_from_tir(path, pressure=None, *, ends: str | None = None, name: str | None = None):
     """A Tire from a TYDEX / PAC2002 / MF 6.x property file (docs/tir.md): the geometry from the file's
     dimensions, the pressure from `pressure` [Pa or a pint quantity] or NOMPRES, the stiffness fitted by
-    tc.calibrate to VERTICAL_STIFFNESS at FNOMIN (K_t and D_x; with the MF-Swift contact length too
-    when the file has it), every other parameter the default tire's.  `ends`: tc.calibrate's (default: the model's
+    tc.calibrate to VERTICAL_STIFFNESS at FNOMIN (K_r0; K_t and D_x with the MF-Swift contact length
+    too when the file has it), every other parameter the default tire's.  `ends`: tc.calibrate's (default: the model's
     default, the junction).  The Tire's provenance names the file, its key values, the rules, the fit's
     residuals and the file's camber stiffness beside the model's.  Raises InputError (a bad file or
     key, naming it), TireFileError (a mapped tire outside the model's ranges: the C rules' message)
@@ -264,8 +264,8 @@ def tire_from_tir(path, pressure=None, *, ends: str | None = None, name: str | N
         lines.append(f"note: the file's radii give a section height {1e3 * height:.4g} mm, its ASPECT_RATIO x WIDTH "
                      f"{1e3 * ar * width:.4g} mm ({100 * (ar * width / height - 1):+.3g} %); the rules use the radii")
     lines += [f"rule {k}: {RULES[k]} = {v:.6g}" for k, v in geometry.items() if k != "p"]
-    lines.append("kept from the default tire " + base.label + ": every other parameter (phi_D, Gamma, rho, K_r0, "
-                 "kappa_r, xi_s, K_s, the contact belt, the tread)")
+    lines.append("kept from the default tire " + base.label + ": every other parameter (phi_D, Gamma, rho, "
+                 "kappa_r, xi_s, K_s, K_t, the contact belt, the tread; K_r0 is fitted below)")
     notes = dict(base.notes)
     for k in geometry:
         notes[k] = f"{RULES[k]} ({Path(tf.path).name})"
@@ -276,14 +276,16 @@ def tire_from_tir(path, pressure=None, *, ends: str | None = None, name: str | N
     except TireFileError as e:
         raise TireFileError(e.argument, f"{str(e).split(': ', 1)[-1]} (the tire mapped from {tf.path} by "
                             "docs/tir.md's rules is outside the model's ranges)") from None
-    # K_t and D_x, as tc.calibrate's default: with the stiffness alone the pair is under-determined and
-    # the fit moves both from the default tire's values (K_t alone cannot soften the 185/80R14 on the
-    # junction ends: at its lower bound it stays 3 % too stiff, docs/tir.md)
+    # one measurement, one parameter: the sidewall's radial stiffness K_r0 (what a tire's vertical
+    # stiffness is made of beside the inflation; K_t alone cannot soften the 185/80R14 on the junction
+    # ends, and K_t with D_x is under-determined and walks into tires whose table has a pole,
+    # docs/tir.md); with a contact length too, tc.calibrate's default pair K_t, D_x
     targets = {"vertical_stiffness": kz}
-    free = ("K_t", "D_x")
+    free = ("K_r0",)
     length = contact_length(tf, fz / kz, r0)
     if length is not None:
         targets["contact_length"] = length
+        free = ("K_t", "D_x")
     r = calibrate(start, load=fz, free=free, ends=ends, **targets)
     t = r.tire
     extra = []

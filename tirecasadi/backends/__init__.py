@@ -44,7 +44,12 @@ class _Backend:
         # pole, docs/model.md "Readings"); without camber that response does not enter (T = M = 0)
         prep = condensed.prepared(tire, formulation, readings) if ring == "table" or camber != 0 else None
         self.prep = prep if ring == "table" else None
-        self.tol = RESIDUAL_TOL if ring == "table" else RESIDUAL_TOL_FULL
+
+
+    @property
+    def tol(self) -> float:
+        """The contact rows' tolerance (read at each call: a backend is made once per choice)."""
+        return RESIDUAL_TOL if self.ring == "table" else RESIDUAL_TOL_FULL
 
     @cached_property
     def tv(self):
