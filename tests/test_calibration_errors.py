@@ -7,6 +7,8 @@ import subprocess
 import sys
 import warnings
 
+import math
+
 import pytest
 
 import tirecasadi as tc
@@ -93,3 +95,25 @@ def test_cli_failed_calibration_exits_3_with_the_reason_and_writes_nothing(tmp_p
     assert "# provenance:" in text and "target 190 N/mm, achieved 190 N/mm" in text and "targets met" in text
     t = tc.load_tire(out)
     assert metrics(t, 4000.0, "clamped")["vertical_stiffness"] == pytest.approx(190e3, rel=2e-3)
+
+
+def test_a_fit_steps_back_from_trial_tires_it_cannot_solve(monkeypatch):
+    """A trial tire that cannot be solved is a rejected step, not the end of the fit (a stand-in model
+    whose tires below K_r0 = 4.2e5 fail, as one whose table has a pole): a target met at K_r0 = 4.51e5
+    is reached although the fit's steps cross into the failing region; one that needs 3.2e5 is a
+    CalibrationError that says trial tires were stepped back from."""
+    import tirecasadi.calibration as cal
+    from tirecasadi.errors import SolveError
+
+    def fake(t, load, ends=None):
+        if t.K_r0 < 4.2e5:
+            raise SolveError("ring table build (a pole)", math.inf, 0.0, {})
+        return {"vertical_stiffness": 175e3 * (t.K_r0 / 5e5) ** 0.5}
+
+    monkeypatch.setattr(cal, "metrics", fake)
+    base = tc.load_tire()
+    r = tc.calibrate(base, load=4000.0, vertical_stiffness=175e3 * 0.95, free=("K_r0",))
+    assert r.success and r.tire.K_r0 == pytest.approx(5e5 * 0.95 ** 2, rel=2e-3)
+    with pytest.raises(tc.CalibrationError) as e:     # beyond the solvable region: it says what it met
+        tc.calibrate(base, load=4000.0, vertical_stiffness=175e3 * 0.8, free=("K_r0",))
+    assert "stepped back" in str(e.value)

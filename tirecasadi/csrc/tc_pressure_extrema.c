@@ -29,8 +29,8 @@
                                  * below it is at round-off; an extreme's value errs by ~ q_ss S_TOL^2 */
 #define XI_SPLIT 1e-6           /* where the lifted part's shape changes, in xi: the pieces' rule then
                                  * integrates a sliver of the other shape, an error ~ XI_SPLIT^1.5 */
-#define XI_TOL 1e-6             /* Brent's tolerance in xi: at an interior extreme the value's error is
-                                 * ~ q_xixi XI_TOL^2 (~1e-11 relative); at an edge the edge's own column */
+#define XI_TOL 1e-5             /* Brent's tolerance in xi: at an interior extreme the value's error is
+                                 * ~ q_xixi XI_TOL^2 (~1e-10 relative); at an edge the edge's own column */
 
 typedef struct {
   double lo, hi, neg; /* min and max of q on [-1, 1], the length of {s : q(s) < 0} */

@@ -49,8 +49,11 @@ long long tc_work_size(void) {
 /* call a generated Function with inputs in[0..] and outputs out[0..]; w = the caller's work */
 int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work) {
   double *w = work + CACHE_SIZE;
-  const casadi_real *arg[MAX_ARG] = {0};
-  casadi_real *res[MAX_ARG] = {0};
+  /* the Functions' largest argument arrays (the registry's; the part past a Function's inputs is
+   * its scratch): NULL for the inputs and outputs not given */
+  if (n_in > TCG_SZ_ARG_MAX || n_out > TCG_SZ_RES_MAX) return 1;
+  const casadi_real *arg[TCG_SZ_ARG_MAX] = {0};
+  casadi_real *res[TCG_SZ_RES_MAX] = {0};
   for (int i = 0; i < n_in; ++i) arg[i] = in[i];
   for (int i = 0; i < n_out; ++i) res[i] = out[i];
   return f(arg, res, NULL, w, 0);
