@@ -281,8 +281,73 @@ class Model:
         yb = st["c"] - st["tanb"] * x
         q_at = [self.pressure_at(S, x, yb * s)[0] for s in (1.0, 0.0, 0.5, -0.5)]
         A, B, C = q_at[0], q_at[1] - q_at[0], (q_at[2] - q_at[3]) * (4.0 / 3.0)
-        self._check_row_form(S, xi, x, yb, A, B, C)
+        if isinstance(xi, ca.SX) and xi.is_symbolic():      # (a column at a fixed xi: the same form)
+            self._check_row_form(S, xi, x, yb, A, B, C)
         return A, B, C, yb
+
+    def pressure_lower_bound(self):
+        """A lower bound of the model's q (48) over the patch from the solution (the
+        pressure_lower_bound Function; tc_solve_point: where it is > 0 the clipped map is q itself,
+        whose load is the closed-form moment, and the quadrature of pressure_fractions is not
+        needed).  Along a column q = A + B u + C v with u = (1 - s^2)^2 in [0, 1] and v = s (1 - s^2)
+        in [-v*, v*], v* = 2 / (3 sqrt 3): q >= A + min(B, 0) - |C| v*, which is at least the
+        smallest of P = A + B -+ C v* and A -+ C v*.  A, B, C are polynomials in xi = 2x/b of degree
+        <= 9 (f quintic times ybar^4, ybar linear; checked here): each P is given by its values at
+        10 Chebyshev nodes, and its Bernstein coefficients on [-1, 0] and [0, 1] (a constant
+        matrix) bound it from below.  Outputs: the bound and the largest |coefficient| (its
+        round-off's scale)."""
+        import numpy as np
+        n = 10
+        nodes = np.cos(np.pi * (2 * np.arange(n) + 1) / (2 * n))      # Chebyshev nodes in [-1, 1]
+        V = np.vander(nodes, n, increasing=True)                        # values = V @ monomial coefficients
+        mats = []
+        for lo, hi in ((-1.0, 0.0), (0.0, 1.0)):
+            # monomials in xi -> monomials in t on [lo, hi] (xi = lo + (hi - lo) t) -> Bernstein
+            Tm = np.zeros((n, n))
+            for j in range(n):                                          # xi^j = sum_k C(j,k) lo^(j-k) (h t)^k
+                for k in range(j + 1):
+                    Tm[k, j] = math.comb(j, k) * lo ** (j - k) * (hi - lo) ** k
+            Bm = np.zeros((n, n))                                       # Bernstein coeff b_i = sum_k C(i,k)/C(d,k) m_k
+            d = n - 1
+            for i in range(n):
+                for k in range(i + 1):
+                    Bm[i, k] = math.comb(i, k) / math.comb(d, k)
+            mats.append(Bm @ Tm @ np.linalg.inv(V))
+        S = ca.SX.sym("S", len(layout.MAP_STATE))
+        forms = [self.column_form(S, float(x))[:3] for x in nodes]
+        vstar = 2.0 / (3.0 * math.sqrt(3.0))
+        polys = [[A + B - C * vstar for A, B, C in forms], [A + B + C * vstar for A, B, C in forms],
+                 [A - C * vstar for A, B, C in forms], [A + C * vstar for A, B, C in forms]]
+        lb, scale = None, 0
+        for vals in polys:
+            for M in mats:
+                for row in M:
+                    c = sum(float(m) * v for m, v in zip(row, vals))
+                    lb = c if lb is None else ca.fmin(lb, c)
+                    scale = ca.fmax(scale, ca.fabs(c))
+        self._check_column_degree(S, nodes)
+        zS, PS = ca.SX.sym("z", N_Z), ca.SX.sym("p", N_P)
+        body = ca.Function("bound", [S], [lb, scale], {"cse": True})
+        out = body(ca.vertcat(*self.map_state(zS, PS)))
+        return ca.Function("pressure_lower_bound", [zS, PS], [ca.vertcat(*out)], ["z", "p"], ["bound_scale"],
+                           {"cse": True})
+
+    def _check_column_degree(self, S, nodes):
+        """The build's check that A, B, C are polynomials of degree <= 9 in xi (what the bound's
+        interpolation at 10 nodes assumes): the interpolant through the nodes meets them at other xi."""
+        import numpy as np
+        xi = ca.SX.sym("xi")
+        f = ca.Function("form", [S, xi], [ca.vertcat(*self.column_form(S, xi)[:3])])
+        sv = [0.7 + 0.3 * math.sin(1.3 * k) for k in range(S.numel())]
+        at = np.array([np.array(f(sv, float(x))).ravel() for x in nodes])          # (10, 3)
+        for x in (0.123, -0.77, 0.95):
+            L = np.array([np.prod([(x - nodes[m]) / (nodes[k] - nodes[m]) for m in range(len(nodes)) if m != k])
+                          for k in range(len(nodes))])
+            exact = np.array(f(sv, x)).ravel()
+            gap = np.abs(L @ at - exact)
+            # interpolation of a degree-9 polynomial at 10 nodes: exact up to round-off (~1e-13 of the
+            # values' size); a term of higher degree shows far above 1e-8
+            assert np.all(gap <= 1e-8 * np.max(np.abs(at))), f"a column form is not of degree <= 9 in xi: {gap}"
 
     def pressure_columns(self, n):
         """The map's columns at the n Gauss-Legendre nodes in xi = 2x/b and at the edges xi = +-1
@@ -593,6 +658,7 @@ class Model:
         # the map's extremes from the solution (tc_pressure_extrema): its invariants, then its columns
         out["map_state"] = self.map_state_function()
         out["pressure_column_form"], out["pressure_columns"] = self.pressure_columns(layout.CONSTANTS["MAP_COLUMNS"])
+        out["pressure_lower_bound"] = self.pressure_lower_bound()
         out["pressure_moments"] = ca.Function("pressure_moments", [z, P], [self.pressure_moments_rows(z, P)],
                                               ["z", "p"], ["moments"])
         q, inside = self.pressure_rows(z, P, x, y)
@@ -677,7 +743,7 @@ class Model:
         ks.append(ca.Function("tcg_deflection_row", [th, P, sl], [d, ca.jacobian(d, th)],
                               ["theta0", "p", "slice"], ["delta", "ddelta_dtheta0"], {"cse": True}))
         for name in ("report_consistent", "report_paper", "pressure", "pressure_fractions", "pressure_moments",
-                     "map_state", "pressure_column_form", "pressure_columns",
+                     "map_state", "pressure_column_form", "pressure_columns", "pressure_lower_bound",
                      "initial_guess", "ring_table_speed", "ring_table_theta", "ring_table_junction", "short_side_theta0",
                      "tire_derived"):
             f = fns[name]

@@ -18,6 +18,7 @@
 #include "tcg_map_state.h"
 #include "tcg_pressure_column_form.h"
 #include "tcg_pressure_columns.h"
+#include "tcg_pressure_lower_bound.h"
 #include "tcg_initial_guess.h"
 #include "tcg_ring_table_speed.h"
 #include "tcg_ring_table_theta.h"

@@ -17,7 +17,7 @@ typedef struct {
   long long sz_arg, sz_res;
 } tcg_entry;
 
-#define TCG_N_FUNCTIONS 27
+#define TCG_N_FUNCTIONS 28
 #define TCG_SZ_ARG_MAX 34
 #define TCG_SZ_RES_MAX 5
 
@@ -37,6 +37,7 @@ typedef struct {
     {"tcg_map_state", tcg_map_state_work, 2, 1, 4, 2}, \
     {"tcg_pressure_column_form", tcg_pressure_column_form_work, 2, 1, 4, 2}, \
     {"tcg_pressure_columns", tcg_pressure_columns_work, 1, 3, 5, 5}, \
+    {"tcg_pressure_lower_bound", tcg_pressure_lower_bound_work, 2, 1, 4, 2}, \
     {"tcg_initial_guess", tcg_initial_guess_work, 1, 1, 2, 2}, \
     {"tcg_ring_table_speed", tcg_ring_table_speed_work, 2, 1, 34, 2}, \
     {"tcg_ring_table_theta", tcg_ring_table_theta_work, 2, 2, 4, 4}, \

@@ -112,3 +112,53 @@ def test_bad_input_leaves_the_outputs():
     z[0] = np.nan
     st, out = compiled.pressure_extrema(prep, (3000.0, 0.01, 8.0), z)
     assert st == compiled.BAD_INPUT and np.all(np.isnan(out))
+
+
+def _bound(sol):
+    from tirecasadi import functions
+    return [float(v) for v in np.asarray(functions.get("pressure_lower_bound")(sol.z, sol.params)).ravel()]
+
+
+def _points():
+    rng = np.random.default_rng(7)
+    pts = list(POINTS)
+    for _ in range(24):
+        pts.append((float(rng.uniform(1500, 6500)), float(rng.uniform(-5, 5)), float(rng.uniform(0, 120))))
+    return pts
+
+
+def test_the_pressure_lower_bound_is_below_the_smallest_q():
+    """pressure_lower_bound (Bernstein bounds of q's column form, derive/functions.py) is a lower
+    bound of q over the patch: never above the exact minimum (tc_pressure_extrema, itself held to the
+    reference above), and tight where q's minimum sits on the patch's ends (within 20 % of the map's
+    scale everywhere here: it is there to certify q > 0 cheaply, not to measure it)."""
+    tight = 0
+    for W, deg, kmh in _points():
+        try:
+            sol = _solve(W, deg, kmh)
+        except tc.InputError:
+            continue
+        lb, scale = _bound(sol)
+        # round-off of the bound's ~100 operations on values of its scale: 1e-12 of it
+        assert lb <= sol.min_pressure + 1e-12 * scale, (W, deg, kmh, lb, sol.min_pressure)
+        assert sol.min_pressure - lb <= 0.2 * scale
+        tight += sol.min_pressure - lb <= 0.05 * scale
+    assert tight >= 10
+
+
+def test_the_point_s_clipped_fraction_is_the_rule_s():
+    """tc_solve_point takes the clipped load fraction as W_q / W where the bound certifies q > 0, else
+    the 24 x 24 rule (tc_clipped_load_fraction): either way the rule's value (exact for q >= 0, a
+    polynomial of degree 10 x 4 in (xi, s), to round-off)."""
+    certified = 0
+    for W, deg, kmh in _points():
+        try:
+            sol = _solve(W, deg, kmh)
+        except tc.InputError:
+            continue
+        prep = condensed.prepared(TIRE, sol.formulation)
+        st, rule = compiled.clipped_load_fraction(prep, (W, math.radians(deg), kmh / 3.6), sol.z)
+        assert st == compiled.CONVERGED
+        assert sol.clipped_load_fraction == pytest.approx(rule, rel=1e-12, abs=1e-14)
+        certified += _bound(sol)[0] > 0
+    assert certified >= 10

@@ -337,8 +337,7 @@ def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, prepared_address=
     buf, st, (o, z, st_ref, point, w), fn = _point_buffers()
     buf[0], buf[1], buf[2] = op
     if z0 is None:
-        buf[_Z0:_Z1] = 0.0
-        flags = TC_CONTINUE
+        flags = TC_CONTINUE          # (a cold start writes z from the initial guess)
     else:
         buf[_Z0:_Z1] = z0
         flags = TC_CONTINUE | TC_WARM

@@ -88,9 +88,10 @@ class Solution:
 
     converged = True    # a Solution is a converged point (a failure raises SolveError)
 
-    def __init__(self, tire, load, camber, speed, report, *, formulation, backend, readings, ring_model, nodes,
+    def __init__(self, tire, load, camber, speed, report, formulation, backend, readings, ring_model, nodes,
                  residual_norm, iterations, z, extras=None, coefficients=None, patch=None, q_model=None,
                  basis=None, foundation="bilateral", belt=None, ends="clamped"):
+        # (positional or keyword: tc.solve's hot path passes them in this order, half the binding cost)
         # extras: tc_solve_point's after the report (layout POINT: clipped_load_fraction, W_q, M_q, Y_q),
         # a clipped load fraction alone, or None (computed on demand); coefficients, patch: the
         # weak-form belt's and the reference backend's own (else the report's)
@@ -567,9 +568,8 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     _warn_pressure_map(clipped, load, camber, speed)
     extras = run.extras(Q)
     extras = clipped if extras is None else extras
-    return Solution(tire, load, camber, speed, r_list, formulation=formulation, backend=backend, readings=readings,
-                    ring_model=ring, nodes=n, residual_norm=float(rn), iterations=int(total), z=np.asarray(z, float),
-                    extras=extras)
+    return Solution(tire, load, camber, speed, r_list, formulation, backend, readings, ring, n, float(rn), int(total),
+                    z if type(z) is np.ndarray and z.dtype == np.float64 else np.asarray(z, float), extras)
 
 
 def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, basis, foundation, z0, ends):

@@ -850,8 +850,16 @@ int tc_solve_point(const double *prepared, const double *op, double *z, int flag
   for (int i = 0; i < TC_N_POINT; ++i) point[i] = NAN;
   const int st = tc_solve(prepared, op, z, flags, tol, max_iter, stats, point, work);
   if (st != TC_CONVERGED) return st;
-  if (tc_clipped_load_fraction(prepared, op, z, point + TC_POINT_clipped_load_fraction, work) != TC_CONVERGED ||
-      tc_pressure_moments(prepared, op, z, point + TC_POINT_W_q, work) != TC_CONVERGED)
+  if (tc_pressure_moments(prepared, op, z, point + TC_POINT_W_q, work) != TC_CONVERGED) return TC_NOT_CONVERGED;
+  /* where the pressure's lower bound is positive the clipped map is q itself: its load is the
+   * closed-form moment (the 24 x 24 rule is exact there too, to round-off); else the rule */
+  double bound[2];
+  if (of_solution(tcg_pressure_lower_bound, prepared, op, z, bound, 2, work) == TC_CONVERGED &&
+      bound[0] > 1e-9 * bound[1]) {     /* (1e-9: far above the bound's round-off, ~1e-13 of its scale) */
+    point[TC_POINT_clipped_load_fraction] = point[TC_POINT_W_q] / op[TC_OP_load];
+    return TC_CONVERGED;
+  }
+  if (tc_clipped_load_fraction(prepared, op, z, point + TC_POINT_clipped_load_fraction, work) != TC_CONVERGED)
     return TC_NOT_CONVERGED;
   return TC_CONVERGED;
 }

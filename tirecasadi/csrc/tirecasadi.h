@@ -126,9 +126,11 @@ int tc_solve(const double *prepared, const double *op, double *z, int warm, doub
 /* report (may be NULL): on TC_CONVERGED or TC_OUT_OF_RANGE, the outputs of the returned z
  * (as tc_report), NaN if TC_OUT_OF_RANGE came without a converged point. */
 
-/* A solution's scalars in one call (tc.solve's): tc_solve, then on TC_CONVERGED the clipped load
- * fraction (tc_clipped_load_fraction) and the pressure's moments (tc_pressure_moments) after the
- * report: point[TC_N_POINT] (layout POINT, TC_POINT_*), NaN where not computed. */
+/* A solution's scalars in one call (tc.solve's): tc_solve, then on TC_CONVERGED the pressure's
+ * moments (tc_pressure_moments) and the clipped load fraction after the report: point[TC_N_POINT]
+ * (layout POINT, TC_POINT_*), NaN where not computed.  The fraction is W_q / W where a lower bound
+ * of q over the patch (the generated pressure_lower_bound) is positive, else
+ * tc_clipped_load_fraction's rule (the same to round-off where q >= 0). */
 int tc_solve_point(const double *prepared, const double *op, double *z, int flags, double tol, int max_iter,
                    tc_stats *stats, double *point, double *work);
 
