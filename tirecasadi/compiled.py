@@ -306,9 +306,10 @@ def _point_buffers():
     if b is None:
         buf, st = np.empty(layout.N_OP + layout.N_Z + layout.SIZES["POINT"]), Stats()
         a = buf.ctypes.data
+        op = (ctypes.c_double * layout.N_OP).from_address(a)          # the buffer's op, set item by item
         ptrs = (ctypes.c_void_p(a), ctypes.c_void_p(a + 8 * _Z0), ctypes.byref(st), ctypes.c_void_p(a + 8 * _Z1),
                 ctypes.c_void_p(_work().ctypes.data))
-        b = _LOCAL.point = (buf, st, ptrs, _untyped("tc_solve_point"))
+        b = _LOCAL.point = (buf, st, ptrs, _untyped("tc_solve_point"), op)
     return b
 
 
@@ -333,18 +334,27 @@ def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, prepared_address=
     """(status, z, residual_norm, iterations, point) of tc_solve_point (with TC_CONTINUE): the
     report, the clipped load fraction and the pressure's moments (layout POINT) in one call.
     ``op`` is (load, camber, speed); ``prepared_address`` prepared's (address(prepared): tc.solve's
-    runner keeps it, a numpy array's .ctypes costs about a microsecond a call)."""
-    buf, st, (o, z, st_ref, point, w), fn = _point_buffers()
-    buf[0], buf[1], buf[2] = op
+    runner keeps it, a numpy array's .ctypes costs about a microsecond a call).  The point is a
+    list of floats."""
+    buf, st, (o, z, st_ref, point, w), fn, o3 = _point_buffers()
+    o3[0], o3[1], o3[2] = op
     if z0 is None:
         flags = TC_CONTINUE          # (a cold start writes z from the initial guess)
     else:
         buf[_Z0:_Z1] = z0
         flags = TC_CONTINUE | TC_WARM
-    status = fn(address(prepared) if prepared_address is None else prepared_address, o, z, flags, ctypes.c_double(tol),
+    c_tol = _C_TOL.get(tol)
+    if c_tol is None:
+        if len(_C_TOL) > 8:
+            _C_TOL.clear()
+        c_tol = _C_TOL[tol] = ctypes.c_double(tol)
+    status = fn(address(prepared) if prepared_address is None else prepared_address, o, z, flags, c_tol,
                 int(max_iter), st_ref, point, w)
-    out = buf[_Z0:].copy()
-    return status, out[: layout.N_Z], st.residual_norm, st.iterations, out[layout.N_Z:]
+    # z as an array, the point as a list of floats (what Solution keeps)
+    return status, buf[_Z0:_Z1].copy(), st.residual_norm, st.iterations, buf[_Z1:].tolist()
+
+
+_C_TOL: dict = {}      # tolerances as ctypes doubles (a few: the backends')
 
 
 def clipped_load_fraction(prepared, op, z):

@@ -137,6 +137,9 @@ def _ranges(w_min, al_max, v_min, v_max, tire, formulation):
         raise SpeedError(float(v_max), vc, vmax)
 
 
+_CAMBER_MAX = layout.CAMBER_MAX
+
+
 def check_operating_points(load, camber, speed, tire, formulation):
     """The operating points of tc.solve_many: real arrays that broadcast, then _ranges.
     Returns the broadcast float arrays (W, camber, speed)."""
@@ -167,12 +170,13 @@ def check_theta0(theta0):
         raise InputError("theta0", f"must be in (0, {layout.THETA0_MAX}] rad, got {theta0!r}")
 
 
-def check_operating_point(load, camber, speed, tire, formulation):
-    """One operating point (tc.solve): real scalars, then the rules of _ranges."""
+def check_operating_point(load, camber, speed, tire, formulation, speed_max=None):
+    """One operating point (tc.solve): real scalars, then the rules of _ranges (speed_max: the
+    tire's speed_limit, when the caller has it)."""
     if type(load) is float and type(camber) is float and type(speed) is float:
         # plain floats inside the rules of _ranges (NaN fails every comparison): nothing to say
-        if load > 0 and -layout.CAMBER_MAX <= camber <= layout.CAMBER_MAX and 0 <= speed <= \
-                speed_limit(tire, formulation)[0] and load < math.inf:
+        if load > 0 and -_CAMBER_MAX <= camber <= _CAMBER_MAX and 0 <= speed <= \
+                (speed_limit(tire, formulation)[0] if speed_max is None else speed_max) and load < math.inf:
             return
     for name, v in (("load", load), ("camber", camber), ("speed", speed)):
         check_real(name, v)

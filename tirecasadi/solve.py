@@ -19,7 +19,7 @@ from . import backends, belt, compiled, condensed, inputs, iso, layout
 from .backends import MAX_ITER, RESIDUAL_TOL, RESIDUAL_TOL_FULL  # noqa: F401 (the API's tolerances)
 from .errors import InputError, PressureMapWarning, SolveError
 from .ring import RingSolution, solve_ring
-from .tire import Tire
+from .tire import Tire, speed_limit
 
 FULL_FINEST = 640      # the finest full-ring level the coupled solve accepts (nodes x 4 if extrapolated)
 
@@ -444,7 +444,7 @@ def _envelope_error(tire, load, camber, speed, formulation, prep, readings):
     return None
 
 
-_PLANS: dict = {}    # tc.solve's checked options -> (nodes, readings, belt choice, ends, backend or None)
+_PLANS: dict = {}    # tc.solve's checked options -> (tire, nodes, readings, belt choice, ends, backend or None, V_max)
 
 
 def _op_si(load, camber, speed, inclination):
@@ -500,16 +500,17 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     # checked every call); a choice with a value of another type (a list basis, True for 1) is not
     # kept and checked each time
     # (the int-like options' types are in the key: True == 1 hashes alike, but only 1 is a node count)
-    key = (tire, backend, formulation, ring, nodes, extrapolate, torque_ends, end_condition, basis, foundation, ends,
-           type(nodes), type(extrapolate), type(torque_ends),
+    # (the tire by identity: a plan keeps its tire, so the id is not reused while the plan lives)
+    key = (id(tire), backend, formulation, ring, nodes, extrapolate, torque_ends, end_condition, basis, foundation,
+           ends, type(nodes), type(extrapolate), type(torque_ends),
            tuple(map(type, basis)) if type(basis) is tuple else type(basis))
     try:
         plan = _PLANS.get(key) if z0 is None and backend != "reference" else None
     except TypeError:            # an unhashable option (a list basis): checked each time
         plan, key = None, None
-    if plan is not None:
-        inputs.check_operating_point(load, camber, speed, tire, formulation)
-        n, readings, chosen, ends, run = plan
+    if plan is not None and plan[0] is tire:      # (else: checked in full below)
+        n, readings, chosen, ends, run, vmax = plan[1:]
+        inputs.check_operating_point(load, camber, speed, tire, formulation, vmax)
         readings = dict(readings)
     else:
         n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
@@ -523,7 +524,8 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         if z0 is None and backend != "reference" and key is not None:
             if chosen is None and ring == "table":    # (ring="full": the runner depends on camber != 0)
                 run = backends.runner(tire, formulation, backend, ring, n, extrapolate, readings, camber)
-            _PLANS[key] = (n, dict(readings), chosen, ends, run)
+            if type(tire) is Tire:
+                _PLANS[key] = (tire, n, dict(readings), chosen, ends, run, speed_limit(tire, formulation)[0])
     load, camber, speed = float(load), float(camber), float(speed)
     if chosen is not None:
         return _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings, *chosen, z0, ends)
@@ -556,7 +558,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         raise SolveError("coupled Newton solve", rn, run.tol,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
     report = run.report(op, z, Q)
-    r_list = report.tolist()
+    r_list = report if type(report) is list else report.tolist()
     if status == compiled.OUT_OF_RANGE:
         raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
     if not run.checks_envelope:          # (the table's C solve checked it: tc__in_range)
