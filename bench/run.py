@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -41,15 +42,28 @@ def operating_points(tire):
     return pts
 
 
-def timeit(fn, min_time=0.5, min_reps=3):
+def timeit(fn, min_time=0.5, min_reps=5):
+    """Seconds per call: the median over batches of calls, each batch at least 2 ms (so that the
+    timer's and the loop's own cost, ~0.1 us a call, is amortised), at least min_reps batches and
+    min_time in all (a median: a shared machine's pauses do not move it)."""
     fn()
-    reps, t0 = 0, time.perf_counter()
-    while True:
-        fn()
-        reps += 1
+    n = 1
+    while True:                       # calls per batch
+        t0 = time.perf_counter()
+        for _ in range(n):
+            fn()
+        if time.perf_counter() - t0 >= 2e-3 or n >= 1 << 20:
+            break
+        n *= 2
+    times, total = [], 0.0
+    while total < min_time or len(times) < min_reps:
+        t0 = time.perf_counter()
+        for _ in range(n):
+            fn()
         dt = time.perf_counter() - t0
-        if dt >= min_time and reps >= min_reps:
-            return dt / reps
+        times.append(dt / n)
+        total += dt
+    return statistics.median(times)
 
 
 def _run_c(source, points, args):

@@ -87,6 +87,10 @@ class Solution:
     The pressure map, the ISO view and the floating-up grid are computed on demand.  Immutable."""
 
     converged = True    # a Solution is a converged point (a failure raises SolveError)
+    # the paper scheme's values of the fields the weak-form belt and the reference backend set
+    # (__init__ stores them only when they differ)
+    _coefficients = _patch = q_model = belt = basis = None
+    foundation, ends = "bilateral", "clamped"
 
     def __init__(self, tire, load, camber, speed, report, formulation, backend, readings, ring_model, nodes,
                  residual_norm, iterations, z, extras=None, coefficients=None, patch=None, q_model=None,
@@ -99,8 +103,10 @@ class Solution:
         d["tire"], d["load"], d["camber"], d["speed"], d["_report"] = tire, load, camber, speed, report
         d["formulation"], d["backend"], d["readings"], d["ring_model"] = formulation, backend, readings, ring_model
         d["nodes"], d["residual_norm"], d["iterations"], d["z"], d["_extras"] = nodes, residual_norm, iterations, z, extras
-        d["_coefficients"], d["_patch"], d["q_model"], d["basis"] = coefficients, patch, q_model, basis
-        d["foundation"], d["belt"], d["ends"] = foundation, belt, ends
+        if coefficients is not None or patch is not None or q_model is not None or belt is not None:
+            d["_coefficients"], d["_patch"], d["q_model"], d["belt"] = coefficients, patch, q_model, belt
+        if basis is not None or foundation != "bilateral" or ends != "clamped":
+            d["basis"], d["foundation"], d["ends"] = basis, foundation, ends
 
     def __setattr__(self, name, value):
         raise AttributeError(f"a Solution is immutable (cannot set {name!r})")
@@ -353,6 +359,9 @@ def _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapo
     return n
 
 
+_CLIP_WARN_AT = 1 + layout.CONSTANTS["CLIP_WARN"]
+
+
 def _warn_pressure_map(clipped, load, camber, speed):
     """PressureMapWarning past CLIP_WARN: the clipped map carries more than (1 + CLIP_WARN) W."""
     if clipped > 1 + layout.CONSTANTS["CLIP_WARN"]:
@@ -557,18 +566,17 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
                 raise err
         raise SolveError("coupled Newton solve", rn, run.tol,
                          {"load": load, "camber": camber, "speed": speed, "iterations": total})
-    report = run.report(op, z, Q)
-    r_list = report if type(report) is list else report.tolist()
     if status == compiled.OUT_OF_RANGE:
-        raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
+        raise _range_error(tire, load, camber, speed, formulation, run.report(op, z, Q), run.prep)
+    report, clipped, extras = run.outputs(op, z, Q)
+    r_list = report if type(report) is list else report.tolist()
     if not run.checks_envelope:          # (the table's C solve checked it: tc__in_range)
         r = dict(zip(layout.REPORT_NAMES, r_list))
         lo, hi = condensed.theta0_range(run.prep) if run.prep is not None else (0.0, layout.THETA0_MAX)
         if not (sides_in_envelope(r["ybar1"], r["ybar2"]) and lo <= r["theta0"] <= hi):
             raise _range_error(tire, load, camber, speed, formulation, report, run.prep)
-    clipped = run.clipped_load_fraction(op, z, Q)
-    _warn_pressure_map(clipped, load, camber, speed)
-    extras = run.extras(Q)
+    if clipped > _CLIP_WARN_AT:
+        _warn_pressure_map(clipped, load, camber, speed)
     extras = clipped if extras is None else extras
     return Solution(tire, load, camber, speed, r_list, formulation, backend, readings, ring, n, float(rn), int(total),
                     z if type(z) is np.ndarray and z.dtype == np.float64 else np.asarray(z, float), extras)

@@ -29,6 +29,7 @@ RESIDUAL_TOL = 1e-10   # on the scaled contact rows; their round-off floor is ~1
 RESIDUAL_TOL_FULL = 5e-9
 MAX_ITER = 30
 _POINT_CLIPPED = layout.POINT_NAMES.index("clipped_load_fraction")
+_N_REPORT = layout.N_REPORT
 
 
 class _Backend:
@@ -62,6 +63,10 @@ class _Backend:
     def extras(self, Q):
         return None
 
+    def outputs(self, op, z, Q):
+        """(report, clipped load fraction, extras) of a solution."""
+        return self.report(op, z, Q), self.clipped_load_fraction(op, z, Q), self.extras(Q)
+
     def clipped_load_fraction(self, op, z, Q=None):
         """int int max(q, 0) dA / W: the pressure_fractions Function in process (the C's twin)."""
         return float(inprocess.evaluate("pressure_fractions", z, self.P(op))[0].ravel()[0])
@@ -84,13 +89,17 @@ class CompiledTable(_Backend):
         return st, z, rn, it, point          # the point stands for Q: report() takes it as is
 
     def report(self, op, z, Q):
-        return Q[: layout.N_REPORT]          # tc_solve_point returned the report of z
+        return Q[:_N_REPORT]                 # tc_solve_point returned the report of z
 
     def extras(self, Q):
-        return Q[layout.N_REPORT:]
+        return Q[_N_REPORT:]
 
     def clipped_load_fraction(self, op, z, Q=None):
-        return float(Q[_POINT_CLIPPED])
+        return Q[_POINT_CLIPPED]
+
+    def outputs(self, op, z, Q):
+        """(report, clipped load fraction, extras) of a point in one call (tc.solve's hot path)."""
+        return Q[:_N_REPORT], Q[_POINT_CLIPPED], Q[_N_REPORT:]
 
 
 class CompiledFull(_Backend):
