@@ -297,3 +297,40 @@ def test_structured_solve_equals_newton_on_nine(formulation):
         assert st_s == st_n == 0 and rn_s <= RESIDUAL_TOL and rn_n <= RESIDUAL_TOL
         assert it_s == 1 < it_n                        # one Jacobian against Newton's several
         assert np.max(np.abs(z_s - z_n)) <= 1e-9 * np.max(np.abs(z_n))
+
+
+def test_every_tire_parameter_reaches_the_reference_backend():
+    """The oracle reads the tire's parameters by name (tirecasadi/reference.py), the compiled model
+    through the schema's vector: a parameter the oracle ignored would agree on the default tire and
+    nowhere else.  Each parameter moved by 5 % (a derived one as an override): compiled and reference
+    agree as in test_compiled_equals_reference (1e-6 relative, the rings' round-off), and the move
+    changes the compiled answer (else the check says nothing of it; the ones the paper's scheme does
+    not read are listed and must be the weak-form belt's own)."""
+    from tirecasadi.tire import PARAM_NAMES
+    n, op = 160, (4000.0, DEG, 10 / 3.6)
+    keys = ("theta0", "omega1", "omega2", "deflection", "camber_thrust", "q_off_centre")
+
+    def out(s):     # the outputs, and q at (0, ybar/2), which the tread's damping C_m V w_y moves
+        d = {q: getattr(s, q) for q in keys[:-1]}
+        d["q_off_centre"] = float(s.pressure(0.0, 0.5 * s.patch.ybar(0.0), clip=False))
+        return d
+
+    base = out(tc.solve(TIRE, *op, ring="full", nodes=n, basis="paper"))
+    unread = []
+    for k in PARAM_NAMES:
+        v = getattr(TIRE, k)
+        lo, hi = tc.layout.TIRE_RANGE[k]
+        t = TIRE.replace(**{k: v * 1.05 if v * 1.05 <= hi else v * 0.95})
+        try:
+            c = tc.solve(t, *op, ring="full", nodes=n, basis="paper")
+        except (tc.InputError, tc.SolveError, tc.TireFileError):
+            continue          # (a move the rules refuse: nothing to compare)
+        c = out(c)
+        if all(c[q] == base[q] for q in keys):
+            unread.append(k)
+            continue
+        r = out(tc.solve(t, *op, backend="reference", ring="full", nodes=n))
+        for q in keys:
+            assert c[q] == pytest.approx(r[q], rel=1e-6, abs=1e-9 * abs(base["q_off_centre"]) if q[0] == "q" else 0), (k, q)
+    # the contact belt's weak form alone reads its plate stiffnesses and shear moduli (D_xx ... D_ss)
+    assert set(unread) <= {"D_xx", "D_yy", "D_xy", "D_ss"}, unread

@@ -26,38 +26,9 @@ PARAM_NAMES = tuple(SPEC)
 class Tire:
     """Parameters of one tire at one inflation pressure, SI units (see docs/model.md)."""
 
-    name: str
-    a: float
-    b: float
-    p: float
-    r_C: float
-    r_D: float
-    phi_D: float
-    D_x: float
-    D_z: float
-    Gamma: float
-    I: float  # noqa: E741  (paper's symbol)
-    rho: float
-    K_r0: float
-    kappa_r: float
-    xi_s: float
-    K_t: float
-    K_s: float
-    D_xx: float
-    D_yy: float
-    D_xy: float
-    D_ss: float
-    h: float
-    E_m: float
-    alpha0: float
-    E_c: float
-    A_c: float
-    n_c: float
-    S_k: float
-    K_m: float
-    C_m: float
-    G: float
-    H: float
+    # the fields: the name, then every tire parameter of the schema in its order (layout TIRE, the
+    # one list: a new parameter in derive/layout.py is a field here), then the bookkeeping below
+    __annotations__ = {"name": str, **{k: float for k in PARAM_NAMES}}
     notes: dict = dataclasses.field(default_factory=dict, compare=False, repr=False)
     # the derived parameters (layout DERIVED) set explicitly instead of computed by their rule
     overrides: frozenset = dataclasses.field(default=frozenset(), compare=False, repr=False)
