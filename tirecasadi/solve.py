@@ -363,8 +363,9 @@ _CLIP_WARN_AT = 1 + layout.CONSTANTS["CLIP_WARN"]
 
 
 def _warn_pressure_map(clipped, load, camber, speed):
-    """PressureMapWarning past CLIP_WARN: the clipped map carries more than (1 + CLIP_WARN) W."""
-    if clipped > 1 + layout.CONSTANTS["CLIP_WARN"]:
+    """PressureMapWarning past CLIP_WARN: the clipped map carries more than (1 + CLIP_WARN) W
+    (the callers compare clipped with _CLIP_WARN_AT first: the hot path makes no call)."""
+    if clipped > _CLIP_WARN_AT:
         warnings.warn(PressureMapWarning(
             f"at load {load:.6g} N, camber {math.degrees(camber):.3g} deg, speed {speed:.6g} m/s the model's q < 0 over "
             f"part of the patch (Solution.lifted); the reported (clipped) pressure carries {clipped:.3f} W "
@@ -622,7 +623,7 @@ def _solve_belt(tire, load, camber, speed, formulation, backend, ring, readings,
         Y = tire.a * r["theta0"]
         patch = Patch(ybar1=Y, ybar2=Y, width=tire.b, beta=0.0, c=Y)
     clipped = float(state.moments(clip=True)[0]) / load       # 1 to round-off where tensionless
-    if foundation == "bilateral":
+    if foundation == "bilateral" and clipped > _CLIP_WARN_AT:
         _warn_pressure_map(clipped, load, camber, speed)
     return Solution(tire, load, camber, speed, r_list, formulation=formulation, backend=backend, readings=readings,
                     ring_model=ring, nodes=None, residual_norm=float(stats.residual_norm),
