@@ -944,7 +944,9 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     on ``threads`` (bit for bit).  A point that does not converge, or whose short side has
     no contact (load too small), is marked (converged False, reason) and its values NaN.
     Memory: 9 unknowns and the outputs per point.  torque_ends, end_condition: as in solve.
-    pressure_map=True also fills clipped_load_fraction (about 5 us a point; NaN otherwise).
+    pressure_map=True also fills clipped_load_fraction (about 3 us a point; NaN otherwise); where the
+    fraction is known (pressure_map=True, the weak-form belt) a batch whose clipped map carries more
+    than (1 + CLIP_WARN) W at some points issues one PressureMapWarning, as solve does per point.
     Numbers in SI or pint quantities (arrays of them too); inclination: as in solve.
     basis, foundation, ends: the weak-form belt, as in solve (C tc_solve_belt_many; each point alone,
     so block does not apply; clipped_load_fraction is then always filled).
