@@ -37,8 +37,9 @@ def _message(rule: str, param: int, value: float, v: dict) -> TireFileError:
         return TireFileError(name, f"must be {bound_text(name)} [{unit(name)}], got {v[name]!r}")
     if rule == "range":
         lo, hi = layout.TIRE_RANGE[name]
-        return TireFileError(name, f"{v[name]!r} {unit(name)} is outside the physical range [{lo:g}, {hi:g}] "
-                             f"{unit(name)} of the {_TIRE[name][7]} (tirecasadi.layout.TIRE_RANGE)")
+        u = "" if unit(name) == "1" else " " + unit(name)      # (a dimensionless one has no unit to print)
+        return TireFileError(name, f"{v[name]!r}{u} is outside the physical range [{lo:g}, {hi:g}]"
+                             f"{u} of the {_TIRE[name][7]} (tirecasadi.layout.TIRE_RANGE)")
     if rule == "r_C_below_r_D":
         return TireFileError("r_C", f"must be smaller than r_D = {v['r_D']} m, got {v['r_C']} m")
     if rule == "b_below_a":
