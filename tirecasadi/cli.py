@@ -174,16 +174,12 @@ def scalars(sol) -> dict:
     return out
 
 
-def iso_columns(v) -> dict:
+def iso_columns(v, i=None) -> dict:
     """The ISO 8855 view's columns (iso_Fz_N, iso_Fy_N, iso_Mx_Nm, ..., iso_center_of_pressure_x_m),
-    from tirecasadi.iso's fields and units; works on a Solution's view and on one row of a Batch's."""
+    from tirecasadi.iso's fields and units: of a Solution's view, or of point i of a Batch's."""
     from . import iso
-    vals = {k: getattr(v, k) for k in iso.UNITS if not k.startswith("center_of_pressure")}
-    vals["center_of_pressure_x"], vals["center_of_pressure_y"] = v.center_of_pressure
-    return {column("iso_" + k, u): float(vals[k]) for k, u in iso.UNITS.items()}
-
-
-
+    vals = iso.flat(v)
+    return {column("iso_" + k, u): float(vals[k] if i is None else vals[k][i]) for k, u in iso.UNITS.items()}
 
 
 SUMMARY = [("theta0", "theta0_rad", "rad", 1.0, ".5f"), ("deflection delta", "deflection_m", "mm", 1e3, ".3f"),
@@ -405,7 +401,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                        "error": b.reason[i]}
                 if b.converged[i]:
                     row.update({c: float(rep[k][i]) for c, k in cols})
-                    row.update(iso_columns(_batch_row_iso(b.iso, i)))
+                    row.update(iso_columns(b.iso, i))
                     row["clipped_load_fraction"] = float(b.clipped_load_fraction[i])
                     stats = stats or pressure_grid.for_tire(tire, args.formulation)
                     if b.basis is None:
@@ -415,13 +411,6 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                         (row["peak_pressure_Pa"], row["lifted_area_m2"]), _ = stats.evaluate_belt(
                             condensed.prepared(tire, args.formulation), (W, al, V), b.basis, code, b.z[i], False)
                 yield row
-
-
-def _batch_row_iso(v, i):
-    """Point i of a Batch's ISO view (its arrays) as a view of one point."""
-    from . import iso
-    return iso.IsoView(**{k: getattr(v, k)[i] for k in iso.IsoView.__dataclass_fields__ if k != "center_of_pressure"},
-                       center_of_pressure=(v.center_of_pressure[0][i], v.center_of_pressure[1][i]))
 
 
 def _sweep_rows_serial(tire, args, cambers, speeds, loads):

@@ -36,6 +36,14 @@ UNITS = {"Fz": "N", "Fy": "N", "Mx": "N m", "My": "N m", "inclination": "rad", "
          "contact_width": "m", "contact_area": "m^2", "center_of_pressure_x": "m", "center_of_pressure_y": "m"}
 
 
+def flat(view: IsoView) -> dict:
+    """The view's fields by UNITS' names, the centre of pressure as its _x and _y (scalars, or the
+    arrays of a Batch's view): the tables' and the CLI's iso_* columns."""
+    vals = {k: getattr(view, k) for k in UNITS if not k.startswith("center_of_pressure")}
+    vals["center_of_pressure_x"], vals["center_of_pressure_y"] = view.center_of_pressure
+    return vals
+
+
 def camber_from_inclination(gamma):
     """The paper's camber alpha of an ISO inclination angle gamma (alpha = -gamma)."""
     return -gamma

@@ -865,9 +865,7 @@ class Batch:
         """name -> array of the batch's shape: inputs, outputs, ISO view (SI)."""
         cols = {"load": self.load, "camber": self.camber, "speed": self.speed}
         cols.update({k: getattr(self, k) for k in self.FIELDS})
-        v = self.iso
-        cols.update({f"iso_{k}": getattr(v, k) for k in iso.UNITS if not k.startswith("center_of_pressure")})
-        cols["iso_center_of_pressure_x"], cols["iso_center_of_pressure_y"] = v.center_of_pressure
+        cols.update({f"iso_{k}": a for k, a in iso.flat(self.iso).items()})
         return {k: np.broadcast_to(np.asarray(a), self.load.shape) for k, a in cols.items()}
 
     @staticmethod
