@@ -6,7 +6,8 @@ answers:
 * ``run(op, z0) -> (status, z, residual norm, iterations, Q)``: one solve at op (the compiled
   ones with the library's fallbacks, TC_CONTINUE), Q what ``report`` takes;
 * ``run.report(op, z, Q)``: the report vector (layout REPORT);
-* ``run.clipped_load_fraction(op, z, Q)``, ``run.extras(Q)`` (tc_solve_point's POINT tail or None),
+* ``run.outputs(op, z, Q)``: (report, clipped load fraction, extras: tc_solve_point's POINT tail
+  or None) in one call (the generic one from ``clipped_load_fraction`` and ``extras``),
   ``run.checks_envelope`` (whether the solve's status already says the envelope: tc__in_range).
 
 The reference backend (tirecasadi/reference.py) is an independent oracle with its own solve and
@@ -90,12 +91,6 @@ class CompiledTable(_Backend):
 
     def report(self, op, z, Q):
         return Q[:_N_REPORT]                 # tc_solve_point returned the report of z
-
-    def extras(self, Q):
-        return Q[_N_REPORT:]
-
-    def clipped_load_fraction(self, op, z, Q=None):
-        return Q[_POINT_CLIPPED]
 
     def outputs(self, op, z, Q):
         """(report, clipped load fraction, extras) of a point in one call (tc.solve's hot path)."""
