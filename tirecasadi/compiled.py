@@ -357,29 +357,30 @@ def solve_point(prepared, op, z0=None, tol=1e-10, max_iter=30, prepared_address=
 _C_TOL: dict = {}      # tolerances as ctypes doubles (a few: the backends')
 
 
+def _of_solution(name, prepared, op, z, n, fill=0.0):
+    """(status, out[n]) of a C entry f(prepared, op, z, out, work) of a solution z at op (out filled
+    with ``fill`` before the call: what it holds if the entry refuses)."""
+    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
+    out, w = np.full(n, fill), _work()
+    st = getattr(clib(), name)(_p(prep), _p(o), _p(zz), _p(out), _p(w))
+    return st, out
+
+
 def clipped_load_fraction(prepared, op, z):
     """(status, int int max(q, 0) dA / W) of tc_clipped_load_fraction."""
-    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
-    out, w = np.zeros(1), _work()
-    st = clib().tc_clipped_load_fraction(_p(prep), _p(o), _p(zz), _p(out), _p(w))
+    st, out = _of_solution("tc_clipped_load_fraction", prepared, op, z, 1)
     return st, float(out[0])
 
 
 def pressure_moments(prepared, op, z):
     """(status, [int int q, int int x q, int int y q]) of tc_pressure_moments."""
-    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
-    out, w = np.zeros(3), _work()
-    st = clib().tc_pressure_moments(_p(prep), _p(o), _p(zz), _p(out), _p(w))
-    return st, out
+    return _of_solution("tc_pressure_moments", prepared, op, z, 3)
 
 
 def pressure_extrema(prepared, op, z):
     """(status, out) of tc_pressure_extrema: the peak pressure, the smallest q and the lifted area
-    (layout MAP_EXTREMA_NAMES)."""
-    prep, o, zz = _vec(prepared, layout.N_PREPARED), _vec(op, layout.N_OP), _vec(z, layout.N_Z)
-    out, w = np.full(layout.SIZES["MAP_EXTREMA"], np.nan), _work()
-    st = clib().tc_pressure_extrema(_p(prep), _p(o), _p(zz), _p(out), _p(w))
-    return st, out
+    (layout MAP_EXTREMA_NAMES; NaN if it refuses)."""
+    return _of_solution("tc_pressure_extrema", prepared, op, z, layout.SIZES["MAP_EXTREMA"], np.nan)
 
 
 def table_domain(variant: int, tire):
