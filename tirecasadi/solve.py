@@ -363,19 +363,18 @@ _CLIP_WARN_AT = 1 + layout.CONSTANTS["CLIP_WARN"]
 
 
 def _warn_pressure_map(clipped, load, camber, speed):
-    """PressureMapWarning past CLIP_WARN: the clipped map carries more than (1 + CLIP_WARN) W
-    (the callers compare clipped with _CLIP_WARN_AT first: the hot path makes no call)."""
-    if clipped > _CLIP_WARN_AT:
-        warnings.warn(PressureMapWarning(
-            f"at load {load:.6g} N, camber {math.degrees(camber):.3g} deg, speed {speed:.6g} m/s the model's q < 0 over "
-            f"part of the patch (Solution.lifted); the reported (clipped) pressure carries {clipped:.3f} W "
-            f"(Solution.clipped_load_fraction; the model's q carries W)"), stacklevel=3)
+    """The PressureMapWarning of a point whose clipped map carries more than (1 + CLIP_WARN) W (its
+    callers compare clipped with _CLIP_WARN_AT, so that the hot path makes no call)."""
+    warnings.warn(PressureMapWarning(
+        f"at load {load:.6g} N, camber {math.degrees(camber):.3g} deg, speed {speed:.6g} m/s the model's q < 0 over "
+        f"part of the patch (Solution.lifted); the reported (clipped) pressure carries {clipped:.3f} W "
+        f"(Solution.clipped_load_fraction; the model's q carries W)"), stacklevel=3)
 
 
 def _warn_batch_pressure_map(clipped, W, al, V):
     """solve_many's PressureMapWarning, one for the batch: the points whose clipped map carries more
     than (1 + CLIP_WARN) W (known where the clipped fraction is: pressure_map=True, the belt)."""
-    over = np.flatnonzero(np.nan_to_num(clipped, nan=0.0) > 1 + layout.CONSTANTS["CLIP_WARN"])
+    over = np.flatnonzero(np.nan_to_num(clipped, nan=0.0) > _CLIP_WARN_AT)
     if over.size:
         i = over[np.argmax(clipped[over])]
         warnings.warn(PressureMapWarning(
