@@ -564,19 +564,7 @@ def cmd_tire_from_tir(args) -> int:
     out = Path(args.out)
     if args.out != "-" and out.exists() and not args.force:
         raise CLIError(f"--out: {args.out!r} exists (--force overwrites it)")
-    pressure = None
-    if args.pressure is not None:
-        text = args.pressure.strip()
-        try:
-            pressure = float(text)              # a bare number: Pa (SI)
-        except ValueError:
-            if not _NUMBER.match(text):
-                raise CLIError(f"--pressure: {text!r} needs a number before its unit (e.g. 220 kPa)") from None
-            from . import units
-            try:
-                pressure = units.registry().Quantity(text)
-            except Exception as e:  # noqa: BLE001 - pint raises many kinds for malformed text
-                raise CLIError(f"--pressure: cannot read {text!r} as a quantity ({type(e).__name__})") from None
+    pressure = None if args.pressure is None else quantity(args.pressure, "pressure")   # a bare number: Pa (SI)
     try:
         tire = tc.tire_from_tir(args.file, pressure=pressure, ends=args.ends, name=args.name)
     except tc.CalibrationError as e:

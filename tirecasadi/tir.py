@@ -152,12 +152,7 @@ def _pressure(tf: TirFile, pressure, f_pressure: float):
     """(p [Pa], where it came from)."""
     if pressure is not None:
         from . import inputs
-        if hasattr(pressure, "m_as"):
-            try:
-                pressure = pressure.m_as("pascal")
-            except Exception as e:  # noqa: BLE001
-                raise InputError("pressure", f"must be a quantity of pascal, got {pressure.units} "
-                                 f"({type(e).__name__})") from None
+        pressure = inputs.si("pressure", pressure)        # a number (Pa) or a pint quantity of pressure
         if isinstance(pressure, bool) or not isinstance(pressure, (int, float)):
             raise InputError("pressure", f"must be a number in Pa or a pint quantity, got {pressure!r}")
         inputs.check_real("pressure", float(pressure))
