@@ -59,7 +59,7 @@ def _tire_arrays() -> list:
 def write_layout(outdir: Path) -> None:
     """generated/layout.py and tirecasadi_layout.h from derive/layout.py."""
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
-               reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
+               reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), reading_choices=repr([tuple(r) for r in layout.READING_CHOICES]), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
                ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA, variants=_variant_rows(),
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,
@@ -181,15 +181,22 @@ def write_default_tire(outdir: Path) -> None:
 
 
 def _variant_rows() -> dict:
-    """The variant table as the templates render it: the Python dict, and per code < 64 the C's
-    formulation code (-1: not a variant code), torque_ends and end condition index (-1)."""
+    """The variant table as the templates render it: the Python dict, and per code below
+    TC_N_VARIANT_CODES the C's formulation code (-1: not a variant code), each reading's choice
+    index (-1) and the values of the parameter-vector readings (0 where not a code)."""
     t = layout.variant_table()
-    rows = {"py": repr(t), "form": [], "torque": [], "end": []}
-    for code in range(64):
-        f, torque, end = t.get(code, (None, -1, None))
+    fields = layout.variant_fields()
+    n_codes = 1 << (fields[-1][1] + fields[-1][2])
+    rows = {"py": repr(t), "form": [], "choice": [], "param": [], "n_codes": n_codes,
+            "fields": [(name, shift, ((1 << bits) - 1) << shift) for name, shift, bits in fields]}
+    params = [i for i, r in enumerate(layout.READING_CHOICES) if r[1] == "param"]
+    for code in range(n_codes):
+        f, choices = t.get(code, (None, None))
         rows["form"].append(-1 if f is None else layout.FORMULATIONS.index(f))
-        rows["torque"].append(torque)
-        rows["end"].append(-1 if end is None else layout.END_CONDITIONS.index(end))
+        rows["choice"].append("{" + ", ".join(
+            str(-1 if f is None else r[2].index(c)) for r, c in zip(layout.READING_CHOICES, choices or [None] * len(fields)))
+            + "}")
+        rows["param"].append("{" + ", ".join(_c_number(0.0 if f is None else float(choices[i])) for i in params) + "}")
     return rows
 
 

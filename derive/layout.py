@@ -106,21 +106,34 @@ assert all(k in TIRE_NAMES and set(v[0]) <= set(TIRE_NAMES) for k, v in DERIVED.
 OP = [("load", "N", "vertical load W"), ("camber", "rad", "camber angle alpha (paper's sign)"),
       ("speed", "m/s", "running speed V")]
 
-# Readings of the printed text that a user may switch (docs/model.md, "Readings"), after the
-# operating point in every parameter vector: the number of contact ends whose free-belt torque
-# T enters (60).  The ring's third end condition, the other switchable reading, selects ring
-# kernels instead (a flag of the variant code, below).
-READING = [("torque_ends", "1", "contact ends whose torque T enters the moment balance (60)")]
-# A formulation's default readings; a variant code = formulation code + VARIANT_* flags, each
-# flag switching one reading to the other formulation's.
-READINGS = {"consistent": {"torque_ends": 2, "end_condition": "continuity"},
-            "paper": {"torque_ends": 1, "end_condition": "shear"}}
 # The ring's third out-of-plane end condition (docs/model.md, "The contact belt's ends"):
 # "continuity" (derived: the free belt continues the contact belt's in-plane slope and moment),
 # "slope" u' = +a sin(theta0) tan(alpha), "normal" u' = -a sin(theta0) tan(alpha), "straight"
-# u' = 0, "shear" the printed (22).  In a variant code: the field VARIANT_END holds 1 + the index
-# here, or 0 for the formulation's default.
+# u' = 0, "shear" the printed (22).
 END_CONDITIONS = ("continuity", "slope", "normal", "straight", "shear")
+
+# Readings of the printed text that a user may switch (docs/model.md, "Readings"), the one list:
+# (name, where it acts, its choices, each formulation's own choice, meaning).  Where it acts:
+#   "param"  the chosen value enters every parameter vector after the operating point (READING
+#            below, in this order; derive/functions.py reads it as prm[name]): a new reading of the
+#            contact rows is a row here and its use in the derivation;
+#   "ring"   the chosen index selects the ring's kernels (derive/ring_kernels.py, tc_ring.c KERNELS);
+#            a ring table depends on it.
+# The API takes every reading as a keyword (tc.solve(..., name=choice)); C takes a variant code
+# (variant_table below): the formulation's code, then per reading in this order a field of
+# reading_bits(name) bits holding 0 for the formulation's own choice or 1 + the choice's index.
+READING_CHOICES = [
+    ("torque_ends", "param", (2, 1), {"consistent": 2, "paper": 1},
+     "contact ends whose torque T enters the moment balance (60)"),
+    ("end_condition", "ring", END_CONDITIONS, {"consistent": "continuity", "paper": "shear"},
+     "the ring's third out-of-plane end condition at the contact ends"),
+]
+READING_KINDS = ("param", "ring")
+assert all(r[1] in READING_KINDS and set(r[3].values()) <= set(r[2]) for r in READING_CHOICES)
+# the readings that enter the parameter vector (after the operating point), and each
+# formulation's own readings
+READING = [(r[0], "1", r[4]) for r in READING_CHOICES if r[1] == "param"]
+READINGS = {f: {r[0]: r[3][f] for r in READING_CHOICES} for f in READING_CHOICES[0][3]}
 
 # The coupled problem's nine unknowns (scaled: ahat_k = a_k (b/2)^k a^3, omega1hat = omega1/a).
 Z = [("ahat0", "1"), ("ahat1", "1"), ("ahat2", "1"), ("ahat3", "1"), ("ahat4", "1"), ("ahat5", "1"),
@@ -178,6 +191,7 @@ TABLE_N_SPEED = 32
 TABLE_DOMAIN = [("theta_min", "rad"), ("theta_max", "rad"), ("speed_max", "m/s")]
 
 FORMULATIONS = ("consistent", "paper")
+assert tuple(READINGS) == FORMULATIONS and all(set(r[3]) == set(FORMULATIONS) for r in READING_CHOICES)
 
 # The contact belt's weak form (consistent formulation; derive/belt.py, docs/model.md "The contact
 # belt's weak form"): what one solve's assembly needs at theta0, computed once by the belt_setup
@@ -231,10 +245,8 @@ CONSTANTS = {
     "GRID_N": 201,               # the floating-up grid: GRID_N x GRID_N points over the patch
     "GRID_CHECK_TOL": 1e-9,      # its interpolation's check at 21 grid points, relative to max |q|
                                  # at the nodes (the interpolation is exact: ~1e-13 in practice)
-    "VARIANT_BASE": 3,           # variant code & this = the formulation (TC_CONSISTENT, TC_PAPER)
-    "VARIANT_TORQUE": 4,         # flag: the other formulation's torque_ends in (60)
-    "VARIANT_END": 56,           # field (bits 3-5): 1 + the index of the third ring end condition in
-    "VARIANT_END_SHIFT": 3,      # END_CONDITIONS, 0 for the formulation's own (variant codes < 64)
+    "VARIANT_BASE": 3,           # variant code & this = the formulation (TC_CONSISTENT, TC_PAPER);
+                                 # the readings' fields above it (variant_fields)
     "BELT_NX_MAX": BELT_NX_MAX,
     "BELT_NY_MAX": BELT_NY_MAX,
     "BELT_DEFAULT_NX": 11,       # the default basis: the smallest within 1 % of p of the next richer
@@ -255,26 +267,42 @@ CONSTANTS = {
 ENDS = ("clamped", "junction")
 
 
+def reading_bits(name: str) -> int:
+    """The width of a reading's field in a variant code: 0 (the formulation's own) or 1 + index."""
+    return len(next(r for r in READING_CHOICES if r[0] == name)[2]).bit_length()
+
+
+def variant_fields() -> list:
+    """(name, shift, bits) of each reading's field in a variant code, after the formulation's bits."""
+    out, shift = [], CONSTANTS["VARIANT_BASE"].bit_length()
+    for r in READING_CHOICES:
+        out.append((r[0], shift, reading_bits(r[0])))
+        shift += reading_bits(r[0])
+    return out
+
+
 def variant_table() -> dict:
-    """The variant codes, the one place their bit layout (CONSTANTS VARIANT_*) is read: code ->
-    (formulation, torque_ends, end condition) for every valid code below 64.  Rendered into the C
-    header (TC_VARIANT_*_OF, indexed by the code) and generated/layout.py (VARIANTS); the
-    canonical code of a reading set, the one tirecasadi.layout.variant_code gives, is the smallest
-    (the end field 0 for the formulation's own end condition, the torque flag unset for its own)."""
-    C = CONSTANTS
+    """The variant codes, the one place their bit layout (variant_fields) is read: code ->
+    (formulation, (choice of each reading in READING_CHOICES order)) for every valid code below
+    2**(the fields' bits).  Rendered into the C header (TC_VARIANT_*_OF, indexed by the code) and
+    generated/layout.py (VARIANTS); the canonical code of a reading set, the one
+    tirecasadi.layout.variant_code gives, is the smallest (each field 0 for the formulation's own)."""
+    fields = variant_fields()
+    n_codes = 1 << (fields[-1][1] + fields[-1][2])
     table = {}
-    for code in range(64):
-        if code & ~(C["VARIANT_BASE"] | C["VARIANT_TORQUE"] | C["VARIANT_END"]):
-            continue
-        base = code & C["VARIANT_BASE"]
+    for code in range(n_codes):
+        base = code & CONSTANTS["VARIANT_BASE"]
         if base >= len(FORMULATIONS):
             continue
-        f, other = FORMULATIONS[base], FORMULATIONS[base ^ 1]
-        e = (code & C["VARIANT_END"]) >> C["VARIANT_END_SHIFT"]
-        if e > len(END_CONDITIONS):
-            continue
-        torque = READINGS[other if code & C["VARIANT_TORQUE"] else f]["torque_ends"]
-        table[code] = (f, torque, END_CONDITIONS[e - 1] if e else READINGS[f]["end_condition"])
+        f = FORMULATIONS[base]
+        choices = []
+        for (name, shift, bits), r in zip(fields, READING_CHOICES):
+            v = (code >> shift) & ((1 << bits) - 1)
+            if v > len(r[2]):
+                break
+            choices.append(r[2][v - 1] if v else r[3][f])
+        else:
+            table[code] = (f, tuple(choices))
     return table
 
 
@@ -282,7 +310,7 @@ def sizes() -> dict:
     """Named sizes (also the C macros TC_N_<NAME>)."""
     n_coef = len(TABLE_Q) * TABLE_N_THETA * TABLE_N_SPEED
     table = len(TABLE_DOMAIN) + n_coef
-    return {"TIRE": len(TIRE), "OP": len(OP), "READING": len(READING),
+    return {"TIRE": len(TIRE), "OP": len(OP), "READING": len(READING), "CHOICE": len(READING_CHOICES),
             "PARAMS": len(TIRE) + len(OP) + len(READING), "Z": len(Z),
             "RING_Q": len(RING_Q), "RING_JUNCTION": len(RING_JUNCTION), "TABLE_Q": len(TABLE_Q),
             "RING_END": len(RING_END), "REPORT": len(REPORT), "POINT": len(POINT), "GRID_OUT": len(GRID_OUT),
@@ -306,7 +334,7 @@ def groups() -> dict:
             "REPORT": [r[0] for r in REPORT], "POINT": [r[0] for r in POINT], "GRID": [g[0] for g in GRID_OUT], "TD": [d[0] for d in TABLE_DOMAIN],
             "MS": [m[0] for m in MAP_STATE], "CF": [m[0] for m in COLUMN_FORM], "MX": [m[0] for m in MAP_EXTREMA],
             "BS": BELT_SETUP, "BP": BELT_POINT, "BQ": BELT_Q, "DERIVED": list(DERIVED),
-            "END": [e.upper() for e in END_CONDITIONS], "FOUNDATION": [f.upper() for f in FOUNDATIONS],
+            "END": [e.upper() for e in END_CONDITIONS], "CHOICE": [r[0] for r in READING_CHOICES], "FOUNDATION": [f.upper() for f in FOUNDATIONS],
             "TIRE_RULE": [r[0] for r in TIRE_RULES]}
 
 

@@ -68,6 +68,8 @@ READING = (
 )
 READING_NAMES = tuple(r[0] for r in READING)
 READINGS = {'consistent': {'torque_ends': 2, 'end_condition': 'continuity'}, 'paper': {'torque_ends': 1, 'end_condition': 'shear'}}
+# (name, where it acts, choices, each formulation's own, meaning) (derive/layout.py READING_CHOICES)
+READING_CHOICES = [('torque_ends', 'param', (2, 1), {'consistent': 2, 'paper': 1}, 'contact ends whose torque T enters the moment balance (60)'), ('end_condition', 'ring', ('continuity', 'slope', 'normal', 'straight', 'shear'), {'consistent': 'continuity', 'paper': 'shear'}, "the ring's third out-of-plane end condition at the contact ends")]
 END_CONDITIONS = ('continuity', 'slope', 'normal', 'straight', 'shear')
 ROW_NAMES = ("r67", "r68", "r69_1", "r69_2", "r70_1", "r70_2", "e56", "e57", "e60", )
 Z_NAMES = ("ahat0", "ahat1", "ahat2", "ahat3", "ahat4", "ahat5", "omega1hat", "omega2", "theta0", )
@@ -100,8 +102,8 @@ REPORT_NAMES = tuple(r[0] for r in REPORT)
 POINT_NAMES = ("theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q", )
 GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
 MAP_EXTREMA_NAMES = ("peak_pressure", "min_pressure", "lifted_area", )
-# the variant codes: code -> (formulation, torque_ends, end condition) (derive/layout.py variant_table)
-VARIANTS = {0: ('consistent', 2, 'continuity'), 1: ('paper', 1, 'shear'), 4: ('consistent', 1, 'continuity'), 5: ('paper', 2, 'shear'), 8: ('consistent', 2, 'continuity'), 9: ('paper', 1, 'continuity'), 12: ('consistent', 1, 'continuity'), 13: ('paper', 2, 'continuity'), 16: ('consistent', 2, 'slope'), 17: ('paper', 1, 'slope'), 20: ('consistent', 1, 'slope'), 21: ('paper', 2, 'slope'), 24: ('consistent', 2, 'normal'), 25: ('paper', 1, 'normal'), 28: ('consistent', 1, 'normal'), 29: ('paper', 2, 'normal'), 32: ('consistent', 2, 'straight'), 33: ('paper', 1, 'straight'), 36: ('consistent', 1, 'straight'), 37: ('paper', 2, 'straight'), 40: ('consistent', 2, 'shear'), 41: ('paper', 1, 'shear'), 44: ('consistent', 1, 'shear'), 45: ('paper', 2, 'shear')}
+# the variant codes: code -> (formulation, (each reading's choice, READING_CHOICES order)) (derive/layout.py variant_table)
+VARIANTS = {0: ('consistent', (2, 'continuity')), 1: ('paper', (1, 'shear')), 4: ('consistent', (2, 'continuity')), 5: ('paper', (2, 'shear')), 8: ('consistent', (1, 'continuity')), 9: ('paper', (1, 'shear')), 16: ('consistent', (2, 'continuity')), 17: ('paper', (1, 'continuity')), 20: ('consistent', (2, 'continuity')), 21: ('paper', (2, 'continuity')), 24: ('consistent', (1, 'continuity')), 25: ('paper', (1, 'continuity')), 32: ('consistent', (2, 'slope')), 33: ('paper', (1, 'slope')), 36: ('consistent', (2, 'slope')), 37: ('paper', (2, 'slope')), 40: ('consistent', (1, 'slope')), 41: ('paper', (1, 'slope')), 48: ('consistent', (2, 'normal')), 49: ('paper', (1, 'normal')), 52: ('consistent', (2, 'normal')), 53: ('paper', (2, 'normal')), 56: ('consistent', (1, 'normal')), 57: ('paper', (1, 'normal')), 64: ('consistent', (2, 'straight')), 65: ('paper', (1, 'straight')), 68: ('consistent', (2, 'straight')), 69: ('paper', (2, 'straight')), 72: ('consistent', (1, 'straight')), 73: ('paper', (1, 'straight')), 80: ('consistent', (2, 'shear')), 81: ('paper', (1, 'shear')), 84: ('consistent', (2, 'shear')), 85: ('paper', (2, 'shear')), 88: ('consistent', (1, 'shear')), 89: ('paper', (1, 'shear'))}
 TABLE_DOMAIN_NAMES = ("theta_min", "theta_max", "speed_max", )
 FORMULATIONS = ('consistent', 'paper')
 FOUNDATIONS = ('bilateral', 'tensionless')
@@ -126,9 +128,6 @@ CONSTANTS = {
     "GRID_N": 201,
     "GRID_CHECK_TOL": 1e-09,
     "VARIANT_BASE": 3,
-    "VARIANT_TORQUE": 4,
-    "VARIANT_END": 56,
-    "VARIANT_END_SHIFT": 3,
     "BELT_NX_MAX": 16,
     "BELT_NY_MAX": 8,
     "BELT_DEFAULT_NX": 11,
@@ -153,6 +152,7 @@ SIZES = {
     "TIRE": 31,
     "OP": 3,
     "READING": 1,
+    "CHOICE": 2,
     "PARAMS": 35,
     "Z": 9,
     "RING_Q": 6,

@@ -7,6 +7,7 @@
 #define TC_N_TIRE 31
 #define TC_N_OP 3
 #define TC_N_READING 1
+#define TC_N_CHOICE 2
 #define TC_N_PARAMS 35
 #define TC_N_Z 9
 #define TC_N_RING_Q 6
@@ -51,9 +52,6 @@
 #define TC_GRID_N 201
 #define TC_GRID_CHECK_TOL 1e-09
 #define TC_VARIANT_BASE 3
-#define TC_VARIANT_TORQUE 4
-#define TC_VARIANT_END 56
-#define TC_VARIANT_END_SHIFT 3
 #define TC_BELT_NX_MAX 16
 #define TC_BELT_NY_MAX 8
 #define TC_BELT_DEFAULT_NX 11
@@ -72,22 +70,24 @@
 #define TC_CONSISTENT 0
 #define TC_PAPER 1
 
-/* the formulations' default readings (derive/layout.py READINGS); TC_VARIANT_TORQUE takes the
- * other formulation's torque_ends, the field TC_VARIANT_END (1 + TC_END_*) the third ring end
- * condition (0: the formulation's TC_END_DEFAULT_*). */
-#define TC_TORQUE_ENDS_CONSISTENT 2
-#define TC_END_DEFAULT_CONSISTENT TC_END_CONTINUITY
-#define TC_TORQUE_ENDS_PAPER 1
-#define TC_END_DEFAULT_PAPER TC_END_SHEAR
-
-/* the variant codes (derive/layout.py variant_table, the one reading of the bit layout): per code
- * below TC_N_VARIANT_CODES its formulation (TC_CONSISTENT, TC_PAPER; -1: not a variant code), its
- * torque_ends and its ring end condition (TC_END_*; -1), as initializers of tables indexed by the
- * code (tc_ring.c: tc_end_condition, tc__formulation_of, tc__torque_ends_of) */
-#define TC_N_VARIANT_CODES 64
-#define TC_VARIANT_FORMULATION_OF { 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
-#define TC_VARIANT_TORQUE_ENDS_OF { 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, 2, 1, -1, -1, 1, 2, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
-#define TC_VARIANT_END_OF { 0, 4, -1, -1, 0, 4, -1, -1, 0, 0, -1, -1, 0, 0, -1, -1, 1, 1, -1, -1, 1, 1, -1, -1, 2, 2, -1, -1, 2, 2, -1, -1, 3, 3, -1, -1, 3, 3, -1, -1, 4, 4, -1, -1, 4, 4, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
+/* the readings a user may switch (derive/layout.py READING_CHOICES; TC_CHOICE_* index them below):
+ * a variant code is the formulation's code (TC_VARIANT_BASE bits) plus, per reading, a field
+ * (TC_VARIANT_<reading>_SHIFT, _MASK) holding 0 for the formulation's own choice or 1 + the index of
+ * the choice (TC_VARIANT_WITH_<reading>(index) builds it).  Per code below TC_N_VARIANT_CODES, as
+ * initializers of tables indexed by the code (derive/layout.py variant_table, the one reading of the
+ * bit layout; tc_ring.c): its formulation (TC_CONSISTENT, TC_PAPER; -1: not a variant code), each
+ * reading's choice index (-1), and the values of the readings that enter the parameter vector
+ * (TC_READING_*, after the operating point). */
+#define TC_N_VARIANT_CODES 128
+#define TC_VARIANT_torque_ends_SHIFT 2
+#define TC_VARIANT_torque_ends_MASK 12
+#define TC_VARIANT_WITH_torque_ends(index) ((1 + (index)) << TC_VARIANT_torque_ends_SHIFT)
+#define TC_VARIANT_end_condition_SHIFT 4
+#define TC_VARIANT_end_condition_MASK 112
+#define TC_VARIANT_WITH_end_condition(index) ((1 + (index)) << TC_VARIANT_end_condition_SHIFT)
+#define TC_VARIANT_FORMULATION_OF { 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, 0, 1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1 }
+#define TC_VARIANT_CHOICE_OF { {0, 0}, {1, 4}, {-1, -1}, {-1, -1}, {0, 0}, {0, 4}, {-1, -1}, {-1, -1}, {1, 0}, {1, 4}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {0, 0}, {1, 0}, {-1, -1}, {-1, -1}, {0, 0}, {0, 0}, {-1, -1}, {-1, -1}, {1, 0}, {1, 0}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {0, 1}, {1, 1}, {-1, -1}, {-1, -1}, {0, 1}, {0, 1}, {-1, -1}, {-1, -1}, {1, 1}, {1, 1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {0, 2}, {1, 2}, {-1, -1}, {-1, -1}, {0, 2}, {0, 2}, {-1, -1}, {-1, -1}, {1, 2}, {1, 2}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {0, 3}, {1, 3}, {-1, -1}, {-1, -1}, {0, 3}, {0, 3}, {-1, -1}, {-1, -1}, {1, 3}, {1, 3}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {0, 4}, {1, 4}, {-1, -1}, {-1, -1}, {0, 4}, {0, 4}, {-1, -1}, {-1, -1}, {1, 4}, {1, 4}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}, {-1, -1} }
+#define TC_VARIANT_PARAMS_OF { {2.0}, {1.0}, {0.0}, {0.0}, {2.0}, {2.0}, {0.0}, {0.0}, {1.0}, {1.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {2.0}, {1.0}, {0.0}, {0.0}, {2.0}, {2.0}, {0.0}, {0.0}, {1.0}, {1.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {2.0}, {1.0}, {0.0}, {0.0}, {2.0}, {2.0}, {0.0}, {0.0}, {1.0}, {1.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {2.0}, {1.0}, {0.0}, {0.0}, {2.0}, {2.0}, {0.0}, {0.0}, {1.0}, {1.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {2.0}, {1.0}, {0.0}, {0.0}, {2.0}, {2.0}, {0.0}, {0.0}, {1.0}, {1.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {2.0}, {1.0}, {0.0}, {0.0}, {2.0}, {2.0}, {0.0}, {0.0}, {1.0}, {1.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0}, {0.0} }
 
 /* TIRE indices */
 #define TC_TIRE_a 0
@@ -456,6 +456,10 @@
 #define TC_END_STRAIGHT 3
 #define TC_END_SHEAR 4
 
+/* CHOICE indices */
+#define TC_CHOICE_torque_ends 0
+#define TC_CHOICE_end_condition 1
+
 /* FOUNDATION indices */
 #define TC_FOUNDATION_BILATERAL 0
 #define TC_FOUNDATION_TENSIONLESS 1
@@ -493,6 +497,7 @@
 #define TC_BQ_NAMES { "lq_0", "lq_1", "lq_2", "lq_3", "lq_4", "lq_5", "lq_6", "lq_7", "lq_8", "w_0", "w_1", "w_2", "w_3", "w_4", "w_5", "w_6", "w_7", "w_8", "x", "lq_end", "w_end" }
 #define TC_DERIVED_NAMES { "D_yy", "I", "D_z", "D_xy", "D_ss" }
 #define TC_END_NAMES { "CONTINUITY", "SLOPE", "NORMAL", "STRAIGHT", "SHEAR" }
+#define TC_CHOICE_NAMES { "torque_ends", "end_condition" }
 #define TC_FOUNDATION_NAMES { "BILATERAL", "TENSIONLESS" }
 #define TC_TIRE_RULE_NAMES { "ok", "bound", "r_C_below_r_D", "b_below_a", "cord_fraction", "tension", "range", "r_D_inside_a", "critical_speed" }
 

@@ -185,7 +185,7 @@ def test_generated_default_table_is_what_tc_prepare_builds(formulation):
     derive/table.py runs the same C with the same flags, deterministically."""
     vec = TIRE.vector()
     st, built = compiled.prepare(layout.FORMULATION_CODE[formulation], vec,
-                                 condensed.domain(vec, formulation, layout.READINGS[formulation]["end_condition"]))
+                                 condensed.domain(vec, formulation, layout.READINGS[formulation]))
     assert st == 0
     assert np.array_equal(built, condensed.prepared(TIRE, formulation))
 
@@ -270,7 +270,7 @@ def test_the_table_domain_is_one_rule():
     for form, end, lo in (("consistent", None, c["THETA0_MIN"]), ("paper", None, c["THETA0_MIN_SHEAR"]),
                           ("paper", "continuity", c["THETA0_MIN"]), ("consistent", "shear", c["THETA0_MIN"])):
         vmax = c["SPEED_MAX_FRACTION"] * condensed.critical_speed(v, form)
-        assert condensed.domain(v, form, end) == [lo, c["THETA0_MAX"], vmax]
+        assert condensed.domain(v, form, {"end_condition": end}) == [lo, c["THETA0_MAX"], vmax]
     for form in ("consistent", "paper"):
         prep = condensed.prepared(TIRE, form)
         assert list(prep[layout.PREP_TABLE: layout.PREP_TABLE + 3]) == condensed.domain(v, form)

@@ -20,7 +20,7 @@ AL, V = math.radians(2), 10 / 3.6
 def test_table_of_each_end_condition_matches_the_full_ring(formulation, end):
     """tc_prepare's table against the full ring (Richardson 120/240/480, as the table's nodes)
     at theta0 = 0.2126: the fit's error, 1e-7 (tests/test_condensed.py), with 10x margin."""
-    r = layout.readings(formulation, None, end)
+    r = layout.readings(formulation, {"end_condition": end})
     prep = condensed.prepared(TIRE, formulation, r)
     st, Q, _ = compiled.ring_response(prep, 0.2126, V)
     assert st == compiled.CONVERGED
@@ -36,14 +36,14 @@ def test_the_shear_conditions_pole_fails_the_table_check():
     theta0 = 0.08 (it changes sign through infinity): a table over [0.02, 0.5] cannot follow it,
     and tc_prepare says so.  With the derived (6) (consistent) the same end condition has none."""
     v = np.array(TIRE.vector())
-    dom = condensed.domain(v, "paper", "shear")
+    dom = condensed.domain(v, "paper", {"end_condition": "shear"})
     code = layout.variant_code("paper", layout.readings("paper"))
     st, _ = compiled.prepare(code, v, dom, 2)
     assert st == compiled.CONVERGED
     dom[0] = layout.THETA0_MIN
     st, _ = compiled.prepare(code, v, dom, 2)
     assert st == compiled.NOT_CONVERGED
-    code = layout.variant_code("consistent", layout.readings("consistent", None, "shear"))
+    code = layout.variant_code("consistent", layout.readings("consistent", {"end_condition": "shear"}))
     st, _ = compiled.prepare(code, v, dom, 2)
     assert st == compiled.CONVERGED
 
@@ -110,32 +110,62 @@ def test_shear_condition_range_is_named():
 
 def test_the_variant_table_is_one_for_python_and_c():
     """The variant codes' readings exist once (derive/layout.py variant_table), rendered for Python
-    (layout.VARIANTS) and C (TC_VARIANT_*_OF): every code below 64 decodes alike in both, every
-    reading set has one code, and the bit layout the table was built from holds for it
-    (formulation code in VARIANT_BASE, the torque flag, 1 + the end condition in VARIANT_END)."""
+    (layout.VARIANTS) and C (TC_VARIANT_*_OF): every code decodes alike in both (the formulation,
+    each reading's choice, the values entering the parameter vector), every reading set has one
+    code, and the bit layout the table was built from holds for it (the formulation code in
+    VARIANT_BASE, then per reading its field: 0 for the formulation's own, else 1 + the index)."""
+    import ctypes
     C = layout.CONSTANTS
     lib = compiled.clib()
+    names = list(layout.CHOICES)
+    params = [n for n, kind, *_ in layout.READING_CHOICES if kind == "param"]
+    assert params == list(layout.READING_NAMES)
+    shift = C["VARIANT_BASE"].bit_length()
+    fields = []
+    for n in names:
+        bits = len(layout.CHOICES[n]).bit_length()
+        fields.append((n, shift, bits))
+        shift += bits
+    n_codes = 1 << shift
     seen = set()
-    for code in range(64):
+    for code in range(n_codes + 1):
         v = layout.VARIANTS.get(code)
-        end_c = lib.tc_end_condition(code)
+        choice_c = [lib.tc_variant_choice(code, k) for k in range(len(names))]
+        vals = (ctypes.c_double * max(1, len(params)))()
+        st = lib.tc_variant_params(code, ctypes.cast(vals, ctypes.c_void_p))
         if v is None:
-            assert end_c == -1, code
+            assert choice_c == [-1] * len(names) and st == -1 and lib.tc_end_condition(code) == -1, code
             continue
-        f, torque, end = v
-        assert end_c == layout.END_CONDITIONS.index(end), code
+        f, choices = v
+        r = dict(zip(names, choices))
+        assert choice_c == [layout.CHOICES[n].index(r[n]) for n in names], code
+        assert st == 0 and list(vals)[: len(params)] == [float(r[n]) for n in params], code
+        assert lib.tc_end_condition(code) == layout.END_CONDITIONS.index(r["end_condition"])
         assert code & C["VARIANT_BASE"] == layout.FORMULATION_CODE[f]
         own = layout.READINGS[f]
-        assert bool(code & C["VARIANT_TORQUE"]) == (torque != own["torque_ends"])
-        field = (code & C["VARIANT_END"]) >> C["VARIANT_END_SHIFT"]
-        assert field == 0 and end == own["end_condition"] or field == 1 + layout.END_CONDITIONS.index(end)
-        canonical = layout.variant_code(f, {"torque_ends": torque, "end_condition": end})
-        assert layout.readings_of_code(canonical) == (f, {"torque_ends": torque, "end_condition": end})
+        for n, sh, bits in fields:
+            field = (code >> sh) & ((1 << bits) - 1)
+            assert field == 0 and r[n] == own[n] or field == 1 + layout.CHOICES[n].index(r[n]), (code, n)
+        canonical = layout.variant_code(f, r)
+        assert layout.readings_of_code(canonical) == (f, r)
         seen.add(canonical)
-    n_ends = {r["torque_ends"] for r in layout.READINGS.values()}
-    assert len(seen) == len(layout.FORMULATIONS) * len(n_ends) * len(layout.END_CONDITIONS)
-    assert lib.tc_end_condition(-1) == -1 and lib.tc_end_condition(64) == -1
-    # a table's variant drops the torque reading only
+    expect = len(layout.FORMULATIONS) * math.prod(len(c) for c in layout.CHOICES.values())
+    assert len(seen) == expect
+    assert lib.tc_variant_choice(0, len(names)) == -1 and lib.tc_variant_choice(0, -1) == -1
+    assert lib.tc_end_condition(-1) == -1 and lib.tc_end_condition(n_codes) == -1
+    # a table's variant keeps the ring's readings and takes the formulation's own for the rest
     for code in seen:
-        f, _, end = layout.VARIANTS[code]
-        assert layout.VARIANTS[layout.table_code(code)] == (f, layout.READINGS[f]["torque_ends"], end)
+        f, r = layout.readings_of_code(code)
+        ft, rt = layout.readings_of_code(layout.table_code(code))
+        assert ft == f and all(rt[n] == (r[n] if kind == "ring" else layout.READINGS[f][n])
+                               for n, kind, *_ in layout.READING_CHOICES)
+
+
+def test_an_unknown_reading_keyword_is_named():
+    """A keyword that is no option and no reading of the schema is refused by its name."""
+    for call in (lambda: tc.solve(TIRE, 4000.0, AL, V, torque_end=1),
+                 lambda: tc.solve_many(TIRE, [4000.0], AL, V, endcondition="slope")):
+        with pytest.raises(InputError) as e:
+            call()
+        assert e.value.argument in ("torque_end", "endcondition")
+        assert "torque_ends" in str(e.value) and "end_condition" in str(e.value)

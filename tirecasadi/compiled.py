@@ -143,6 +143,8 @@ class RingInfo(ctypes.Structure):
 SIGNATURES = {
     "tc_work_size": (ctypes.c_longlong, []),
     "tc_end_condition": (_i, [_i]),
+    "tc_variant_choice": (_i, [_i, _i]),
+    "tc_variant_params": (_i, [_i, _D]),
     "tc_prepare_work_bytes": (ctypes.c_longlong, [_i]),
     "tc_prepare": (_i, [_i, _D, _D, _i, _D, _V]),
     "tc_prepare_from_table": (_i, [_i, _D, _D, _D]),

@@ -60,14 +60,12 @@ def is_default(tire_vector) -> bool:
     return np.array_equal(np.asarray(tire_vector, float), np.array([d["tire"][k] for k in layout.TIRE_NAMES]))
 
 
-def domain(tire_vector, formulation: str, end_condition: str | None = None) -> list:
+def domain(tire_vector, formulation: str, readings: dict | None = None) -> list:
     """(theta_min, theta_max, speed_max) of the table: speed_max = SPEED_MAX_FRACTION V_c;
     theta_min = THETA0_MIN_SHEAR with the shear end condition (22) and the printed (6) (the
     paper formulation), whose response has a pole at small theta0 (docs/model.md, "Readings",
     "Torsion in (6)"); THETA0_MIN otherwise."""
-    r = dict(layout.READINGS[formulation])
-    if end_condition:
-        r["end_condition"] = end_condition
+    r = layout.readings(formulation, readings)
     st, dom = compiled.table_domain(layout.variant_code(formulation, r), tire_vector)   # C's rule, once
     if st != compiled.CONVERGED:
         raise SolveError("ring table domain (tc_table_domain)", math.inf, 0.0, {"formulation": formulation})
@@ -112,7 +110,7 @@ def _key(tire_vector, code: int) -> str:
 def build(tire_vector, code: int, threads: int = 2) -> np.ndarray:
     """A prepared tire from the full ring (C: tc_prepare), with a message if it takes > 1 s."""
     formulation, readings = layout.readings_of_code(code)
-    dom = domain(tire_vector, formulation, readings["end_condition"])
+    dom = domain(tire_vector, formulation, readings)
     if not math.isfinite(dom[2]) or dom[2] <= 0:
         raise SpeedError(0.0, dom[2] / layout.CONSTANTS["SPEED_MAX_FRACTION"])
     where = writable_cache()
@@ -136,14 +134,15 @@ def build(tire_vector, code: int, threads: int = 2) -> np.ndarray:
 def prepared(tire, formulation: str = "consistent", readings: dict | None = None) -> np.ndarray:
     """The prepared tire (layout PREPARED) of a tirecasadi.Tire with the formulation's readings
     (or the given ones, layout.readings): from memory, disk, the generated default tables, or
-    built.  The torque reading does not change the table: it is the default table with its code."""
+    built.  The contact rows' readings do not change the table (layout.table_code): it is the
+    table of the ring's readings with its code."""
     code = layout.variant_code(formulation, readings or layout.READINGS[formulation])
     fast = _MEMORY.get((tire, code))
     if fast is not None:
         return fast
     table_code = layout.table_code(code)
     if table_code != code:
-        prep = prepared(tire, formulation, {**(readings or {}), "torque_ends": layout.READINGS[formulation]["torque_ends"]}).copy()
+        prep = prepared(tire, formulation, layout.readings_of_code(table_code)[1]).copy()
         prep[layout.PREP_FORMULATION] = code
         prep.setflags(write=False)
         _MEMORY[(tire, code)] = prep

@@ -64,32 +64,37 @@ def check_formulation(formulation):
     check_choice("formulation", formulation, FORMULATIONS)
 
 
-def check_readings(formulation, torque_ends, end_condition) -> dict:
-    """The readings of (60) and of the ring's third end condition (docs/model.md, "Readings")."""
+def check_readings(formulation, given: dict) -> dict:
+    """The readings of a solve (layout READING_CHOICES: (60)'s torque, the ring's third end
+    condition, ...; docs/model.md, "Readings"): each given one (None: the formulation's own) must
+    be one of its choices; a keyword that is no reading is refused by name."""
     # the cache holds exact types only (True == 1 and hashes alike, but True is refused)
-    plain = (type(formulation) is str and (torque_ends is None or type(torque_ends) is int)
-             and (end_condition is None or type(end_condition) is str))
-    known = _READINGS_OK.get((formulation, torque_ends, end_condition)) if plain else None
+    key = (formulation,) + tuple(sorted(given.items())) if type(formulation) is str and all(
+        v is None or type(v) in (int, str) for v in given.values()) else None
+    known = _READINGS_OK.get(key) if key is not None else None
     if known is not None:
         return dict(known)
-    r = _check_readings(formulation, torque_ends, end_condition)
-    if plain:
-        _READINGS_OK[(formulation, torque_ends, end_condition)] = dict(r)
+    r = _check_readings(formulation, given)
+    if key is not None:
+        _READINGS_OK[key] = dict(r)
     return r
 
 
-_READINGS_OK: dict = {}     # (formulation, torque_ends, end_condition) -> readings, once checked
+_READINGS_OK: dict = {}     # (formulation, given readings) -> readings, once checked
 
 
-def _check_readings(formulation, torque_ends, end_condition) -> dict:
+def _check_readings(formulation, given: dict) -> dict:
     check_formulation(formulation)
-    ends = sorted({r["torque_ends"] for r in layout.READINGS.values()})
-    if torque_ends is not None and (isinstance(torque_ends, bool) or torque_ends not in ends):
-        raise InputError("torque_ends", f"must be one of {ends} (contact ends whose torque T enters (60)), "
-                         f"got {torque_ends!r}")
-    if end_condition is not None:
-        check_choice("end_condition", end_condition, layout.END_CONDITIONS)
-    return layout.readings(formulation, None if torque_ends is None else int(torque_ends), end_condition)
+    for name, value in given.items():
+        if name not in layout.CHOICES:
+            raise InputError(name, f"is not an option; the switchable readings are {list(layout.CHOICES)}")
+        choices = layout.CHOICES[name]
+        meaning = next(r[4] for r in layout.READING_CHOICES if r[0] == name)
+        if value is not None and (type(value) is bool or value not in choices
+                                  or type(value) is not type(choices[0]) and not isinstance(value, np.integer)):
+            raise InputError(name, f"must be one of {list(choices)} ({meaning}), got {value!r}")
+    return layout.readings(formulation, {k: (None if v is None else type(layout.CHOICES[k][0])(v))
+                                         for k, v in given.items()})
 
 
 def check_nodes(nodes):

@@ -54,23 +54,22 @@ Z = index(Z_NAMES)
 REPORT_INDEX = index(REPORT_NAMES)
 FORMULATION_CODE = index(FORMULATIONS)
 
-READING_NAMES = _g.READING_NAMES
-READINGS = _g.READINGS
+READING_NAMES = _g.READING_NAMES          # the readings in the parameter vector (after the operating point)
+READINGS = _g.READINGS                    # each formulation's own readings
+READING_CHOICES = _g.READING_CHOICES      # (name, where it acts, choices, each formulation's own, meaning)
+CHOICES = {r[0]: r[2] for r in READING_CHOICES}   # every switchable reading -> its choices
 N_PARAMS = SIZES["PARAMS"]
 END_CONDITIONS = _g.END_CONDITIONS   # the ring's third end condition (docs/model.md, "Readings")
 
 
-def readings(formulation: str, torque_ends=None, end_condition=None) -> dict:
-    """The readings of a solve: the formulation's defaults (layout READINGS) with any given."""
+def readings(formulation: str, given: dict | None = None) -> dict:
+    """The readings of a solve: the formulation's own (layout READINGS) with the given ones (not None)."""
     r = dict(READINGS[formulation])
-    if torque_ends is not None:
-        r["torque_ends"] = torque_ends
-    if end_condition is not None:
-        r["end_condition"] = end_condition
+    r.update({k: v for k, v in (given or {}).items() if v is not None})
     return r
 
 
-VARIANTS = _g.VARIANTS   # variant code -> (formulation, torque_ends, end condition) (derive/layout.py)
+VARIANTS = _g.VARIANTS   # variant code -> (formulation, each reading's choice) (derive/layout.py variant_table)
 _CANONICAL: dict = {}
 for _code, _v in sorted(VARIANTS.items()):
     _CANONICAL.setdefault(_v, _code)       # the smallest code of a reading set is its one code
@@ -78,21 +77,22 @@ for _code, _v in sorted(VARIANTS.items()):
 
 def variant_code(formulation: str, r: dict) -> int:
     """The C variant code of a formulation and its readings (the schema's table, VARIANTS: the
-    formulation's code with its readings' flags; one code per variant)."""
-    return _CANONICAL[(formulation, r["torque_ends"], r["end_condition"])]
+    formulation's code with its readings' fields; one code per variant)."""
+    return _CANONICAL[(formulation, tuple(r[k] for k in CHOICES))]
 
 
 def readings_of_code(code: int) -> tuple:
     """(formulation, readings) of a C variant code: the inverse of variant_code."""
-    f, torque, end = VARIANTS[code]
-    return f, {"torque_ends": torque, "end_condition": end}
+    f, choices = VARIANTS[code]
+    return f, dict(zip(CHOICES, choices))
 
 
 def table_code(code: int) -> int:
-    """The variant code of the ring table a variant uses: the table depends on the end condition
-    (the ring), not on torque_ends (the contact rows)."""
-    f, _, end = VARIANTS[code]
-    return _CANONICAL[(f, READINGS[f]["torque_ends"], end)]
+    """The variant code of the ring table a variant uses: the table depends on the readings that
+    select the ring's kernels ("ring"), not on those of the contact rows ("param")."""
+    f, r = readings_of_code(code)
+    own = READINGS[f]
+    return variant_code(f, {k: (r[k] if kind == "ring" else own[k]) for k, kind, *_ in READING_CHOICES})
 
 
 def param_vector(tire_vector, op, r: dict):

@@ -87,7 +87,7 @@ def solve_ring(tire: Tire, theta0: float, camber: float = 0.0, speed: float = 0.
     inputs.check_theta0(theta0)
     inputs.check_camber_speed(camber, speed, tire, formulation)
     theta0, camber, speed = float(theta0), float(camber), float(speed)
-    r = inputs.check_readings(formulation, None, end_condition)
+    r = inputs.check_readings(formulation, {"end_condition": end_condition})
     f = layout.variant_code(formulation, r)
     if backend == "compiled":
         v0 = None

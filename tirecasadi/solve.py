@@ -474,9 +474,8 @@ def _op_si(load, camber, speed, inclination):
 
 def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
           backend: str = "compiled", formulation: str = "consistent", ring: str = "table",
-          nodes: int | None = None, extrapolate: bool = False, z0=None, torque_ends: int | None = None,
-          end_condition: str | None = None, inclination: float | None = None, basis=None,
-          foundation: str | None = None, ends: str | None = None) -> Solution:
+          nodes: int | None = None, extrapolate: bool = False, z0=None, inclination: float | None = None,
+          basis=None, foundation: str | None = None, ends: str | None = None, **readings) -> Solution:
     """Contact pressure of the tire at load W [N], camber [rad], speed [m/s] (eqs 1-73).
 
     Each of load, camber, speed (and inclination) is a number in SI or a pint quantity;
@@ -486,10 +485,9 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     ring="table" (default) takes the ring's response from the tire's condensed ring;
     ring="full" solves the full FD ring at ``nodes`` intervals at every iterate (with
     ``extrapolate=True``: Richardson over nodes x 1, 2, 4, as the table is built).
-    ``torque_ends`` (2 or 1) and ``end_condition`` (layout END_CONDITIONS: "continuity", "slope",
-    "normal", "straight", "shear") switch the two
-    readings of the printed text that decide omega2 (docs/model.md, "Readings"); None takes
-    the formulation's (consistent: 2, "continuity"; paper: 1, "shear").
+    The readings of the printed text a user may switch (docs/model.md, "Readings"; the schema's
+    layout.READING_CHOICES) are keywords; None or absent takes the formulation's own:
+{readings}
     ``basis=(n_x, n_y)`` and ``foundation`` ("tensionless" or "bilateral") solve the consistent
     formulation's contact belt as a weak form on an enrichable basis (docs/model.md, "The contact
     belt's weak form"; n_x Legendre modes across, n_y even modes along the patch and as many odd
@@ -510,9 +508,9 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
     # kept and checked each time
     # (the int-like options' types are in the key: True == 1 hashes alike, but only 1 is a node count)
     # (the tire by identity: a plan keeps its tire, so the id is not reused while the plan lives)
-    key = (id(tire), backend, formulation, ring, nodes, extrapolate, torque_ends, end_condition, basis, foundation,
-           ends, type(nodes), type(extrapolate), type(torque_ends),
-           tuple(map(type, basis)) if type(basis) is tuple else type(basis))
+    key = (id(tire), backend, formulation, ring, nodes, extrapolate, basis, foundation,
+           ends, type(nodes), type(extrapolate), tuple(map(type, basis)) if type(basis) is tuple else type(basis),
+           tuple(sorted((k, v, type(v)) for k, v in readings.items())) if readings else ())
     try:
         plan = _PLANS.get(key) if z0 is None and backend != "reference" else None
     except TypeError:            # an unhashable option (a list basis): checked each time
@@ -523,7 +521,7 @@ def solve(tire: Tire, load: float, camber: float = 0.0, speed: float = 0.0, *,
         readings = dict(readings)
     else:
         n = _check(tire, load, camber, speed, formulation, backend, ring, nodes, extrapolate)
-        readings = inputs.check_readings(formulation, torque_ends, end_condition)
+        readings = inputs.check_readings(formulation, readings)
         # the paper scheme's own options select it when no belt is asked for (docs/model.md, "Formulations")
         own = () if backend == "compiled" and ring == "table" and z0 is None else \
             [k for k, v in (("backend", backend != "compiled"), ("ring", ring != "table"), ("z0", z0 is not None)) if v]
@@ -773,8 +771,10 @@ def load_range(tire, camber=0.0, speed=0.0, formulation="consistent", *, ends=No
 def _solve_reference(tire, load, camber, speed, formulation, n, readings):
     if formulation != "consistent":
         raise InputError("formulation", "the reference backend implements formulation='consistent' only")
-    if readings != layout.READINGS["consistent"]:
-        raise InputError("torque_ends", "the reference backend implements the consistent readings only")
+    other = [k for k, v in readings.items() if v != layout.READINGS["consistent"][k]]
+    if other:
+        raise InputError(other[0], "the reference backend implements the consistent readings only "
+                         f"({layout.READINGS['consistent']})")
     from . import reference
     # the envelope is the compiled paths' (its rule once: the table's theta0 domain, the short side's
     # bound (53) through tc_load_range); the table also says the ring is regular over the domain
@@ -931,16 +931,15 @@ _report_properties(Batch, lambda r, i: r[..., i], " per point")
 
 
 def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "consistent",
-               threads: int = 2, block: int = 16, torque_ends: int | None = None,
-               end_condition: str | None = None, pressure_map: bool = False, inclination=None, basis=None,
-               foundation: str | None = None, ends: str | None = None) -> Batch:
+               threads: int = 2, block: int = 16, pressure_map: bool = False, inclination=None, basis=None,
+               foundation: str | None = None, ends: str | None = None, **readings) -> Batch:
     """Batched compiled solves over broadcast arrays of load, camber, speed (C, both cores).
 
     Points are solved in the flattened (C) order in blocks of ``block``: each block starts
     from the default guess and warm-starts along the sweep, so the results do not depend
     on ``threads`` (bit for bit).  A point that does not converge, or whose short side has
     no contact (load too small), is marked (converged False, reason) and its values NaN.
-    Memory: 9 unknowns and the outputs per point.  torque_ends, end_condition: as in solve.
+    Memory: 9 unknowns and the outputs per point.  The readings (torque_ends=...): as in solve.
     pressure_map=True also fills clipped_load_fraction (about 3 us a point; NaN otherwise); where the
     fraction is known (pressure_map=True, the weak-form belt) a batch whose clipped map carries more
     than (1 + CLIP_WARN) W at some points issues one PressureMapWarning, as solve does per point.
@@ -952,7 +951,7 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     if not isinstance(pressure_map, bool):
         raise InputError("pressure_map", f"must be True or False, got {pressure_map!r}")
     inputs.check_tire(tire)
-    readings = inputs.check_readings(formulation, torque_ends, end_condition)
+    readings = inputs.check_readings(formulation, readings)
     for name, val in (("threads", threads), ("block", block)):
         if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or not 1 <= val <= 2**20:
             raise InputError(name, f"must be an integer in [1, 2**20], got {val!r}")
@@ -1013,3 +1012,12 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
                  residual_norm=rn.reshape(shape), iterations=it.reshape(shape).astype(int),
                  reason=reason.reshape(shape), z=z.reshape(shape + (z.shape[1],)), tire=tire, readings=readings,
                  basis=basis, foundation=foundation or "bilateral", ends=ends)
+
+
+def _readings_doc() -> str:
+    """The readings' lines of solve's docstring, from the schema (layout.READING_CHOICES)."""
+    return "\n".join(f"    ``{n}``: one of {list(ch)} ({meaning}; consistent: {own['consistent']!r}, "
+                     f"paper: {own['paper']!r})" for n, _, ch, own, meaning in layout.READING_CHOICES)
+
+
+solve.__doc__ = solve.__doc__.replace("{readings}", _readings_doc())

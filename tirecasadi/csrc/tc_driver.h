@@ -19,10 +19,9 @@ int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int 
 int tc__all_finite(const double *x, int n);
 int tc__prepared_ok(const double *prep);
 int tc__op_ok(const double *op);
-/* a variant code's formulation (TC_CONSISTENT, TC_PAPER) and torque_ends, -1 if it is not a code
- * (tc_ring.c, from the schema's variant table; tc_end_condition gives its end condition) */
+/* a variant code's formulation (TC_CONSISTENT, TC_PAPER), -1 if it is not a code (tc_ring.c,
+ * from the schema's variant table; tc_variant_choice, tc_variant_params give its readings) */
 int tc__formulation_of(int variant);
-int tc__torque_ends_of(int variant);
 /* p = [tire, op, readings of the variant code form] */
 void tc__params(const double *tire, const double *op, int form, double *p);
 /* the table at one speed (cached in work); 0 ok */

@@ -42,13 +42,20 @@ static const kernels_t KERNELS[2][TC_N_END] = {KROW(consistent), KROW(paper)};
 
 /* the variant codes' readings, from the schema's table (generated/tirecasadi_layout.h) */
 static const signed char FORMULATION_OF[TC_N_VARIANT_CODES] = TC_VARIANT_FORMULATION_OF;
-static const signed char TORQUE_ENDS_OF[TC_N_VARIANT_CODES] = TC_VARIANT_TORQUE_ENDS_OF;
-static const signed char END_OF[TC_N_VARIANT_CODES] = TC_VARIANT_END_OF;
+static const signed char CHOICE_OF[TC_N_VARIANT_CODES][TC_N_CHOICE] = TC_VARIANT_CHOICE_OF;
+static const double PARAMS_OF[TC_N_VARIANT_CODES][TC_N_READING > 0 ? TC_N_READING : 1] = TC_VARIANT_PARAMS_OF;
 
 static int code_in(int variant) { return variant >= 0 && variant < TC_N_VARIANT_CODES && FORMULATION_OF[variant] >= 0; }
-int tc_end_condition(int variant) { return code_in(variant) ? END_OF[variant] : -1; }
+int tc_variant_choice(int variant, int reading) {
+  return code_in(variant) && reading >= 0 && reading < TC_N_CHOICE ? CHOICE_OF[variant][reading] : -1;
+}
+int tc_end_condition(int variant) { return tc_variant_choice(variant, TC_CHOICE_end_condition); }
 int tc__formulation_of(int variant) { return code_in(variant) ? FORMULATION_OF[variant] : -1; }
-int tc__torque_ends_of(int variant) { return code_in(variant) ? TORQUE_ENDS_OF[variant] : -1; }
+int tc_variant_params(int variant, double *values) {
+  if (!code_in(variant)) return -1;
+  for (int k = 0; k < TC_N_READING; ++k) values[k] = PARAMS_OF[variant][k];
+  return 0;
+}
 static int variant_ok(int f) { return tc_end_condition(f) >= 0; }
 static const kernels_t *kernels_of(int f) { return &KERNELS[tc__formulation_of(f)][tc_end_condition(f)]; }
 

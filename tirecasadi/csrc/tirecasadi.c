@@ -67,12 +67,9 @@ int tc__all_finite(const double *x, int n) {
 
 /* ------------------------------------------------------------------ prepared tires */
 /* a variant code: the formulation (TC_CONSISTENT, TC_PAPER) and its readings, from the schema's
- * table (tc__formulation_of, tc__torque_ends_of, tc_end_condition in tc_ring.c) */
+ * table (tc__formulation_of, tc_variant_choice, tc_variant_params in tc_ring.c) */
 static int formulation_ok(int f) { return tc_end_condition(f) >= 0; }
 #define BASE(f) tc__formulation_of(f)
-
-/* the readings of a variant code after the operating point in p (layout READING) */
-static double torque_ends(int f) { return tc__torque_ends_of(f); }
 
 /* the cheap checks of a prepared tire on every call (formulation code, table domain); the
  * full check (every value finite) is done once, when it is prepared */
@@ -80,7 +77,7 @@ int tc__prepared_ok(const double *prep) {
   if (!prep) return 0;
   const double f = prep[TC_PREP_FORMULATION];
   const double *d = prep + TC_PREP_TABLE;
-  return f >= 0.0 && f < 64.0 && f == (int)f && formulation_ok((int)f) && d[TC_TD_theta_min] > 0.0 &&
+  return f >= 0.0 && f < TC_N_VARIANT_CODES && f == (int)f && formulation_ok((int)f) && d[TC_TD_theta_min] > 0.0 &&
          d[TC_TD_theta_max] > d[TC_TD_theta_min] && d[TC_TD_speed_max] > 0.0;
 }
 
@@ -89,11 +86,11 @@ static int prepared_valid(const double *prep) {
          tc__all_finite(prep + TC_PREP_TABLE, TC_N_TABLE);
 }
 
-/* p = [tire, op, readings] */
+/* p = [tire, op, readings] (the readings' values of the variant code, layout READING) */
 void tc__params(const double *tire, const double *op, int form, double *p) {
   memcpy(p, tire, sizeof(double) * TC_N_TIRE);
   memcpy(p + TC_N_TIRE, op, sizeof(double) * TC_N_OP);
-  p[TC_P_READING(TC_READING_torque_ends)] = torque_ends(form);
+  tc_variant_params(form, p + TC_P_READING(0));
 }
 
 int tc__op_ok(const double *op) {

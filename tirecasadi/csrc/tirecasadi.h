@@ -48,14 +48,22 @@ long long tc_work_size(void);
 int tc_tire_derived(const double *tire, const int *override, double *tire_out, double *work);
 
 /* ------------------------------------------------------------------ formulation codes
- * Every `int formulation` below is a variant code: TC_CONSISTENT or TC_PAPER, plus optionally
- * TC_VARIANT_TORQUE (the other formulation's number of contact ends whose torque T enters
- * (60): 2 consistent, 1 paper) and in the field TC_VARIANT_END the ring's third end condition:
- * (1 + TC_END_*) << TC_VARIANT_END_SHIFT, or 0 for the formulation's own (TC_END_DEFAULT_*:
- * continuity consistent, the shear condition (22) paper).  A table depends on TC_VARIANT_END
- * (the ring), not on TC_VARIANT_TORQUE (the contact rows).  The valid codes and their readings are
- * the schema's table (derive/layout.py variant_table: TC_VARIANT_*_OF in tirecasadi_layout.h).
+ * Every `int formulation` below is a variant code: TC_CONSISTENT or TC_PAPER, plus a field per
+ * reading of the printed text a user may switch (derive/layout.py READING_CHOICES; TC_CHOICE_*
+ * indexes them): 0 takes the formulation's own choice, TC_VARIANT_WITH_<reading>(index) the
+ * choice of that index (tirecasadi_layout.h; e.g. TC_PAPER | TC_VARIANT_WITH_end_condition(
+ * TC_END_SLOPE)).  The readings: torque_ends, the number of contact ends whose torque T enters
+ * (60) (choices 2, 1; 2 consistent, 1 paper), and end_condition, the ring's third end condition
+ * (TC_END_*; continuity consistent, the shear condition (22) paper).  A table depends on the
+ * ring's readings (end_condition), not on the contact rows' (torque_ends).  The valid codes and
+ * their readings are the schema's table (derive/layout.py variant_table: TC_VARIANT_*_OF).
  */
+/* The index of a variant code's choice of reading TC_CHOICE_* (its position in the reading's
+ * choices), or -1 if the code or the reading is invalid. */
+int tc_variant_choice(int variant, int reading);
+/* The values of a variant code's readings that enter the parameter vector (TC_N_READING of them,
+ * TC_READING_* order, after the operating point): 0, or -1 if the code is invalid. */
+int tc_variant_params(int variant, double *values);
 /* The ring's third end condition of a variant code (TC_END_*), or -1 if the code is invalid. */
 int tc_end_condition(int variant);
 /* ------------------------------------------------------------------ a tire's rules
