@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 import tirecasadi as tc
+from tirecasadi import layout
 
 EXE = [sys.executable, "-m", "tirecasadi.cli"]
 
@@ -371,7 +372,8 @@ def test_solve_json_is_compact_with_provenance(tmp_path):
     assert len(doc["tire_parameters_sha256"]) == 16
     assert doc["units"] == "SI"
     assert doc["frame"].startswith("paper") and "x = -b/2" in doc["frame"] and "y along" in doc["frame"]
-    assert doc["readings"] == {"torque_ends": 2, "end_condition": "continuity"}
+    assert doc["readings"] == layout.READINGS["consistent"]
+    assert doc["readings"]["torque_ends"] == 2 and doc["readings"]["end_condition"] == "continuity"
     assert len(doc["pressure_grid"]["pressure_Pa"]) == 41
 
 

@@ -54,7 +54,7 @@ def test_variants_agree_between_c_and_in_process(ends, end):
     reach the same root: 1e-9, the table tolerance's margin over conditioning (test_solve.py)."""
     c = tc.solve(TIRE, 4000.0, AL, V, torque_ends=ends, end_condition=end, basis="paper")
     p = tc.solve(TIRE, 4000.0, AL, V, torque_ends=ends, end_condition=end, backend="casadi", basis="paper")
-    assert c.readings == p.readings == {"torque_ends": ends, "end_condition": end}
+    assert c.readings == p.readings == layout.readings("consistent", {"torque_ends": ends, "end_condition": end})
     np.testing.assert_allclose(c.z, p.z, rtol=1e-9, atol=1e-9)
 
 
@@ -84,7 +84,8 @@ def test_torque_count_enters_only_the_moment_balance():
 
 def test_paper_formulation_defaults_and_switches():
     p = tc.solve(TIRE, 4000.0, AL, V, formulation="paper")
-    assert p.readings == {"torque_ends": 1, "end_condition": "shear"}
+    assert {k: p.readings[k] for k in ("torque_ends", "end_condition")} == {"torque_ends": 1, "end_condition": "shear"}
+    assert p.readings == layout.READINGS["paper"]
     q = tc.solve(TIRE, 4000.0, AL, V, formulation="paper", torque_ends=2, end_condition="slope")
     assert q.omega2 != p.omega2
 
