@@ -60,7 +60,7 @@ def write_layout(outdir: Path) -> None:
     """generated/layout.py and tirecasadi_layout.h from derive/layout.py."""
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
                reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), reading_choices=repr([tuple(r) for r in layout.READING_CHOICES]), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
-               ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA, variants=_variant_rows(),
+               ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA, map_state=layout.MAP_STATE, variants=_variant_rows(),
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),

@@ -14,7 +14,7 @@ from .tire import Tire, load_tire, tire_template
 __all__ = ["belt", "CalibrationError", "CalibrationWarning", "InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
            "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "load_range", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load", "min_load_both_shoulders", "solve_many", "Batch", "tire_template",
-           "calibrate", "CalibrationResult", "tire_from_tir"]
+           "calibrate", "CalibrationResult", "tire_from_tir", "sensitivities", "sensitivities_many", "Sensitivities"]
 from ._version import __version__  # noqa: E402
 
 
@@ -23,6 +23,9 @@ def __getattr__(name):
     if name in ("calibrate", "CalibrationResult"):
         from . import calibration
         return getattr(calibration, name)
+    if name in ("sensitivities", "sensitivities_many", "Sensitivities"):
+        from . import sensitivity
+        return getattr(sensitivity, name)
     if name == "tire_from_tir":
         from . import tir
         return tir.tire_from_tir
@@ -30,5 +33,6 @@ def __getattr__(name):
 
 
 def __dir__():
-    """The module's names with the lazily loaded ones (calibrate, CalibrationResult, tire_from_tir)."""
+    """The module's names with the lazily loaded ones (calibrate, CalibrationResult, tire_from_tir,
+    sensitivities, sensitivities_many, Sensitivities)."""
     return sorted(set(globals()) | set(__all__))
