@@ -38,6 +38,11 @@ if "belt_solve_many_points_per_minute" in r:
     rows += (f"| belt `tc.solve_many`, default basis, clamped ends, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
              f"≥ 2 M/min | {m(r['belt_solve_many_points_per_minute'] >= 2e6)} |\n")
     rows += f"| belt Python `tc.solve`, default basis, clamped ends | {r['belt_python_solve_us']/1e3:.2f} ms | | |\n"
+if "sensitivities_us" in r:
+    ratio = r["sensitivities_us"] / r["python_solve_us"]
+    rows += (f"| `tc.sensitivities`, paper scheme, every output and parameter | {r['sensitivities_us']/1e3:.0f} ms | "
+             f"≤ 5× a solve | {m(ratio <= 5)} ({ratio:.0f}×: the ring's tire derivatives in process "
+             f"{r['sensitivities_ring_us']/1e3:.0f} ms, the peak's maximiser {r['sensitivities_peak_us']/1e3:.0f} ms) |\n")
 if "junction_python_solve_us" in r:
     rows += (f"| junction ends (the default) `tc.solve_many`, 2 cores | {r['junction_solve_many_points_per_minute']/1e3:.1f} k points/min | | |\n"
              f"| junction ends (the default) Python `tc.solve` | {r['junction_python_solve_us']/1e3:.1f} ms | | |\n")

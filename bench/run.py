@@ -147,6 +147,13 @@ def main() -> int:
     res["python_solve_overhead_us"] = res["python_solve_us"] - res["c_point_us"]
     res["python_solve_over_c_solve_us"] = res["python_solve_us"] - res["c_solve_at_point_us"]
     res["python_solve_converged_us"] = timeit(lambda: tc.solve(tire, W, a, V)) * 1e6   # the default
+    # issue 21: the sensitivities of a paper-scheme point (every output, every parameter), against
+    # the solve (goal: at most 5x); the ring's tire derivatives alone (the full ring in process)
+    from tirecasadi import sensitivity
+    res["sensitivities_us"] = timeit(lambda: tc.sensitivities(tire, W, a, V, basis="paper"), 2.0, 3) * 1e6
+    s0 = tc.solve(tire, W, a, V, basis="paper")
+    res["sensitivities_ring_us"] = timeit(lambda: sensitivity._ring_derivatives(s0, 1), 1.0, 3) * 1e6
+    res["sensitivities_peak_us"] = timeit(lambda: sensitivity._peak_points(s0), 1.0, 3) * 1e6
     # per point, the same points and start policy as the C driver's warm sweep (486 points of
     # 50 N load sweeps, warm along each sweep of 81 points): amortizes the per-call overhead
     Ws, As, Vs = (np.array(c) for c in zip(*fine))
