@@ -34,7 +34,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from . import condensed, functions, inprocess, inputs, layout
+from . import compiled, condensed, functions, inprocess, layout
 from .errors import InputError, SolveError
 
 # the outputs beyond the report: the pressure moments (closed form, as Solution.iso), the patch's
@@ -313,8 +313,13 @@ def _ring_derivatives(sol, levels):
         Q, J = np.asarray(Q, float).ravel(), np.asarray(J, float)
         _, Jr = ring_response_derivatives(f, end, th, V, tv, layout.TABLE_NODES, layout.TABLE_LEVELS)
         return Q, J[:, 0], J[:, 1], Jr[:, 2:]
-    Q, J = ring_response_derivatives(f, end, th, V, tv, sol.nodes, levels)
-    return Q, J[:, 0], J[:, 1], J[:, 2:]
+    # the solve's own Q and its theta0 derivative: the C's long-double ring (the in-process one's
+    # double stencils are ~1e-7 off at 480 intervals); V and the tire in process
+    st, Q, Q_th = compiled.ring_response_full(layout.variant_code(f, sol.readings), tv, th, V, sol.nodes, levels)
+    if st != compiled.CONVERGED:
+        raise SolveError("the full ring's response at the solution", math.inf, 0.0, {"theta0": th, "status": st})
+    _, J = ring_response_derivatives(f, end, th, V, tv, sol.nodes, levels)
+    return Q, Q_th, J[:, 1], J[:, 2:]
 
 
 def _derivatives(sol, levels):
