@@ -13,7 +13,7 @@ setup: $(VENV)/.installed $(LIB)
 $(VENV)/.installed: pyproject.toml setup.py
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[test,fe]"
+	$(PY) -m pip install --quiet -e ".[test,fe,dask]"
 	touch $@
 
 $(LIB): $(GEN_C) $(VENV)/.installed

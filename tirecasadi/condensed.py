@@ -6,7 +6,10 @@ tc_prepare; docs/model.md, "The condensed ring").  The default tire's tables are
 into generated/default_tire.json by ``make regenerate``; any other tire's table is built
 on first use (about 1 s on two cores) and cached in memory and on disk, in a user cache
 folder ($TIRECASADI_CACHE, else $XDG_CACHE_HOME/tirecasadi, else ~/.cache/tirecasadi),
-keyed by a hash of the tire's parameters, the formulation and the library.
+keyed by a hash of the tire's parameters, the formulation and the library.  The disk cache is
+safe to share between processes (Dask workers, tc.solve_many_tires): an entry is written to a
+temporary file and renamed into place (_store), and an entry that does not read back as this
+tire's table is rebuilt.
 """
 from __future__ import annotations
 
@@ -15,6 +18,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 import threading
 from functools import lru_cache
 from importlib import resources
@@ -109,6 +113,32 @@ def _key(tire_vector, code: int) -> str:
     return h.hexdigest()[:32]
 
 
+def _store(path: Path, prep: np.ndarray) -> bool:
+    """Write a table to the cache atomically: into a temporary file of a unique name beside it
+    (tempfile.mkstemp: unique across processes, threads and hosts sharing the folder), then
+    renamed over the entry (os.replace, atomic on POSIX).  Processes or Dask workers that build the
+    same tire at once each write a whole file and the last rename wins; a reader sees either no
+    entry or a whole one, never a half-written one.  False (and no file left) when the folder cannot
+    be written: the table then stays in memory only."""
+    if writable_cache() is None:
+        return False
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".tmp", dir=path.parent)
+        with os.fdopen(fd, "wb") as fh:
+            os.fchmod(fh.fileno(), 0o644)     # mkstemp's 0600 would hide a shared cache's entry from the others
+            np.save(fh, prep)
+        os.replace(tmp, path)
+        return True
+    except OSError:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+        return False
+
+
 def build(tire_vector, code: int, threads: int = 2) -> np.ndarray:
     """A prepared tire from the full ring (C: tc_prepare), with a message if it takes > 1 s."""
     formulation, readings = layout.readings_of_code(code)
@@ -174,17 +204,34 @@ def prepared(tire, formulation: str = "consistent", readings: dict | None = None
                     prep = None
             if prep is None:
                 prep = build(vec, code)
-                try:
-                    if writable_cache() is None:
-                        raise OSError("no writable cache")
-                    tmp = path.with_suffix(f".{os.getpid()}.tmp.npy")
-                    np.save(tmp, prep)
-                    os.replace(tmp, path)
-                except OSError:
-                    pass   # a read-only home: the table stays in memory only
+                _store(path, prep)
         prep.setflags(write=False)
         _MEMORY[key] = _MEMORY[(tire, code)] = prep
         return prep
+
+
+def held(tire) -> set:
+    """The variant codes of the tire's tables in this process's memory."""
+    return {k[1] for k in list(_MEMORY) if isinstance(k, tuple) and k[0] == tire}
+
+
+def forget(tire, keep=()) -> int:
+    """Drop the tire's tables (but the codes in ``keep``) from this process's memory where they are
+    in the disk cache: their next use reads them back (~1 ms) instead of building them.  The memory
+    otherwise keeps every table it has seen (~110 kB each): tc.solve_many_tires forgets the tables
+    it brought in, so that a worker's memory stays flat over a study of many tires.  Returns how
+    many were dropped; a table without a disk entry (the default tire's, an unwritable cache) stays."""
+    n = 0
+    with _LOCK:
+        vec = None
+        for k in [k for k in list(_MEMORY) if isinstance(k, tuple) and k[0] == tire and k[1] not in keep]:
+            vec = np.array(tire.vector(), dtype=float) if vec is None else vec
+            key = _key(vec, layout.table_code(k[1]))
+            if (cache_dir() / f"{key}.npy").is_file():
+                _MEMORY.pop(k, None)
+                _MEMORY.pop(key, None)
+                n += 1
+    return n
 
 
 def speed_max(prep) -> float:

@@ -2,7 +2,25 @@
 from __future__ import annotations
 
 
-class InputError(ValueError):
+def _rebuild(cls, args, state):
+    """An exception of cls with its message (args) and attributes, without calling its __init__."""
+    e = cls.__new__(cls, *args)
+    e.args = args
+    e.__dict__.update(state)
+    return e
+
+
+class _Picklable:
+    """Pickles (and copies) an exception whose __init__ takes other arguments than its message:
+    BaseException's own reduce calls cls(*args), which these classes' __init__ refuse.  What a
+    Dask worker or a multiprocessing pool raises reaches the caller with its type, message and
+    attributes (argument, speed_max, residual_norm, point, ...)."""
+
+    def __reduce__(self):
+        return _rebuild, (type(self), self.args, dict(self.__dict__))
+
+
+class InputError(_Picklable, ValueError):
     """A bad argument or parameter; ``argument`` names it."""
 
     def __init__(self, argument: str, message: str):
@@ -28,7 +46,7 @@ class TireFileError(InputError):
     """A tire file with an unknown, missing or non-physical key."""
 
 
-class CalibrationError(ValueError):
+class CalibrationError(_Picklable, ValueError):
     """tc.calibrate could not meet its targets: the message names each unmet target (achieved
     against target), the free parameters at the bounds of their physical ranges and the model's
     bound that limits the fit when one does; ``result`` is the CalibrationResult (its tire is not
@@ -42,7 +60,7 @@ class CalibrationError(ValueError):
         super().__init__(message)
 
 
-class SolveError(RuntimeError):
+class SolveError(_Picklable, RuntimeError):
     """Newton did not reach the residual tolerance; the result is not returned."""
 
     def __init__(self, what: str, residual_norm: float, tol: float, point: dict):
