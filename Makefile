@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 LIB := tirecasadi/_lib/libtirecasadi.so
 GEN_C := $(wildcard generated/*.c generated/*.h tirecasadi/csrc/*.c tirecasadi/csrc/*.h)
 
-.PHONY: setup test demo regenerate figures calibrate bench fuzz fmu embed-example wheel clean
+.PHONY: setup test demo regenerate figures calibrate bench bench-tires fuzz fmu embed-example wheel clean
 
 setup: $(VENV)/.installed $(LIB)
 
@@ -39,6 +39,11 @@ embed-example: setup
 
 bench: setup
 	$(PY) bench/run.py
+
+# many tires (tc.solve_many_tires): a ring table's build per tire, a batch per tire, a 2-worker Dask
+# cluster's wall time, task overhead and memory; bench/many_tires.json (docs/many_tires.md)
+bench-tires: setup
+	$(PY) bench/many_tires.py
 
 # An FMI 2.0 FMU (co-simulation and model exchange) of the compiled solver (Linux x86-64; docs/fmu.md)
 fmu: setup

@@ -162,7 +162,9 @@ def solve_many_tires(tires, load, camber=0.0, speed=0.0, *, client=None, **optio
 
 def _on_cluster(client, tires, load, camber, speed, options) -> list:
     """One task per tire (the inputs scattered once), results in the order of tires."""
-    [common] = client.scatter([(load, camber, speed, options)])
+    # a key of its own (hash=False): with the content's hash, a second call with the same inputs
+    # would reuse the key that the first call's release is deleting ("lost dependencies")
+    [common] = client.scatter([(load, camber, speed, options)], hash=False)
     run = uuid.uuid4().hex[:12]
     futures = client.map(_task, tires, common=common, key=[f"tirecasadi-tire-{i}-{run}" for i in range(len(tires))])
     try:
