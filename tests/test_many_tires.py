@@ -151,6 +151,14 @@ def test_options_are_solve_manys(client):
         assert_same_bits(a, b)
 
 
+def test_calls_with_the_same_inputs_in_a_row(client):
+    """Each call's inputs are scattered under a key of their own: a call does not lose them to the
+    release of the previous call's (same content, same hash)."""
+    first = tc.solve_many_tires([TIRE], W[:1], CAMBER, SPEED, client=client, basis="paper")
+    for _ in range(10):
+        assert_same_bits(tc.solve_many_tires([TIRE], W[:1], CAMBER, SPEED, client=client, basis="paper")[0], first[0])
+
+
 # ------------------------------------------------------------------ the cache
 def test_a_second_run_reads_the_tables_from_the_cache(client, fresh):
     """First run: each new tire's table built once on a worker, one whole file each.  Second run,
