@@ -22,7 +22,7 @@ cloudpickle = pytest.importorskip("cloudpickle")
 
 TIRE = tc.load_tire()
 # variants of the default tire with other ring tables (the default's ships with the package)
-VARIANTS = [TIRE.replace(p=0.2e6), TIRE.replace(K_t=1.05 * TIRE.K_t), TIRE.replace(K_r0=0.95 * TIRE.K_r0)]
+VARIANTS = [TIRE.replace(p=0.2e6), TIRE.replace(K_t=1.05 * TIRE.K_t, K_r0=0.95 * TIRE.K_r0)]
 TIRES = [TIRE, *VARIANTS]
 W = np.array([3000.0, 4000.0, 5000.0])
 CAMBER, SPEED = np.radians(1.0), 10.0

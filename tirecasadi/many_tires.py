@@ -16,7 +16,7 @@ import uuid
 from collections.abc import Sequence
 
 from . import condensed
-from .errors import CalibrationError, InputError, SolveError, _rebuild
+from .errors import InputError, SolveError, _rebuild
 from .solve import solve_many
 from .tire import Tire
 
@@ -24,7 +24,7 @@ from .tire import Tire
 # SpeedError, TireFileError) or cannot solve it (SolveError: a ring table with a pole).  They are
 # collected, and the other tires still run; anything else (a TypeError from an unknown keyword, a
 # bug, MemoryError) is raised at once.
-TIRE_ERRORS = (InputError, SolveError, CalibrationError)
+TIRE_ERRORS = (InputError, SolveError)
 
 DASK_HINT = "pip install 'tirecasadi[dask]'"
 
