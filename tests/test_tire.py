@@ -213,3 +213,18 @@ def test_a_binary_file_is_a_tire_file_error_naming_it(tmp_path):
     with pytest.raises(TireFileError) as e:
         tc.load_tire(path)
     assert e.value.argument == "path" and str(path) in str(e.value)
+
+
+def test_a_pickled_tire_hashes_as_one_made_there():
+    """A Tire sent to another process (a Dask worker) keeps its hash; it must equal that of the same
+    tire made there, or the worker's table lookups (keyed by the tire) miss.  Subprocess: a fresh
+    string-hash seed, as a worker has."""
+    import pickle
+    import subprocess
+    import sys
+    t = tc.load_tire()
+    code = ("import pickle, sys, tirecasadi as tc; t = pickle.loads(sys.stdin.buffer.read()); "
+            "u = tc.load_tire(); print(hash(t) == hash(u) and t == u)")
+    out = subprocess.run([sys.executable, "-c", code], input=pickle.dumps(t), capture_output=True, check=True,
+                         env={**__import__("os").environ, "PYTHONHASHSEED": "random"})
+    assert out.stdout.decode().strip() == "True"

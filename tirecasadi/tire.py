@@ -43,8 +43,9 @@ class Tire:
             _check_value(k, getattr(self, k))
         check_derived(self)
         object.__setattr__(self, "_vector", tuple(float(getattr(self, k)) for k in PARAM_NAMES))
-        # the hash of the compared fields (name and the parameters), once: every solve looks the tire up
-        object.__setattr__(self, "_hash", hash((self.name, self._vector)))
+        # the hash of the parameters, once: every solve looks the tire up (not of the name, whose str
+        # hash differs between processes: a Tire pickled to a Dask worker keeps this one)
+        object.__setattr__(self, "_hash", hash(self._vector))
 
     def __hash__(self) -> int:
         return self._hash
