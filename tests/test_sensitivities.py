@@ -208,3 +208,16 @@ def test_many_and_pandas():
     df = many[0].to_pandas()
     assert df.loc["theta0", "load"] == many[0]["theta0", "load"]
     assert df.attrs["units"][("theta0", "load")] == "(rad) / (N)"
+
+
+def test_a_subset_is_the_full_ones_columns():
+    """wrt=[...] gives the full call's columns (the ring's tire derivatives are skipped where no
+    column asked for needs them: K_m, the operating point; not where a derived source reaches the
+    ring: E_c moves D_z)."""
+    full = sens.sensitivities(TIRE, *OP, basis="paper")
+    for wrt in (["K_m", "load", "inclination"], ["E_c", "G"], ["a"]):
+        sub = sens.sensitivities(TIRE, *OP, basis="paper", wrt=wrt)
+        cols = [full.parameters.index(n) for n in wrt]
+        np.testing.assert_array_equal(sub.matrix, full.matrix[:, cols], err_msg=str(wrt))
+    mask = sens._ring_tire_mask("consistent", "continuity")
+    assert mask[layout.TIRE_NAMES.index("K_r0")] and not mask[layout.TIRE_NAMES.index("K_m")]

@@ -281,8 +281,8 @@ def sensitivities(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=No
     if sol.backend == "reference":
         raise InputError("backend", "the reference backend is an independent oracle without derivatives")
     levels = layout.TABLE_LEVELS if options.get("extrapolate") else 1
-    dz, dP, matrix, notes = _derivatives(sol, levels)
     cols = [PARAMETER_NAMES.index(n) for n in names]
+    dz, dP, matrix, notes = _derivatives(sol, levels, cols)
     return Sensitivities(sol, matrix[:, cols], OUTPUT_NAMES, names, dz[:, cols], dP[:, cols], notes)
 
 
@@ -302,15 +302,29 @@ def _check_wrt(wrt):
     return names
 
 
-def _ring_derivatives(sol, levels):
+@lru_cache(maxsize=None)
+def _ring_tire_mask(formulation: str, end_condition: str) -> np.ndarray:
+    """Which tire parameters the ring's Q depends on (the in-process ring's structural Jacobian)."""
+    sp = _ring_q(formulation, end_condition, layout.TABLE_NODES).jac_sparsity(0, 2)
+    mask = np.zeros(layout.N_TIRE, bool)
+    mask[sorted({c - 2 for c in sp.get_col() if c >= 2})] = True    # (columns: theta0, V, then the tire)
+    return mask
+
+
+def _ring_derivatives(sol, levels, tire=True, speed=True):
     """(Q, Q_theta0, Q_V, Q_tire) of the solution's ring: Q and its theta0, V derivatives those of
-    the solve's own ring (table or full), Q_tire the full ring's at the table's construction."""
+    the solve's own ring (table or full), Q_tire the full ring's at the table's construction
+    (zeros without tire: no tire column asked for depends on the ring; without speed on the full
+    ring Q_V is zeros, not asked for either)."""
     f, end = sol.formulation, sol.readings["end_condition"]
     th, V, tv = float(sol.theta0), float(sol.speed), np.array(sol.tire.vector())
+    zeros = np.zeros((layout.N_Q, layout.N_TIRE))
     if sol.ring_model == "table":
         prep = condensed.prepared(sol.tire, f, sol.readings)
         Q, J = _table_q()(th, V, prep[layout.PREP_TABLE:])
         Q, J = np.asarray(Q, float).ravel(), np.asarray(J, float)
+        if not tire:
+            return Q, J[:, 0], J[:, 1], zeros
         _, Jr = ring_response_derivatives(f, end, th, V, tv, layout.TABLE_NODES, layout.TABLE_LEVELS)
         return Q, J[:, 0], J[:, 1], Jr[:, 2:]
     # the solve's own Q and its theta0 derivative: the C's long-double ring (the in-process one's
@@ -318,14 +332,17 @@ def _ring_derivatives(sol, levels):
     st, Q, Q_th = compiled.ring_response_full(layout.variant_code(f, sol.readings), tv, th, V, sol.nodes, levels)
     if st != compiled.CONVERGED:
         raise SolveError("the full ring's response at the solution", math.inf, 0.0, {"theta0": th, "status": st})
+    if not (tire or speed):
+        return Q, Q_th, np.zeros(layout.N_Q), zeros
     _, J = ring_response_derivatives(f, end, th, V, tv, sol.nodes, levels)
     return Q, Q_th, J[:, 1], J[:, 2:]
 
 
-def _derivatives(sol, levels):
-    """(dz/dparam, dp/dparam, dy/dparam, notes) over PARAMETER_NAMES (levels: a full ring's)."""
-    Q, Q_th, Q_V, Q_T = _ring_derivatives(sol, levels)
-    Rz, Rp, RQ, y, yz, yp, yQ = (np.asarray(v, float) for v in _contact_parts(sol.formulation)(sol.z, sol.params, Q))
+def _derivatives(sol, levels, cols=None):
+    """(dz/dparam, dp/dparam, dy/dparam, notes) over PARAMETER_NAMES (levels: a full ring's); the
+    columns not in cols (None: all) are not all computed (the ring's tire derivatives only where a
+    column in cols needs them)."""
+    cols = list(range(len(PARAMETER_NAMES))) if cols is None else cols
     # dp/dparameter: the tire through the derived rule; the operating point; inclination = -camber
     n_par = len(PARAMETER_NAMES)
     dP = np.zeros((layout.N_PARAMS, n_par))
@@ -334,6 +351,11 @@ def _derivatives(sol, levels):
     for name in ("load", "camber", "speed"):
         dP[i_op + layout.OP_NAMES.index(name), PARAMETER_NAMES.index(name)] = 1.0
     dP[i_op + layout.OP_NAMES.index("camber"), PARAMETER_NAMES.index("inclination")] = -1.0
+    ring = _ring_tire_mask(sol.formulation, sol.readings["end_condition"])
+    need_tire = bool(np.any(dP[: layout.N_TIRE][ring][:, cols] != 0))
+    need_speed = PARAMETER_NAMES.index("speed") in cols
+    Q, Q_th, Q_V, Q_T = _ring_derivatives(sol, levels, need_tire, need_speed)
+    Rz, Rp, RQ, y, yz, yp, yQ = (np.asarray(v, float) for v in _contact_parts(sol.formulation)(sol.z, sol.params, Q))
     # Q's explicit dependence on p: the speed (its V derivative) and the tire vector
     Q_p = np.zeros((layout.N_Q, layout.N_PARAMS))
     Q_p[:, _I_SPEED] = Q_V
