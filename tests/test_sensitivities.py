@@ -211,13 +211,16 @@ def test_many_and_pandas():
 
 
 def test_a_subset_is_the_full_ones_columns():
-    """wrt=[...] gives the full call's columns (the ring's tire derivatives are skipped where no
-    column asked for needs them: K_m, the operating point; not where a derived source reaches the
-    ring: E_c moves D_z)."""
+    """wrt=[...] gives the full call's columns, each parameter alone and in groups (the ring's tire
+    derivatives are skipped where no column asked for needs them: K_m, the operating point; not
+    where a derived source reaches the ring: E_c moves D_z); the ring's structural dependence is
+    the one its derivatives show."""
     full = sens.sensitivities(TIRE, *OP, basis="paper")
-    for wrt in (["K_m", "load", "inclination"], ["E_c", "G"], ["a"]):
+    for wrt in [[n] for n in sens.PARAMETER_NAMES] + [["K_m", "load", "inclination"], ["E_c", "G"], ["K_t", "K_m"]]:
         sub = sens.sensitivities(TIRE, *OP, basis="paper", wrt=wrt)
         cols = [full.parameters.index(n) for n in wrt]
         np.testing.assert_array_equal(sub.matrix, full.matrix[:, cols], err_msg=str(wrt))
     mask = sens._ring_tire_mask("consistent", "continuity")
-    assert mask[layout.TIRE_NAMES.index("K_r0")] and not mask[layout.TIRE_NAMES.index("K_m")]
+    _, J = sens.ring_response_derivatives("consistent", "continuity", 0.2, 2.0, np.array(TIRE.vector()),
+                                          layout.TABLE_NODES, 1)
+    np.testing.assert_array_equal(mask, np.any(J[:, 2:] != 0, axis=0))

@@ -305,9 +305,9 @@ def _check_wrt(wrt):
 @lru_cache(maxsize=None)
 def _ring_tire_mask(formulation: str, end_condition: str) -> np.ndarray:
     """Which tire parameters the ring's Q depends on (the in-process ring's structural Jacobian)."""
-    sp = _ring_q(formulation, end_condition, layout.TABLE_NODES).jac_sparsity(0, 2)
+    sp = _ring_q(formulation, end_condition, layout.TABLE_NODES).jac_sparsity(0, 2)   # d Q / d tire
     mask = np.zeros(layout.N_TIRE, bool)
-    mask[sorted({c - 2 for c in sp.get_col() if c >= 2})] = True    # (columns: theta0, V, then the tire)
+    mask[sorted(set(sp.get_col()))] = True
     return mask
 
 
