@@ -141,3 +141,21 @@ def test_c_entry_of_the_moments_equals_the_function():
     v = s.iso
     assert m[0] == pytest.approx(4000.0, rel=1e-9)
     assert -m[1] == pytest.approx(v.Mx, rel=1e-12) and -m[2] == pytest.approx(v.My, rel=1e-12)
+
+
+def test_map_points_take_lengths():
+    """Solution.pressure, wbar, pressure_iso and Sensitivities.pressure take pint lengths (mm here)
+    as their SI values; a point that is no length is named (a review found 10 mm read as 10 m)."""
+    from tirecasadi import sensitivity
+    t = tc.load_tire()
+    for kw in ({"basis": "paper"}, {}):
+        sol = tc.solve(t, 4000.0, 0.03, 2.0, **kw)
+        x, y = np.array([0.0, 12.0, -30.0]), np.array([10.0, -20.0, 5.0])
+        for f in (sol.pressure, sol.wbar, sol.pressure_iso):
+            np.testing.assert_array_equal(f(x * U.mm, y * U.mm), f(x / 1e3, y / 1e3))
+        with pytest.raises(InputError) as e:
+            sol.pressure(1 * U.N, 0.0)
+        assert e.value.argument == "x"
+    S = sensitivity.sensitivities(t, 4000.0, 0.03, 2.0, basis="paper", wrt=["load"])
+    np.testing.assert_array_equal(S.pressure(x * U.mm, y * U.mm, "load"), S.pressure(x / 1e3, y / 1e3, "load"))
+    assert np.all(S.pressure(x / 1e3, y / 1e3, "load")[:1] != 0)

@@ -169,4 +169,5 @@ def test_an_unknown_reading_keyword_is_named():
         with pytest.raises(InputError) as e:
             call()
         assert e.value.argument in ("torque_end", "endcondition")
-        assert "torque_ends" in str(e.value) and "end_condition" in str(e.value)
+        assert "torque_ends" in str(e.value) and "end_condition" in str(e.value) and "did you mean" in str(e.value)
+        assert "basis" in str(e.value)      # the options too, not only the readings

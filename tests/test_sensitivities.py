@@ -97,6 +97,8 @@ def test_the_outputs_are_the_solutions():
     iso = sol.iso
     for k, v in (("iso_Fz", iso.Fz), ("iso_Fy", iso.Fy), ("iso_Mx", iso.Mx), ("iso_My", iso.My),
                  ("contact_length", iso.contact_length), ("contact_area", iso.contact_area),
+                 ("iso_inclination", iso.inclination), ("iso_contact_length", iso.contact_length),
+                 ("iso_contact_width", iso.contact_width), ("iso_contact_area", iso.contact_area),
                  ("iso_center_of_pressure_x", iso.center_of_pressure[0]),
                  ("iso_center_of_pressure_y", iso.center_of_pressure[1])):
         assert y[k] == pytest.approx(v, rel=1e-9, abs=1e-12), k
@@ -197,6 +199,9 @@ def test_bad_input_is_named():
     with pytest.raises(InputError) as e:
         S["nope", "load"]
     assert e.value.argument == "output"
+    with pytest.raises(InputError) as e:
+        S.units("thet0", "load")
+    assert e.value.argument == "output"
 
 
 def test_many_and_pandas():
@@ -224,3 +229,16 @@ def test_a_subset_is_the_full_ones_columns():
     _, J = sens.ring_response_derivatives("consistent", "continuity", 0.2, 2.0, np.array(TIRE.vector()),
                                           layout.TABLE_NODES, 1)
     np.testing.assert_array_equal(mask, np.any(J[:, 2:] != 0, axis=0))
+
+
+def test_many_names_a_failing_point_and_keeps_the_others():
+    """A point outside the envelope fails alone: the error names it, carries the others' results;
+    an array of inclinations is the cambers' (a review found it refused)."""
+    with pytest.raises(InputError) as e:
+        sens.sensitivities_many(TIRE, [4000.0, 300.0, 3500.0], OP[1], OP[2], basis="paper", wrt=["load"])
+    assert e.value.argument == "load" and str(e.value).startswith("point 1 (load 300 N")
+    assert [r is None for r in e.value.results] == [False, True, False] and list(e.value.failures) == [1]
+    a = sens.sensitivities_many(TIRE, 4000.0, speed=OP[2], inclination=-np.array([0.01, 0.02]), basis="paper",
+                                wrt=["load"])
+    b = sens.sensitivities_many(TIRE, 4000.0, np.array([0.01, 0.02]), OP[2], basis="paper", wrt=["load"])
+    assert all(np.array_equal(x.matrix, y.matrix, equal_nan=True) for x, y in zip(a, b))

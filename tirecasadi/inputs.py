@@ -19,7 +19,7 @@ MAX_NODES = 1280      # beyond it the 7-point stencil (9) is at its long-double 
 
 SI_UNIT = {"load": "newton", "camber": "radian", "inclination": "radian", "speed": "meter / second",
            "theta0": "radian", "vertical_stiffness": "newton / meter", "contact_length": "meter",
-           "deflection": "meter", "pressure": "pascal"}
+           "deflection": "meter", "pressure": "pascal", "x": "meter", "y": "meter", "X": "meter", "Y": "meter"}
 
 
 def si(name, value):
@@ -34,6 +34,12 @@ def si(name, value):
         return value.m_as(unit)
     except Exception as e:  # noqa: BLE001 - pint's DimensionalityError of whichever registry
         raise InputError(name, f"must be a quantity of {unit}, got {value.units} ({type(e).__name__})") from None
+
+
+def points(x, y, names=("x", "y")):
+    """Points of the map: broadcast float arrays in metres (numbers in SI, or pint lengths)."""
+    x, y = (si(n, v) for n, v in zip(names, (x, y)))
+    return np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
 
 
 def check_real(name, val):
@@ -83,11 +89,26 @@ def check_readings(formulation, given: dict) -> dict:
 _READINGS_OK: dict = {}     # (formulation, given readings) -> readings, once checked
 
 
+def _unknown_option(name) -> str:
+    """The message for a keyword that is neither an option of the solves nor a reading: the
+    closest names, the options (from the solves' own signatures) and the readings."""
+    import difflib
+    import importlib
+    import inspect
+    _solve = importlib.import_module(__package__ + ".solve")   # (at the error only: solve imports this module)
+    options = sorted({k for f in (_solve.solve, _solve.solve_many) for k, p in inspect.signature(f).parameters.items()
+                      if p.kind is p.KEYWORD_ONLY})
+    close = difflib.get_close_matches(name, options + list(layout.CHOICES), n=2, cutoff=0.6)
+    hint = f" (did you mean {' or '.join(map(repr, close))}?)" if close else ""
+    return (f"is not an option{hint}; the options are {', '.join(options)}, and the readings "
+            f"{', '.join(layout.CHOICES)}")
+
+
 def _check_readings(formulation, given: dict) -> dict:
     check_formulation(formulation)
     for name, value in given.items():
         if name not in layout.CHOICES:
-            raise InputError(name, f"is not an option; the switchable readings are {list(layout.CHOICES)}")
+            raise InputError(name, _unknown_option(name))
         choices = layout.CHOICES[name]
         meaning = next(r[4] for r in layout.READING_CHOICES if r[0] == name)
         if value is not None and (type(value) is bool or value not in choices

@@ -34,13 +34,14 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from . import compiled, condensed, functions, inprocess, layout
-from .errors import InputError, SolveError
+from . import compiled, condensed, functions, inprocess, inputs, layout
+from .errors import InputError, SolveError, _rebuild
 
 # the outputs beyond the report: the pressure moments (closed form, as Solution.iso), the patch's
 # centre-line length and area, the ISO 8855 forces, moments and centre of pressure, the peak
 EXTRA_OUTPUTS = [("W_q", "N"), ("M_q", "N m"), ("Y_q", "N m"), ("contact_length", "m"), ("contact_area", "m^2"),
-                 ("iso_Fz", "N"), ("iso_Fy", "N"), ("iso_Mx", "N m"), ("iso_My", "N m"),
+                 ("iso_Fz", "N"), ("iso_Fy", "N"), ("iso_Mx", "N m"), ("iso_My", "N m"), ("iso_inclination", "rad"),
+                 ("iso_contact_length", "m"), ("iso_contact_width", "m"), ("iso_contact_area", "m^2"),
                  ("iso_center_of_pressure_x", "m"), ("iso_center_of_pressure_y", "m")]
 OUTPUTS = list(layout.REPORT) + EXTRA_OUTPUTS + [("peak_pressure", "Pa")]
 OUTPUT_NAMES = tuple(o[0] for o in OUTPUTS)
@@ -80,8 +81,11 @@ def _outputs(z, P, Q, formulation):
     load = P[layout.N_TIRE + layout.OP_NAMES.index("load")]
     c = a * z[_I_TH]                                # the patch's mean half length a theta0 (27)
     qx = rep[layout.REPORT_INDEX["camber_thrust"]]
-    # the ISO view as iso.from_moments: Fz = W, Fy = Q_x, Mx = -M_q, My = -Y_q, cop = (Y_q, -M_q) / W_q
-    return ca.vertcat(rep, W_q, M_q, Y_q, 2 * c, 2 * b * c, load, qx, -M_q, -Y_q, Y_q / W_q, -M_q / W_q)
+    camber = P[layout.N_TIRE + layout.OP_NAMES.index("camber")]
+    # the ISO view as iso.from_moments: Fz = W, Fy = Q_x, Mx = -M_q, My = -Y_q, gamma = -camber, the
+    # patch 2c x b, cop = (Y_q, -M_q) / W_q
+    return ca.vertcat(rep, W_q, M_q, Y_q, 2 * c, 2 * b * c, load, qx, -M_q, -Y_q, -camber, 2 * c, b, 2 * b * c,
+                      Y_q / W_q, -M_q / W_q)
 
 
 @lru_cache(maxsize=None)
@@ -163,9 +167,10 @@ class Sensitivities:
             raise InputError("key", "S[output, parameter], e.g. S['theta0', 'load']")
         return float(self.matrix[self._index("output", key[0], self._row), self._index("parameter", key[1], self._col)])
 
-    @staticmethod
-    def units(output: str, parameter: str) -> str:
+    def units(self, output: str, parameter: str) -> str:
         """The SI unit of S[output, parameter]."""
+        self._index("output", output, OUTPUT_UNITS)
+        self._index("parameter", parameter, PARAMETER_UNITS)
         return f"({OUTPUT_UNITS[output]}) / ({PARAMETER_UNITS[parameter]})"
 
     def to_pandas(self):
@@ -180,7 +185,7 @@ class Sensitivities:
         (broadcast arrays): the reported map's (clipped at 0: 0 where q < 0; 0 outside the patch)."""
         j = self._index("parameter", parameter, self._col)
         sol = self.solution
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        x, y = inputs.points(x, y)
         if x.size == 0:
             return np.zeros(x.shape)
         fn = _pressure_jacobian()
@@ -391,9 +396,26 @@ def _derivatives(sol, levels, cols=None):
 
 def sensitivities_many(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=None, **options) -> list:
     """sensitivities at each point of broadcast arrays of load, camber (or inclination), speed
-    (numbers in SI or pint quantities), in the flattened (C) order: a list of Sensitivities."""
+    (numbers in SI or pint quantities), in the flattened (C) order: a list of Sensitivities.  A
+    point that fails does not stop the others: after all have run, the first failure is raised with
+    its type, its message led by "point i (load, camber, speed)", carrying ``results`` (the list, None
+    where a point failed) and ``failures`` ({i: error})."""
     from .solve import _op_si
-    load, camber, speed = _op_si(load, camber, speed, inclination)
+    load, camber, speed = _op_si(load, camber, speed, inclination, batch=True)
     W, al, V = np.broadcast_arrays(*(np.asarray(v, float) for v in (load, camber, speed)))
-    return [sensitivities(tire, float(w), float(a), float(v), wrt=wrt, **options)
-            for w, a, v in zip(W.ravel(), al.ravel(), V.ravel())]
+    results, failures = [], {}
+    for i, (w, a, v) in enumerate(zip(W.ravel(), al.ravel(), V.ravel())):
+        try:
+            results.append(sensitivities(tire, float(w), float(a), float(v), wrt=wrt, **options))
+        except (InputError, SolveError) as e:
+            if type(e) is InputError and e.argument not in ("load", "camber", "speed"):
+                raise                 # a bad option or wrt: every point's, raised as it is
+            results.append(None)
+            failures[i] = e
+    if failures:
+        i, e = next(iter(failures.items()))
+        named = _rebuild(type(e), (f"point {i} (load {W.ravel()[i]:g} N, camber {al.ravel()[i]:g} rad, speed "
+                                   f"{V.ravel()[i]:g} m/s): {e}",), dict(vars(e)))
+        named.results, named.failures, named.point_index = results, failures, i
+        raise named from e
+    return results

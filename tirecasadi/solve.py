@@ -45,7 +45,7 @@ class Patch:
         return 0.5 * (self.ybar1 + self.ybar2) + (self.ybar2 - self.ybar1) / self.width * x
 
     def contains(self, x, y):
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        x, y = inputs.points(x, y)
         return (np.abs(x) <= self.width / 2) & (np.abs(y) <= self.ybar(x))
 
 
@@ -174,7 +174,7 @@ class Solution:
         (value, inside) of x's shape.  CasADi evaluates a Function column by column when its
         scalar inputs are given as rows."""
         from . import functions
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        x, y = inputs.points(x, y)
         if x.size == 0:
             return np.zeros(x.shape), np.zeros(x.shape, bool)
         v, inside = functions.get(name)(self.z, self.params, x.ravel()[None, :], y.ravel()[None, :])
@@ -182,7 +182,7 @@ class Solution:
 
     def pressure(self, x, y, clip: bool = True):
         """Eq (48): contact pressure q(x, y) [Pa]; 0 outside the patch and (clip) where q < 0."""
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        x, y = inputs.points(x, y)
         if self.belt is not None:
             if clip:
                 return self.belt.pressure(x, y)[0]
@@ -213,12 +213,12 @@ class Solution:
 
     def pressure_iso(self, X, Y, clip: bool = True):
         """The contact pressure [Pa] at ISO points (X forward, Y left) [m] (pressure at x = -Y, y = X)."""
-        return self.pressure(*iso.paper_points(X, Y), clip=clip)
+        return self.pressure(*iso.paper_points(*inputs.points(X, Y, ("X", "Y"))), clip=clip)
 
     def membrane_force_y(self, x, y):
         """Eqs (39)-(42): N_y = N_y_bar + N_B x over the contact belt [N/m] (nan outside the patch)."""
         from . import functions
-        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        x, y = inputs.points(x, y)
         if x.size == 0:
             return np.zeros(x.shape)
         Ny = np.asarray(functions.get(f"membrane_force_{self.formulation}")(self.params, x.ravel()[None, :], self.ring_end.moment)[1], float).reshape(x.shape)
@@ -295,6 +295,7 @@ class Solution:
 
     def wbar(self, x, y):
         """Eq (61): the additional deflection w_bar(x, y) [m] (0 outside the patch)."""
+        x, y = inputs.points(x, y)
         if self.belt is not None:
             return self.belt.values(x, y)[1]
         w, inside = self._at_points("wbar", x, y)
@@ -456,9 +457,10 @@ def _envelope_error(tire, load, camber, speed, formulation, prep, readings):
 _PLANS: dict = {}    # tc.solve's checked options -> (tire, nodes, readings, belt choice, ends, backend or None, V_max)
 
 
-def _op_si(load, camber, speed, inclination):
+def _op_si(load, camber, speed, inclination, batch=False):
     """load, camber, speed in SI from numbers or pint quantities; camber from the ISO inclination
-    gamma = -camber when that is given instead (docs/model.md, conventions)."""
+    gamma = -camber when that is given instead (docs/model.md, conventions); batch: arrays of them
+    (solve_many: their values are checked there)."""
     if inclination is None and type(load) is float and type(camber) is float and type(speed) is float:
         return load, camber, speed      # plain SI numbers: nothing to convert
     load, camber, speed = (inputs.si(n, v) for n, v in (("load", load), ("camber", camber), ("speed", speed)))
@@ -467,7 +469,15 @@ def _op_si(load, camber, speed, inclination):
             raise InputError("inclination", "give the paper's camber or the ISO inclination, not both")
         from .iso import camber_from_inclination
         inclination = inputs.si("inclination", inclination)
-        inputs.check_real("inclination", inclination)
+        if batch and np.ndim(inclination) > 0:
+            try:
+                inclination = np.asarray(inclination, float)
+            except (TypeError, ValueError):
+                raise InputError("inclination", f"must be real numbers, got {inclination!r}") from None
+            if not np.all(np.isfinite(inclination)):
+                raise InputError("inclination", "must be finite")
+        else:
+            inputs.check_real("inclination", inclination)
         camber = camber_from_inclination(inclination)
     return load, camber, speed
 
@@ -947,7 +957,7 @@ def solve_many(tire: Tire, load, camber=0.0, speed=0.0, *, formulation: str = "c
     basis, foundation, ends: the weak-form belt, as in solve (C tc_solve_belt_many; each point alone,
     so block does not apply; clipped_load_fraction is then always filled).
     """
-    load, camber, speed = _op_si(load, camber, speed, inclination)
+    load, camber, speed = _op_si(load, camber, speed, inclination, batch=True)
     if not isinstance(pressure_map, bool):
         raise InputError("pressure_map", f"must be True or False, got {pressure_map!r}")
     inputs.check_tire(tire)
