@@ -535,3 +535,22 @@ def test_solve_writes_all_outputs_or_none(tmp_path):
     r = run("solve", "--load", "4kN", "--basis", "paper", "--json", str(ok), "--csv", str(tmp_path / "x.csv"))
     assert r.returncode == 0 and ok.exists() and (tmp_path / "x.csv").exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ok.json", "x.csv"]
+
+
+def test_readings_are_options_from_the_schema(tmp_path):
+    """Every reading of layout.READING_CHOICES is an option of solve and sweep (--torque-ends,
+    --end-condition): the solve takes it (its JSON's readings and theta0 are tc.solve's with it), the
+    text names it, a bad choice is refused with the choices."""
+    out = tmp_path / "s.json"
+    r = run("solve", "--load", "4000", "--camber", "2deg", "--basis", "paper", "--torque-ends", "1",
+            "--end-condition", "slope", "--json", str(out))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(out.read_text())
+    sol = tc.solve(tc.load_tire(), 4000.0, math.radians(2), 0.0, basis="paper", torque_ends=1, end_condition="slope")
+    assert doc["readings"] == sol.readings == layout.readings("consistent", {"torque_ends": 1, "end_condition": "slope"})
+    assert "torque_ends 1, end_condition slope" in r.stdout
+    for name, _, choices, _, _ in layout.READING_CHOICES:
+        h = run("sweep", "--help").stdout
+        assert "--" + name.replace("_", "-") in h
+    bad = run("solve", "--load", "4000", "--end-condition", "free")
+    assert bad.returncode == 2 and "continuity" in bad.stderr

@@ -248,7 +248,7 @@ def cmd_solve(args) -> int:
     load, speed = (quantity(getattr(args, k), k) for k in ("load", "speed"))
     camber = _camber_of(args)
     sol = tc.solve(tire, load, camber, speed, formulation=args.formulation, backend=args.backend,
-                   basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
+                   basis=_basis(args.basis), foundation=args.foundation, ends=args.ends, **_readings(args))
     sc = scalars(sol)
     # a '-' output takes standard output: the summary goes to stderr then (stdout stays the file's)
     text = sys.stderr if "-" in (args.json, args.csv) else sys.stdout
@@ -256,7 +256,8 @@ def cmd_solve(args) -> int:
           f"(ISO inclination {math.degrees(-camber):.4g} deg), V = {speed * 3.6:.4g} km/h ({args.formulation}, "
           f"{args.backend}, "
           f"{'the paper scheme' if sol.basis is None else f'the converged belt {sol.basis}, {sol.foundation}'}"
-          f"{', junction ends' if sol.ends == 'junction' else ''})", file=text)
+          f"{', junction ends' if sol.ends == 'junction' else ''}; "
+          f"{', '.join(f'{k} {v}' for k, v in sol.readings.items())})", file=text)
     blocks = [("paper's frame (x across, side 1 at x = -b/2; y along the travel)", SUMMARY),
               ("ISO 8855 (X forward, Y left, Z up; road on tire)", SUMMARY_ISO)]
     for title, rows in (blocks if args.frame == "paper" else blocks[::-1]):
@@ -389,12 +390,14 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
         for V in speeds:
             try:
                 b = tc.solve_many(tire, np.array(loads), al, V, formulation=args.formulation, pressure_map=True,
+                                  **_readings(args),
                                   basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
             except tc.InputError as e:      # the whole load sweep at this camber and speed
                 for W in loads:
                     yield {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": False, "error": str(e)}
                 continue
             rep, cols = b.report, _report_columns()
+            b_readings = layout.readings(args.formulation, _readings(args))
             for i, W in enumerate(loads):
                 row = {"load_N": W, "camber_rad": al, "speed_m_s": V, "converged": bool(b.converged[i]),
                        "residual_norm": float(b.residual_norm[i]), "iterations": int(b.iterations[i]),
@@ -409,7 +412,7 @@ def _sweep_rows_batched(tire, args, cambers, speeds, loads):
                     else:     # the converged belt: the same grid (tc_belt_pressure_grid)
                         code = tc.belt.code(b.foundation, b.ends)
                         (row["peak_pressure_Pa"], row["lifted_area_m2"]), _ = stats.evaluate_belt(
-                            condensed.prepared(tire, args.formulation), (W, al, V), b.basis, code, b.z[i], False)
+                            condensed.prepared(tire, args.formulation, b_readings), (W, al, V), b.basis, code, b.z[i], False)
                 yield row
 
 
@@ -423,6 +426,7 @@ def _sweep_rows_serial(tire, args, cambers, speeds, loads):
                 row = {"load_N": W, "camber_rad": al, "speed_m_s": V}
                 try:
                     sol = tc.solve(tire, W, al, V, formulation=args.formulation, backend=args.backend, z0=z_prev,
+                                   **_readings(args),
                                    basis=_basis(args.basis), foundation=args.foundation, ends=args.ends)
                     sc = scalars(sol)
                     row.update({f: sc[f] for f in SWEEP_FIELDS if f in sc})
@@ -589,6 +593,17 @@ def _default_basis():
     return DEFAULT_BASIS
 
 
+def _readings(args) -> dict:
+    """The readings given as options (--torque-ends, --end-condition, ...: layout.READING_CHOICES),
+    as their choices' values."""
+    out = {}
+    for name, _, choices, _, _ in layout.READING_CHOICES:
+        v = getattr(args, "reading_" + name, None)
+        if v is not None:
+            out[name] = next(c for c in choices if str(c) == v)
+    return out
+
+
 def _basis(text):
     """--basis: "NX,NY" (the weak-form belt), "paper", or None."""
     if text is None or text == "paper":
@@ -693,6 +708,13 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--ends", default=None, choices=["clamped", "junction"],
                        help="the converged belt's contact ends: junction (default) or clamped (the paper's (62)); junction: "
                        "zero tread compression at the ends, continuity with the free ring (docs/model.md)")
+        # the readings of the printed text a user may switch, one option each, from the schema
+        # (layout.READING_CHOICES: a new reading is an option here too)
+        for name, _, choices, own, meaning in layout.READING_CHOICES:
+            p.add_argument("--" + name.replace("_", "-"), dest="reading_" + name, default=None,
+                           choices=[str(c) for c in choices], metavar="|".join(map(str, choices)),
+                           help=f"{meaning} (docs/model.md, Readings; default: the formulation's own, "
+                           f"consistent {own['consistent']}, paper {own['paper']})")
 
     p = sub.add_parser("solve", help="solve one operating point and print its scalars", formatter_class=fmt,
                        description="Solve one operating point (load, camber, speed) and print the scalars "
