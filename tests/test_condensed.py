@@ -209,6 +209,43 @@ def test_another_tire_is_built_once_and_cached(tmp_path, monkeypatch, capsys):
     assert s.theta0 == pytest.approx(f.theta0, rel=1e-6)
 
 
+def test_the_ring_parameters_are_what_the_ring_kernels_read():
+    """condensed.RING_PARAMETERS (the table's key) is every tire parameter the ring's kernels read:
+    the structural inputs of ring_coef_<formulation> (through which alone the ring sees the tire)."""
+    import casadi as ca
+    from tirecasadi.generated import ring_kernels as K
+    for f in layout.FORMULATIONS:
+        s = ca.SX.sym("s", layout.N_TIRE + 3)
+        cols = set(ca.jacobian(ca.vertcat(*getattr(K, f"ring_coef_{f}")(s)), s).sparsity().get_col())
+        assert tuple(layout.TIRE_NAMES[c] for c in sorted(cols) if c < layout.N_TIRE) == condensed.RING_PARAMETERS, f
+
+
+def test_tires_with_the_same_ring_share_one_table(tmp_path, monkeypatch):
+    """A tire that differs only in contact-belt and tread parameters (K_m, D_xx, G) uses the table
+    of the tire with its ring (here the default's generated one): no build, the same table bit for
+    bit, its own parameters in its prepared vector; its solve matches the full ring's.  A ring
+    parameter's change (K_t) is another table, which such tires share in turn."""
+    monkeypatch.setenv("TIRECASADI_CACHE", str(tmp_path))
+    monkeypatch.setattr(condensed, "_MEMORY", {})
+    built = []
+    real_build = condensed.build
+    monkeypatch.setattr(condensed, "build", lambda *a, **k: built.append(1) or real_build(*a, **k))
+    other = TIRE.replace(K_m=TIRE.K_m * 1.2, D_xx=TIRE.D_xx * 0.7, G=TIRE.G * 1.1)
+    prep = condensed.prepared(other)
+    assert not built and not list(tmp_path.glob("*.npy"))
+    assert np.array_equal(prep[layout.PREP_TABLE:], PREP[layout.PREP_TABLE:])
+    assert np.array_equal(prep[layout.PREP_TIRE:layout.PREP_TABLE], other.vector())
+    s = tc.solve(other, 4000.0, 2 * DEG, 10.0, basis="paper")
+    f = tc.solve(other, 4000.0, 2 * DEG, 10.0, basis="paper", ring="full", nodes=N0, extrapolate=True)
+    assert s.theta0 == pytest.approx(f.theta0, rel=1e-6) and s.omega2 == pytest.approx(f.omega2, rel=1e-5)
+    assert s.omega2 != pytest.approx(tc.solve(TIRE, 4000.0, 2 * DEG, 10.0, basis="paper").omega2, rel=1e-3)
+    soft = TIRE.replace(K_t=TIRE.K_t * 1.05)
+    condensed.prepared(soft)
+    assert len(built) == 1
+    again = condensed.prepared(soft.replace(K_m=TIRE.K_m * 0.9))
+    assert len(built) == 1 and np.array_equal(again[layout.PREP_TABLE:], condensed.prepared(soft)[layout.PREP_TABLE:])
+
+
 def test_speed_limit_is_the_table_domain():
     """The table ends at V_max = 0.8 V_c: solved there, SpeedError above."""
     assert VMAX == pytest.approx(0.8 * tc.critical_speed(TIRE), rel=1e-15)

@@ -6,7 +6,10 @@ tc_prepare; docs/model.md, "The condensed ring").  The default tire's tables are
 into generated/default_tire.json by ``make regenerate``; any other tire's table is built
 on first use (about 1 s on two cores) and cached in memory and on disk, in a user cache
 folder ($TIRECASADI_CACHE, else $XDG_CACHE_HOME/tirecasadi, else ~/.cache/tirecasadi),
-keyed by a hash of the tire's parameters, the formulation and the library.
+keyed by a hash of the tire's ring parameters (RING_PARAMETERS), the formulation and the library:
+tires that differ only in the contact belt's and the tread's parameters (K_m, D_xx, G, ...) share
+one table (the default tire's generated one among them), each with its own parameters in its
+prepared vector (tc_prepare_from_table).
 """
 from __future__ import annotations
 
@@ -29,6 +32,12 @@ from .errors import SolveError, SpeedError
 _MEMORY: dict = {}
 _LOCK = threading.Lock()
 PROGRESS_AFTER = 1.0   # s: a build that takes longer says so on stderr
+# the tire parameters the ring sees: the inputs of its kernels' coefficients (generated ring_kernels
+# ring_coef_<formulation>; tests/test_condensed.py checks this list against their structural
+# sparsity).  The table depends on the tire through these only (its domain too: V_c of (1)).
+RING_PARAMETERS = ("a", "b", "p", "r_C", "r_D", "phi_D", "D_x", "D_z", "Gamma", "I", "rho", "K_r0", "kappa_r",
+                   "xi_s", "K_t", "K_s")
+_RING_INDEX = np.array([layout.TIRE_NAMES.index(k) for k in RING_PARAMETERS])
 
 
 @lru_cache(maxsize=None)
@@ -58,6 +67,11 @@ def critical_speed(tire_vector, formulation: str) -> float:
 def is_default(tire_vector) -> bool:
     d = _default()
     return np.array_equal(np.asarray(tire_vector, float), np.array([d["tire"][k] for k in layout.TIRE_NAMES]))
+
+
+def same_ring(tire_vector, other) -> bool:
+    """Whether two tire vectors have the same ring parameters (RING_PARAMETERS): one ring table."""
+    return np.array_equal(np.asarray(tire_vector, float)[_RING_INDEX], np.asarray(other, float)[_RING_INDEX])
 
 
 def domain(tire_vector, formulation: str, readings: dict | None = None) -> list:
@@ -101,8 +115,9 @@ def writable_cache() -> Path | None:
 
 
 def _key(tire_vector, code: int) -> str:
+    """The table's key: its ring parameters, the variant, the library."""
     h = hashlib.sha256()
-    h.update(np.asarray(tire_vector, dtype="<f8").tobytes())
+    h.update(np.asarray(tire_vector, dtype="<f8")[_RING_INDEX].tobytes())
     h.update(f"{code}|{library_key()}".encode())
     return h.hexdigest()[:32]
 
@@ -150,39 +165,47 @@ def prepared(tire, formulation: str = "consistent", readings: dict | None = None
     vec = np.array(tire.vector(), dtype=float)
     key = _key(vec, code)
     with _LOCK:
-        if key in _MEMORY:
-            _MEMORY[(tire, code)] = _MEMORY[key]
-            return _MEMORY[key]
-        d = _default()
-        if code == layout.FORMULATION_CODE[formulation] and is_default(vec):
-            try:
-                st, prep = compiled.prepare_from_table(code, vec, d["tables"][formulation])
-            except compiled.LibraryError:   # backend="casadi" without the library: the same layout
-                st, prep = compiled.CONVERGED, np.concatenate([[float(code)], vec, d["tables"][formulation]])
-            if st != compiled.CONVERGED:
-                raise RuntimeError("generated/default_tire.json holds an invalid table; run make regenerate")
-        else:
-            path = cache_dir() / f"{key}.npy"
-            prep = None
-            if path.is_file():
-                try:
-                    prep = np.load(path)
-                    if prep.shape != (layout.N_PREPARED,) or not np.array_equal(prep[layout.PREP_TIRE:layout.PREP_TABLE], vec):
+        shared = _MEMORY.get(key)          # the table of a tire with the same ring parameters
+        if shared is None:
+            d = _default()
+            if code == layout.FORMULATION_CODE[formulation] and same_ring(vec, [d["tire"][k] for k in layout.TIRE_NAMES]):
+                shared = np.asarray(d["tables"][formulation], float)
+            else:
+                path = cache_dir() / f"{key}.npy"
+                prep = None
+                if path.is_file():
+                    try:
+                        prep = np.load(path)
+                        if prep.shape != (layout.N_PREPARED,) or not same_ring(prep[layout.PREP_TIRE:layout.PREP_TABLE], vec):
+                            prep = None
+                    except (OSError, ValueError):
                         prep = None
-                except (OSError, ValueError):
-                    prep = None
-            if prep is None:
-                prep = build(vec, code)
-                try:
-                    if writable_cache() is None:
-                        raise OSError("no writable cache")
-                    tmp = path.with_suffix(f".{os.getpid()}.tmp.npy")
-                    np.save(tmp, prep)
-                    os.replace(tmp, path)
-                except OSError:
-                    pass   # a read-only home: the table stays in memory only
+                if prep is None:
+                    prep = build(vec, code)
+                    try:
+                        if writable_cache() is None:
+                            raise OSError("no writable cache")
+                        tmp = path.with_suffix(f".{os.getpid()}.tmp.npy")
+                        np.save(tmp, prep)
+                        os.replace(tmp, path)
+                    except OSError:
+                        pass   # a read-only home: the table stays in memory only
+                shared = prep[layout.PREP_TABLE:]
+            shared = np.array(shared, float)
+            shared.setflags(write=False)
+            _MEMORY[key] = shared
+        # this tire's own prepared vector: its parameters (all of them) with the shared table
+        try:
+            st, prep = compiled.prepare_from_table(code, vec, shared)
+        except compiled.LibraryError:   # backend="casadi" without the library: the same layout
+            st, prep = compiled.CONVERGED, np.concatenate([[float(code)], vec, shared])
+        if st != compiled.CONVERGED:
+            from .tire import check_physical
+            check_physical(tire)           # a tire outside the rules: its TireFileError names the key
+            raise RuntimeError("a ring table (generated/default_tire.json or the cache) is invalid for this tire; "
+                               "run make regenerate, or clear the cache folder " + str(cache_dir()))
         prep.setflags(write=False)
-        _MEMORY[key] = _MEMORY[(tire, code)] = prep
+        _MEMORY[(tire, code)] = prep
         return prep
 
 
