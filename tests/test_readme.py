@@ -1,7 +1,8 @@
 """The README's examples are tests (issue 20, item 5): every ```python block runs, in order, in one
 namespace, and every `tirecasadi ...` line of the other blocks runs and exits 0, all in a temporary
 directory.  What the README assumes exists there: my_tire.toml (a tire file of one's own, the
-default's template) and tests/ (the .tir files of tests/data/tir)."""
+default's template), tests/ (the .tir files of tests/data/tir) and examples/ (the pressure-mat files of
+examples/footprints)."""
 import re
 import shlex
 import subprocess
@@ -40,6 +41,7 @@ def test_every_readme_example_runs(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "my_tire.toml").write_text(tc.tire_template("my tire"))
     (tmp_path / "tests").symlink_to(ROOT / "tests")
+    (tmp_path / "examples").symlink_to(ROOT / "examples")
     exe = [sys.executable, "-m", "tirecasadi"]
     namespace: dict = {}
     ran = []

@@ -14,7 +14,8 @@ from .tire import Tire, load_tire, tire_template
 __all__ = ["belt", "CalibrationError", "CalibrationWarning", "InputError", "PressureMapWarning", "SolveError", "SpeedError", "TireFileError", "RingSolution",
            "critical_speed", "speed_max", "solve_ring", "RingEnd", "load_at_deflection", "load_from_theta0", "load_range", "Tire", "load_tire", "solve", "Solution", "Patch",
            "Lifted", "min_load", "min_load_both_shoulders", "solve_many", "Batch", "tire_template",
-           "calibrate", "CalibrationResult", "tire_from_tir", "sensitivities", "sensitivities_many", "Sensitivities"]
+           "calibrate", "CalibrationResult", "tire_from_tir", "sensitivities", "sensitivities_many", "Sensitivities",
+           "identify", "IdentificationResult", "IdentificationWarning", "read_measurements"]
 from ._version import __version__  # noqa: E402
 
 
@@ -26,6 +27,9 @@ def __getattr__(name):
     if name in ("sensitivities", "sensitivities_many", "Sensitivities"):
         from . import sensitivity
         return getattr(sensitivity, name)
+    if name in ("identify", "IdentificationResult", "IdentificationWarning", "read_measurements"):
+        from . import identification
+        return getattr(identification, name)
     if name == "tire_from_tir":
         from . import tir
         return tir.tire_from_tir
@@ -34,5 +38,6 @@ def __getattr__(name):
 
 def __dir__():
     """The module's names with the lazily loaded ones (calibrate, CalibrationResult, tire_from_tir,
-    sensitivities, sensitivities_many, Sensitivities)."""
+    sensitivities, sensitivities_many, Sensitivities, identify, IdentificationResult,
+    IdentificationWarning, read_measurements)."""
     return sorted(set(globals()) | set(__all__))

@@ -1,4 +1,4 @@
-"""The `tirecasadi` command line: solve, sweep, figures, tire show / init / calibrate / from-tir.
+"""The `tirecasadi` command line: solve, sweep, figures, tire show / init / calibrate / fit / from-tir.
 
 Quantities with units are parsed by pint at this edge only ("4 kN", "2 deg",
 "60 km/h"); a bare number is SI.  Every error is one line on stderr and a
@@ -558,6 +558,55 @@ def cmd_tire_calibrate(args) -> int:
     return 0
 
 
+def cmd_tire_fit(args) -> int:
+    """Fit --free to measured footprints and scalars (tc.identify; docs/identify.md) and print the fit;
+    --out writes the fitted tire file (only when the fit converged, else exit 3 and no file)."""
+    import warnings
+    import tirecasadi as tc
+    tire = _tire(args.file, "FILE")
+    try:
+        data = tc.read_measurements(*args.data)
+    except tc.InputError as e:
+        if e.argument == "path":
+            raise CLIError(f"--data: {str(e).split(': ', 1)[1]}") from None
+        raise
+    kw = {}
+    if args.sigma:
+        kw["sigma"] = {}
+        for part in args.sigma.split(","):
+            name, eq, value = part.partition("=")
+            name = name.strip()
+            if not eq or name not in ("pressure", "deflection", "contact_length", "camber_thrust"):
+                raise CLIError(f"--sigma: expected COLUMN=VALUE[,...] with a column of pressure, deflection, "
+                               f"contact_length, camber_thrust, got {part!r}")
+            try:
+                kw["sigma"][name] = quantity(value, name)
+            except CLIError as e:
+                raise CLIError(f"--sigma: {name}: {str(e).split(': ', 1)[-1]}") from None
+    if args.cell:
+        parts = args.cell.split(",")
+        if len(parts) != 2:
+            raise CLIError(f"--cell: expected DX,DY (two lengths, e.g. '5 mm,8 mm'), got {args.cell!r}")
+        kw["cell"] = tuple(quantity(v, "cell") for v in parts)
+    if args.max_evaluations:
+        kw["max_evaluations"] = args.max_evaluations
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", tc.IdentificationWarning)
+        r = tc.identify(tire, data, free=[f.strip() for f in args.free.split(",")], basis=_basis(args.basis), **kw)
+    talk = _talk(args.out)
+    print(r, file=talk)
+    for w in caught:
+        if issubclass(w.category, tc.IdentificationWarning):
+            print(f"tirecasadi: warning: {w.message}", file=sys.stderr)
+    if not r.success:
+        raise CLIError(f"the fit did not converge ({r.message})" + (f"; no file written ({args.out})" if args.out else ""),
+                       EXIT_SOLVE)
+    if args.out:      # the file's provenance says what it was fitted to and what it gave
+        _write_all([(args.out, tc.tire_template(r.tire.name, r.tire))])
+        print(f"wrote {args.out}", file=talk)
+    return 0
+
+
 def cmd_tire_from_tir(args) -> int:
     """A tire file from a TYDEX / PAC2002 / MF 6.x property file (tc.tire_from_tir; docs/tir.md)."""
     import tirecasadi as tc
@@ -794,6 +843,34 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML), only when every "
                    "measurement is met (else exit 3, the reason on stderr, no file)")
     q.set_defaults(func=cmd_tire_calibrate)
+    q = tsub.add_parser("fit", help="fit free parameters to measured footprints (pressure maps) and scalars",
+                        formatter_class=fmt, epilog=EXIT_CODES,
+                        description="Fit the free parameters (--free) by least squares with the exact Jacobian "
+                        "(tc.identify; docs/identify.md) to the measurements of --data: CSV files with columns load, "
+                        "camber (or inclination), speed, x, y, pressure, deflection, contact_length, camber_thrust "
+                        "(names plain SI, with an SI suffix (x_m, pressure_Pa) or with their unit ('x [mm]', "
+                        "'pressure [kPa]')), after optional '# key = value' header lines that give a column for every "
+                        "row of the file (a sensor mat's export of one load: '# load = 4 kN', '# camber = 2 deg', "
+                        "'# speed = 10 km/h', '# cell_x = 5 mm', '# cell_y = 8 mm'). Prints the fitted values, their "
+                        "standard errors and correlations; warns when the data cannot identify a parameter. The "
+                        "paper's scheme (--basis paper) is the default: its derivatives exist.")
+    q.add_argument("file", nargs="?", default=None, metavar="FILE", help="tire file to start from (default: the built-in tire)")
+    q.add_argument("--data", required=True, nargs="+", metavar="CSV", help="measurement files (one or more); required")
+    q.add_argument("--free", required=True, help="comma-separated parameters to fit, e.g. K_m,D_xx; required")
+    q.add_argument("--sigma", default=None, metavar="COLUMN=VALUE,...",
+                   help="the measurements' standard deviations, e.g. 'pressure=10 kPa,deflection=0.2 mm' (default: "
+                   "each column's root mean square)")
+    q.add_argument("--cell", default=None, metavar="DX,DY",
+                   help="the sensor cell for map rows without cell_x, cell_y, e.g. '5 mm,8 mm': the model's value "
+                   "is the cell's mean (default: the value at the point)")
+    q.add_argument("--basis", default="paper", metavar="BASIS",
+                   help="the contact belt (tc.solve's basis; default 'paper': the sensitivities exist for the "
+                   "paper's scheme)")
+    q.add_argument("--max-evaluations", dest="max_evaluations", type=_positive_int, default=None, metavar="N",
+                   help="largest number of residual evaluations (default: least_squares')")
+    q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML; '-': standard output), "
+                   "only when the fit converged (else exit 3, the reason on stderr, no file)")
+    q.set_defaults(func=cmd_tire_fit)
     q = tsub.add_parser("from-tir", help="a tire file from a TYDEX / PAC2002 / MF 6.x property file (.tir)",
                         formatter_class=fmt, epilog=EXIT_CODES,
                         description="Map the .tir file's dimensions to the model's geometry (docs/tir.md), take the "

@@ -63,3 +63,9 @@ class PressureMapWarning(UserWarning):
 class CalibrationWarning(UserWarning):
     """tc.calibrate(..., strict=False) returned a fit that does not meet its targets (the same
     text as CalibrationError's)."""
+
+
+class IdentificationWarning(UserWarning):
+    """tc.identify's data cannot identify a free parameter (the weighted Jacobian is rank deficient,
+    or two parameters are correlated above identification.CORRELATION_MAX), or its fit did not
+    converge, or a parameter ended at a bound of its range: the result's ``warnings`` say which."""

@@ -19,7 +19,7 @@ MAX_NODES = 1280      # beyond it the 7-point stencil (9) is at its long-double 
 
 SI_UNIT = {"load": "newton", "camber": "radian", "inclination": "radian", "speed": "meter / second",
            "theta0": "radian", "vertical_stiffness": "newton / meter", "contact_length": "meter",
-           "deflection": "meter", "pressure": "pascal"}
+           "deflection": "meter", "pressure": "pascal", "camber_thrust": "newton", "cell": "meter"}
 
 
 def si(name, value):
