@@ -180,7 +180,7 @@ def test_map_rows_at_points_with_moving_ends_warn(data):
     """Without the sensor cell, the paper scheme's map jumps at the ends: freeing a parameter that
     moves them (K_r0) warns, naming it and the remedy (one short fit from the truth)."""
     with pytest.warns(IdentificationWarning, match=r"K_r0 moves the patch's ends.*cell_x, cell_y") as w:
-        r = tc.identify(TIRE, data[:625], free=["K_m", "K_r0"], max_evaluations=2)
+        r = tc.identify(TIRE, data[:625], free=["K_m", "K_r0"], max_evaluations=1)
     assert "K_m" not in str(w[0].message).split("moves")[0] and r.warnings
 
 
@@ -370,13 +370,13 @@ def test_cli_round_trip(tmp_path, capsys):
         start, fitted, se = (float(v) for v in table[k][1:4])
         assert start == getattr(TIRE, k) and getattr(t, k) == pytest.approx(fitted, rel=1e-5)
         assert abs(getattr(t, k) - true) <= 3 * se, (k, getattr(t, k), se)
-    r = _cli("tire", "fit", "--data", *map(str, FOOTPRINTS), "--free", "K_m", "--sigma", "pressure=10 kPa",
-             "--out", "-")
-    assert r.returncode == 0, r.stderr
-    assert r.stdout.startswith("# tirecasadi tire file") and "tc.identify: converged" in r.stderr
-    assert "sigma^2" in r.stderr and "pressure 1e+04 Pa" in r.stderr
     from tirecasadi import cli
     data = ["tire", "fit", "--data", *map(str, FOOTPRINTS)]
+    capsys.readouterr()
+    assert cli.main(data + ["--free", "K_m", "--sigma", "pressure=10 kPa", "--out", "-"]) == 0
+    got = capsys.readouterr()
+    assert got.out.startswith("# tirecasadi tire file") and "tc.identify: converged" in got.err
+    assert "sigma^2" in got.err and "pressure 1e+04 Pa" in got.err
     for args, code, text in ((("--free", "K_x"), 2, "free: 'K_x' is not a tire parameter"),
                              (("--free", "K_m", "--max-evaluations", "1"), 3, "the fit did not converge"),
                              (("--free", "K_m", "--sigma", "pressure"), 2, "--sigma: expected COLUMN=VALUE"),
