@@ -56,11 +56,26 @@ def _tire_arrays() -> list:
             ("DERIVED_MASK", [str(int(t[0] in layout.DERIVED)) for t in T])]
 
 
+def _ring_parameters() -> tuple:
+    """The tire parameters the ring reads: those in its kernels' coefficients (ring_coef of each
+    formulation, derive/ring_kernels.py), in TIRE order; the ring table depends on the tire through
+    these only (tirecasadi/condensed.py keys it by them; the sensitivities differentiate the ring
+    in them only)."""
+    from . import ring_kernels as RK
+    args = RK.tire_symbols(layout.TIRE_NAMES)
+    used = set()
+    for form in layout.FORMULATIONS:
+        for e in RK.ring_coef(form, args).outs:
+            used |= sp.sympify(e).free_symbols
+    return tuple(n for n, a in zip(layout.TIRE_NAMES, args) if a in used)
+
+
 def write_layout(outdir: Path) -> None:
     """generated/layout.py and tirecasadi_layout.h from derive/layout.py."""
     ctx = dict(tire=[tuple(t) for t in layout.TIRE], op=[tuple(o) for o in layout.OP],
                reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), reading_choices=repr([tuple(r) for r in layout.READING_CHOICES]), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
                ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA, map_state=layout.MAP_STATE, variants=_variant_rows(),
+               ring_parameters=repr(_ring_parameters()),
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,
                sizes=list(layout.sizes().items()), groups=list(layout.groups().items()),

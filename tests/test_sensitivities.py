@@ -242,3 +242,15 @@ def test_many_names_a_failing_point_and_keeps_the_others():
                                 wrt=["load"])
     b = sens.sensitivities_many(TIRE, 4000.0, np.array([0.01, 0.02]), OP[2], basis="paper", wrt=["load"])
     assert all(np.array_equal(x.matrix, y.matrix, equal_nan=True) for x, y in zip(a, b))
+
+
+def test_peak_false_skips_the_peak_only():
+    """peak=False: the peak's row NaN, every other the same."""
+    a = sens.sensitivities(TIRE, *OP, basis="paper", wrt=["load", "K_m"])
+    b = sens.sensitivities(TIRE, *OP, basis="paper", wrt=["load", "K_m"], peak=False)
+    i = a.outputs.index("peak_pressure")
+    assert np.all(np.isnan(b.matrix[i])) and np.all(np.isfinite(a.matrix[i]))
+    np.testing.assert_array_equal(np.delete(a.matrix, i, 0), np.delete(b.matrix, i, 0))
+    with pytest.raises(InputError) as e:
+        sens.sensitivities(TIRE, *OP, basis="paper", peak="no")
+    assert e.value.argument == "peak"

@@ -271,12 +271,16 @@ def _peak_points(sol):
     return best, [u for _, u in uniq]
 
 
-def sensitivities(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=None, **options) -> Sensitivities:
+def sensitivities(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=None, peak: bool = True,
+                  **options) -> Sensitivities:
     """Exact derivatives of a solution's outputs (OUTPUT_NAMES) with respect to the operating point
     (load, camber, inclination = -camber, speed) and every tire parameter (PARAMETER_NAMES), or
     those named in ``wrt``.  ``options``: those of tc.solve (the paper's scheme: basis="paper",
-    formulation="paper", ring="full", backend="casadi").  Raises InputError for an unknown name in
-    wrt and for the weak-form belt (its derivatives are not built yet: pass basis="paper")."""
+    formulation="paper", ring="full", backend="casadi").  peak=False skips the peak pressure's
+    maximiser (its row is then NaN).  Raises InputError for an unknown name in wrt and for the
+    weak-form belt (its derivatives are not built yet: pass basis="paper")."""
+    if not isinstance(peak, bool):
+        raise InputError("peak", f"must be True or False, got {peak!r}")
     from .solve import solve       # (solve imports nothing of this module)
     names = list(PARAMETER_NAMES) if wrt is None else _check_wrt(wrt)
     sol = solve(tire, load, camber, speed, inclination=inclination, **options)
@@ -287,7 +291,7 @@ def sensitivities(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=No
         raise InputError("backend", "the reference backend is an independent oracle without derivatives")
     levels = layout.TABLE_LEVELS if options.get("extrapolate") else 1
     cols = [PARAMETER_NAMES.index(n) for n in names]
-    dz, dP, matrix, notes = _derivatives(sol, levels, cols)
+    dz, dP, matrix, notes = _derivatives(sol, levels, cols, peak)
     return Sensitivities(sol, matrix[:, cols], OUTPUT_NAMES, names, dz[:, cols], dP[:, cols], notes)
 
 
@@ -307,13 +311,10 @@ def _check_wrt(wrt):
     return names
 
 
-@lru_cache(maxsize=None)
 def _ring_tire_mask(formulation: str, end_condition: str) -> np.ndarray:
-    """Which tire parameters the ring's Q depends on (the in-process ring's structural Jacobian)."""
-    sp = _ring_q(formulation, end_condition, layout.TABLE_NODES).jac_sparsity(0, 2)   # d Q / d tire
-    mask = np.zeros(layout.N_TIRE, bool)
-    mask[sorted(set(sp.get_col()))] = True
-    return mask
+    """Which tire parameters the ring's Q depends on: the schema's RING_PARAMETERS (its kernels'
+    coefficients' inputs; tests/test_sensitivities.py checks them against the ring's derivatives)."""
+    return np.isin(np.array(layout.TIRE_NAMES), layout.RING_PARAMETERS)
 
 
 def _ring_derivatives(sol, levels, tire=True, speed=True):
@@ -343,7 +344,7 @@ def _ring_derivatives(sol, levels, tire=True, speed=True):
     return Q, Q_th, J[:, 1], J[:, 2:]
 
 
-def _derivatives(sol, levels, cols=None):
+def _derivatives(sol, levels, cols=None, peak=True):
     """(dz/dparam, dp/dparam, dy/dparam, notes) over PARAMETER_NAMES (levels: a full ring's); the
     columns not in cols (None: all) are not all computed (the ring's tire derivatives only where a
     column in cols needs them)."""
@@ -369,8 +370,19 @@ def _derivatives(sol, levels, cols=None):
     Gp = (Rp + RQ @ Q_p) @ dP
     dz = -np.linalg.solve(Gz, Gp)
     dy = yz @ dz + (yp + yQ @ Q_p) @ dP + np.outer(yQ @ Q_th, dz[_I_TH])
-    peak, pts = _peak_points(sol)
     notes = {}
+    d_peak = np.full(n_par, np.nan)
+    if peak:
+        d_peak = _peak_derivative(sol, dz, dP, notes)
+    matrix = np.vstack([dy, d_peak[None, :]])
+    assert matrix.shape == (len(OUTPUT_NAMES), n_par)
+    return dz, dP, matrix, notes
+
+
+def _peak_derivative(sol, dz, dP, notes):
+    """d(peak pressure)/dparameter by Danskin's theorem at the maximiser(s); NaN where tied
+    maximisers' derivatives differ (notes say so)."""
+    peak, pts = _peak_points(sol)
     f = _mapped_pressure()
     rows = []
     for u in pts:
@@ -389,9 +401,7 @@ def _derivatives(sol, levels, cols=None):
                                       "derivative there (NaN)")
     notes["peak_point"] = [tuple(map(float, u)) for u in pts]
     notes["peak_value"] = peak
-    matrix = np.vstack([dy, d_peak[None, :]])
-    assert matrix.shape == (len(OUTPUT_NAMES), n_par)
-    return dz, dP, matrix, notes
+    return d_peak
 
 
 def sensitivities_many(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=None, **options) -> list:
