@@ -174,6 +174,11 @@ def test_the_pressure_map_sensitivity_at_points():
             p = v
         assert d[4] == 0
         np.testing.assert_allclose(d[:4], fd[:4], rtol=1e-6, atol=1e-7 * np.max(q) / abs(p), err_msg=name)
+    every = S.pressure(x, y)           # all the parameters at once, along a last axis
+    assert every.shape == (5, len(S.parameters))
+    for j, name in enumerate(S.parameters):
+        # the same sums in another order (a matrix product): round-off, with the terms' cancellation
+        np.testing.assert_allclose(every[:, j], S.pressure(x, y, name), rtol=1e-12, atol=1e-12 * np.max(np.abs(every)))
 
 
 def test_a_tied_peak_has_no_derivative():

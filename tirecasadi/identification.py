@@ -964,7 +964,7 @@ def map_jacobian(S, x, y, cell, free) -> np.ndarray:
     has = np.zeros(x.shape, bool) if cell is None else ~np.isnan(cell[:, 0])
     pts = ~has
     if pts.any():
-        J[pts] = np.column_stack([S.pressure(x[pts], y[pts], k) for k in free])
+        J[pts] = S.pressure(x[pts], y[pts])[:, [S.parameters.index(k) for k in free]]   # every column at once
     if has.any():
         patch = sol.patch
         X, Y, W, Xn, wx, yb, top, bottom = _cells(patch, x[has], y[has], cell[has])

@@ -180,21 +180,24 @@ class Sensitivities:
         df.attrs["units"] = {(o, p): self.units(o, p) for o in self.outputs for p in self.parameters}
         return df
 
-    def pressure(self, x, y, parameter: str):
+    def pressure(self, x, y, parameter: str | None = None):
         """dq/dparameter [Pa per the parameter's unit] at the points (x, y) [m] of the paper's frame
-        (broadcast arrays): the reported map's (clipped at 0: 0 where q < 0; 0 outside the patch)."""
-        j = self._index("parameter", parameter, self._col)
+        (broadcast arrays; pint lengths too): the reported map's (clipped at 0: 0 where q < 0; 0
+        outside the patch).  parameter=None: every parameter of S at once, along a last axis."""
+        cols = (list(range(len(self.parameters))) if parameter is None
+                else [self._index("parameter", parameter, self._col)])
         sol = self.solution
         x, y = inputs.points(x, y)
         if x.size == 0:
-            return np.zeros(x.shape)
+            return np.zeros(x.shape + ((len(cols),) if parameter is None else ()))
         fn = _pressure_jacobian()
         q, qz, qp, inside = fn(sol.z, sol.params, x.ravel()[None, :], y.ravel()[None, :])
         q, inside = np.asarray(q, float).ravel(), np.asarray(inside, float).ravel() != 0
         qz, qp = np.asarray(qz, float).reshape(layout.N_Z, -1, order="F"), np.asarray(qp, float)
         qp = qp.reshape(layout.N_PARAMS, -1, order="F")
-        d = self._dz[:, j] @ qz + self._dP[:, j] @ qp
-        return np.where(inside & (q > 0), d, 0.0).reshape(x.shape)
+        d = (self._dz[:, cols].T @ qz + self._dP[:, cols].T @ qp).T       # points x columns
+        d = np.where((inside & (q > 0))[:, None], d, 0.0)
+        return d.reshape(x.shape + (len(cols),)) if parameter is None else d[:, 0].reshape(x.shape)
 
 
 @lru_cache(maxsize=None)
