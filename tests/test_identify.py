@@ -188,7 +188,7 @@ def test_an_unidentifiable_parameter_warns(data):
     """G and H enter the map only through G/H (the tread's shear (33)): one combination of the two,
     rank 2 of 3; a rank-deficient Jacobian warns, naming them, and their standard errors are inf."""
     with pytest.warns(IdentificationWarning, match=r"cannot identify G, H: the weighted Jacobian has rank 2 of 3 "
-                      r"\(no change of the data along -0.707 log H -0.707 log G\)"):
+                      r"\(no change of the data along \+0.707 log G \+0.707 log H\)"):
         r = tc.identify(TIRE.replace(K_m=TIRE.K_m * 1.1), data, free=["K_m", "G", "H"])
     assert r.rank == 2 and math.isinf(r.stderr["G"]) and math.isinf(r.stderr["H"])
     assert math.isfinite(r.stderr["K_m"]) and abs(r.values["K_m"] - TIRE.K_m) <= 3 * r.stderr["K_m"]

@@ -725,7 +725,9 @@ def identify(tire, data, free, bounds=None, *, sigma=None, units=None, cell=None
     if rank < n:
         combo = []
         for v in null:
-            big = np.argsort(-np.abs(v))[:3]
+            # the largest three, equal sizes in the parameters' order; the sign: the first one positive
+            big = sorted(range(len(v)), key=lambda j: (-round(abs(v[j]), 3), j))[:3]
+            v = v * (1.0 if v[big[0]] >= 0 else -1.0)
             combo.append(" ".join(f"{v[j]:+.3g} {'log ' if logs[j] else ''}{free[j]}" for j in big if abs(v[j]) > 1e-3))
         names = [free[j] for j in np.flatnonzero(unseen)]
         reasons.append(f"the data cannot identify {', '.join(names)}: the weighted Jacobian has rank {rank} of {n} "
