@@ -96,7 +96,6 @@ def test_the_outputs_are_the_solutions():
         assert y[k] == pytest.approx(getattr(sol, k), rel=1e-12, abs=1e-300), k
     iso = sol.iso
     for k, v in (("iso_Fz", iso.Fz), ("iso_Fy", iso.Fy), ("iso_Mx", iso.Mx), ("iso_My", iso.My),
-                 ("contact_length", iso.contact_length), ("contact_area", iso.contact_area),
                  ("iso_inclination", iso.inclination), ("iso_contact_length", iso.contact_length),
                  ("iso_contact_width", iso.contact_width), ("iso_contact_area", iso.contact_area),
                  ("iso_center_of_pressure_x", iso.center_of_pressure[0]),

@@ -171,15 +171,8 @@ def calibrate(tire: Tire | None = None, *, load=4000.0, vertical_stiffness=None,
         raise InputError("vertical_stiffness", "give at least one measurement (vertical_stiffness, contact_length)")
     from . import belt
     ends = belt.check_ends(ends, True)
-    try:
-        free = (free,) if isinstance(free, str) else tuple(free)     # one name, or a sequence of names
-    except TypeError:
-        raise InputError("free", f"must be a parameter name or a sequence of names, got {free!r}") from None
-    if not free or len(set(free)) != len(free):
-        raise InputError("free", f"must name at least one parameter, each once, got {free!r}")
-    for k in free:
-        if k not in layout.TIRE_RANGE or layout.TIRE_RANGE[k][0] <= 0:
-            raise InputError("free", f"{k!r} is not a tire parameter with a positive physical range")
+    free = inputs.check_names("free", free, [k for k in layout.TIRE_NAMES if layout.TIRE_RANGE[k][0] > 0],
+                              "tire parameter with a positive physical range")
     lo = np.log([max(layout.TIRE_RANGE[k][0], 1e-300) for k in free])
     hi = np.log([layout.TIRE_RANGE[k][1] for k in free])
 

@@ -52,7 +52,10 @@ OP_COLUMNS = ("load", "camber", "inclination", "speed")
 MAP_COLUMNS = ("x", "y", "pressure")
 CELL_COLUMNS = ("cell_x", "cell_y")             # a sensor cell's extent along x and y: its map value is the cell's mean
 ISO_COLUMNS = ("X", "Y")                         # the map's points in ISO 8855 axes: x = -Y, y = X
-SCALAR_COLUMNS = ("deflection", "contact_length", "camber_thrust")   # S[output, parameter]
+SCALAR_COLUMNS = ("deflection", "contact_length", "camber_thrust")
+# each scalar column's output of tc.sensitivities (S[output, parameter]) and of a Solution
+_SENSITIVITY_OUTPUT = {"deflection": "deflection", "contact_length": "iso_contact_length",
+                       "camber_thrust": "camber_thrust"}
 MEASURED = ("pressure",) + SCALAR_COLUMNS
 UNITS = {"load": "N", "camber": "rad", "inclination": "rad", "speed": "m/s", "x": "m", "y": "m", "X": "m", "Y": "m",
          "cell_x": "m", "cell_y": "m", "pressure": "Pa", "deflection": "m", "contact_length": "m", "camber_thrust": "N"}
@@ -492,19 +495,8 @@ def _options_text(options) -> str:
 
 
 def _check_free(free) -> tuple:
-    if isinstance(free, str):
-        free = [f.strip() for f in free.split(",")]
-    try:
-        names = tuple(free)
-    except TypeError:
-        raise InputError("free", f"must be a list of tire parameter names, got {free!r}") from None
-    if not names or len(set(names)) != len(names):
-        raise InputError("free", f"must name at least one tire parameter, each once, got {list(names)!r}")
-    for k in names:
-        if not isinstance(k, str) or k not in layout.TIRE_NAMES:
-            op = " (an operating point is the data's, not a parameter)" if k in OP_COLUMNS else ""
-            raise InputError("free", f"{k!r} is not a tire parameter{op} (one of {', '.join(layout.TIRE_NAMES)})")
-    return names
+    return inputs.check_names("free", free, layout.TIRE_NAMES, "tire parameter", split=True,
+                              hint=lambda k: " (an operating point is the data's, not a parameter)" if k in OP_COLUMNS else "")
 
 
 def _check_bounds(free, bounds) -> dict:
@@ -875,7 +867,7 @@ def _jacobian(tire, points, sols, scales, counts, free, options, sensitivities) 
             rows.append(map_jacobian(S, pt.x, pt.y, pt.cell, free) / scales["pressure"])
         for c in SCALAR_COLUMNS:
             if c in pt.scalars:
-                rows.append(np.array([[S[c, k] for k in free]]) / scales[c])
+                rows.append(np.array([[S[_SENSITIVITY_OUTPUT[c], k] for k in free]]) / scales[c])
         out.append(S)
     return np.vstack(rows), out
 

@@ -43,6 +43,24 @@ def points(x, y, names=("x", "y")):
     return np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
 
 
+def check_names(argument, names, allowed, what, hint=None, split=False) -> tuple:
+    """A name or a sequence of names (split: also "a,b"), at least one, each once, each in allowed
+    (calibrate's and identify's free, sensitivities' wrt); else InputError naming the argument.
+    hint(name): more words for a name that is not allowed."""
+    if isinstance(names, str):
+        names = [n.strip() for n in names.split(",")] if split else [names]
+    try:
+        out = tuple(names)
+    except TypeError:
+        raise InputError(argument, f"must be a name or a sequence of names of a {what}, got {names!r}") from None
+    if not out or len(set(out)) != len(out):
+        raise InputError(argument, f"must name at least one {what}, each once, got {list(out)!r}")
+    for k in out:
+        if not isinstance(k, str) or k not in allowed:
+            raise InputError(argument, f"{k!r} is not a {what}{hint(k) if hint else ''} (one of {', '.join(allowed)})")
+    return out
+
+
 def check_real(name, val):
     """A finite real number, else InputError naming it."""
     if isinstance(val, bool) or not isinstance(val, (int, float, np.floating, np.integer)):

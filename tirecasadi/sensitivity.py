@@ -34,15 +34,13 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from . import compiled, condensed, functions, inprocess, inputs, layout
+from . import compiled, condensed, functions, inprocess, inputs, iso, layout
 from .errors import InputError, SolveError, _rebuild
 
-# the outputs beyond the report: the pressure moments (closed form, as Solution.iso), the patch's
-# centre-line length and area, the ISO 8855 forces, moments and centre of pressure, the peak
-EXTRA_OUTPUTS = [("W_q", "N"), ("M_q", "N m"), ("Y_q", "N m"), ("contact_length", "m"), ("contact_area", "m^2"),
-                 ("iso_Fz", "N"), ("iso_Fy", "N"), ("iso_Mx", "N m"), ("iso_My", "N m"), ("iso_inclination", "rad"),
-                 ("iso_contact_length", "m"), ("iso_contact_width", "m"), ("iso_contact_area", "m^2"),
-                 ("iso_center_of_pressure_x", "m"), ("iso_center_of_pressure_y", "m")]
+# the outputs beyond the report: the pressure moments (closed form, as Solution.iso), the ISO 8855
+# view (forces, moments, inclination, the patch's length, width and area, the centre of pressure), the peak
+EXTRA_OUTPUTS = ([("W_q", "N"), ("M_q", "N m"), ("Y_q", "N m")]
+                 + [("iso_" + k, u) for k, u in iso.UNITS.items()])     # the ISO view's fields (iso.flat)
 OUTPUTS = list(layout.REPORT) + EXTRA_OUTPUTS + [("peak_pressure", "Pa")]
 OUTPUT_NAMES = tuple(o[0] for o in OUTPUTS)
 OUTPUT_UNITS = dict(OUTPUTS)
@@ -73,19 +71,16 @@ def _contact_parts(formulation: str) -> ca.Function:
 
 
 def _outputs(z, P, Q, formulation):
-    """The outputs OUTPUTS but the peak, as CasADi expressions of (z, p, Q)."""
+    """The outputs OUTPUTS but the peak, as CasADi expressions of (z, p, Q): the report, the pressure
+    moments and the ISO view of them (iso.from_moments, as Solution.iso)."""
     rep = functions.get(f"report_{formulation}")(z, P, Q)
     mom = functions.get("pressure_moments")(z, P)
     W_q, M_q, Y_q = mom[0], mom[1], mom[2]
     a, b = P[layout.TIRE_NAMES.index("a")], P[layout.TIRE_NAMES.index("b")]
-    load = P[layout.N_TIRE + layout.OP_NAMES.index("load")]
+    load, camber = (P[layout.N_TIRE + layout.OP_NAMES.index(k)] for k in ("load", "camber"))
     c = a * z[_I_TH]                                # the patch's mean half length a theta0 (27)
-    qx = rep[layout.REPORT_INDEX["camber_thrust"]]
-    camber = P[layout.N_TIRE + layout.OP_NAMES.index("camber")]
-    # the ISO view as iso.from_moments: Fz = W, Fy = Q_x, Mx = -M_q, My = -Y_q, gamma = -camber, the
-    # patch 2c x b, cop = (Y_q, -M_q) / W_q
-    return ca.vertcat(rep, W_q, M_q, Y_q, 2 * c, 2 * b * c, load, qx, -M_q, -Y_q, -camber, 2 * c, b, 2 * b * c,
-                      Y_q / W_q, -M_q / W_q)
+    view = iso.from_moments(load, camber, rep[layout.REPORT_INDEX["camber_thrust"]], c, b, W_q, M_q, Y_q)
+    return ca.vertcat(rep, W_q, M_q, Y_q, *iso.flat(view).values())
 
 
 @lru_cache(maxsize=None)
@@ -299,19 +294,7 @@ def sensitivities(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=No
 
 
 def _check_wrt(wrt):
-    if isinstance(wrt, str):
-        wrt = [wrt]
-    try:
-        names = list(wrt)
-    except TypeError:
-        raise InputError("wrt", f"must be a list of parameter names, got {wrt!r}") from None
-    for n in names:
-        if not isinstance(n, str) or n not in PARAMETER_NAMES:
-            raise InputError("wrt", f"{n!r} is not a tire parameter or an operating-point input "
-                             f"({', '.join(PARAMETER_NAMES)})")
-    if not names or len(set(names)) != len(names):
-        raise InputError("wrt", f"must name each parameter once, got {names!r}")
-    return names
+    return list(inputs.check_names("wrt", wrt, PARAMETER_NAMES, "tire parameter or operating-point input"))
 
 
 def _ring_tire_mask(formulation: str, end_condition: str) -> np.ndarray:
