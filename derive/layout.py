@@ -262,6 +262,12 @@ CONSTANTS = {
     "BELT_DEFAULT_FOUNDATION": 9,   # the consistent formulation's default foundation argument of
                                     # tc_solve_belt: tensionless (1) | BELT_JUNCTION (the junction ends)
 }
+# Richardson extrapolation over the ring's levels n, 2n, 4n (errors c2 h^2 + c4 h^4 + ...): per
+# number of levels the integer weights of the levels (coarsest first) and their common divisor,
+# Q = (sum_L num[L] Q_L) / den; the table's build (tirecasadi.c richardson) and the sensitivities'
+# full-ring derivatives (tirecasadi/sensitivity.py) combine with these
+RICHARDSON = {1: ((1,), 1), 2: ((-1, 4), 3), 3: ((1, -20, 64), 45)}
+assert all(sum(num) == den for num, den in RICHARDSON.values())
 # the contact belt's ends (docs/model.md, "The contact belt's ends"): the paper's clamped trial
 # functions (62), or the consistent junction with the free ring (zero tread compression at the ends)
 ENDS = ("clamped", "junction")

@@ -102,6 +102,8 @@ REPORT_NAMES = tuple(r[0] for r in REPORT)
 POINT_NAMES = ("theta0", "omega1", "omega2", "a0", "a1", "a2", "a3", "a4", "a5", "deflection", "camber_thrust", "ybar1", "ybar2", "beta", "zeta", "shear", "torque", "moment", "buckling_ratio", "cornering_stiffness", "clipped_load_fraction", "W_q", "M_q", "Y_q", )
 GRID_NAMES = ("peak_pressure", "lifted_area", "full_grid", )
 MAP_EXTREMA_NAMES = ("peak_pressure", "min_pressure", "lifted_area", )
+# Richardson over the ring's levels: levels -> (integer weights, coarsest first; their divisor)
+RICHARDSON = {1: ((1,), 1), 2: ((-1, 4), 3), 3: ((1, -20, 64), 45)}
 # the tire parameters the ring reads (its kernels' coefficients; derive/generate.py _ring_parameters)
 RING_PARAMETERS = ('a', 'b', 'p', 'r_C', 'r_D', 'phi_D', 'D_x', 'D_z', 'Gamma', 'I', 'rho', 'K_r0', 'kappa_r', 'xi_s', 'K_t', 'K_s')
 # the map's invariants (the map_state Function's output)

@@ -70,6 +70,11 @@
 #define TC_CONSISTENT 0
 #define TC_PAPER 1
 
+/* Richardson over the ring's levels (derive/layout.py RICHARDSON): for 1 + index levels, the
+ * integer weights of the levels (coarsest first, 0 beyond) and their common divisor */
+#define TC_RICHARDSON_NUM { { 1, 0, 0 }, { -1, 4, 0 }, { 1, -20, 64 } }
+#define TC_RICHARDSON_DEN { 1, 3, 45 }
+
 /* the readings a user may switch (derive/layout.py READING_CHOICES; TC_CHOICE_* index them below):
  * a variant code is the formulation's code (TC_VARIANT_BASE bits) plus, per reading, a field
  * (TC_VARIANT_<reading>_SHIFT, _MASK) holding 0 for the formulation's own choice or 1 + the index of

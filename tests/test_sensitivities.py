@@ -229,7 +229,7 @@ def test_a_subset_is_the_full_ones_columns():
         sub = sens.sensitivities(TIRE, *OP, basis="paper", wrt=wrt)
         cols = [full.parameters.index(n) for n in wrt]
         np.testing.assert_array_equal(sub.matrix, full.matrix[:, cols], err_msg=str(wrt))
-    mask = sens._ring_tire_mask("consistent", "continuity")
+    mask = sens._RING_MASK
     _, J = sens.ring_response_derivatives("consistent", "continuity", 0.2, 2.0, np.array(TIRE.vector()),
                                           layout.TABLE_NODES, 1)
     np.testing.assert_array_equal(mask, np.any(J[:, 2:] != 0, axis=0))

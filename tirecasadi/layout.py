@@ -27,6 +27,7 @@ REPORT_NAMES = _g.REPORT_NAMES
 REPORT_SCALARS = tuple(n for n in REPORT_NAMES if not (n[0] == "a" and n[1:].isdigit()))
 POINT_NAMES = _g.POINT_NAMES      # tc_solve_point's outputs: the report, then the map's scalars
 GRID_NAMES = _g.GRID_NAMES          # tc_pressure_grid's outputs (tirecasadi/pressure_grid.py)
+RICHARDSON = _g.RICHARDSON                 # levels -> (integer weights, coarsest first; divisor)
 RING_PARAMETERS = _g.RING_PARAMETERS       # the tire parameters the ring reads (the table's key)
 MAP_STATE_NAMES = _g.MAP_STATE_NAMES       # the map_state Function's: what q (48) needs of a solution
 MAP_EXTREMA_NAMES = _g.MAP_EXTREMA_NAMES   # tc_pressure_extrema's: the map's extremes from the solution

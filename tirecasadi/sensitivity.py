@@ -48,8 +48,6 @@ OP_PARAMETERS = [("load", "N"), ("camber", "rad"), ("inclination", "rad"), ("spe
 PARAMETERS = [(t[0], t[2]) for t in layout.TIRE] + OP_PARAMETERS
 PARAMETER_NAMES = tuple(p[0] for p in PARAMETERS)
 PARAMETER_UNITS = dict(PARAMETERS)
-# Richardson weights of the table's construction over TABLE_LEVELS levels (tirecasadi.c richardson)
-_RICHARDSON = {1: (1.0,), 2: (-1.0 / 3.0, 4.0 / 3.0), 3: (1.0 / 45.0, -20.0 / 45.0, 64.0 / 45.0)}
 _I_TH = layout.Z["theta0"]
 _I_SPEED = layout.N_TIRE + layout.OP_NAMES.index("speed")
 # the peak's maximiser: a grid in (xi, s) to find it, then Newton on the gradient to this step
@@ -103,11 +101,12 @@ def _ring_q(formulation: str, end_condition: str, n: int) -> ca.Function:
 def ring_response_derivatives(formulation, end_condition, theta0, speed, tire_vector, n, levels):
     """(Q, dQ/d(theta0, V, tire)) of the full ring at n, 2n, .. intervals, Richardson-combined over
     `levels` as the table is built: a linear combination, so its derivative is the same one."""
+    num, den = layout.RICHARDSON[levels]        # (the table's weights: tirecasadi.c richardson)
     Q, J = 0.0, 0.0
-    for w, lev in zip(_RICHARDSON[levels], range(levels)):
+    for w, lev in zip(num, range(levels)):
         q, j = _ring_q(formulation, end_condition, n * 2 ** lev)(theta0, speed, tire_vector)
         Q, J = Q + w * np.asarray(q, float).ravel(), J + w * np.asarray(j, float)
-    return Q, J
+    return Q / den, J / den
 
 
 @lru_cache(maxsize=None)
@@ -297,10 +296,9 @@ def _check_wrt(wrt):
     return list(inputs.check_names("wrt", wrt, PARAMETER_NAMES, "tire parameter or operating-point input"))
 
 
-def _ring_tire_mask(formulation: str, end_condition: str) -> np.ndarray:
-    """Which tire parameters the ring's Q depends on: the schema's RING_PARAMETERS (its kernels'
-    coefficients' inputs; tests/test_sensitivities.py checks them against the ring's derivatives)."""
-    return np.isin(np.array(layout.TIRE_NAMES), layout.RING_PARAMETERS)
+# which tire parameters the ring's Q depends on: the schema's RING_PARAMETERS (its kernels'
+# coefficients' inputs; tests/test_sensitivities.py checks them against the ring's derivatives)
+_RING_MASK = np.isin(np.array(layout.TIRE_NAMES), layout.RING_PARAMETERS)
 
 
 def _ring_derivatives(sol, levels, tire=True, speed=True):
@@ -343,8 +341,7 @@ def _derivatives(sol, levels, cols=None, peak=True):
     for name in ("load", "camber", "speed"):
         dP[i_op + layout.OP_NAMES.index(name), PARAMETER_NAMES.index(name)] = 1.0
     dP[i_op + layout.OP_NAMES.index("camber"), PARAMETER_NAMES.index("inclination")] = -1.0
-    ring = _ring_tire_mask(sol.formulation, sol.readings["end_condition"])
-    need_tire = bool(np.any(dP[: layout.N_TIRE][ring][:, cols] != 0))
+    need_tire = bool(np.any(dP[: layout.N_TIRE][_RING_MASK][:, cols] != 0))
     need_speed = PARAMETER_NAMES.index("speed") in cols
     Q, Q_th, Q_V, Q_T = _ring_derivatives(sol, levels, need_tire, need_speed)
     Rz, Rp, RQ, y, yz, yp, yQ = (np.asarray(v, float) for v in _contact_parts(sol.formulation)(sol.z, sol.params, Q))

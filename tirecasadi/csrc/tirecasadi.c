@@ -123,12 +123,17 @@ int tc_prepare_from_table(int formulation, const double *tire, const double *tab
  * formulation's: the paper's keeps (12), (13) at (0, 0) */
 static int has_junction(int formulation) { return tc__formulation_of(formulation) == TC_CONSISTENT; }
 
-/* Richardson extrapolation over levels of n, 2n, 4n intervals (error c2 h^2 + c4 h^4 + ...) */
+/* Richardson extrapolation over levels of n, 2n, 4n intervals (error c2 h^2 + c4 h^4 + ...): the
+ * schema's weights (TC_RICHARDSON_*), summed from the finest level down, then divided (the same
+ * operations as (64 q2 - 20 q1 + q0) / 45) */
+static const double RICH_NUM[3][3] = TC_RICHARDSON_NUM;
+static const double RICH_DEN[3] = TC_RICHARDSON_DEN;
 static void richardson(int levels, const double q[3][TC_N_TABLE_Q], double *out, int n) {
+  const double *w = RICH_NUM[levels - 1];
   for (int i = 0; i < n; ++i) {
-    if (levels == 1) out[i] = q[0][i];
-    else if (levels == 2) out[i] = (4.0 * q[1][i] - q[0][i]) / 3.0;
-    else out[i] = (64.0 * q[2][i] - 20.0 * q[1][i] + q[0][i]) / 45.0;
+    double acc = w[levels - 1] * q[levels - 1][i];
+    for (int L = levels - 2; L >= 0; --L) acc += w[L] * q[L][i];
+    out[i] = acc / RICH_DEN[levels - 1];
   }
 }
 
