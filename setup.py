@@ -46,6 +46,20 @@ def build_library(package: Path, verbose: bool = True) -> Path:
     return dest
 
 
+def build_tangent(package: Path, verbose: bool = True):
+    """The weak-form belt's tangent library (tc.sensitivities) beside it when a C++ compiler is found
+    (else None: the solver needs only C; tc.sensitivities of the weak-form belt then says so)."""
+    b = _recipe()
+    gen, csrc = package / "generated", package / "csrc"
+    try:
+        dest = b.compile_tangent(gen, csrc, package / "_lib" / b.TANGENT_LIB_NAME, verbose=verbose)
+    except RuntimeError as e:
+        print(f"warning: the tangent library was not built (the weak-form belt's sensitivities need it): {e}")
+        return None
+    dest.with_suffix(".sha256").write_text(b.digest(b.tangent_inputs(gen, csrc)) + "\n")
+    return dest
+
+
 class build_py(_build_py):
     """build_py, then the library into the build tree (skipped for an editable install)."""
 
@@ -55,6 +69,9 @@ class build_py(_build_py):
             return
         lib = build_library(Path(self.build_lib) / "tirecasadi", verbose=self.verbose)
         self._tc_outputs = [str(lib), str(lib.with_suffix(".sha256"))]
+        tangent = build_tangent(Path(self.build_lib) / "tirecasadi", verbose=self.verbose)
+        if tangent is not None:
+            self._tc_outputs += [str(tangent), str(tangent.with_suffix(".sha256"))]
 
     def get_outputs(self, include_bytecode=1):
         return super().get_outputs(include_bytecode) + list(getattr(self, "_tc_outputs", []))

@@ -30,14 +30,15 @@ FOOTPRINTS = sorted((ROOT / "examples" / "footprints").glob("footprint_*kN.csv")
 EXAMPLE_TRUTH = {"K_m": 7.2e8, "D_xx": 240.0}      # examples/footprints/make_footprints.py
 
 
-def maps(tire, ops=OPS, mat=MAT, noise=NOISE, seed=11, cell_rule=0, **options):
-    """Rows of the tire's maps on the mat (cell_rule k > 0: each a k x k midpoint mean over its cell)."""
+def maps(tire, ops=OPS, mat=MAT, noise=NOISE, seed=11, cell_rule=0, basis="paper", **options):
+    """Rows of the tire's maps on the mat (cell_rule k > 0: each a k x k midpoint mean over its cell;
+    basis: the solve's, the paper's scheme unless None, the weak-form belt)."""
     rng = np.random.default_rng(seed)
     X, Y = np.meshgrid(*mat, indexing="ij")
     dx, dy = mat[0][1] - mat[0][0], mat[1][1] - mat[1][0]
     rows = []
     for W, al, V in ops:
-        sol = tc.solve(tire, W, al, V, basis="paper", **options)
+        sol = tc.solve(tire, W, al, V, basis=basis, **options)
         if cell_rule:
             u = (np.arange(cell_rule) + 0.5) / cell_rule - 0.5
             q = sum(sol.pressure(X + a * dx, Y + b * dy) for a in u for b in u) / cell_rule ** 2
@@ -90,6 +91,37 @@ def test_recovers_the_true_values_within_three_standard_errors(fit):
     np.testing.assert_allclose(np.diag(r.correlation), 1.0)
     np.testing.assert_allclose(r.correlation, r.correlation.T)
     assert r.rank == 3 and not r.warnings and r.iterations >= 2 and r.evaluations >= r.iterations
+
+
+def test_the_weak_form_belt_is_fitted_with_its_own_derivatives():
+    """basis=None: the default solve's map (the weak-form belt, tensionless, the junction ends), its
+    Jacobian from the belt's tangent (tirecasadi/belt_sensitivity.py), sensor cells' means (the
+    junction's map jumps at the leaning corner's front end in camber: the ends' Leibniz term on the
+    rectangle |y| <= a theta0)."""
+    data = maps(TIRE, basis=None, cell_rule=24)
+    cell = (MAT[0][1] - MAT[0][0], MAT[1][1] - MAT[1][0])
+    start = TIRE.replace(K_m=TIRE.K_m * 1.25, D_xx=TIRE.D_xx * 0.8)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", IdentificationWarning)
+        fit = tc.identify(start, data, free=["K_m", "D_xx"], basis=None, cell=cell)
+    assert fit.success
+    for k in ("K_m", "D_xx"):
+        assert abs(fit.values[k] - getattr(TIRE, k)) <= 3 * fit.stderr[k], (k, fit.values[k], fit.stderr[k])
+    # the cells' Jacobian against central differences of their means at 3 deg (D_xx moves theta0, the
+    # rectangle's ends, where the leaning corner's front end carries pressure)
+    X, Y = np.meshgrid(*MAT, indexing="ij")
+    x, y = X.ravel(), Y.ravel()
+    cells = np.tile(cell, (x.size, 1))
+    S = tc.sensitivities(TIRE, *OPS[2], wrt=["D_xx"], peak=False)
+    J = ident.map_jacobian(S, x, y, cells, ["D_xx"])[:, 0]
+    v = TIRE.D_xx
+    fd = (ident.map_values(tc.solve(TIRE.replace(D_xx=v * (1 + 1e-4)), *OPS[2]), x, y, cells)
+          - ident.map_values(tc.solve(TIRE.replace(D_xx=v * (1 - 1e-4)), *OPS[2]), x, y, cells)) / (2e-4 * v)
+    # 1e-4: the differences' (as for the paper scheme's cells, above); and 2e-3 of the largest entry in
+    # the few cells that the end and the tensionless contact line both cross (measured: 1 of 625, 1e-3):
+    # the cell's rule integrates a kinked integrand there, whose differences are the rule's, not the mean's
+    np.testing.assert_allclose(J, fd, rtol=1e-4, atol=2e-3 * np.max(np.abs(fd)))
+    assert np.mean(np.abs(J - fd) <= 1e-4 * np.abs(fd) + 1e-5 * np.max(np.abs(fd))) > 0.99
 
 
 def test_the_result_says_what_it_is_and_the_tire_what_it_was_fitted_to(fit, tmp_path):
@@ -274,9 +306,6 @@ def test_bad_input_is_named(data):
     with pytest.raises(InputError) as e:       # the envelope's row is the first row of its point
         tc.identify(TIRE, one + [{"load": 4000.0, "camber": 0.5, "speed": 0.0, "deflection": 0.02}], free=["K_m"])
     assert "row 625" in str(e.value) and e.value.row == "625" and "camber" in str(e.value)
-    with pytest.raises(InputError) as e:       # the weak-form belt has no derivatives yet
-        tc.identify(TIRE, one, free=["K_m"], basis=(11, 6))
-    assert e.value.argument == "basis"
 
 
 def test_tables_of_every_kind_and_the_units():

@@ -191,9 +191,9 @@ def test_a_tied_peak_has_no_derivative():
 
 def test_bad_input_is_named():
     for kw, arg in (({"wrt": ["K_x"]}, "wrt"), ({"wrt": "nope"}, "wrt"), ({"wrt": []}, "wrt"),
-                    ({"wrt": ["load", "load"]}, "wrt"), ({}, "basis")):
+                    ({"wrt": ["load", "load"]}, "wrt"), ({"backend": "reference"}, "backend")):
         with pytest.raises(InputError) as e:
-            sens.sensitivities(TIRE, *OP, **({"basis": "paper"} if arg != "basis" else {}), **kw)
+            sens.sensitivities(TIRE, *OP, basis="paper", **kw)
         assert e.value.argument == arg
     S = sens.sensitivities(TIRE, *OP, basis="paper", wrt=["load", "K_m"])
     assert S.parameters == ("load", "K_m")

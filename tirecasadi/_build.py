@@ -19,8 +19,19 @@ LIB_NAME = "libtirecasadi.so"
 # file per generated Function, tcg_<name>.c, and the ring's kernels): generated_sources()
 DRIVER_C = ("tirecasadi.c", "tc_ring.c", "tc_linalg.c", "tc_pressure_grid.c", "tc_belt.c", "tc_junction.c",
             "tc_tire_rules.c", "tc_pressure_extrema.c")
-DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_driver.h", "tc_belt.h",
+DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "tc_linalg_dense.inc.h", "tc_driver.h", "tc_belt.h",
             "tc_glibc_floor.h")
+# the weak-form belt's tangent (tc.sensitivities): the belt's own C over dual numbers, one C++
+# translation unit (csrc/tc_belt_tangent.cpp, which includes tc_belt.c and the belt's generated
+# kernels) in its own library, all symbols but its tct_ entry points hidden, linked by the C compiler
+# (it needs no C++ runtime); the solver library above needs only a C compiler
+TANGENT_LIB_NAME = "libtirecasadi_tangent.so"
+TANGENT_CPP = "tc_belt_tangent.cpp"
+TANGENT_H = ("tc_dual.hpp", "tc_linalg_dense.inc.h")
+# -O3: the dual numbers' loops over their directions vectorised, 6x faster than -O2 (measured: 40
+# directions at the default basis 0.14 s against 0.80 s; TC_DUAL_N = 8 is the fastest chunk, 16 and
+# 40 are slower)
+TANGENT_CXXFLAGS = ("-O3", "-fvisibility=hidden", "-fno-exceptions", "-fno-rtti", "-std=c++11")
 CFLAGS = ("-O2", "-fPIC")   # -O2: as fast as -O3 here (docs/sources.md)
 LDLIBS = ("-lm", "-lpthread")
 
@@ -131,6 +142,51 @@ def compile_shared(srcs, includes, dest: Path, cc=None, cflags=(), ldflags=(), v
             for proc, _ in procs:
                 proc.wait()
             raise RuntimeError(f"C compiler {cmd0[0]!r} does not run ({e.strerror or e}); set CC") from None
+        os.replace(out, dest)
+    return dest
+
+
+def cxx_compiler(cxx: str | None = None) -> list[str]:
+    """The C++ compiler command: cxx, else $CXX, else c++ or g++ or clang++ on the PATH."""
+    if cxx:
+        return shlex.split(cxx)
+    env = os.environ.get("CXX")
+    if env:
+        return shlex.split(env)
+    found = shutil.which("c++") or shutil.which("g++") or shutil.which("clang++")
+    if not found:
+        raise RuntimeError("no C++ compiler found (the weak-form belt's sensitivities need one: install g++ "
+                           "or set CXX)")
+    return [found]
+
+
+def tangent_inputs(gendir: Path, csrc: Path) -> list[Path]:
+    """What the tangent library is built from: its translation unit and what it includes (the
+    belt's C, the kernels' C, the headers), for its source hash."""
+    return [Path(csrc) / TANGENT_CPP, *(Path(csrc) / h for h in TANGENT_H)] + sources(gendir, csrc) + headers(gendir, csrc)
+
+
+def compile_tangent(gendir: Path, csrc: Path, dest: Path, cxx=None, cc=None, verbose: bool = False, echo=None) -> Path:
+    """Compile csrc/tc_belt_tangent.cpp (C++, -I gendir csrc) and link it with the C compiler into
+    the shared library dest (-Wl,--no-undefined: it reaches nothing outside itself but libm)."""
+    cmd_x, cmd_c = cxx_compiler(cxx), compiler(cc)
+    floor_c, floor_ld = floor_flags()
+    dest = Path(dest)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=dest.parent) as tmp:
+        obj, out = Path(tmp) / "tc_belt_tangent.o", Path(tmp) / dest.name
+        steps = [[*cmd_x, *CFLAGS, *floor_c, *TANGENT_CXXFLAGS, "-I", str(gendir), "-I", str(csrc), "-c",
+                  str(Path(csrc) / TANGENT_CPP), "-o", str(obj)],
+                 [*cmd_c, "-shared", str(obj), "-o", str(out), "-Wl,--no-undefined", "-lm", *floor_ld]]
+        for cmd in steps:
+            if verbose:
+                (echo or print)(" ".join(cmd))
+            try:
+                r = subprocess.run(cmd, capture_output=True, text=True)
+            except OSError as e:
+                raise RuntimeError(f"compiler {cmd[0]!r} does not run ({e.strerror or e}); set CXX / CC") from None
+            if r.returncode != 0:
+                raise RuntimeError(f"building the tangent library failed: {' '.join(cmd)}\n{r.stderr}")
         os.replace(out, dest)
     return dest
 

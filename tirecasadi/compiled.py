@@ -90,6 +90,92 @@ def build(dest: Path | None = None, cc: str | None = None, verbose: bool = False
     return dest
 
 
+def tangent_library_path() -> Path:
+    return LIB_DIR / _build.TANGENT_LIB_NAME
+
+
+def _tangent_digest() -> str:
+    return _build.digest(_build.tangent_inputs(generated_dir(), CSRC))
+
+
+def build_tangent(dest: Path | None = None, verbose: bool = False) -> Path:
+    """Compile the weak-form belt's tangent library (tirecasadi/_build.py compile_tangent: the
+    belt's C over dual numbers, a C++ compiler needed), its source hash beside it (.sha256)."""
+    dest = Path(dest) if dest else tangent_library_path()
+    _build.compile_tangent(generated_dir(), CSRC, dest, verbose=verbose, echo=lambda line: print(line, file=sys.stderr))
+    dest.with_suffix(".sha256").write_text(_tangent_digest() + "\n")
+    return dest
+
+
+NO_TANGENT = ("no tangent library (the weak-form belt's sensitivities): it is built with the package when a C++ "
+              "compiler is found (install g++ or set CXX, then reinstall, or run `make setup` in a checkout)")
+
+
+def ensure_tangent_library() -> Path:
+    """Path of the tangent library: $TIRECASADI_TANGENT_LIB; in a checkout, tirecasadi/_lib/ (built
+    when missing or stale); in an installed package, the shipped one (LibraryError if missing)."""
+    env = os.environ.get("TIRECASADI_TANGENT_LIB")
+    if env:
+        if not Path(env).is_file():
+            raise LibraryError(f"TIRECASADI_TANGENT_LIB={env}: no such file")
+        return Path(env)
+    lib = tangent_library_path()
+    if is_checkout():
+        if not lib.exists() or _recorded_digest(lib) != _tangent_digest():
+            try:
+                build_tangent(lib)
+            except RuntimeError as e:
+                raise LibraryError(f"{NO_TANGENT} (building it failed: {e})") from None
+        return lib
+    if not lib.exists():
+        raise LibraryError(f"{NO_TANGENT} ({lib} is missing)")
+    return lib
+
+
+TANGENT_SIGNATURES = {
+    "tct_dual_directions": (ctypes.c_int, []),
+    "tct_n_seed": (ctypes.c_int, []),
+    "tct_out_size": (ctypes.c_int, [ctypes.c_int, ctypes.c_int, ctypes.c_int]),
+    "tct_belt_tangent_work_bytes": (ctypes.c_longlong, [ctypes.c_int, ctypes.c_int]),
+    "tct_belt_tangent": (ctypes.c_int, [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_double, ctypes.c_void_p,
+                                        ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int,
+                                        ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                                        ctypes.c_void_p, ctypes.c_void_p]),
+}
+
+
+@lru_cache(maxsize=None)
+def tangent_clib() -> ctypes.CDLL:
+    """The tangent library (csrc/tc_belt_tangent.cpp: tct_belt_tangent)."""
+    path = ensure_tangent_library()
+    try:
+        lib = ctypes.CDLL(str(path))
+    except OSError as e:
+        raise LibraryError(f"{NO_TANGENT} ({path} does not load: {e})") from None
+    for name, (res, args) in TANGENT_SIGNATURES.items():
+        fn = getattr(lib, name)
+        fn.restype, fn.argtypes = res, args
+    return lib
+
+
+def belt_tangent(nx, ny, foundation, theta0, end, p, Q, u, seed, points=None, at_map=False):
+    """(status, value, deriv) of tct_belt_tangent: the belt's outputs (u, setup, report, moments, q at
+    the points) at the solution u and their derivatives along the rows of seed (n_dir x tct_n_seed)."""
+    lib = tangent_clib()
+    seed = np.ascontiguousarray(np.atleast_2d(seed), dtype=float)
+    pts = np.ascontiguousarray(np.zeros((0, 2)) if points is None else points, dtype=float).reshape(-1, 2)
+    nd, npts = seed.shape[0], pts.shape[0]
+    if seed.shape[1] != lib.tct_n_seed():
+        raise ValueError(f"seed has {seed.shape[1]} columns, tct_n_seed is {lib.tct_n_seed()}")
+    no = lib.tct_out_size(nx, ny, npts)
+    work = np.zeros(int(lib.tct_belt_tangent_work_bytes(nx, ny)) // 8 + 8)
+    end, p, Q, u = (_vec(v) for v in (end, p, Q, u))
+    value, deriv = np.zeros(no), np.zeros((nd, no))
+    st = lib.tct_belt_tangent(nx, ny, foundation, float(theta0), _p(end), _p(p), _p(Q), _p(u), nd, _p(seed), npts,
+                              _p(pts), 1 if at_map else 0, _p(value), _p(deriv), _p(work))
+    return st, value, deriv
+
+
 def ensure_library() -> Path:
     """Path of the library to load: $TIRECASADI_LIB; in a checkout, tirecasadi/_lib/ (built when
     missing or stale); in an installed package, the shipped one (never built: LibraryError if
@@ -675,6 +761,12 @@ def main(argv=None) -> int:
             print(f"error: {e}", file=sys.stderr)
             return 1
         print(f"built {path}")
+        if len(argv) == 1:   # the checkout's: the tangent library beside it (optional: it needs C++)
+            try:
+                print(f"built {build_tangent(verbose=True)}")
+            except RuntimeError as e:
+                print(f"warning: the tangent library (the weak-form belt's sensitivities) was not built: {e}",
+                      file=sys.stderr)
         return 0
     print("usage: python -m tirecasadi.compiled build [DEST]", file=sys.stderr)
     return 2

@@ -551,9 +551,10 @@ def identify(tire, data, free, bounds=None, *, sigma=None, units=None, cell=None
     of such a row is the mean of the map over the cell (a sensor mat's sensel), else the value at its
     point.  The paper scheme's map jumps to 0 at the patch's leading and trailing ends: free
     parameters that move them (the ring's, e.g. K_r0, D_x, K_t) need the cells (identify warns).
-    options: those of tc.solve / tc.sensitivities.  The default is basis="paper" (the paper's scheme):
-    the sensitivities exist for it today (the weak-form belt's raise InputError('basis') there, and
-    so does identify with them until they are built).  A free ring parameter (condensed.
+    options: those of tc.solve / tc.sensitivities.  The default is basis="paper" (the paper's scheme);
+    basis=None fits the default solve's map (the weak-form belt: its derivatives from the belt's
+    tangent, tirecasadi/belt_sensitivity.py; its junction map jumps at the leaning corner's front end
+    in camber, so point rows warn there as well).  A free ring parameter (condensed.
     RING_PARAMETERS) builds a ring table for each trial tire (~1-3 s); the contact belt's and the
     tread's share the start's.
 
@@ -951,7 +952,8 @@ def map_jacobian(S, x, y, cell, free) -> np.ndarray:
     """d(map_values)/d(free parameters) (rows x free): S.pressure at the points; for a cell's mean the
     rule's interior term and Leibniz's boundary term where the patch's end crosses the cell,
     q(x, +-ybar(x)) d ybar(x)/dp with ybar(x) = (ybar1 + ybar2)/2 + (ybar2 - ybar1) x / b from the
-    sensitivities of ybar1, ybar2 (the sides x = +-b/2 taken fixed: b's own motion of them is not in it)."""
+    sensitivities of ybar1, ybar2 (the sides x = +-b/2 taken fixed: b's own motion of them is not in it);
+    the weak-form belt's junction map has the rectangle |y| <= a theta0: d(a theta0)/dp."""
     sol = S.solution
     x, y = np.asarray(x, float), np.asarray(y, float)
     J = np.zeros((x.size, len(free)))
@@ -965,11 +967,15 @@ def map_jacobian(S, x, y, cell, free) -> np.ndarray:
         inner = yb * (1 - _EDGE_INSIDE)        # the end's value from inside (on it the patch test may round out)
         q_top = np.where(top, sol.pressure(Xn, inner), 0.0)
         q_bot = np.where(bottom, sol.pressure(Xn, -inner), 0.0)
+        rectangle = sol.belt is not None and sol.ends == "junction"
         for j, k in enumerate(free):
             interior = np.sum(W * S.pressure(X, Y, k), axis=(1, 2))
-            d1, d2 = S["ybar1", k], S["ybar2", k]
-            dyb = 0.5 * (d1 + d2) + (d2 - d1) / patch.width * Xn
-            if k == "b":
-                dyb = dyb - (patch.ybar2 - patch.ybar1) / patch.width ** 2 * Xn
+            if rectangle:    # the junction's map: the rectangle |y| <= a theta0 between the end sections
+                dyb = sol.tire.a * S["theta0", k] + (sol.theta0 if k == "a" else 0.0) + 0.0 * Xn
+            else:
+                d1, d2 = S["ybar1", k], S["ybar2", k]
+                dyb = 0.5 * (d1 + d2) + (d2 - d1) / patch.width * Xn
+                if k == "b":
+                    dyb = dyb - (patch.ybar2 - patch.ybar1) / patch.width ** 2 * Xn
             J[has, j] = interior + np.sum(wx * dyb * (q_top + q_bot), axis=1)
     return J

@@ -58,7 +58,8 @@ def _rows(M, j, count):
 @lru_cache(maxsize=16)
 def ring_functions(n: int, formulation: str, end_condition: str | None = None) -> dict:
     """casadi.Functions of the full ring at n intervals: coefficients, in-plane and
-    out-of-plane residuals, their rootfinders, the contact-end values, and the response Q.
+    out-of-plane residuals, their rootfinders, the contact-end values, and the response Q
+    ("response"; "table_q": Q and the junction's tangents, layout TABLE_Q).
     end_condition (layout END_CONDITIONS; None: the formulation's) picks the out-of-plane end rows
     (20), (21) and the third condition (the C driver's KERNELS likewise)."""
     f = formulation
@@ -76,6 +77,11 @@ def ring_functions(n: int, formulation: str, end_condition: str | None = None) -
     S = ca.vertcat(*[_rows(ve, j, n) for j in range(7)])          # v_(k-3+j), k = 0..n-1
     r_ip = ca.vertcat(ip_end(ca.vertcat(ve[1:6], 0, 0), c), ip_row(S, ca.repmat(c, 1, n)).T)
     inplane = ca.Function("inplane", [v, c], [r_ip])
+    # the same rows with the junction's end rotation and moment (rot_end, m_end) as parameters (the
+    # consistent junction's tangents, layout RING_JUNCTION; the C's tc_ring_solve dQe)
+    jrm = ca.MX.sym("junction", 2)
+    r_ipj = ca.vertcat(ip_end(ca.vertcat(ve[1:6], jrm), c), ip_row(S, ca.repmat(c, 1, n)).T)
+    inplane_j = ca.Function("inplane_junction", [v, ca.vertcat(c, jrm)], [r_ipj])
 
     nw = 2 * n + 5
     x = ca.MX.sym("x", nw)                                        # u_-2..u_n, phi_-1..phi_n
@@ -95,6 +101,7 @@ def ring_functions(n: int, formulation: str, end_condition: str | None = None) -
     opts = {"abstol": 1e-15, "abstolStep": 1e-17, "max_iter": 40, "error_on_fail": False}
     rf_v = ca.rootfinder("ring_inplane", "newton", inplane, {**opts, "linear_solver": "csparse"})
     rf_x = ca.rootfinder("ring_outofplane", "newton", outofplane, {**opts, "linear_solver": "qr"})
+    rf_vj = ca.rootfinder("ring_inplane_junction", "newton", inplane_j, {**opts, "linear_solver": "csparse"})
 
     def end_values(vv, xx, coefficients):
         vx = _v_ext(vv, n)
@@ -116,9 +123,19 @@ def ring_functions(n: int, formulation: str, end_condition: str | None = None) -
     rn_x = ca.fmax(ca.norm_inf(outofplane(xa, ca.vertcat(vs, cc, 1, 0))) / ca.fmax(1, ca.norm_inf(xa)),
                    ca.norm_inf(outofplane(xt, ca.vertcat(vs, cc, 0, 1))) / ca.fmax(1, ca.norm_inf(xt)))
     response = ca.Function("ring_response", [th, V, tire], [Q], ["theta0", "speed", "tire"], ["Q"])
+    # TABLE_Q: Q, then its tangents by the junction's end rotation and end moment at (0, 0)
+    jr = ca.MX.sym("rot_m", 2)
+    vj = rf_vj(ca.DM.zeros(n + 3), ca.vertcat(cc, jr))
+    xaj = rf_x(ca.DM.zeros(nw), ca.vertcat(vj, cc, 1, 0))
+    xtj = rf_x(ca.DM.zeros(nw), ca.vertcat(vj, cc, 0, 1))
+    eaj, etj = end_values(vj, xaj, cc), end_values(vj, xtj, cc)
+    Qj = ca.vertcat(eaj[0], eaj[1], eaj[2], etj[2], eaj[3], etj[3])
+    QJ = ca.Function("qj", [th, V, tire, jr], [ca.vec(ca.jacobian(Qj, jr))])(th, V, tire, ca.DM.zeros(2))
+    table_q = ca.Function("ring_table_q", [th, V, tire], [ca.vertcat(Q, QJ)], ["theta0", "speed", "tire"], ["Q"])
     solution = ca.Function("ring_solution", [th, V, tire], [vs, xa, xt, Q, rn_v, rn_x],
                            ["theta0", "speed", "tire"], ["v", "x_alpha", "x_tan", "Q", "rn_inplane", "rn_outofplane"])
-    return {"response": response, "solution": solution, "inplane": inplane, "outofplane": outofplane}
+    return {"response": response, "table_q": table_q, "solution": solution, "inplane": inplane,
+            "outofplane": outofplane}
 
 
 @lru_cache(maxsize=32)

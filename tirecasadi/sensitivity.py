@@ -137,13 +137,17 @@ class Sensitivities:
     ``S.matrix`` (outputs x parameters), ``S.units(output, parameter)``, ``S.to_pandas()``,
     ``S.pressure(x, y, parameter)``; ``S.solution`` the solve it differentiates."""
 
-    def __init__(self, solution, matrix, outputs, parameters, dz, dP, notes):
+    def __init__(self, solution, matrix, outputs, parameters, dz, dP, notes, belt_seeds=None):
         self.solution = solution
         self.matrix = matrix
         self.outputs = tuple(outputs)
         self.parameters = tuple(parameters)
         self._dz, self._dP = dz, dP          # dz/dparameter, dp/dparameter (columns as parameters)
-        self.notes = dict(notes)
+        self._seeds = belt_seeds             # the weak-form belt's: d(theta0, end, p, Q)/dparameter
+        notes = dict(notes)
+        # the outputs' values at the solution (SI; the peak: the maximum the derivative is of)
+        self.values = dict(zip(self.outputs, (float(v) for v in notes.pop("values"))))
+        self.notes = notes
         self._row = {n: i for i, n in enumerate(self.outputs)}
         self._col = {n: i for i, n in enumerate(self.parameters)}
 
@@ -184,6 +188,10 @@ class Sensitivities:
         x, y = inputs.points(x, y)
         if x.size == 0:
             return np.zeros(x.shape + ((len(cols),) if parameter is None else ()))
+        if self._seeds is not None:
+            from . import belt_sensitivity
+            d = belt_sensitivity.pressure(sol, self._seeds[:, cols], x.ravel(), y.ravel())
+            return d.reshape(x.shape + (len(cols),)) if parameter is None else d[:, 0].reshape(x.shape)
         fn = _pressure_jacobian()
         q, qz, qp, inside = fn(sol.z, sol.params, x.ravel()[None, :], y.ravel()[None, :])
         q, inside = np.asarray(q, float).ravel(), np.asarray(inside, float).ravel() != 0
@@ -274,22 +282,78 @@ def sensitivities(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=No
     (load, camber, inclination = -camber, speed) and every tire parameter (PARAMETER_NAMES), or
     those named in ``wrt``.  ``options``: those of tc.solve (the paper's scheme: basis="paper",
     formulation="paper", ring="full", backend="casadi").  peak=False skips the peak pressure's
-    maximiser (its row is then NaN).  Raises InputError for an unknown name in wrt and for the
-    weak-form belt (its derivatives are not built yet: pass basis="paper")."""
+    maximiser (its row is then NaN).  The weak-form belt (the default solve) and the paper's scheme
+    (basis="paper") alike.  At camber 0 a camber or inclination column is checked against the
+    derivative from the other side: NaN where they differ (S.notes["camber"]).  Raises InputError for
+    an unknown name in wrt, and for the reference backend."""
     if not isinstance(peak, bool):
         raise InputError("peak", f"must be True or False, got {peak!r}")
-    from .solve import solve       # (solve imports nothing of this module)
     names = list(PARAMETER_NAMES) if wrt is None else _check_wrt(wrt)
+    return _sensitivities(tire, load, camber, speed, inclination, names, peak, options, True)
+
+
+def _sensitivities(tire, load, camber, speed, inclination, names, peak, options, both_sides):
+    from .solve import solve       # (solve imports nothing of this module)
     sol = solve(tire, load, camber, speed, inclination=inclination, **options)
-    if sol.belt is not None:
-        raise InputError("basis", "the sensitivities of the weak-form contact belt are not built yet: "
-                         "pass basis='paper' (the paper's scheme on its quintic, (67)-(70))")
     if sol.backend == "reference":
         raise InputError("backend", "the reference backend is an independent oracle without derivatives")
-    levels = layout.TABLE_LEVELS if options.get("extrapolate") else 1
+    S = _at(sol, names, peak, options)
+    side = [n for n in names if n in ("camber", "inclination")]
+    if sol.camber == 0.0 and side and both_sides:
+        # at camber 0 the model is even in camber, and may have a kink there (the weak-form belt's
+        # junction turns its end sections about the leaning edge, which changes side): the derivative
+        # from the other side (a camber of -5e-324, the same solution on the other branch) must agree
+        left = _sensitivities(tire, sol.load, -5e-324, sol.speed, None, side, peak, options, False)
+        _one_sided(S, left, side)
+    return S
+
+
+def _at(sol, names, peak, options):
+    """The Sensitivities of a solution, columns names."""
     cols = [PARAMETER_NAMES.index(n) for n in names]
+    if sol.belt is not None:          # the weak-form belt (the default): tirecasadi/belt_sensitivity.py
+        from . import belt_sensitivity
+        dP = _parameter_jacobian(sol)
+        seeds, matrix, notes = belt_sensitivity.derivatives(sol, dP, cols, peak)
+        return Sensitivities(sol, matrix[:, cols], OUTPUT_NAMES, names, None, dP[:, cols], notes, seeds[:, cols])
+    levels = layout.TABLE_LEVELS if options.get("extrapolate") else 1
     dz, dP, matrix, notes = _derivatives(sol, levels, cols, peak)
     return Sensitivities(sol, matrix[:, cols], OUTPUT_NAMES, names, dz[:, cols], dP[:, cols], notes)
+
+
+# one-sided derivatives agree when within this fraction of the larger, or 1e-8 per radian of the
+# output's size (its value, or its unit's scale at the solution where it is 0 by symmetry: the
+# belt's zero derivatives, e.g. W_q's, carry ~1e-9 of it, the frozen contact line's)
+_SIDE_RTOL, _SIDE_FLOOR = 1e-6, 1e-8
+
+
+def _unit_scales(S) -> dict:
+    """A physical size per output unit at S's solution: the load, the load times the patch's half
+    length, the half length, its square, a radian, the peak, 1."""
+    sol = S.solution
+    c = sol.tire.a * sol.theta0
+    return {"N": sol.load, "N/rad": sol.load, "N m": sol.load * c, "m": c, "m^2": c * c, "rad": 1.0,
+            "Pa": sol.load / (c * sol.tire.b), "1": 1.0}
+
+
+def _one_sided(S, left, side):
+    """NaN in S's camber and inclination columns where the derivative from camber < 0 differs from
+    S's (from camber >= 0): a kink, no derivative; S.notes["camber"] names the outputs."""
+    kinked = []
+    scales = _unit_scales(S)
+    for name in side:
+        j, jl = S.parameters.index(name), left.parameters.index(name)
+        for i, out in enumerate(S.outputs):
+            r, l = S.matrix[i, j], left.matrix[i, jl]
+            if math.isnan(r) or math.isnan(l):
+                continue
+            size = max(abs(S.values.get(out, 0.0)), scales.get(OUTPUT_UNITS[out], 0.0))
+            if abs(r - l) > _SIDE_RTOL * max(abs(r), abs(l)) + _SIDE_FLOOR * size:
+                S.matrix[i, j] = math.nan
+                kinked.append(out)
+    if kinked:
+        S.notes["camber"] = (f"at camber 0 the derivatives from either side differ (a kink: the model is even in "
+                             f"camber with a nonzero slope from each side) for {sorted(set(kinked))}: NaN there")
 
 
 def _check_wrt(wrt):
@@ -328,19 +392,25 @@ def _ring_derivatives(sol, levels, tire=True, speed=True):
     return Q, Q_th, J[:, 1], J[:, 2:]
 
 
-def _derivatives(sol, levels, cols=None, peak=True):
-    """(dz/dparam, dp/dparam, dy/dparam, notes) over PARAMETER_NAMES (levels: a full ring's); the
-    columns not in cols (None: all) are not all computed (the ring's tire derivatives only where a
-    column in cols needs them)."""
-    cols = list(range(len(PARAMETER_NAMES))) if cols is None else cols
-    # dp/dparameter: the tire through the derived rule; the operating point; inclination = -camber
-    n_par = len(PARAMETER_NAMES)
-    dP = np.zeros((layout.N_PARAMS, n_par))
+def _parameter_jacobian(sol) -> np.ndarray:
+    """dp/dparameter (N_PARAMS x PARAMETER_NAMES): the tire through the derived rule, the operating
+    point, the inclination = -camber."""
+    dP = np.zeros((layout.N_PARAMS, len(PARAMETER_NAMES)))
     dP[: layout.N_TIRE, : layout.N_TIRE] = _derived_jacobian(sol.tire)
     i_op = layout.N_TIRE
     for name in ("load", "camber", "speed"):
         dP[i_op + layout.OP_NAMES.index(name), PARAMETER_NAMES.index(name)] = 1.0
     dP[i_op + layout.OP_NAMES.index("camber"), PARAMETER_NAMES.index("inclination")] = -1.0
+    return dP
+
+
+def _derivatives(sol, levels, cols=None, peak=True):
+    """(dz/dparam, dp/dparam, dy/dparam, notes) over PARAMETER_NAMES (levels: a full ring's); the
+    columns not in cols (None: all) are not all computed (the ring's tire derivatives only where a
+    column in cols needs them)."""
+    cols = list(range(len(PARAMETER_NAMES))) if cols is None else cols
+    n_par = len(PARAMETER_NAMES)
+    dP = _parameter_jacobian(sol)
     need_tire = bool(np.any(dP[: layout.N_TIRE][_RING_MASK][:, cols] != 0))
     need_speed = PARAMETER_NAMES.index("speed") in cols
     Q, Q_th, Q_V, Q_T = _ring_derivatives(sol, levels, need_tire, need_speed)
@@ -359,6 +429,7 @@ def _derivatives(sol, levels, cols=None, peak=True):
         d_peak = _peak_derivative(sol, dz, dP, notes)
     matrix = np.vstack([dy, d_peak[None, :]])
     assert matrix.shape == (len(OUTPUT_NAMES), n_par)
+    notes["values"] = np.append(np.asarray(y, float).ravel(), notes.get("peak_value", float(sol.peak_pressure)))
     return dz, dP, matrix, notes
 
 

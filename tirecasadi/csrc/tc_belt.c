@@ -36,7 +36,9 @@
                          moves with a cut at first order where a panel holds an event that is not cut) */
 #define SLIVER 1e-12  /* an interval where |q| stays below this fraction of max |q| keeps its neighbour's state */
 
+#ifndef TC_BELT_TANGENT
 int tc_belt_basis_ok(int nx, int ny) { return nx >= 1 && nx <= NXM && ny >= 1 && ny <= TC_BELT_NY_MAX; }
+#endif
 
 /* Gauss-Legendre points (across, along) of basis (nx, ny): exact for the weak form's polynomial
  * integrands (derive/belt.py rule_points, generated into tirecasadi_belt_rules.h) */
@@ -134,10 +136,12 @@ static size_t belt_layout(int nx, int ny, belt_ws *ws, double *base) {
   return off;
 }
 
+#ifndef TC_BELT_TANGENT
 long long tc_belt_work_size(int nx, int ny) {
   if (!tc_belt_basis_ok(nx, ny)) return -1;
   return tc_work_size() + (long long)belt_layout(nx, ny, NULL, NULL);
 }
+#endif
 
 /* the y-mode yk (< nyt: the even modes, then the odd) -> its Legendre index, and the basis
  * function (i, yk) -> its unknown */
@@ -1169,6 +1173,115 @@ done:;
 
 void tc__belt_keep_contact(belt_ws *w) { memcpy(w->q0, w->qA, sizeof(double) * (size_t)w->npts); }
 
+/* ------------------------------------------------------------------ the map of a solution */
+/* The linear law's q and wbar of u at the points (xi[i], s[j]) of a tensor grid (row-major n_xi x
+ * n_s; wbar may be NULL), and the point kernel's x, y and dA/(dxi ds) there (xyj, 3 a point, may be
+ * NULL): per line, u's modes along y (line_modes), per point the products' coefficients
+ * (point_products), the chain M and the law g of the point kernel. */
+static int law_grid(const double *S, int nx, int ny, const double *u, int n_xi, const double *xi, int n_s,
+                    const double *s, double *q, double *wbar, double *xyj, double *work) {
+  belt_ws w;
+  w.nx = nx, w.ny = ny;
+  const int nb = 2 * nx * ny, nyt = 2 * ny;
+  double P[NPX], R[NRY], pt[TC_N_BELT_POINT], Z[3 * 2 * TC_BELT_NY_MAX];
+  for (int i = 0; i < n_xi; ++i) {
+    const double *in[1] = {&xi[i]};
+    double *out[1] = {P};
+    if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return 1;
+    line_modes(&w, nyt, P, u, Z);
+    for (int j = 0; j < n_s; ++j) {
+      in[0] = &s[j], out[0] = R;
+      if (tc__call(tcg_belt_ry, in, 1, out, 1, work)) return 1;
+      double D[9];
+      point_products(&w, nyt, Z, R, D);
+      const size_t k = (size_t)i * n_s + j;
+      /* the map: the light kernel (q's linear form and the w row of the same chain and law); the
+       * moments also need the point's y and area element, from the point kernel */
+      double lq[TC_N_BELT_Q];
+      const double xs[2] = {xi[i], s[j]};
+      const double *qin[3] = {&xs[0], &xs[1], S};
+      double *qout[1] = {lq};
+      if (tc__call(tcg_belt_q, qin, 3, qout, 1, work)) return 1;
+      if (xyj) {
+        if (point(S, xi[i], s[j], pt, work)) return 1;
+        xyj[3 * k] = pt[TC_BP_x], xyj[3 * k + 1] = pt[TC_BP_y], xyj[3 * k + 2] = pt[TC_BP_jac];
+      }
+      /* the slots: omega1 + omega2 x of the clamped ends; the end mode Phi and the tilt of the junction */
+      double h[NSLOT], l[NSLOT], qq = 0.0, w0 = 0.0;
+      slot_law(S, lq[TC_BQ_x], lq[TC_BQ_lq_end], lq[TC_BQ_w_end], h, l);
+      for (int k = 0; k < NSLOT; ++k) qq += h[k] * u[nb + k], w0 += l[k] * u[nb + k];
+      for (int c = 0; c < 9; ++c) qq += lq[TC_BQ_lq_0 + c] * D[c], w0 += lq[TC_BQ_w_0 + c] * D[c];
+      q[k] = qq;
+      if (wbar) wbar[k] = w0;
+    }
+  }
+  return 0;
+}
+
+/* int int q dA, int int x q dA, int int y q dA [N, N m, N m] of u's law at the setup S, of max(q, 0)
+ * when tensionless (tc_belt_moments; the tangent build's too) */
+static int moments_at(const double *S, int nx, int ny, int tensionless, const double *u, double *moments,
+                      double *work) {
+  int mx, ms;
+  rule_size(nx, ny, &mx, &ms);
+  const double *xs = rule_nodes(mx), *xw = rule_weights(mx), *ss = rule_nodes(ms), *sw = rule_weights(ms);
+  double m0 = 0.0, m1 = 0.0, m2 = 0.0, q[TC_BELT_RULE_MAX * TC_BELT_RULE_MAX], xyj[3 * TC_BELT_RULE_MAX * TC_BELT_RULE_MAX];
+  if (law_grid(S, nx, ny, u, mx, xs, ms, ss, q, NULL, xyj, work)) return 1;
+  for (int l = 0; l < mx; ++l)
+    for (int m = 0; m < ms; ++m) {
+      const int k = l * ms + m;
+      const double qk = q[k], wt = xw[l] * sw[m] * xyj[3 * k + 2];
+      m0 += wt * qk, m1 += wt * xyj[3 * k] * qk, m2 += wt * xyj[3 * k + 1] * qk;
+    }
+  if (tensionless) {   /* less the lifted part */
+    enum { SN = (NSAMP * TC_BELT_RULE_MAX + 1) * 2 * TC_BELT_RULE_MAX, RR = TC_BELT_RULE_MAX * TC_BELT_RULE_MAX };
+    double lts[RR], smps[SN], ltx[RR], smpx[SN], cuts[CUT_MAX], xi[VMAX], wx[VMAX], B[RR], lx[TC_BELT_RULE_MAX],
+        qv[TC_BELT_RULE_MAX], seg[SEGW], f[3][TC_BELT_RULE_MAX], jac[TC_BELT_RULE_MAX];
+    line_rule R;
+    rule_tables(mx, ms, lts, smps, ltx, smpx, &R);
+    const double qs = q_scale(mx * ms, q);
+    const int nc = xi_cuts(&R, q, qs, cuts);
+    if (!nc) return 1;
+    const int nv = xi_lines(&R, cuts, nc, xi, wx);
+    for (int j = 0; j < nv; ++j) {
+      xi_weights(&R, nc, j, xi[j], lx);
+      if (vline_lifted(&R, lx, q, qs, qv, seg)) return 1;
+      if (seg[0] == 0.0) continue;
+      lifted_matrix(ms, ss, sw, lts, seg, B);
+      xi_interp(&R, lx, xyj, 3, 0, f[1]), xi_interp(&R, lx, xyj, 3, 1, f[2]), xi_interp(&R, lx, xyj, 3, 2, jac);
+      for (int m = 0; m < ms; ++m) f[0][m] = 1.0;
+      for (int m = 0; m < ms; ++m) {
+        double d = 0.0;
+        for (int m2 = 0; m2 < ms; ++m2) d += B[m * ms + m2] * qv[m2];
+        const double c = wx[j] * jac[m] * d;
+        m0 -= c * f[0][m], m1 -= c * f[1][m], m2 -= c * f[2][m];
+      }
+    }
+  }
+  moments[0] = m0, moments[1] = m1, moments[2] = m2;
+  return 0;
+}
+
+/* the linear law's q (unclipped) and wbar (may be NULL) of u at the setup S at points (x, y), 0
+ * outside the patch, and inside[i] (may be NULL); 1 on failure (tc_belt_values, tc_belt_pressure;
+ * the tangent build's too) */
+static int values_at(const double *S, int nx, int ny, const double *u, int n, const double *x, const double *y,
+                     double *q, double *wbar, int *inside, double *work) {
+  for (int i = 0; i < n; ++i) {
+    double xs[2], wi = 0.0, qi = 0.0;
+    const double *in[3] = {&x[i], &y[i], S};
+    double *out[1] = {xs};
+    if (tc__call(tcg_belt_coords, in, 3, out, 1, work)) return 1;
+    const int in_i = fabs(xs[0]) <= 1.0 && fabs(xs[1]) <= 1.0;
+    if (in_i && law_grid(S, nx, ny, u, 1, &xs[0], 1, &xs[1], &qi, wbar ? &wi : NULL, NULL, work)) return 1;
+    q[i] = in_i ? qi : 0.0;
+    if (wbar) wbar[i] = in_i ? wi : 0.0;
+    if (inside) inside[i] = in_i;
+  }
+  return 0;
+}
+
+#ifndef TC_BELT_TANGENT   /* the tangent build (tc_belt_tangent.cpp) takes the belt's core only */
 /* ------------------------------------------------------------------ entry points */
 static int belt_args(const double *prepared, const double *op, int nx, int ny, int foundation, double *work) {
   if (!tc__prepared_ok(prepared) || !tc__op_ok(op) || !work || !tc_belt_basis_ok(nx, ny)) return 0;
@@ -1307,50 +1420,6 @@ static int of_belt(const double *prepared, const double *op, int nx, int ny, int
   return tc__belt_setup_at(prepared, p, op[TC_OP_speed], u[nu - 1], end, junction, S, NULL, work);
 }
 
-/* The linear law's q and wbar of u at the points (xi[i], s[j]) of a tensor grid (row-major n_xi x
- * n_s; wbar may be NULL), and the point kernel's x, y and dA/(dxi ds) there (xyj, 3 a point, may be
- * NULL): per line, u's modes along y (line_modes), per point the products' coefficients
- * (point_products), the chain M and the law g of the point kernel. */
-static int law_grid(const double *S, int nx, int ny, const double *u, int n_xi, const double *xi, int n_s,
-                    const double *s, double *q, double *wbar, double *xyj, double *work) {
-  belt_ws w;
-  w.nx = nx, w.ny = ny;
-  const int nb = 2 * nx * ny, nyt = 2 * ny;
-  double P[NPX], R[NRY], pt[TC_N_BELT_POINT], Z[3 * 2 * TC_BELT_NY_MAX];
-  for (int i = 0; i < n_xi; ++i) {
-    const double *in[1] = {&xi[i]};
-    double *out[1] = {P};
-    if (tc__call(tcg_belt_px, in, 1, out, 1, work)) return 1;
-    line_modes(&w, nyt, P, u, Z);
-    for (int j = 0; j < n_s; ++j) {
-      in[0] = &s[j], out[0] = R;
-      if (tc__call(tcg_belt_ry, in, 1, out, 1, work)) return 1;
-      double D[9];
-      point_products(&w, nyt, Z, R, D);
-      const size_t k = (size_t)i * n_s + j;
-      /* the map: the light kernel (q's linear form and the w row of the same chain and law); the
-       * moments also need the point's y and area element, from the point kernel */
-      double lq[TC_N_BELT_Q];
-      const double xs[2] = {xi[i], s[j]};
-      const double *qin[3] = {&xs[0], &xs[1], S};
-      double *qout[1] = {lq};
-      if (tc__call(tcg_belt_q, qin, 3, qout, 1, work)) return 1;
-      if (xyj) {
-        if (point(S, xi[i], s[j], pt, work)) return 1;
-        xyj[3 * k] = pt[TC_BP_x], xyj[3 * k + 1] = pt[TC_BP_y], xyj[3 * k + 2] = pt[TC_BP_jac];
-      }
-      /* the slots: omega1 + omega2 x of the clamped ends; the end mode Phi and the tilt of the junction */
-      double h[NSLOT], l[NSLOT], qq = 0.0, w0 = 0.0;
-      slot_law(S, lq[TC_BQ_x], lq[TC_BQ_lq_end], lq[TC_BQ_w_end], h, l);
-      for (int k = 0; k < NSLOT; ++k) qq += h[k] * u[nb + k], w0 += l[k] * u[nb + k];
-      for (int c = 0; c < 9; ++c) qq += lq[TC_BQ_lq_0 + c] * D[c], w0 += lq[TC_BQ_w_0 + c] * D[c];
-      q[k] = qq;
-      if (wbar) wbar[k] = w0;
-    }
-  }
-  return 0;
-}
-
 int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
                      int n, const double *x, const double *y, double *q, int *inside, double *work) {
   double S[TC_N_BELT_SETUP];
@@ -1358,19 +1427,10 @@ int tc_belt_pressure(const double *prepared, const double *op, int nx, int ny, i
   if (of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
   for (int i = 0; i < n; ++i)
     if (!isfinite(x[i]) || !isfinite(y[i])) return TC_BAD_INPUT;   /* before any q[i] is written */
-  const int tensionless = (foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS;
-  for (int i = 0; i < n; ++i) {
-    double xs[2];
-    const double *in[3] = {&x[i], &y[i], S};
-    double *out[1] = {xs};
-    if (tc__call(tcg_belt_coords, in, 3, out, 1, work)) return TC_BAD_INPUT;
-    const int in_i = fabs(xs[0]) <= 1.0 && fabs(xs[1]) <= 1.0;
-    double qi = 0.0;
-    if (in_i && law_grid(S, nx, ny, u, 1, &xs[0], 1, &xs[1], &qi, NULL, NULL, work)) return TC_BAD_INPUT;
-    if (tensionless && qi < 0.0) qi = 0.0;
-    q[i] = in_i ? qi : 0.0;
-    if (inside) inside[i] = in_i;
-  }
+  if (values_at(S, nx, ny, u, n, x, y, q, NULL, inside, work)) return TC_BAD_INPUT;
+  if ((foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS)
+    for (int i = 0; i < n; ++i)
+      if (q[i] < 0.0) q[i] = 0.0;
   return TC_CONVERGED;
 }
 
@@ -1383,18 +1443,7 @@ int tc_belt_values(const double *prepared, const double *op, int nx, int ny, int
   if (of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
   for (int i = 0; i < n; ++i)
     if (!isfinite(x[i]) || !isfinite(y[i])) return TC_BAD_INPUT;   /* before any q[i] is written */
-  for (int i = 0; i < n; ++i) {
-    double xs[2], wi = 0.0, qi = 0.0;
-    const double *in[3] = {&x[i], &y[i], S};
-    double *out[1] = {xs};
-    if (tc__call(tcg_belt_coords, in, 3, out, 1, work)) return TC_BAD_INPUT;
-    const int in_i = fabs(xs[0]) <= 1.0 && fabs(xs[1]) <= 1.0;
-    if (in_i && law_grid(S, nx, ny, u, 1, &xs[0], 1, &xs[1], &qi, &wi, NULL, work)) return TC_BAD_INPUT;
-    q[i] = qi;
-    if (wbar) wbar[i] = wi;
-    if (inside) inside[i] = in_i;
-  }
-  return TC_CONVERGED;
+  return values_at(S, nx, ny, u, n, x, y, q, wbar, inside, work) ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 /* the linear law's q (unclipped) and wbar on the tensor grid xi[i] x s[j] (row-major n_xi x n_s):
@@ -1426,45 +1475,8 @@ int tc_belt_moments(const double *prepared, const double *op, int nx, int ny, in
                     double *moments, double *work) {
   double S[TC_N_BELT_SETUP];
   if (!moments || of_belt(prepared, op, nx, ny, foundation, u, S, work)) return TC_BAD_INPUT;
-  int mx, ms;
-  rule_size(nx, ny, &mx, &ms);
-  const double *xs = rule_nodes(mx), *xw = rule_weights(mx), *ss = rule_nodes(ms), *sw = rule_weights(ms);
-  const int tensionless = (foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS;
-  double m0 = 0.0, m1 = 0.0, m2 = 0.0, q[TC_BELT_RULE_MAX * TC_BELT_RULE_MAX], xyj[3 * TC_BELT_RULE_MAX * TC_BELT_RULE_MAX];
-  if (law_grid(S, nx, ny, u, mx, xs, ms, ss, q, NULL, xyj, work)) return TC_BAD_INPUT;
-  for (int l = 0; l < mx; ++l)
-    for (int m = 0; m < ms; ++m) {
-      const int k = l * ms + m;
-      const double qk = q[k], wt = xw[l] * sw[m] * xyj[3 * k + 2];
-      m0 += wt * qk, m1 += wt * xyj[3 * k] * qk, m2 += wt * xyj[3 * k + 1] * qk;
-    }
-  if (tensionless) {   /* less the lifted part */
-    enum { SN = (NSAMP * TC_BELT_RULE_MAX + 1) * 2 * TC_BELT_RULE_MAX, RR = TC_BELT_RULE_MAX * TC_BELT_RULE_MAX };
-    double lts[RR], smps[SN], ltx[RR], smpx[SN], cuts[CUT_MAX], xi[VMAX], wx[VMAX], B[RR], lx[TC_BELT_RULE_MAX],
-        qv[TC_BELT_RULE_MAX], seg[SEGW], f[3][TC_BELT_RULE_MAX], jac[TC_BELT_RULE_MAX];
-    line_rule R;
-    rule_tables(mx, ms, lts, smps, ltx, smpx, &R);
-    const double qs = q_scale(mx * ms, q);
-    const int nc = xi_cuts(&R, q, qs, cuts);
-    if (!nc) return TC_BAD_INPUT;
-    const int nv = xi_lines(&R, cuts, nc, xi, wx);
-    for (int j = 0; j < nv; ++j) {
-      xi_weights(&R, nc, j, xi[j], lx);
-      if (vline_lifted(&R, lx, q, qs, qv, seg)) return TC_BAD_INPUT;
-      if (seg[0] == 0.0) continue;
-      lifted_matrix(ms, ss, sw, lts, seg, B);
-      xi_interp(&R, lx, xyj, 3, 0, f[1]), xi_interp(&R, lx, xyj, 3, 1, f[2]), xi_interp(&R, lx, xyj, 3, 2, jac);
-      for (int m = 0; m < ms; ++m) f[0][m] = 1.0;
-      for (int m = 0; m < ms; ++m) {
-        double d = 0.0;
-        for (int m2 = 0; m2 < ms; ++m2) d += B[m * ms + m2] * qv[m2];
-        const double c = wx[j] * jac[m] * d;
-        m0 -= c * f[0][m], m1 -= c * f[1][m], m2 -= c * f[2][m];
-      }
-    }
-  }
-  moments[0] = m0, moments[1] = m1, moments[2] = m2;
-  return TC_CONVERGED;
+  return moments_at(S, nx, ny, (foundation & ~TC_BELT_FLAGS) == TC_FOUNDATION_TENSIONLESS, u, moments, work)
+             ? TC_BAD_INPUT : TC_CONVERGED;
 }
 
 /* the setup vector at u's theta0 (layout BELT_SETUP): the belt's problem as the assembly sees it */
@@ -1518,3 +1530,5 @@ int tc_solve_belt_many(const double *prepared, int n_points, const double *op, i
     if (status[i] != TC_CONVERGED) return TC_NOT_CONVERGED;
   return TC_CONVERGED;
 }
+
+#endif /* TC_BELT_TANGENT */

@@ -11,11 +11,28 @@
 
 #include "tirecasadi.h"
 #include "tirecasadi_functions.h"
+#include "tirecasadi_registry.h"
 
 typedef int (*cfun)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
 
-/* f(in) -> out with the generated Functions' part of work (tc_work_size doubles) */
-int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work);
+/* work = [the table slice's cache (TC_WORK_CACHE doubles: a tag of TC_WORK_CACHE_TAG, then the
+ * slice; tirecasadi.c) | the generated Functions' work] */
+#define TC_WORK_CACHE_TAG 12
+#define TC_WORK_CACHE (TC_WORK_CACHE_TAG + TC_N_TABLE_SLICE)
+
+/* f(in) -> out with the generated Functions' part of work (tc_work_size doubles): the Functions'
+ * largest argument arrays (the registry's; the part past a Function's inputs is its scratch), NULL
+ * for the inputs and outputs not given.  Here, not in tirecasadi.c, so that the belt's tangent
+ * build (tc_belt_tangent.cpp) calls its kernels the same way. */
+static inline int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work) {
+  double *w = work + TC_WORK_CACHE;
+  if (n_in > TCG_SZ_ARG_MAX || n_out > TCG_SZ_RES_MAX) return 1;
+  const casadi_real *arg[TCG_SZ_ARG_MAX] = {0};
+  casadi_real *res[TCG_SZ_RES_MAX] = {0};
+  for (int i = 0; i < n_in; ++i) arg[i] = in[i];
+  for (int i = 0; i < n_out; ++i) res[i] = out[i];
+  return f(arg, res, NULL, w, 0);
+}
 int tc__all_finite(const double *x, int n);
 int tc__prepared_ok(const double *prep);
 int tc__op_ok(const double *op);

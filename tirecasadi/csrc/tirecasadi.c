@@ -32,8 +32,8 @@ static const cfun REPORT[2] = TCG_REPORT;
 /* work = [slice cache | the generated Functions' work]; the cache holds the table at the last
  * speed, tagged by that speed, the table's domain and 8 of its coefficients (the slice depends
  * on the table alone, and two tables do not share those bit for bit) */
-#define CACHE_TAG 12
-#define CACHE_SIZE (CACHE_TAG + TC_N_TABLE_SLICE)
+#define CACHE_TAG TC_WORK_CACHE_TAG
+#define CACHE_SIZE TC_WORK_CACHE
 
 long long tc_work_size(void) {
   long long m = 0;
@@ -44,19 +44,6 @@ long long tc_work_size(void) {
     if (nw > m) m = nw;
   }
   return m + CACHE_SIZE;
-}
-
-/* call a generated Function with inputs in[0..] and outputs out[0..]; w = the caller's work */
-int tc__call(cfun f, const double *const *in, int n_in, double *const *out, int n_out, double *work) {
-  double *w = work + CACHE_SIZE;
-  /* the Functions' largest argument arrays (the registry's; the part past a Function's inputs is
-   * its scratch): NULL for the inputs and outputs not given */
-  if (n_in > TCG_SZ_ARG_MAX || n_out > TCG_SZ_RES_MAX) return 1;
-  const casadi_real *arg[TCG_SZ_ARG_MAX] = {0};
-  casadi_real *res[TCG_SZ_RES_MAX] = {0};
-  for (int i = 0; i < n_in; ++i) arg[i] = in[i];
-  for (int i = 0; i < n_out; ++i) res[i] = out[i];
-  return f(arg, res, NULL, w, 0);
 }
 
 int tc__all_finite(const double *x, int n) {
