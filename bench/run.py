@@ -154,6 +154,21 @@ def main() -> int:
     s0 = tc.solve(tire, W, a, V, basis="paper")
     res["sensitivities_ring_us"] = timeit(lambda: sensitivity._ring_derivatives(s0, 1), 1.0, 3) * 1e6
     res["sensitivities_peak_us"] = timeit(lambda: sensitivity._peak_points(s0), 1.0, 3) * 1e6
+    # the default solve's (the weak-form belt, junction ends): every parameter; the contact belt's
+    # and the operating point's only (no ring derivative); the ring's tire derivatives with the
+    # junction's tangents alone; the tangent pass (the belt's C over dual numbers, 40 directions)
+    from tirecasadi import belt_sensitivity
+    sb = tc.solve(tire, W, a, V)
+    dP = sensitivity._parameter_jacobian(sb)[: layout.N_TIRE][sensitivity._RING_MASK]   # (the ring's rows)
+    contact = [k for j, k in enumerate(sensitivity.PARAMETER_NAMES) if not np.any(dP[:, j] != 0)]
+    res["belt_sensitivities_us"] = timeit(lambda: tc.sensitivities(tire, W, a, V), 2.0, 3) * 1e6
+    res["belt_sensitivities_contact_us"] = timeit(lambda: tc.sensitivities(tire, W, a, V, wrt=contact), 2.0, 3) * 1e6
+    res["belt_sensitivities_contact_parameters"] = len(contact)
+    res["belt_solve_at_sensitivities_us"] = timeit(lambda: tc.solve(tire, W, a, V), 1.0, 3) * 1e6
+    res["belt_sensitivities_ring_us"] = timeit(lambda: belt_sensitivity.ring_tire_derivatives(
+        "consistent", "continuity", sb.theta0, V, np.array(tire.vector())), 1.0, 3) * 1e6
+    bp = belt_sensitivity.BeltPoint(sb)
+    res["belt_tangent_40_us"] = timeit(lambda: bp.tangent(np.zeros((belt_sensitivity.N_SEED, 40))), 1.0, 3) * 1e6
     # per point, the same points and start policy as the C driver's warm sweep (486 points of
     # 50 N load sweeps, warm along each sweep of 81 points): amortizes the per-call overhead
     Ws, As, Vs = (np.array(c) for c in zip(*fine))
@@ -288,6 +303,16 @@ def main() -> int:
     rows.append(("junction ends (default) solve_many", f"{res['junction_solve_many_points_per_minute'] / 1e3:.1f} k/min",
                  "", f"{res['junction_solve_many_converged']} of 400 points converged"))
     rows.append(("junction ends (default) tc.solve", f"{res['junction_python_solve_us'] / 1e3:.1f} ms", "", ""))
+    ratio = res["belt_sensitivities_us"] / res["belt_solve_at_sensitivities_us"]
+    rows.append(("sensitivities, default solve, all", f"{res['belt_sensitivities_us'] / 1e3:.0f} ms", "goal <= 5x solve",
+                 f"{ratio:.1f}x its solve ({res['belt_solve_at_sensitivities_us'] / 1e3:.0f} ms); the ring's tire "
+                 f"derivatives {res['belt_sensitivities_ring_us'] / 1e3:.0f} ms, a 40-direction tangent "
+                 f"{res['belt_tangent_40_us'] / 1e3:.0f} ms"))
+    rows.append((f"sensitivities, default, {res['belt_sensitivities_contact_parameters']} non-ring columns",
+                 f"{res['belt_sensitivities_contact_us'] / 1e3:.0f} ms", "goal <= 5x solve",
+                 f"{res['belt_sensitivities_contact_us'] / res['belt_solve_at_sensitivities_us']:.1f}x its solve"))
+    rows.append(("sensitivities, paper scheme, all", f"{res['sensitivities_us'] / 1e3:.0f} ms", "goal <= 5x solve",
+                 f"the ring's tire derivatives {res['sensitivities_ring_us'] / 1e3:.0f} ms"))
     for r in rows:
         print(f"  {r[0]:<38} {r[1]:>12}  {r[2]:<20} {r[3]}")
     print(f"  (bench took {res['bench_s']:.0f} s; results in bench/results.json)")

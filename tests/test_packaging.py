@@ -45,8 +45,11 @@ theta0 = tc.solve(tc.load_tire(), 4000.0).theta0
 # the weak-form belt at the richest basis, from the wheel's library (no compiler at run time)
 belt = tc.solve(tc.load_tire(), 4000.0, 0.03, 10.0, basis=(tc.belt.NX_MAX, tc.belt.NY_MAX)).omega1
 lib = c.library_path()
+# the weak-form belt's sensitivities from the wheel's tangent library (built with it: a C++ compiler here)
+dth = tc.sensitivities(tc.load_tire(), 4000.0, 0.03, 10.0, wrt=["K_m"], peak=False)["theta0", "K_m"]
 print(json.dumps({"file": tc.__file__, "checkout": c.is_checkout(), "lib": str(lib),
                   "stamp_ok": c._recorded_digest(lib) == c._digest(), "theta0": repr(theta0), "belt": repr(belt),
+                  "tangent": str(c.ensure_tangent_library()), "dtheta0": repr(dth),
                   "editable": [m for m in sys.modules if "editable" in m]}))
 """
 
@@ -143,6 +146,9 @@ def test_installed_wheel_runs_without_compiler_and_writes_nothing(installed):
     assert out["stamp_ok"], "the wheel's recorded source hash differs from compiled._digest() of its sources"
     assert float(out["theta0"]) == expected, (out["theta0"], expected)
     assert float(out["belt"]) == expected_belt, (out["belt"], expected_belt)
+    expected_d = tc.sensitivities(tc.load_tire(), 4000.0, 0.03, 10.0, wrt=["K_m"], peak=False)["theta0", "K_m"]
+    assert Path(out["tangent"]) == pkg / "_lib" / "libtirecasadi_tangent.so"
+    assert float(out["dtheta0"]) == expected_d, (out["dtheta0"], expected_d)
     assert not (base / "compiler_called").exists(), (base / "compiler_called").read_text()
     assert _snapshot(pkg) == before, "the installed package folder changed"
 
@@ -150,6 +156,7 @@ def test_installed_wheel_runs_without_compiler_and_writes_nothing(installed):
 def test_installed_without_library_says_how_to_get_one(installed):
     py, pkg, base = installed
     lib = pkg / "_lib" / "libtirecasadi.so"
+    shipped = sorted(p.name for p in lib.parent.iterdir())
     moved = base / "lib.so"
     lib.rename(moved)
     try:
@@ -163,7 +170,7 @@ def test_installed_without_library_says_how_to_get_one(installed):
     assert last.startswith("tirecasadi.compiled.LibraryError: no compiled library: "), r.stderr
     assert "make setup" in last and "wheel" in last
     assert not (base / "compiler_called").exists()
-    assert left == ["libtirecasadi.sha256"], left                  # nothing built or written in its place
+    assert left == [n for n in shipped if n != "libtirecasadi.so"], left   # nothing built or written in its place
 
 
 def test_casadi_backend_without_the_library():
