@@ -58,7 +58,7 @@ def run(free, factors, label, cells=False):
     rows = synthetic(base, cells=cells)
     start = base.replace(**{k: truth[k] * f for k, f in zip(free, factors)})
     t0 = time.perf_counter()
-    r = tc.identify(start, rows, free=free, cell=CELL if cells else None)
+    r = tc.identify(start, rows, free=free, cell=CELL if cells else None, basis="paper")   # (its maps: the paper scheme's)
     wall = time.perf_counter() - t0
     z = {k: (r.values[k] - truth[k]) / r.stderr[k] for k in free}
     print(f"{label}: {wall:.2f} s, {r.iterations} Jacobians, {r.evaluations} evaluations, success {r.success}")

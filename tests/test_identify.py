@@ -27,7 +27,8 @@ OPS = [(3000.0, 1 * DEG, 10 / 3.6), (4000.0, 2 * DEG, 30 / 3.6), (5000.0, 3 * DE
 MAT = (np.linspace(-0.07, 0.07, 25), np.linspace(-0.10, 0.10, 25))     # x across, y along [m]
 NOISE = 0.02
 FOOTPRINTS = sorted((ROOT / "examples" / "footprints").glob("footprint_*kN.csv"))
-EXAMPLE_TRUTH = {"K_m": 7.2e8, "D_xx": 240.0}      # examples/footprints/make_footprints.py
+EXAMPLE_TRUTH = {"K_m": 7.2e8, "D_xx": 240.0}      # examples/footprints/make_footprints.py (the default solve)
+PAPER = {"basis": "paper"}     # the tests' synthetic maps are the paper scheme's (fast), fitted with it
 
 
 def maps(tire, ops=OPS, mat=MAT, noise=NOISE, seed=11, cell_rule=0, basis="paper", **options):
@@ -60,7 +61,7 @@ def fit(data):
     start = TIRE.replace(K_m=TIRE.K_m * 1.25, D_xx=TIRE.D_xx * 0.8, C_m=TIRE.C_m * 1.3)
     with warnings.catch_warnings():
         warnings.simplefilter("error", IdentificationWarning)       # an identifiable set: no warning
-        return tc.identify(start, data, free=["K_m", "D_xx", "C_m"])
+        return tc.identify(start, data, free=["K_m", "D_xx", "C_m"], **PAPER)
 
 
 def test_recovers_the_true_values_within_three_standard_errors(fit):
@@ -199,7 +200,7 @@ def test_a_ring_parameter_from_cell_means_and_scalars():
     start = TIRE.replace(K_m=TIRE.K_m * 0.8, K_r0=TIRE.K_r0 * 1.2)
     with warnings.catch_warnings():
         warnings.simplefilter("error", IdentificationWarning)
-        r = tc.identify(start, rows, free=["K_m", "K_r0"], cell=cell,
+        r = tc.identify(start, rows, free=["K_m", "K_r0"], cell=cell, **PAPER,
                         sigma={"pressure": NOISE * 5e5, "deflection": 1e-4, "contact_length": 6e-4})
     assert r.success and r.counts == {"pressure": 675, "deflection": 3, "contact_length": 3}
     assert r.scales == {"pressure": NOISE * 5e5, "deflection": 1e-4, "contact_length": 6e-4}
@@ -212,7 +213,7 @@ def test_map_rows_at_points_with_moving_ends_warn(data):
     """Without the sensor cell, the paper scheme's map jumps at the ends: freeing a parameter that
     moves them (K_r0) warns, naming it and the remedy (one short fit from the truth)."""
     with pytest.warns(IdentificationWarning, match=r"K_r0 moves the patch's ends.*cell_x, cell_y") as w:
-        r = tc.identify(TIRE, data[:625], free=["K_m", "K_r0"], max_evaluations=1)
+        r = tc.identify(TIRE, data[:625], free=["K_m", "K_r0"], max_evaluations=1, **PAPER)
     assert "K_m" not in str(w[0].message).split("moves")[0] and r.warnings
 
 
@@ -221,7 +222,7 @@ def test_an_unidentifiable_parameter_warns(data):
     rank 2 of 3; a rank-deficient Jacobian warns, naming them, and their standard errors are inf."""
     with pytest.warns(IdentificationWarning, match=r"cannot identify G, H: the weighted Jacobian has rank 2 of 3 "
                       r"\(no change of the data along \+0.707 log G \+0.707 log H\)"):
-        r = tc.identify(TIRE.replace(K_m=TIRE.K_m * 1.1), data, free=["K_m", "G", "H"])
+        r = tc.identify(TIRE.replace(K_m=TIRE.K_m * 1.1), data, free=["K_m", "G", "H"], **PAPER)
     assert r.rank == 2 and math.isinf(r.stderr["G"]) and math.isinf(r.stderr["H"])
     assert math.isfinite(r.stderr["K_m"]) and abs(r.values["K_m"] - TIRE.K_m) <= 3 * r.stderr["K_m"]
     assert np.isnan(r.correlation[0, 1]) and r.correlation[0, 0] == 1.0
@@ -232,7 +233,7 @@ def test_correlated_parameters_warn(data):
     """K_m, D_xx, C_m and D_yy (the contact belt's two bendings with the tread) are told apart by these
     maps only as a combination: correlations above 0.99 warn, naming the pair."""
     with pytest.warns(IdentificationWarning, match=r"are correlated by [+-]0\.99\d+ \(\|r\| > 0\.99\)") as w:
-        r = tc.identify(TIRE, data, free=["K_m", "D_xx", "C_m", "D_yy"], max_evaluations=3)
+        r = tc.identify(TIRE, data, free=["K_m", "D_xx", "C_m", "D_yy"], max_evaluations=3, **PAPER)
     offdiag = np.abs(r.correlation - np.eye(4))
     assert np.nanmax(offdiag) > 0.99 and r.rank == 4
     i, j = np.unravel_index(np.nanargmax(offdiag), offdiag.shape)
@@ -259,7 +260,7 @@ def test_a_trial_tire_that_cannot_be_solved_is_stepped_back_from(data, monkeypat
 
     monkeypatch.setattr(solve_mod, "solve", fake)
     start = TIRE.replace(K_m=TIRE.K_m * 0.5)
-    r = tc.identify(start, data[:625], free=["K_m"], bounds={"K_m": (1e8, 5e9)})
+    r = tc.identify(start, data[:625], free=["K_m"], bounds={"K_m": (1e8, 5e9)}, **PAPER)
     assert r.success and calls["failed"] >= 1 and r.refused == calls["failed"]
     assert abs(r.values["K_m"] - TIRE.K_m) <= 3 * r.stderr["K_m"]
     assert "stepped back from" in r.notes[0]
@@ -282,7 +283,7 @@ def test_bad_input_is_named(data):
     ]
     for kw, arg, text in cases:
         with pytest.raises(InputError) as e:
-            tc.identify(TIRE, one, **kw)
+            tc.identify(TIRE, one, **kw, **PAPER)
         assert e.value.argument == arg and text in str(e.value), (kw, str(e.value))
     drop = [{k: v for k, v in r.items() if k != "load"} for r in one]
     tables = [
@@ -301,10 +302,10 @@ def test_bad_input_is_named(data):
     ]
     for table, text in tables:
         with pytest.raises(InputError) as e:
-            tc.identify(TIRE, table, free=["K_m"])
+            tc.identify(TIRE, table, free=["K_m"], **PAPER)
         assert e.value.argument == "data" and text in str(e.value), (text, str(e.value))
     with pytest.raises(InputError) as e:       # the envelope's row is the first row of its point
-        tc.identify(TIRE, one + [{"load": 4000.0, "camber": 0.5, "speed": 0.0, "deflection": 0.02}], free=["K_m"])
+        tc.identify(TIRE, one + [{"load": 4000.0, "camber": 0.5, "speed": 0.0, "deflection": 0.02}], free=["K_m"], **PAPER)
     assert "row 625" in str(e.value) and e.value.row == "625" and "camber" in str(e.value)
 
 
@@ -364,7 +365,7 @@ def test_a_sensor_mat_export_and_a_solve_csv_are_read(tmp_path):
     # in or out): the interior points, and the header's scalars on a row of their own
     scalars = {k: rows[0][k] for k in ("load", "camber", "speed", "deflection", "camber_thrust")}
     inner = [r for k, r in enumerate(rows) if 0 < k // 41 < 40 and 0 < k % 41 < 40]
-    fit = tc.identify(TIRE.replace(K_m=TIRE.K_m * 1.3), inner + [scalars], free=["K_m"])
+    fit = tc.identify(TIRE.replace(K_m=TIRE.K_m * 1.3), inner + [scalars], free=["K_m"], **PAPER)
     assert fit.counts == {"pressure": 39 * 39, "deflection": 1, "camber_thrust": 1}
     assert fit.values["K_m"] == pytest.approx(TIRE.K_m, rel=1e-5)
     bad = tmp_path / "bad.csv"

@@ -874,8 +874,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "'pressure [kPa]')), after optional '# key = value' header lines that give a column for every "
                         "row of the file (a sensor mat's export of one load: '# load = 4 kN', '# camber = 2 deg', "
                         "'# speed = 10 km/h', '# cell_x = 5 mm', '# cell_y = 8 mm'). Prints the fitted values, their "
-                        "standard errors and correlations; warns when the data cannot identify a parameter. The "
-                        "paper's scheme (--basis paper) is the default: its derivatives exist.")
+                        "standard errors and correlations; warns when the data cannot identify a parameter. The model "
+                        "is tc.solve's default (the converged belt); --basis paper fits the paper's scheme.")
     q.add_argument("file", nargs="?", default=None, metavar="FILE", help="tire file to start from (default: the built-in tire)")
     q.add_argument("--data", required=True, nargs="+", metavar="CSV", help="measurement files (one or more); required")
     q.add_argument("--free", required=True, help="comma-separated parameters to fit, e.g. K_m,D_xx; required")
@@ -885,9 +885,10 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--cell", default=None, metavar="DX,DY",
                    help="the sensor cell for map rows without cell_x, cell_y, e.g. '5 mm,8 mm': the model's value "
                    "is the cell's mean (default: the value at the point)")
-    q.add_argument("--basis", default="paper", metavar="BASIS",
-                   help="the contact belt (tc.solve's basis; default 'paper': the sensitivities exist for the "
-                   "paper's scheme)")
+    q.add_argument("--basis", default=None, metavar="BASIS",
+                   help="the contact belt (tc.solve's basis: NX,NY for the converged weak form, 'paper' for the "
+                   "paper's scheme; default: tc.solve's, the converged belt " + ",".join(map(str, _default_basis()))
+                   + ")")
     q.add_argument("--max-evaluations", dest="max_evaluations", type=_positive_int, default=None, metavar="N",
                    help="largest number of residual evaluations (default: least_squares')")
     q.add_argument("--out", default=None, help="write the fitted tire to this file (TOML; '-': standard output), "

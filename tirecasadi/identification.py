@@ -551,10 +551,11 @@ def identify(tire, data, free, bounds=None, *, sigma=None, units=None, cell=None
     of such a row is the mean of the map over the cell (a sensor mat's sensel), else the value at its
     point.  The paper scheme's map jumps to 0 at the patch's leading and trailing ends: free
     parameters that move them (the ring's, e.g. K_r0, D_x, K_t) need the cells (identify warns).
-    options: those of tc.solve / tc.sensitivities.  The default is basis="paper" (the paper's scheme);
-    basis=None fits the default solve's map (the weak-form belt: its derivatives from the belt's
-    tangent, tirecasadi/belt_sensitivity.py; its junction map jumps at the leaning corner's front end
-    in camber, so point rows warn there as well).  A free ring parameter (condensed.
+    options: those of tc.solve / tc.sensitivities: by default the model tc.solve runs by default (the
+    converged weak-form belt, tensionless, the junction ends: its derivatives from the belt's tangent,
+    tirecasadi/belt_sensitivity.py), basis="paper" the paper's scheme.  Both maps jump at the patch's
+    ends somewhere (the paper scheme's clamped ends everywhere, the junction's at the leaning corner's
+    front end in camber): sensor cells fit those means.  A free ring parameter (condensed.
     RING_PARAMETERS) builds a ring table for each trial tire (~1-3 s); the contact belt's and the
     tread's share the start's.
 
@@ -576,7 +577,7 @@ def identify(tire, data, free, bounds=None, *, sigma=None, units=None, cell=None
     for k in ("load", "camber", "speed", "inclination", "wrt"):
         if k in options:
             raise InputError(k, "is the data's (its columns) or identify's own, not an option of the solve")
-    options = {"basis": "paper", **options}
+    options = dict(options)          # tc.solve's defaults: the converged belt (basis="paper": the paper's scheme)
     points = _table(data, units, _check_cell(cell))
     counts = {"pressure": sum(p.pressure.size for p in points)}
     for c in SCALAR_COLUMNS:
@@ -875,7 +876,8 @@ def _jacobian(tire, points, sols, scales, counts, free, options, sensitivities) 
 
 def _jump_note(points, sols, Ss, free) -> str:
     """Why map rows at points mislead a fit (empty if they do not): where the map jumps at the patch's
-    ends (the paper scheme's clamped ends: more than 1 % of the peak there) and a free parameter
+    ends (more than 1 % of the peak there: the paper scheme's clamped ends, the junction's leaning corner in
+    camber) and a free parameter
     moves the ends, a row's value jumps as an end crosses its point, which the derivatives at fixed
     points do not see (the fit locks onto sensor rows; its standard errors are too small)."""
     if not Ss:
@@ -894,7 +896,8 @@ def _jump_note(points, sols, Ss, free) -> str:
         return ""
     names = [k for k in free if k in moving]
     return (f"{', '.join(names)} move{'s' if len(names) == 1 else ''} the patch's ends, where the map jumps to 0 "
-            "(the paper scheme's clamped ends), and map rows without a sensor cell take the map at their point: "
+            "(more than 1 % of its peak at the end: the paper scheme's clamped ends, the junction's leaning corner in "
+            "camber), and map rows without a sensor cell take the map at their point: "
             "the fit locks onto the sensor rows the ends fall between and its standard errors are too small; "
             "give the sensor cell (identify(cell=(dx, dy)) or the columns cell_x, cell_y) to fit the cells' means")
 

@@ -1,7 +1,8 @@
 """Write the example sensor-mat exports footprint_3kN.csv, footprint_4kN.csv, footprint_5kN.csv.
 
 A stand-in for measured footprints: a tire known here (the default 175SR14 with a stiffer tread,
-K_m = 7.2e8 N/m^3, and a softer contact belt, D_xx = 240 N m), standing (V = 0) on a 25 x 25
+K_m = 7.2e8 N/m^3, and a softer contact belt, D_xx = 240 N m; tc.solve's default model, the
+converged belt, which tc.identify fits by default), standing (V = 0) on a 25 x 25
 pressure mat at three loads and inclinations.  Each sensel's reading is the mean pressure over its
 cell (a 48 x 48 midpoint rule, independent of tc.identify's Gauss rule) with seeded Gaussian noise
 of 1.5 % of the peak, rounded to 0.1 kPa, never below 0 (a mat reads no tension).  The mat's axes
@@ -33,7 +34,7 @@ def main():
     rng = np.random.default_rng(2024)
     u = (np.arange(SUB) + 0.5) / SUB - 0.5
     for kN, incl in LOADS:
-        sol = tc.solve(tire, kN * 1e3, inclination=math.radians(incl), basis="paper")
+        sol = tc.solve(tire, kN * 1e3, inclination=math.radians(incl))      # the default solve (tc.identify's)
         X, Y = np.meshgrid(MAT_X, MAT_Y, indexing="ij")
         q = np.zeros(X.shape)
         for a in u:
