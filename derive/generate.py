@@ -76,6 +76,7 @@ def write_layout(outdir: Path) -> None:
                reading=[tuple(r) for r in layout.READING], readings=repr(layout.READINGS), reading_choices=repr([tuple(r) for r in layout.READING_CHOICES]), end_conditions=repr(layout.END_CONDITIONS), tire_range=repr(layout.TIRE_RANGE), derived=repr(layout.DERIVED), derived_tol=repr(layout.DERIVED_TOL), readings_items=list(layout.READINGS.items()), z=layout.Z, rows=layout.ROWS,
                ring_q=layout.RING_Q, ring_end=layout.RING_END, report=[tuple(r) for r in layout.REPORT], point=layout.POINT, grid=layout.GRID_OUT, map_extrema=layout.MAP_EXTREMA, map_state=layout.MAP_STATE, variants=_variant_rows(),
                ring_parameters=repr(_ring_parameters()), richardson=repr(layout.RICHARDSON),
+               ring_mask=[int(n in _ring_parameters()) for n in layout.TIRE_NAMES],
                richardson_c=[(lv, num, den) for lv, (num, den) in sorted(layout.RICHARDSON.items())],
                domain=layout.TABLE_DOMAIN, formulations=layout.FORMULATIONS, foundations=layout.FOUNDATIONS, ends=layout.ENDS,
                belt_setup=layout.BELT_SETUP,

@@ -70,6 +70,10 @@
 #define TC_CONSISTENT 0
 #define TC_PAPER 1
 
+/* per tire parameter (TC_TIRE_* order), 1 where the ring reads it (its kernels' coefficients;
+ * derive/generate.py _ring_parameters, Python's layout.RING_PARAMETERS): the ring table's key */
+#define TC_TIRE_RING_READS { 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 }
+
 /* Richardson over the ring's levels (derive/layout.py RICHARDSON): for 1 + index levels, the
  * integer weights of the levels (coarsest first, 0 beyond) and their common divisor */
 #define TC_RICHARDSON_NUM { { 1, 0, 0 }, { -1, 4, 0 }, { 1, -20, 64 } }

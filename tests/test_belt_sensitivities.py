@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 import tirecasadi as tc
-from tirecasadi import belt_sensitivity as bs, compiled, iso, layout, sensitivity as sens
+from tirecasadi import belt_sensitivity as bs, compiled, condensed, iso, layout, sensitivity as sens
 
 TIRE = tc.load_tire()
 OP = (4000.0, math.radians(1.7), 10.0)
@@ -170,12 +170,45 @@ def test_the_pressure_map_at_points(default):
 
 
 def test_the_tangent_library_is_sealed():
-    """tct_ entry points only (its C-linkage names carry dual types), no undefined symbol but libc's
+    """tct_ and tc_sensitivities entry points only (its C-linkage names carry dual types), no undefined symbol but libc's
     and libm's (it reaches nothing of the double library)."""
     import subprocess
     path = compiled.ensure_tangent_library()
     out = subprocess.run(["nm", "-D", "--defined-only", str(path)], capture_output=True, text=True, check=True).stdout
     names = {line.split()[-1] for line in out.splitlines() if line.split()[1:2] == ["T"]}
-    assert names and all(n.startswith("tct_") for n in names), names
+    assert names and all(n.startswith(("tct_", "tc_sensitivities")) for n in names), names
     und = subprocess.run(["nm", "-D", "--undefined-only", str(path)], capture_output=True, text=True, check=True).stdout
     assert not [line for line in und.splitlines() if "tc_" in line or "tcg_" in line]
+
+
+@pytest.mark.parametrize("options", [{}, {"ends": "clamped"}, {"foundation": "bilateral"}])
+def test_the_c_entry_agrees_with_python(options):
+    """tc_sensitivities (csrc/tc_sensitivities.h, for C and FMU users): the same derivatives with its own
+    chain in C (Q at (theta0, V) through the table's kernels over duals, (57) and the clamped ends'
+    report by their kernels, the outer rows' solve) against Python's (CasADi's AD of the same Functions,
+    numpy's solve): equal to 1e-12 (two evaluation orders of the same exact derivative, through the
+    outer rows' solve; measured 2e-14).  A direction that moves a ring parameter is refused."""
+    names = ["load", "camber", "speed", "K_m", "D_xx", "C_m", "G"]
+    S = sens.sensitivities(TIRE, *OP, wrt=names, peak=False, **options)
+    sol = S.solution
+    dP = sens._parameter_jacobian(sol)[:, [sens.PARAMETER_NAMES.index(n) for n in names]]
+    dt, do = dP[: layout.N_TIRE].T, dP[layout.N_TIRE: layout.N_TIRE + 3].T
+    st, dr, dm, du = compiled.sensitivities_c(sol.belt.prep, sol.belt.op, sol.basis, sol.belt.code, sol.belt.u, dt, do)
+    assert st == compiled.CONVERGED
+    for j, n in enumerate(names):
+        for i, o in enumerate(layout.REPORT_NAMES):
+            if o[0] == "a" and o[1:].isdigit():
+                assert math.isnan(dr[j, i])
+                continue
+            assert dr[j, i] == pytest.approx(S[o, n], rel=1e-12, abs=1e-12 * abs(S.values[o] or 1.0)), (o, n)
+        for i, o in enumerate(("W_q", "M_q", "Y_q")):
+            assert dm[j, i] == pytest.approx(S[o, n], rel=1e-12, abs=1e-9 * OP[0]), (o, n)
+        assert du[j, -1] == pytest.approx(S["theta0", n], rel=1e-12)
+    ring = np.zeros((1, layout.N_TIRE))
+    ring[0, layout.TIRE_NAMES.index("K_r0")] = 1.0
+    st, *_ = compiled.sensitivities_c(sol.belt.prep, sol.belt.op, sol.basis, sol.belt.code, sol.belt.u, ring,
+                                      np.zeros((1, 3)))
+    assert st == compiled.BAD_INPUT
+    paper = condensed.prepared(TIRE, "paper")
+    st, *_ = compiled.sensitivities_c(paper, sol.belt.op, sol.basis, sol.belt.code, sol.belt.u, dt, do)
+    assert st == compiled.BAD_INPUT

@@ -27,7 +27,7 @@ DRIVER_H = ("tirecasadi.h", "tc_ring.h", "tc_linalg.h", "tc_linalg_gb.inc.h", "t
 # (it needs no C++ runtime); the solver library above needs only a C compiler
 TANGENT_LIB_NAME = "libtirecasadi_tangent.so"
 TANGENT_CPP = "tc_belt_tangent.cpp"
-TANGENT_H = ("tc_dual.hpp", "tc_linalg_dense.inc.h")
+TANGENT_H = ("tc_dual.hpp", "tc_linalg_dense.inc.h", "tc_sensitivities.h")
 # -O3: the dual numbers' loops over their directions vectorised, 6x faster than -O2 (measured: 40
 # directions at the default basis 0.14 s against 0.80 s; TC_DUAL_N = 8 is the fastest chunk, 16 and
 # 40 are slower)

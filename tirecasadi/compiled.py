@@ -141,6 +141,9 @@ TANGENT_SIGNATURES = {
                                         ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int,
                                         ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
                                         ctypes.c_void_p, ctypes.c_void_p]),
+    "tc_sensitivities_work_bytes": (ctypes.c_longlong, [ctypes.c_int, ctypes.c_int]),
+    "tc_sensitivities": (ctypes.c_int, [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                                        ctypes.c_void_p, ctypes.c_int] + [ctypes.c_void_p] * 6),
 }
 
 
@@ -174,6 +177,22 @@ def belt_tangent(nx, ny, foundation, theta0, end, p, Q, u, seed, points=None, at
     st = lib.tct_belt_tangent(nx, ny, foundation, float(theta0), _p(end), _p(p), _p(Q), _p(u), nd, _p(seed), npts,
                               _p(pts), 1 if at_map else 0, _p(value), _p(deriv), _p(work))
     return st, value, deriv
+
+
+def sensitivities_c(prepared, op, basis, foundation, u, dtire, dop):
+    """(status, dreport, dmoments, du) of tc_sensitivities (csrc/tc_sensitivities.h) along the rows of
+    dtire (n x N_TIRE) and dop (n x N_OP)."""
+    lib = tangent_clib()
+    nx, ny = basis
+    dtire = np.ascontiguousarray(np.atleast_2d(dtire), dtype=float)
+    dop = np.ascontiguousarray(np.atleast_2d(dop), dtype=float)
+    n = dtire.shape[0]
+    prepared, op, u = _vec(prepared), _vec(op), _vec(u)
+    dreport, dmom, du = np.zeros((n, layout.SIZES["REPORT"])), np.zeros((n, 3)), np.zeros((n, u.size))
+    work = np.zeros(int(lib.tc_sensitivities_work_bytes(nx, ny)) // 8 + 8)
+    st = lib.tc_sensitivities(_p(prepared), _p(op), nx, ny, foundation, _p(u), n, _p(dtire), _p(dop), _p(dreport),
+                              _p(dmom), _p(du), _p(work))
+    return st, dreport, dmom, du
 
 
 def ensure_library() -> Path:

@@ -17,8 +17,9 @@
  * are the caller's: it chains these directions (tirecasadi/sensitivity.py).
  *
  * A separate shared library (libtirecasadi_tangent.so, tirecasadi/compiled.py): its C-linkage
- * names carry dual types, so every symbol but the tct_ entry points is hidden, and it links with
- * no undefined symbol (-Wl,--no-undefined: nothing of the double library is reached by mistake). */
+ * names carry dual types, so every symbol but the entry points (tct_*, and tc_sensitivities of
+ * tc_sensitivities.h) is hidden, and it links with no undefined symbol (-Wl,--no-undefined: nothing
+ * of the double library is reached by mistake). */
 #include <limits.h>
 #include <math.h>
 #include <stddef.h>
@@ -26,6 +27,7 @@
 #include <string.h>
 
 #include "tc_linalg.h"   /* the double declarations (extern "C"); the dual LU below overloads them */
+#include "tc_sensitivities.h"   /* the C entry's declarations (defined below, in double) */
 #include "tc_dual.hpp"
 
 #define TC_BELT_TANGENT 1
@@ -50,6 +52,18 @@
 #undef CASADI_PREFIX
 #include "tcg_belt_coords.c"
 #undef CASADI_PREFIX
+/* and the ones tc_sensitivities (below) composes around the belt: the table at (theta0, V), (57) alone,
+ * the standard plane's report */
+#include "tcg_ring_table_speed.c"
+#undef CASADI_PREFIX
+#include "tcg_ring_table_theta.c"
+#undef CASADI_PREFIX
+#include "tcg_ring_table_junction.c"
+#undef CASADI_PREFIX
+#include "tcg_load_row_consistent.c"
+#undef CASADI_PREFIX
+#include "tcg_report_consistent.c"
+#undef CASADI_PREFIX
 
 #include "tc_belt.c"
 
@@ -73,7 +87,8 @@ static int out_size(int nx, int ny, int npts) { return TC_BELT_NU(nx, ny) + TC_N
 static long long kernel_work(void) {
   typedef int (*wfn)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
   const wfn fns[] = {tcg_belt_setup_work, tcg_belt_point_work, tcg_belt_px_work, tcg_belt_ry_work,
-                     tcg_belt_q_work, tcg_belt_coords_work};
+                     tcg_belt_q_work, tcg_belt_coords_work, tcg_ring_table_speed_work, tcg_ring_table_theta_work,
+                     tcg_ring_table_junction_work, tcg_load_row_consistent_work, tcg_report_consistent_work};
   long long m = 0;
   for (unsigned k = 0; k < sizeof fns / sizeof fns[0]; ++k) {
     casadi_int na, nr, niw, nw;
@@ -179,6 +194,191 @@ TCT_API int tct_belt_tangent(int nx, int ny, int foundation, double theta0, cons
       for (int i = 0; i < no; ++i)
         if (!isfinite(deriv[(size_t)(d0 + j) * no + i])) return TC_NOT_CONVERGED;
     if (ndir == 0) break;
+  }
+  return TC_CONVERGED;
+}
+
+/* ------------------------------------------------------------------ tc_sensitivities (tc_sensitivities.h)
+ * The belt's problem at a solution u with the outer unknowns X inside: theta0 from (57) alone (clamped
+ * ends; G = tcg_load_row's e57) or the junction's X = (theta0, s, m, psi) (G = (up57 - W, e - end),
+ * tc_junction.c's rows unscaled).  A pass takes up to TC_DUAL_N seeds of (theta0, end, p) and gives the
+ * partial derivatives of u, the report, the moments and G: Q from the table at (theta0, V) over the
+ * duals (tcg_ring_table_speed, _theta, _junction), the setup, the belt at u's contact line. */
+#define SX_TH 0
+#define SX_END 1
+#define SX_P 4
+#define SX_N (SX_P + TC_N_PARAMS)
+
+typedef struct {
+  int nx, ny, fnd, junction, nu, nb, nrow;
+  double theta0, end[3], p[TC_N_PARAMS];
+  const double *u;
+  const tc_dual *table;
+  tc_dual *cwork, *bwork;
+} sens_problem;
+
+/* out[j][nrow]: u (nu), the report, the moments; G[j][4] */
+static int sens_pass(const sens_problem *P, int nd, const double *seeds, double *out, double *G) {
+  tc_dual th(P->theta0), en[3], p[TC_N_PARAMS];
+  for (int k = 0; k < 3; ++k) en[k] = P->junction ? P->end[k] : 0.0;
+  for (int k = 0; k < TC_N_PARAMS; ++k) p[k] = P->p[k];
+  for (int j = 0; j < nd; ++j) {
+    const double *sd = seeds + (size_t)j * SX_N;
+    th.d[j] = sd[SX_TH];
+    for (int k = 0; k < 3; ++k) en[k].d[j] = P->junction ? sd[SX_END + k] : 0.0;
+    for (int k = 0; k < TC_N_PARAMS; ++k) p[k].d[j] = sd[SX_P + k];
+  }
+  tc_dual *cw = P->cwork;
+  tc_dual slice[TC_N_TABLE_SLICE], Q[TC_N_TABLE_Q], dq[TC_N_RING_Q], S[TC_N_BELT_SETUP], rep[TC_N_REPORT];
+  const tc_dual V = p[TC_N_TIRE + TC_OP_speed], jn(P->junction ? 1.0 : 0.0);
+  {
+    const tc_dual *in[2] = {&V, P->table};
+    tc_dual *o[1] = {slice};
+    if (tc__call(tcg_ring_table_speed, in, 2, o, 1, cw)) return 1;
+  }
+  {
+    const tc_dual *in[2] = {&th, slice};
+    tc_dual *o[2] = {Q, dq};
+    if (tc__call(tcg_ring_table_theta, in, 2, o, 2, cw)) return 1;
+  }
+  for (int k = TC_N_RING_Q; k < TC_N_TABLE_Q; ++k) Q[k] = 0.0;
+  if (P->junction) {
+    const tc_dual *in[2] = {&th, slice};
+    tc_dual *o[1] = {Q + TC_N_RING_Q};
+    if (tc__call(tcg_ring_table_junction, in, 2, o, 1, cw)) return 1;
+  }
+  {
+    const tc_dual *in[5] = {&th, en, &jn, p, Q};
+    tc_dual *o[2] = {S, rep};
+    if (tc__call(tcg_belt_setup, in, 5, o, 2, cw)) return 1;
+  }
+  belt_ws w;
+  belt_layout(P->nx, P->ny, &w, P->bwork);
+  const int nb = w.nb;
+  if (assemble(&w, S, nb, cw)) return 1;
+  line_rule R;
+  rule_tables(w.mx, w.ms, w.lts, w.smps, w.ltx, w.smpx, &R);
+  memcpy(w.A0, w.A, sizeof(tc_dual) * (size_t)w.n * w.n);
+  w.ncut = 2, w.cuts[0] = -1.0, w.cuts[1] = 1.0, w.nv = w.mx;
+  for (int j = 0; j < w.nv; ++j) w.vseg[(size_t)j * SEGW] = 0.0;
+  tc_dual ud[TC_BELT_NU(NXM, TC_BELT_NY_MAX)];
+  for (int i = 0; i < P->nu; ++i) ud[i] = P->u[i];
+  if (P->fnd == TC_FOUNDATION_TENSIONLESS) {
+    rule_q(&w, nb, ud, w.sc);
+    if (set_contact(&w, nb, w.sc, NULL, cw)) return 1;
+  }
+  if (linear_solve(&w, nb, ud)) return 1;
+  ud[P->nu - 1] = th;
+  tc_dual mom[3], g[4];
+  if (moments_at(S, P->nx, P->ny, P->fnd == TC_FOUNDATION_TENSIONLESS, ud, mom, cw)) return 1;
+  if (P->junction) {   /* tc_junction.c junction_rows, unscaled (the scale does not change the root's derivative) */
+    g[0] = S[TC_BS_up57] - S[TC_BS_W];
+    g[1] = ud[nb] - en[0];
+    g[2] = ud[nb + 2] * S[TC_BS_W] * S[TC_BS_b] - en[1];
+    g[3] = ud[nb + 1] - en[2];
+  } else {             /* (57) alone (tc__theta0_from_load), the standard plane's report (tc_solve_belt) */
+    tc_dual dg;
+    const tc_dual *in[3] = {&th, p, slice};
+    tc_dual *o[2] = {&g[0], &dg};
+    if (tc__call(tcg_load_row_consistent, in, 3, o, 2, cw)) return 1;
+    g[1] = g[2] = g[3] = 0.0;
+    tc_dual z[TC_N_Z];
+    for (int k = 0; k < TC_N_Z; ++k) z[k] = 0.0;
+    z[TC_Z_theta0] = th, z[TC_Z_omega1hat] = ud[nb] / p[TC_TIRE_a], z[TC_Z_omega2] = ud[nb + 1];
+    const tc_dual *rin[3] = {z, p, Q};
+    tc_dual *ro[1] = {rep};
+    if (tc__call(tcg_report_consistent, rin, 3, ro, 1, cw)) return 1;
+  }
+  for (int j = 0; j < nd; ++j) {
+    double *r = out + (size_t)j * P->nrow;
+    int o = 0;
+    for (int i = 0; i < P->nu; ++i) r[o++] = ud[i].d[j];
+    for (int i = 0; i < TC_N_REPORT; ++i) r[o++] = rep[i].d[j];
+    for (int i = 0; i < 3; ++i) r[o++] = mom[i].d[j];
+    for (int k = 0; k < 4; ++k) G[(size_t)j * 4 + k] = g[k].d[j];
+  }
+  return 0;
+}
+
+static size_t sens_duals(int nx, int ny) { return dual_count(nx, ny) + TC_N_TABLE; }
+
+TCT_API long long tc_sensitivities_work_bytes(int nx, int ny) {
+  if (tct_belt_tangent_work_bytes(nx, ny) < 0) return -1;
+  return (long long)(sizeof(tc_dual) * sens_duals(nx, ny) + 64);
+}
+
+TCT_API int tc_sensitivities(const double *prepared, const double *op, int nx, int ny, int foundation, const double *u,
+                             int n_dir, const double *dtire, const double *dop, double *dreport, double *dmoments,
+                             double *du, void *work) {
+  static const int FORM[TC_N_VARIANT_CODES] = TC_VARIANT_FORMULATION_OF;
+  static const double READ[TC_N_VARIANT_CODES][TC_N_READING] = TC_VARIANT_PARAMS_OF;
+  static const int RING_READS[TC_N_TIRE] = TC_TIRE_RING_READS;
+  if (!prepared || !op || !u || n_dir < 0 || (n_dir > 0 && (!dtire || !dop || !dreport || !dmoments)) || !work ||
+      tc_sensitivities_work_bytes(nx, ny) < 0)
+    return TC_BAD_INPUT;
+  const double fc = prepared[TC_PREP_FORMULATION];
+  const int code = (int)fc;
+  if (!(fc == code) || code < 0 || code >= TC_N_VARIANT_CODES || FORM[code] != TC_CONSISTENT) return TC_BAD_INPUT;
+  const int fnd = foundation & ~TC_BELT_FLAGS, junction = (foundation & TC_BELT_JUNCTION) != 0;
+  if (fnd != TC_FOUNDATION_BILATERAL && fnd != TC_FOUNDATION_TENSIONLESS) return TC_BAD_INPUT;
+  const int nu = TC_BELT_NU(nx, ny), nb = 2 * nx * ny;
+  for (int i = 0; i < TC_N_OP; ++i)
+    if (!isfinite(op[i])) return TC_BAD_INPUT;
+  for (int i = 0; i < nu; ++i)
+    if (!isfinite(u[i])) return TC_BAD_INPUT;
+  if (!(u[nu - 1] > 0.0) || !(op[TC_OP_load] > 0.0)) return TC_BAD_INPUT;
+  for (int j = 0; j < n_dir; ++j)      /* the ring's parameters: their derivatives are not in C (yet) */
+    for (int k = 0; k < TC_N_TIRE; ++k)
+      if (RING_READS[k] && dtire[(size_t)j * TC_N_TIRE + k] != 0.0) return TC_BAD_INPUT;
+  sens_problem P;
+  P.nx = nx, P.ny = ny, P.fnd = fnd, P.junction = junction, P.nu = nu, P.nb = nb, P.u = u;
+  P.nrow = nu + TC_N_REPORT + 3;
+  const double *tire = prepared + TC_PREP_TIRE;
+  for (int k = 0; k < TC_N_TIRE; ++k) P.p[k] = tire[k];
+  for (int k = 0; k < TC_N_OP; ++k) P.p[TC_N_TIRE + k] = op[k];
+  for (int k = 0; k < TC_N_READING; ++k) P.p[TC_P_READING(k)] = READ[code][k];
+  P.theta0 = u[nu - 1];
+  P.end[0] = u[nb], P.end[1] = u[nb + 2] * op[TC_OP_load] * tire[TC_TIRE_b], P.end[2] = u[nb + 1];
+  tc_dual *base = (tc_dual *)(((uintptr_t)work + 63) & ~(uintptr_t)63), *tab = base + dual_count(nx, ny);
+  P.cwork = base, P.bwork = base + kernel_work();
+  for (int k = 0; k < TC_N_TABLE; ++k) tab[k] = prepared[TC_PREP_TABLE + k];
+  P.table = tab;
+  /* X's partial derivatives: theta0, then the junction's end */
+  const int nX = junction ? 4 : 1, nrow = P.nrow;
+  double sX[4 * SX_N], oX[4 * (TC_BELT_NU(NXM, TC_BELT_NY_MAX) + TC_N_REPORT + 3)], GX[16];
+  memset(sX, 0, sizeof sX);
+  for (int k = 0; k < nX; ++k) sX[(size_t)k * SX_N + (k == 0 ? SX_TH : SX_END + k - 1)] = 1.0;
+  if (sens_pass(&P, nX, sX, oX, GX)) return TC_NOT_CONVERGED;
+  /* the directions' chunks: partial derivatives, then dX = -G_X^-1 G_d and the totals */
+  for (int d0 = 0; d0 < n_dir; d0 += TC_DUAL_N) {
+    const int nd = n_dir - d0 < TC_DUAL_N ? n_dir - d0 : TC_DUAL_N;
+    double sd[TC_DUAL_N * SX_N], od[TC_DUAL_N * (TC_BELT_NU(NXM, TC_BELT_NY_MAX) + TC_N_REPORT + 3)], Gd[TC_DUAL_N * 4];
+    memset(sd, 0, sizeof sd);
+    for (int j = 0; j < nd; ++j) {
+      for (int k = 0; k < TC_N_TIRE; ++k) sd[(size_t)j * SX_N + SX_P + k] = dtire[(size_t)(d0 + j) * TC_N_TIRE + k];
+      for (int k = 0; k < TC_N_OP; ++k) sd[(size_t)j * SX_N + SX_P + TC_N_TIRE + k] = dop[(size_t)(d0 + j) * TC_N_OP + k];
+    }
+    if (sens_pass(&P, nd, sd, od, Gd)) return TC_NOT_CONVERGED;
+    for (int j = 0; j < nd; ++j) {
+      tc_dual A[16], b[4];
+      int perm[4];
+      for (int r = 0; r < nX; ++r) {
+        b[r] = -Gd[(size_t)j * 4 + r];
+        for (int c = 0; c < nX; ++c) A[r * nX + c] = GX[(size_t)c * 4 + r];   /* G_X[r][c]: X-direction c's row r */
+      }
+      if (tc_dense_solve(nX, A, b, perm)) return TC_NOT_CONVERGED;
+      double *r = od + (size_t)j * nrow;
+      for (int c = 0; c < nX; ++c)
+        for (int i = 0; i < nrow; ++i) r[i] += oX[(size_t)c * nrow + i] * b[c].v;
+      for (int i = 0; i < nrow; ++i)
+        if (!isfinite(r[i])) return TC_NOT_CONVERGED;
+      const size_t J = (size_t)(d0 + j);
+      if (du)
+        for (int i = 0; i < nu; ++i) du[J * nu + i] = r[i];
+      for (int i = 0; i < TC_N_REPORT; ++i) dreport[J * TC_N_REPORT + i] = r[nu + i];
+      for (int i = TC_REPORT_a0; i <= TC_REPORT_a5; ++i) dreport[J * TC_N_REPORT + i] = NAN;   /* not the weak form's */
+      for (int i = 0; i < 3; ++i) dmoments[J * 3 + i] = r[nu + TC_N_REPORT + i];
+    }
   }
   return TC_CONVERGED;
 }
