@@ -167,6 +167,10 @@ def main() -> int:
     res["belt_solve_at_sensitivities_us"] = timeit(lambda: tc.solve(tire, W, a, V), 1.0, 3) * 1e6
     res["belt_sensitivities_ring_us"] = timeit(lambda: belt_sensitivity.ring_tire_derivatives(
         "consistent", "continuity", sb.theta0, V, np.array(tire.vector())), 1.0, 3) * 1e6
+    dPc = sensitivity._parameter_jacobian(sb)[:, [sensitivity.PARAMETER_NAMES.index(k) for k in contact]]
+    args = (sb.belt.prep, sb.belt.op, sb.basis, sb.belt.code, sb.belt.u, dPc[: layout.N_TIRE].T,
+            dPc[layout.N_TIRE: layout.N_TIRE + 3].T)
+    res["c_sensitivities_contact_us"] = timeit(lambda: compiled.sensitivities_c(*args), 1.0, 3) * 1e6
     bp = belt_sensitivity.BeltPoint(sb)
     res["belt_tangent_40_us"] = timeit(lambda: bp.tangent(np.zeros((belt_sensitivity.N_SEED, 40))), 1.0, 3) * 1e6
     # per point, the same points and start policy as the C driver's warm sweep (486 points of
@@ -311,6 +315,9 @@ def main() -> int:
     rows.append((f"sensitivities, default, {res['belt_sensitivities_contact_parameters']} non-ring columns",
                  f"{res['belt_sensitivities_contact_us'] / 1e3:.0f} ms", "goal <= 5x solve",
                  f"{res['belt_sensitivities_contact_us'] / res['belt_solve_at_sensitivities_us']:.1f}x its solve"))
+    rows.append((f"C tc_sensitivities, {res['belt_sensitivities_contact_parameters']} non-ring columns",
+                 f"{res['c_sensitivities_contact_us'] / 1e3:.0f} ms", "goal <= 5x solve",
+                 f"{res['c_sensitivities_contact_us'] / res['belt_solve_at_sensitivities_us']:.1f}x its solve"))
     rows.append(("sensitivities, paper scheme, all", f"{res['sensitivities_us'] / 1e3:.0f} ms", "goal <= 5x solve",
                  f"the ring's tire derivatives {res['sensitivities_ring_us'] / 1e3:.0f} ms"))
     for r in rows:
