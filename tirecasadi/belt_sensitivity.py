@@ -327,7 +327,7 @@ def _peak_derivative(B, peak_at, d_q, notes):
     """d(peak)/dparameter by Danskin's theorem: dq at the maximiser held fixed in (xi, s) (d_q, the
     tangent's at each maximiser), after the maximum's check against the solution's grid maximum;
     NaN where tied maximisers' derivatives differ (the peak has none there: notes say so)."""
-    from .sensitivity import PARAMETER_NAMES
+    from .sensitivity import danskin
     peak, pts = peak_at
     grid_peak = float(B.sol.peak_pressure)
     # the polished maximum is at least the solution's grid maximum (to the map's round-off), and
@@ -335,20 +335,7 @@ def _peak_derivative(B, peak_at, d_q, notes):
     if not (peak >= grid_peak * (1 - 1e-12) and peak <= grid_peak * (1 + 1e-3)):
         raise SolveError("the peak pressure's maximiser", abs(peak - grid_peak) / grid_peak, 1e-3,
                          {"peak (grid)": grid_peak, "peak (polished)": peak})
-    rows = np.asarray(d_q, float)
-    d_peak = rows[0].copy()
-    if len(rows) > 1:
-        spread = np.max(np.abs(rows - rows[0]), axis=0)
-        kink = spread > 1e-6 * np.maximum(np.max(np.abs(rows), axis=0), 1e-300)
-        d_peak[kink] = np.nan
-        if kink.any():
-            notes["peak_pressure"] = (f"the maximum is attained at {len(rows)} points (xi, s) = "
-                                      f"{[tuple(round(float(v), 6) for v in x) for x in pts]}, whose derivatives "
-                                      f"differ in {[PARAMETER_NAMES[k] for k in np.flatnonzero(kink)]}: the peak has "
-                                      "no derivative there (NaN)")
-    notes["peak_point"] = [tuple(map(float, x)) for x in pts]
-    notes["peak_value"] = peak
-    return d_peak
+    return danskin(peak, pts, d_q, notes)
 
 
 def pressure(sol, seeds, x, y):

@@ -114,21 +114,27 @@ NO_TANGENT = ("no tangent library (the weak-form belt's sensitivities): it is bu
 def ensure_tangent_library() -> Path:
     """Path of the tangent library: $TIRECASADI_TANGENT_LIB; in a checkout, tirecasadi/_lib/ (built
     when missing or stale); in an installed package, the shipped one (LibraryError if missing)."""
-    env = os.environ.get("TIRECASADI_TANGENT_LIB")
+    return _ensure("TIRECASADI_TANGENT_LIB", tangent_library_path(), _tangent_digest, build_tangent, NO_TANGENT)
+
+
+def _ensure(env_name, lib, digest, builder, missing):
+    """The library to load (ensure_library, ensure_tangent_library): $env_name's file; in a checkout,
+    lib, built when missing or stale (its recorded source hash not digest()); in an installed package,
+    lib as shipped (LibraryError with missing's advice if it is not there)."""
+    env = os.environ.get(env_name)
     if env:
         if not Path(env).is_file():
-            raise LibraryError(f"TIRECASADI_TANGENT_LIB={env}: no such file")
+            raise LibraryError(f"{env_name}={env}: no such file; unset it to use the package's library")
         return Path(env)
-    lib = tangent_library_path()
     if is_checkout():
-        if not lib.exists() or _recorded_digest(lib) != _tangent_digest():
+        if not lib.exists() or _recorded_digest(lib) != digest():
             try:
-                build_tangent(lib)
+                builder(lib)
             except RuntimeError as e:
-                raise LibraryError(f"{NO_TANGENT} (building it failed: {e})") from None
+                raise LibraryError(f"{missing} (building it in the checkout failed: {e})") from None
         return lib
     if not lib.exists():
-        raise LibraryError(f"{NO_TANGENT} ({lib} is missing)")
+        raise LibraryError(f"{missing} ({lib} is missing)")
     return lib
 
 
@@ -149,13 +155,17 @@ TANGENT_SIGNATURES = {
 
 @lru_cache(maxsize=None)
 def tangent_clib() -> ctypes.CDLL:
-    """The tangent library (csrc/tc_belt_tangent.cpp: tct_belt_tangent)."""
-    path = ensure_tangent_library()
+    """The tangent library (csrc/tc_belt_tangent.cpp: tct_belt_tangent, tc_sensitivities)."""
+    return _load(ensure_tangent_library(), TANGENT_SIGNATURES, NO_TANGENT)
+
+
+def _load(path, signatures, missing) -> ctypes.CDLL:
+    """The shared library at path with the prototypes of signatures (LibraryError if it does not load)."""
     try:
         lib = ctypes.CDLL(str(path))
     except OSError as e:
-        raise LibraryError(f"{NO_TANGENT} ({path} does not load: {e})") from None
-    for name, (res, args) in TANGENT_SIGNATURES.items():
+        raise LibraryError(f"{missing} ({path} does not load: {e})") from None
+    for name, (res, args) in signatures.items():
         fn = getattr(lib, name)
         fn.restype, fn.argtypes = res, args
     return lib
@@ -199,21 +209,9 @@ def ensure_library() -> Path:
     """Path of the library to load: $TIRECASADI_LIB; in a checkout, tirecasadi/_lib/ (built when
     missing or stale); in an installed package, the shipped one (never built: LibraryError if
     it is missing)."""
-    env = os.environ.get("TIRECASADI_LIB")
-    if env:
-        if not Path(env).is_file():
-            raise LibraryError(f"TIRECASADI_LIB={env}: no such file; unset it to use the package's library")
-        return Path(env)
-    lib = library_path()
-    if is_checkout():
-        if not lib.exists() or _recorded_digest(lib) != _digest():
-            try:
-                build(lib)
-            except RuntimeError as e:
-                raise LibraryError(f"{NO_LIBRARY} (building it in the checkout failed: {e})") from None
+    lib = _ensure("TIRECASADI_LIB", library_path(), _digest, build, NO_LIBRARY)
+    if os.environ.get("TIRECASADI_LIB") or is_checkout():
         return lib
-    if not lib.exists():
-        raise LibraryError(f"{NO_LIBRARY} ({lib} is missing)")
     if _recorded_digest(lib) != _digest():
         # an installed package is not rebuilt (its folder may be read-only, and no compiler is
         # assumed): the shipped library is used, with a warning
@@ -300,15 +298,7 @@ SIGNATURES = {
 @lru_cache(maxsize=None)
 def clib() -> ctypes.CDLL:
     """The library with the C API of csrc/tirecasadi.h and csrc/tc_ring.h."""
-    path = ensure_library()
-    try:
-        lib = ctypes.CDLL(str(path))
-    except OSError as e:
-        raise LibraryError(f"{NO_LIBRARY} ({path} does not load: {e})") from None
-    for name, (res, args) in SIGNATURES.items():
-        fn = getattr(lib, name)
-        fn.restype, fn.argtypes = res, args
-    return lib
+    return _load(ensure_library(), SIGNATURES, NO_LIBRARY)
 
 
 def _p(a):

@@ -441,13 +441,20 @@ def _peak_derivative(sol, dz, dP, notes):
     rows = []
     for u in pts:
         _, _, _, qz, qp = (np.asarray(v, float) for v in f(sol.z, sol.params, u))
-        rows.append(qz @ dz + qp @ dP)
-    d_peak = rows[0].ravel()
+        rows.append((qz @ dz + qp @ dP).ravel())
+    return danskin(peak, pts, rows, notes)
+
+
+def danskin(peak, pts, rows, notes):
+    """The peak's derivative from q's at its maximisers pts (rows: one per point, a column per
+    parameter): the first's, NaN where tied maximisers' derivatives differ (more than 1e-6 of the
+    largest: the peak has none there; notes say so); notes also get the points and the peak."""
+    rows = np.asarray(rows, float)
+    d_peak = rows[0].copy()
     if len(rows) > 1:
-        spread = np.max(np.abs(np.array(rows) - rows[0]), axis=0).ravel()
-        scale = np.max(np.abs(np.array(rows)), axis=0).ravel()
-        kink = spread > 1e-6 * np.maximum(scale, 1e-300)
-        d_peak = np.where(kink, np.nan, d_peak)
+        spread = np.max(np.abs(rows - rows[0]), axis=0)
+        kink = spread > 1e-6 * np.maximum(np.max(np.abs(rows), axis=0), 1e-300)
+        d_peak[kink] = np.nan
         if kink.any():
             notes["peak_pressure"] = (f"the maximum is attained at {len(rows)} points (xi, s) = "
                                       f"{[tuple(round(float(v), 6) for v in u) for u in pts]}, whose derivatives differ in "

@@ -90,7 +90,8 @@ def test_ctypes_signatures_match_the_headers():
     import ctypes
     import re
     from tirecasadi import compiled
-    text = "".join((ROOT / "tirecasadi" / "csrc" / h).read_text() for h in ("tirecasadi.h", "tc_ring.h"))
+    text = "".join((ROOT / "tirecasadi" / "csrc" / h).read_text()
+                   for h in ("tirecasadi.h", "tc_ring.h", "tc_sensitivities.h"))
     text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
     protos = {m.group(2): (m.group(1), m.group(3)) for m in
               re.finditer(r"\b(int|double|long long)\s+(tc_\w+)\s*\(([^;{]*?)\)\s*;", text)}
@@ -104,7 +105,10 @@ def test_ctypes_signatures_match_the_headers():
             return ctypes.POINTER(structs[base]) if base in structs else ctypes.c_void_p
         return scalar[" ".join(w for w in decl.split()[:-1])]
 
-    for name, (res, args) in compiled.SIGNATURES.items():
+    # the tangent library's C entry (tc_sensitivities.h) too; its tct_ helpers are internal (no header)
+    tangent = {k: v for k, v in compiled.TANGENT_SIGNATURES.items() if k.startswith("tc_")}
+    assert tangent
+    for name, (res, args) in {**compiled.SIGNATURES, **tangent}.items():
         assert name in protos, f"{name} is not declared in the headers"
         ret, params = protos[name]
         decls = [] if params.strip() in ("", "void") else [p.strip() for p in params.split(",")]
