@@ -32,7 +32,8 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from . import compiled, condensed, functions, iso, layout
+from . import compiled, condensed, functions, inprocess, iso, layout
+from .peak import danskin
 from .errors import SolveError
 
 N_TQ, N_RQ = layout.SIZES["TABLE_Q"], layout.SIZES["RING_Q"]
@@ -70,7 +71,6 @@ def _table_seam() -> ca.Function:
 @lru_cache(maxsize=None)
 def _ring_table_q(formulation: str, end_condition: str, n: int) -> ca.Function:
     """The full ring's TABLE_Q at n intervals and its derivatives in the tire parameters."""
-    from . import inprocess
     th, V, T = ca.MX.sym("theta0"), ca.MX.sym("speed"), ca.MX.sym("tire", layout.N_TIRE)
     Q = inprocess.ring_functions(n, formulation, end_condition)["table_q"](th, V, T)
     return ca.Function("ring_table_q", [th, V, T], [Q, ca.jacobian(Q, T)])
@@ -80,9 +80,8 @@ def ring_tire_derivatives(formulation, end_condition, theta0, speed, tire_vector
     """dQ/dtire (TABLE_Q x N_TIRE) of the full ring at the table's construction: TABLE_NODES x 1, 2, 4
     intervals, combined by the table's Richardson weights (a linear combination: its derivative is
     the same one).  Without junction only the RING_Q rows (the clamped ends' setup reads no more)."""
-    from .sensitivity import ring_response_derivatives
     if not junction:
-        _, J = ring_response_derivatives(formulation, end_condition, theta0, speed, tire_vector,
+        _, J = inprocess.ring_response_derivatives(formulation, end_condition, theta0, speed, tire_vector,
                                          layout.TABLE_NODES, layout.TABLE_LEVELS)
         return np.vstack([J[:, 2:], np.zeros((N_TQ - N_RQ, layout.N_TIRE))])
     num, den = layout.RICHARDSON[layout.TABLE_LEVELS]
@@ -159,14 +158,13 @@ class BeltPoint:
         return value, deriv.T
 
 
-def derivatives(sol, dP, cols, peak=True):
+def derivatives(sol, dP, cols, names, peak=True):
     """(seeds, dy, notes): the total seeds d(theta0, end, p, Q)/dparameter (N_SEED x n_param; for
     Sensitivities.pressure) and dy/dparameter over OUTPUT_NAMES, the columns in cols computed (the
-    others 0); dP = dp/dparameter (N_PARAMS x n_param)."""
-    from .sensitivity import OUTPUT_NAMES, _RING_MASK
+    others 0); dP = dp/dparameter (N_PARAMS x n_param), names the parameters' (for the notes)."""
     B = BeltPoint(sol)
     n_par = dP.shape[1]
-    need_tire = bool(np.any(dP[: layout.N_TIRE][_RING_MASK][:, cols] != 0))
+    need_tire = bool(np.any(dP[: layout.N_TIRE][np.array(layout.RING_MASK)][:, cols] != 0))
     Q_T = np.zeros((N_TQ, layout.N_TIRE))
     if need_tire:
         Q_T = ring_tire_derivatives(sol.formulation, sol.readings["end_condition"], B.theta0, sol.speed,
@@ -203,9 +201,8 @@ def derivatives(sol, dP, cols, peak=True):
     notes = {}
     d_peak = np.full(n_par, np.nan)
     if peak:
-        d_peak = _peak_derivative(B, peak_at, Dt[B.o_pts:], notes)
+        d_peak = _peak_derivative(B, peak_at, Dt[B.o_pts:], notes, names)
     matrix = np.vstack([dy, d_peak[None, :]])
-    assert matrix.shape[0] == len(OUTPUT_NAMES)
     notes["values"] = _values(B, value, sol, notes.get("peak_value", float(sol.peak_pressure)))
     return seeds, matrix, notes
 
@@ -323,11 +320,10 @@ def _polish(B, x):
     return float(np.asarray(B.state.grid(x[:1], x[1:])[0]).ravel()[0]), x
 
 
-def _peak_derivative(B, peak_at, d_q, notes):
+def _peak_derivative(B, peak_at, d_q, notes, names):
     """d(peak)/dparameter by Danskin's theorem: dq at the maximiser held fixed in (xi, s) (d_q, the
     tangent's at each maximiser), after the maximum's check against the solution's grid maximum;
     NaN where tied maximisers' derivatives differ (the peak has none there: notes say so)."""
-    from .sensitivity import danskin
     peak, pts = peak_at
     grid_peak = float(B.sol.peak_pressure)
     # the polished maximum is at least the solution's grid maximum (to the map's round-off), and
@@ -335,7 +331,7 @@ def _peak_derivative(B, peak_at, d_q, notes):
     if not (peak >= grid_peak * (1 - 1e-12) and peak <= grid_peak * (1 + 1e-3)):
         raise SolveError("the peak pressure's maximiser", abs(peak - grid_peak) / grid_peak, 1e-3,
                          {"peak (grid)": grid_peak, "peak (polished)": peak})
-    return danskin(peak, pts, d_q, notes)
+    return danskin(peak, pts, d_q, notes, names)
 
 
 def pressure(sol, seeds, x, y):

@@ -173,3 +173,24 @@ def evaluate(name: str, *args):
     out = functions.get(name)(*args)
     out = out if isinstance(out, tuple) else (out,)
     return tuple(np.asarray(o, float) for o in out)
+
+
+# ---------------------------------------------------------------- the ring's tire derivatives
+@lru_cache(maxsize=None)
+def _ring_q(formulation: str, end_condition: str, n: int) -> ca.Function:
+    """The full ring's Q at n intervals and its derivatives in (theta0, V, tire): CasADi
+    differentiates its Newton solves (rootfinder) by the implicit function theorem."""
+    th, V, T = ca.MX.sym("theta0"), ca.MX.sym("speed"), ca.MX.sym("tire", layout.N_TIRE)
+    Q = ring_functions(n, formulation, end_condition)["response"](th, V, T)
+    return ca.Function("ring_q", [th, V, T], [Q, ca.jacobian(Q, ca.vertcat(th, V, T))])
+
+
+def ring_response_derivatives(formulation, end_condition, theta0, speed, tire_vector, n, levels):
+    """(Q, dQ/d(theta0, V, tire)) of the full ring at n, 2n, .. intervals, Richardson-combined over
+    `levels` as the table is built: a linear combination, so its derivative is the same one."""
+    num, den = layout.RICHARDSON[levels]        # (the table's weights: tirecasadi.c richardson)
+    Q, J = 0.0, 0.0
+    for w, lev in zip(num, range(levels)):
+        q, j = _ring_q(formulation, end_condition, n * 2 ** lev)(theta0, speed, tire_vector)
+        Q, J = Q + w * np.asarray(q, float).ravel(), J + w * np.asarray(j, float)
+    return Q / den, J / den

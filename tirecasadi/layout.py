@@ -29,6 +29,7 @@ POINT_NAMES = _g.POINT_NAMES      # tc_solve_point's outputs: the report, then t
 GRID_NAMES = _g.GRID_NAMES          # tc_pressure_grid's outputs (tirecasadi/pressure_grid.py)
 RICHARDSON = _g.RICHARDSON                 # levels -> (integer weights, coarsest first; divisor)
 RING_PARAMETERS = _g.RING_PARAMETERS       # the tire parameters the ring reads (the table's key)
+RING_MASK = tuple(n in RING_PARAMETERS for n in TIRE_NAMES)   # per tire parameter: whether the ring reads it
 MAP_STATE_NAMES = _g.MAP_STATE_NAMES       # the map_state Function's: what q (48) needs of a solution
 MAP_EXTREMA_NAMES = _g.MAP_EXTREMA_NAMES   # tc_pressure_extrema's: the map's extremes from the solution
 TABLE_DOMAIN_NAMES = _g.TABLE_DOMAIN_NAMES

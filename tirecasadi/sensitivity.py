@@ -35,6 +35,8 @@ import casadi as ca
 import numpy as np
 
 from . import compiled, condensed, functions, inprocess, inputs, iso, layout
+from .inprocess import ring_response_derivatives  # noqa: F401  (the ring's tire derivatives)
+from .peak import danskin
 from .errors import InputError, SolveError, _rebuild
 
 # the outputs beyond the report: the pressure moments (closed form, as Solution.iso), the ISO 8855
@@ -87,26 +89,6 @@ def _table_q() -> ca.Function:
     th, V, tab = ca.MX.sym("theta0"), ca.MX.sym("speed"), ca.MX.sym("table", layout.N_TABLE)
     Q = functions.get("ring_table")(th, V, tab)[0]
     return ca.Function("table_q", [th, V, tab], [Q, ca.jacobian(Q, ca.vertcat(th, V))])
-
-
-@lru_cache(maxsize=None)
-def _ring_q(formulation: str, end_condition: str, n: int) -> ca.Function:
-    """The full ring's Q at n intervals and its derivatives in (theta0, V, tire): CasADi
-    differentiates its Newton solves (rootfinder) by the implicit function theorem."""
-    th, V, T = ca.MX.sym("theta0"), ca.MX.sym("speed"), ca.MX.sym("tire", layout.N_TIRE)
-    Q = inprocess.ring_functions(n, formulation, end_condition)["response"](th, V, T)
-    return ca.Function("ring_q", [th, V, T], [Q, ca.jacobian(Q, ca.vertcat(th, V, T))])
-
-
-def ring_response_derivatives(formulation, end_condition, theta0, speed, tire_vector, n, levels):
-    """(Q, dQ/d(theta0, V, tire)) of the full ring at n, 2n, .. intervals, Richardson-combined over
-    `levels` as the table is built: a linear combination, so its derivative is the same one."""
-    num, den = layout.RICHARDSON[levels]        # (the table's weights: tirecasadi.c richardson)
-    Q, J = 0.0, 0.0
-    for w, lev in zip(num, range(levels)):
-        q, j = _ring_q(formulation, end_condition, n * 2 ** lev)(theta0, speed, tire_vector)
-        Q, J = Q + w * np.asarray(q, float).ravel(), J + w * np.asarray(j, float)
-    return Q / den, J / den
 
 
 @lru_cache(maxsize=None)
@@ -314,7 +296,8 @@ def _at(sol, names, peak, options):
     if sol.belt is not None:          # the weak-form belt (the default): tirecasadi/belt_sensitivity.py
         from . import belt_sensitivity
         dP = _parameter_jacobian(sol)
-        seeds, matrix, notes = belt_sensitivity.derivatives(sol, dP, cols, peak)
+        seeds, matrix, notes = belt_sensitivity.derivatives(sol, dP, cols, PARAMETER_NAMES, peak)
+        assert matrix.shape[0] == len(OUTPUT_NAMES)
         return Sensitivities(sol, matrix[:, cols], OUTPUT_NAMES, names, None, dP[:, cols], notes, seeds[:, cols])
     levels = layout.TABLE_LEVELS if options.get("extrapolate") else 1
     dz, dP, matrix, notes = _derivatives(sol, levels, cols, peak)
@@ -362,7 +345,7 @@ def _check_wrt(wrt):
 
 # which tire parameters the ring's Q depends on: the schema's RING_PARAMETERS (its kernels'
 # coefficients' inputs; tests/test_sensitivities.py checks them against the ring's derivatives)
-_RING_MASK = np.isin(np.array(layout.TIRE_NAMES), layout.RING_PARAMETERS)
+_RING_MASK = np.array(layout.RING_MASK)
 
 
 def _ring_derivatives(sol, levels, tire=True, speed=True):
@@ -442,27 +425,7 @@ def _peak_derivative(sol, dz, dP, notes):
     for u in pts:
         _, _, _, qz, qp = (np.asarray(v, float) for v in f(sol.z, sol.params, u))
         rows.append((qz @ dz + qp @ dP).ravel())
-    return danskin(peak, pts, rows, notes)
-
-
-def danskin(peak, pts, rows, notes):
-    """The peak's derivative from q's at its maximisers pts (rows: one per point, a column per
-    parameter): the first's, NaN where tied maximisers' derivatives differ (more than 1e-6 of the
-    largest: the peak has none there; notes say so); notes also get the points and the peak."""
-    rows = np.asarray(rows, float)
-    d_peak = rows[0].copy()
-    if len(rows) > 1:
-        spread = np.max(np.abs(rows - rows[0]), axis=0)
-        kink = spread > 1e-6 * np.maximum(np.max(np.abs(rows), axis=0), 1e-300)
-        d_peak[kink] = np.nan
-        if kink.any():
-            notes["peak_pressure"] = (f"the maximum is attained at {len(rows)} points (xi, s) = "
-                                      f"{[tuple(round(float(v), 6) for v in u) for u in pts]}, whose derivatives differ in "
-                                      f"{[PARAMETER_NAMES[k] for k in np.flatnonzero(kink)]}: the peak has no "
-                                      "derivative there (NaN)")
-    notes["peak_point"] = [tuple(map(float, u)) for u in pts]
-    notes["peak_value"] = peak
-    return d_peak
+    return danskin(peak, pts, rows, notes, PARAMETER_NAMES)
 
 
 def sensitivities_many(tire, load, camber=0.0, speed=0.0, *, wrt=None, inclination=None, **options) -> list:
