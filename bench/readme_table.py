@@ -38,6 +38,20 @@ if "belt_solve_many_points_per_minute" in r:
     rows += (f"| belt `tc.solve_many`, default basis, clamped ends, 2 cores | {r['belt_solve_many_points_per_minute']/1e3:.0f} k points/min | "
              f"≥ 2 M/min | {m(r['belt_solve_many_points_per_minute'] >= 2e6)} |\n")
     rows += f"| belt Python `tc.solve`, default basis, clamped ends | {r['belt_python_solve_us']/1e3:.2f} ms | | |\n"
+if "belt_sensitivities_us" in r:
+    solve = r["belt_solve_at_sensitivities_us"]
+    rows += (f"| `tc.sensitivities`, default solve (junction ends), every output and parameter | "
+             f"{r['belt_sensitivities_us']/1e3:.0f} ms | ≤ 5× a solve | {m(r['belt_sensitivities_us'] <= 5 * solve)} "
+             f"({r['belt_sensitivities_us'] / solve:.1f}× its {solve/1e3:.0f} ms solve: the ring's tire derivatives with the "
+             f"junction's tangents in process {r['belt_sensitivities_ring_us']/1e3:.0f} ms; a 40-direction tangent of the belt "
+             f"{r['belt_tangent_40_us']/1e3:.0f} ms) |\n")
+    n = r["belt_sensitivities_contact_parameters"]
+    rows += (f"| `tc.sensitivities`, default solve, the {n} columns the ring does not read | "
+             f"{r['belt_sensitivities_contact_us']/1e3:.0f} ms | ≤ 5× a solve | "
+             f"{m(r['belt_sensitivities_contact_us'] <= 5 * solve)} ({r['belt_sensitivities_contact_us'] / solve:.1f}×) |\n")
+    rows += (f"| C `tc_sensitivities`, default solve, the same {n} directions | {r['c_sensitivities_contact_us']/1e3:.0f} ms | "
+             f"≤ 5× a solve | {m(r['c_sensitivities_contact_us'] <= 5 * solve)} ({r['c_sensitivities_contact_us'] / solve:.1f}×); "
+             f"the ring's parameters not in C |\n")
 if "sensitivities_us" in r:
     ratio = r["sensitivities_us"] / r["python_solve_us"]
     rows += (f"| `tc.sensitivities`, paper scheme, every output and parameter | {r['sensitivities_us']/1e3:.0f} ms | "
