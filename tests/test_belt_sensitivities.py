@@ -212,3 +212,25 @@ def test_the_c_entry_agrees_with_python(options):
     paper = condensed.prepared(TIRE, "paper")
     st, *_ = compiled.sensitivities_c(paper, sol.belt.op, sol.basis, sol.belt.code, sol.belt.u, dt, do)
     assert st == compiled.BAD_INPUT
+
+
+def test_a_term_that_is_zero_keeps_its_derivative():
+    """At D_xy = 0 (an override) the junction's anticlastic load -D_xy/a is 0 and the assembly skips it
+    (tc_belt.c TC_ZERO), but its derivative along D_xy is not 0: the tangent keeps it.  The derivative
+    at 0 equals that at 1e-9 (a change of 1e-9 in D_xy moves the solution by ~1e-14 of itself: 1e-6 is
+    the round-off of the two solves' tangents); found by a review (it was 35 % off)."""
+    at = [sens.sensitivities(TIRE.replace(D_xy=v), *OP, wrt=["D_xy"], peak=False) for v in (0.0, 1e-9)]
+    for o in ("theta0", "deflection", "camber_thrust", "M_q", "Y_q", "moment"):
+        assert at[0][o, "D_xy"] == pytest.approx(at[1][o, "D_xy"], rel=1e-6), o
+
+
+def test_the_c_entry_refuses_a_u_that_is_not_the_solution():
+    """tc_sensitivities at an op whose solution u is not (another load's u): TC_BAD_INPUT, not the
+    derivatives of a mixed state (the belt's solve at u's contact line and (57) checked there)."""
+    sol = tc.solve(TIRE, *OP)
+    other = tc.solve(TIRE, OP[0] * 1.05, *OP[1:])
+    dt, do = np.zeros((1, layout.N_TIRE)), np.array([[1.0, 0.0, 0.0]])
+    st, *_ = compiled.sensitivities_c(sol.belt.prep, sol.belt.op, sol.basis, sol.belt.code, sol.belt.u, dt, do)
+    assert st == compiled.CONVERGED
+    st, *_ = compiled.sensitivities_c(sol.belt.prep, sol.belt.op, sol.basis, sol.belt.code, other.belt.u, dt, do)
+    assert st == compiled.BAD_INPUT

@@ -20,7 +20,8 @@ the table's construction (TABLE_NODES x 1, 2, 4 intervals, the Richardson weight
 junction's tangents (inprocess.ring_functions "table_q": CasADi's rootfinder derivatives).
 
 The outputs are those of tirecasadi.sensitivity.OUTPUT_NAMES: the report (the quintic's a0..a5 are
-not the weak form's: NaN), the moments (56), (60) of the reported (clipped) map, the ISO view from
+not the weak form's: NaN), the moments (56), (60) of the reported map (clipped where tensionless,
+as Solution.iso's), the ISO view from
 them (iso.from_moments, as Solution.iso) and the peak pressure by Danskin's theorem at the map's
 maximiser in the basis' coordinates (xi, s) (found on a grid, polished by Newton).
 """
@@ -150,7 +151,8 @@ class BeltPoint:
                                                  self.Q, self.u, np.asarray(seeds, float).T, points, at_map)
         if st != compiled.CONVERGED:
             raise SolveError("the belt's tangent (tct_belt_tangent)", math.nan, 0.0, {"status": st})
-        gap = np.max(np.abs(value[: self.nu] - self.u)) / max(np.max(np.abs(self.u)), 1e-300)
+        modes = slice(0, self.nu - 1)       # (theta0's slot is copied, not solved)
+        gap = np.max(np.abs(value[modes] - self.u[modes])) / max(np.max(np.abs(self.u[modes])), 1e-300)
         # the tangent's solve at u's contact line reproduces u: to the rows' round-off times the basis'
         # condition (measured <= 1e-12); a larger gap is another contact line, whose derivatives are not u's
         if not gap <= 1e-8:

@@ -36,6 +36,15 @@
                          moves with a cut at first order where a panel holds an event that is not cut) */
 #define SLIVER 1e-12  /* an interval where |q| stays below this fraction of max |q| keeps its neighbour's state */
 
+/* a value that is exactly 0, skipped as such: in the tangent build (tc_belt_tangent.cpp, over dual
+ * numbers) only when its derivatives are 0 too, so that a skip does not drop a derivative that is not
+ * (e.g. the anticlastic load -D_xy/a at D_xy = 0) */
+#ifdef TC_BELT_TANGENT
+#define TC_ZERO(x) tc_dual_is_zero(x)
+#else
+#define TC_ZERO(x) ((x) == 0.0)
+#endif
+
 #ifndef TC_BELT_TANGENT
 int tc_belt_basis_ok(int nx, int ny) { return nx >= 1 && nx <= NXM && ny >= 1 && ny <= TC_BELT_NY_MAX; }
 #endif
@@ -185,13 +194,13 @@ static int point(const double *S, double xi, double s, double *pt, double *work)
 
 /* out[unknown(i, yk)] += sum over the points m of rule line l of sc[m] e_m . pi_(i,yk)(m), e_m the 9
  * values at pts + off of point (l, m) and pi the products P^(a)_i R^(b)_yk: the s sum first, then
- * the xi one (sum factorisation); points with sc[m] = 0 skipped */
+ * the xi one (sum factorisation); points with sc[m] = 0 skipped (TC_ZERO) */
 static void contract_line(belt_ws *w, int nyt, int l, int off, const double *sc, double *out) {
   double *T = w->T;   /* T[a][yk] */
   memset(T, 0, sizeof(double) * 3 * (size_t)nyt);
   for (int m = 0; m < w->ms; ++m) {
     const int k = l * w->ms + m;
-    if (sc[m] == 0.0) continue;
+    if (TC_ZERO(sc[m])) continue;
     const double *e = w->pts + (size_t)k * PT_SIZE + off;
     for (int b = 0; b < 3; ++b)
       for (int yk = 0; yk < nyt; ++yk) {
@@ -841,7 +850,7 @@ static int vline_data(belt_ws *w, const line_rule *R, int nc, int j, double xi, 
     double *d = vl->pd + (size_t)m * VP_SIZE;
     memset(d, 0, sizeof(double) * VP_SIZE);
     for (int l = 0; l < mx; ++l) {
-      if (lx[l] == 0.0) continue;
+      if (TC_ZERO(lx[l])) continue;
       const double *pt = w->pts + ((size_t)l * ms + m) * PT_SIZE;
       for (int c = 0; c < 9; ++c) d[VP_M0 + c] += lx[l] * pt[PT_M0 + c], d[VP_MG + c] += lx[l] * pt[PT_MG + c];
       for (int k = 0; k < NSLOT; ++k) d[VP_H + k] += lx[l] * pt[PT_H1 + k], d[VP_T + k] += lx[l] * pt[PT_T1 + k];
@@ -869,8 +878,8 @@ static void vline_fvectors(belt_ws *w, const vline *vl, int nyt, int *mask0, int
         }
         const size_t e = ((size_t)a * nyt + yk) * ms + m;
         w->F0[e] = f0, w->F1[e] = f1;
-        if (f0 != 0.0) *mask0 |= 1 << a;
-        if (f1 != 0.0) *mask1 |= 1 << a;
+        if (!TC_ZERO(f0)) *mask0 |= 1 << a;
+        if (!TC_ZERO(f1)) *mask1 |= 1 << a;
       }
 }
 

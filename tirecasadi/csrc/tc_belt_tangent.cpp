@@ -14,7 +14,9 @@
  * solve u = -A^-1 r over duals, whose derivative part is du = -A^-1 (dA u + dr): the implicit
  * function theorem on the belt's rows, every partial derivative exact.  Then the moments (56), (60)
  * and q at points, over the same duals.  The outer unknowns (theta0 from (57), the junction's end)
- * are the caller's: it chains these directions (tirecasadi/sensitivity.py).
+ * are the caller's: it chains these directions (tirecasadi/belt_sensitivity.py), or tc_sensitivities
+ * below.  ("Frozen": the contact pattern, from u's own law; the cuts' positions are computed over the
+ * duals and do move with S, which changes the rows at second order only, q = 0 on the line.)
  *
  * A separate shared library (libtirecasadi_tangent.so, tirecasadi/compiled.py): its C-linkage
  * names carry dual types, so every symbol but the entry points (tct_*, and tc_sensitivities of
@@ -268,6 +270,11 @@ static int sens_pass(const sens_problem *P, int nd, const double *seeds, double 
     if (set_contact(&w, nb, w.sc, NULL, cw)) return 1;
   }
   if (linear_solve(&w, nb, ud)) return 1;
+  /* u must be the belt's solution at its contact line (the caller's tc_solve_belt at this op): the
+   * solve there gives it back to the rows' round-off times the basis' condition (measured 1e-13) */
+  double um = 0.0, gap = 0.0;
+  for (int i = 0; i < P->nu - 1; ++i) um = fmax(um, fabs(P->u[i])), gap = fmax(gap, fabs(ud[i].v - P->u[i]));
+  if (!(gap <= 1e-8 * um)) return 2;
   ud[P->nu - 1] = th;
   tc_dual mom[3], g[4];
   if (moments_at(S, P->nx, P->ny, P->fnd == TC_FOUNDATION_TENSIONLESS, ud, mom, cw)) return 1;
@@ -289,6 +296,11 @@ static int sens_pass(const sens_problem *P, int nd, const double *seeds, double 
     tc_dual *ro[1] = {rep};
     if (tc__call(tcg_report_consistent, rin, 3, ro, 1, cw)) return 1;
   }
+  /* and the outer rows hold there (their solves stop at 1e-10 of their scales: tc_junction.c; (57)
+   * at 1e-2 tol): 1e-6 of the load, the end slope's 1e-2, the moment's 1 N m, the tilt's 1e-3 */
+  const double lim[4] = {1e-6 * P->p[TC_N_TIRE + TC_OP_load], 1e-8, 1e-6, 1e-9};
+  for (int k = 0; k < 4; ++k)
+    if (!(fabs(g[k].v) <= (P->junction ? lim[k] : (k ? 0.0 : 1e-6)))) return 2;
   for (int j = 0; j < nd; ++j) {
     double *r = out + (size_t)j * P->nrow;
     int o = 0;
@@ -348,7 +360,8 @@ TCT_API int tc_sensitivities(const double *prepared, const double *op, int nx, i
   double sX[4 * SX_N], oX[4 * (TC_BELT_NU(NXM, TC_BELT_NY_MAX) + TC_N_REPORT + 3)], GX[16];
   memset(sX, 0, sizeof sX);
   for (int k = 0; k < nX; ++k) sX[(size_t)k * SX_N + (k == 0 ? SX_TH : SX_END + k - 1)] = 1.0;
-  if (sens_pass(&P, nX, sX, oX, GX)) return TC_NOT_CONVERGED;
+  int st = sens_pass(&P, nX, sX, oX, GX);
+  if (st) return st == 2 ? TC_BAD_INPUT : TC_NOT_CONVERGED;   /* 2: u is not the solution at op */
   /* the directions' chunks: partial derivatives, then dX = -G_X^-1 G_d and the totals */
   for (int d0 = 0; d0 < n_dir; d0 += TC_DUAL_N) {
     const int nd = n_dir - d0 < TC_DUAL_N ? n_dir - d0 : TC_DUAL_N;
@@ -358,7 +371,7 @@ TCT_API int tc_sensitivities(const double *prepared, const double *op, int nx, i
       for (int k = 0; k < TC_N_TIRE; ++k) sd[(size_t)j * SX_N + SX_P + k] = dtire[(size_t)(d0 + j) * TC_N_TIRE + k];
       for (int k = 0; k < TC_N_OP; ++k) sd[(size_t)j * SX_N + SX_P + TC_N_TIRE + k] = dop[(size_t)(d0 + j) * TC_N_OP + k];
     }
-    if (sens_pass(&P, nd, sd, od, Gd)) return TC_NOT_CONVERGED;
+    if ((st = sens_pass(&P, nd, sd, od, Gd)) != 0) return st == 2 ? TC_BAD_INPUT : TC_NOT_CONVERGED;
     for (int j = 0; j < nd; ++j) {
       tc_dual A[16], b[4];
       int perm[4];

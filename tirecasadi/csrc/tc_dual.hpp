@@ -7,7 +7,11 @@
  * map's integrals is the derivative of the very code the solve runs, not a second copy of it.
  *
  * Rules: comparisons, branches and conversions use the value only (a piecewise-smooth function's
- * derivative on the branch it takes); fabs, fmax, fmin likewise (at a tie, the branch taken).  The
+ * derivative on the branch it takes); fabs, fmax, fmin likewise (at a tie, the branch taken; the
+ * generated kernels' own casadi_fabs, casadi_fmax are their ternaries, C++ having no __STDC_VERSION__:
+ * a tie takes the second argument there, a NaN propagates, and a NaN derivative is refused by the
+ * callers' isfinite checks); a term that C skips for being 0 is skipped only when its derivatives are
+ * 0 too (tc_belt.c TC_ZERO).  The
  * type is trivial (memset to 0 is the dual 0, memcpy copies it), with no C++ library dependency
  * (no exceptions, no allocation), so the object links with a C compiler's driver.
  */
@@ -47,12 +51,21 @@ struct tc_dual {
   tc_dual &operator-=(double b) { v -= b; return *this; }
 };
 
-/* a value with the derivative df/dx = g applied to x's directions */
+/* a value with the derivative df/dx = g applied to x's directions (a direction that does not move x
+ * keeps a zero derivative where g is infinite: sqrt at 0) */
 static inline tc_dual tc_dual_chain(const tc_dual &x, double fx, double g) {
   tc_dual r;
   r.v = fx;
-  for (int k = 0; k < TC_DUAL_N; ++k) r.d[k] = g * x.d[k];
+  for (int k = 0; k < TC_DUAL_N; ++k) r.d[k] = x.d[k] == 0.0 ? 0.0 : g * x.d[k];
   return r;
+}
+
+/* exactly 0, its derivatives too (tc_belt.c TC_ZERO: a term skipped for being 0) */
+static inline bool tc_dual_is_zero(const tc_dual &x) {
+  if (x.v != 0.0) return false;
+  for (int k = 0; k < TC_DUAL_N; ++k)
+    if (x.d[k] != 0.0) return false;
+  return true;
 }
 
 static inline tc_dual operator+(const tc_dual &a) { return a; }

@@ -21,7 +21,9 @@
  *
  * work: tc_sensitivities_work_bytes(nx, ny) bytes, caller-owned (any alignment).  Returns TC_CONVERGED,
  * TC_BAD_INPUT (NULL, a formulation other than the consistent one, a non-finite u or op, a ring
- * parameter's direction) or TC_NOT_CONVERGED (a kernel, the belt's linear solve or the outer rows'
+ * parameter's direction, a u that is not tc_solve_belt's at op: the belt's solve at u's contact line
+ * does not give it back to 1e-8, or the outer rows, (57) or the junction's, do not hold there to
+ * 1e-6 of their scales) or TC_NOT_CONVERGED (a kernel, the belt's linear solve or the outer rows'
  * solve failed; a non-finite derivative).
  */
 #ifndef TC_SENSITIVITIES_H
