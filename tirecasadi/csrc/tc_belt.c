@@ -1096,18 +1096,25 @@ static double residual(const belt_ws *w, int nb, const double *u) {
  * membrane pre-stress, the tread's 0.5 K_m max(d, 0)^2, the load's work), so the damped method
  * converges.  TC_NOT_CONVERGED: singular, non-finite, a step that does not decrease |F|
  * (stats->active_cycle = 1), or more than TC_BELT_ACTIVE_MAX Newton steps. */
-int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double *u, double tol,
-                   tc_belt_stats *st, double *work) {
-  const int nb = odd ? w->nb : w->nb / 2, N = w->n;
-  for (int a = 0; a < w->n; ++a) u[a] = 0.0;
-  if (assemble(w, S, nb, work)) return TC_NOT_CONVERGED;
-  line_rule R;
-  rule_tables(w->mx, w->ms, w->lts, w->smps, w->ltx, w->smpx, &R);
-  memcpy(w->A0, w->A, sizeof(double) * (size_t)N * N);
-  /* every point in contact: one panel, the rule's lines, none lifted */
+/* The assembly at S with every point in contact (A0, and A = A0: one panel, the rule's lines, none
+ * lifted) and the rule's tables in R: where a solve starts (tc__belt_solve; the tangent build's
+ * solves at a solution's contact line, tc_belt_tangent.cpp).  1 on failure */
+static int assemble_in_contact(belt_ws *w, const double *S, int nb, line_rule *R, double *work) {
+  if (assemble(w, S, nb, work)) return 1;
+  rule_tables(w->mx, w->ms, w->lts, w->smps, w->ltx, w->smpx, R);
+  memcpy(w->A0, w->A, sizeof(double) * (size_t)w->n * w->n);
   w->ncut = 2, w->cuts[0] = -1.0, w->cuts[1] = 1.0, w->nv = w->mx;
   for (int j = 0; j < w->nv; ++j) w->vseg[(size_t)j * SEGW] = 0.0;
   for (int k = 0; k < w->npts; ++k) w->qA[k] = 1.0;
+  return 0;
+}
+
+int tc__belt_solve(belt_ws *w, const double *S, int foundation, int odd, double *u, double tol,
+                   tc_belt_stats *st, double *work) {
+  const int nb = odd ? w->nb : w->nb / 2;
+  for (int a = 0; a < w->n; ++a) u[a] = 0.0;
+  line_rule R;
+  if (assemble_in_contact(w, S, nb, &R, work)) return TC_NOT_CONVERGED;
   int sweeps = 0, status = TC_NOT_CONVERGED, stalled = 0, nh = 0;
   double *un = w->d, *F = w->d + w->nb + NSLOT;     /* scratch: the Newton point, the rows */
   if (w->warm && foundation == TC_FOUNDATION_TENSIONLESS && set_contact(w, nb, w->q0, NULL, work))   /* nearby */

@@ -74,6 +74,25 @@
 
 #define TCT_API extern "C" __attribute__((visibility("default")))
 
+/* The belt at the setup S (duals) solved at the contact line of the solution u (the caller's), every
+ * mode solved (the odd ones' derivatives need not vanish where they do): ud (theta0's slot left to
+ * the caller) and the moments of its reported map; u's contact pattern frozen, its cuts over the
+ * duals (they move the rows at second order only).  1 on failure */
+static int belt_at_u(int nx, int ny, int fnd, const tc_dual *S, const double *u, tc_dual *bwork, tc_dual *cwork,
+                     tc_dual *ud, tc_dual *mom) {
+  belt_ws w;
+  line_rule R;
+  belt_layout(nx, ny, &w, bwork);
+  const int nb = w.nb, tensionless = fnd == TC_FOUNDATION_TENSIONLESS;
+  if (assemble_in_contact(&w, S, nb, &R, cwork)) return 1;
+  for (int i = 0; i < w.n + 1; ++i) ud[i] = u[i];
+  if (tensionless) {
+    rule_q(&w, nb, ud, w.sc);
+    if (set_contact(&w, nb, w.sc, NULL, cwork)) return 1;
+  }
+  return linear_solve(&w, nb, ud) || moments_at(S, nx, ny, tensionless, ud, mom, cwork);
+}
+
 /* the seed of a direction: d theta0, d end (3), d p (TC_N_PARAMS), d Q (TC_N_TABLE_Q) */
 #define SEED_TH 0
 #define SEED_END 1
@@ -154,25 +173,9 @@ TCT_API int tct_belt_tangent(int nx, int ny, int foundation, double theta0, cons
       tc_dual *out[2] = {S, rep};
       if (tc__call(tcg_belt_setup, in, 5, out, 2, cwork)) return TC_NOT_CONVERGED;
     }
-    belt_ws w;
-    belt_layout(nx, ny, &w, bwork);
-    const int nb = w.nb;                       /* the odd modes too */
-    if (assemble(&w, S, nb, cwork)) return TC_NOT_CONVERGED;
-    line_rule R;
-    rule_tables(w.mx, w.ms, w.lts, w.smps, w.ltx, w.smpx, &R);
-    memcpy(w.A0, w.A, sizeof(tc_dual) * (size_t)w.n * w.n);
-    w.ncut = 2, w.cuts[0] = -1.0, w.cuts[1] = 1.0, w.nv = w.mx;   /* every point in contact (tc__belt_solve) */
-    for (int j = 0; j < w.nv; ++j) w.vseg[(size_t)j * SEGW] = 0.0;
-    tc_dual ud[TC_BELT_NU(NXM, TC_BELT_NY_MAX)];
-    for (int i = 0; i < nu; ++i) ud[i] = u[i];
-    if (fnd == TC_FOUNDATION_TENSIONLESS) {    /* the contact line of u's own law, frozen */
-      rule_q(&w, nb, ud, w.sc);
-      if (set_contact(&w, nb, w.sc, NULL, cwork)) return TC_NOT_CONVERGED;
-    }
-    if (linear_solve(&w, nb, ud)) return TC_NOT_CONVERGED;
+    tc_dual ud[TC_BELT_NU(NXM, TC_BELT_NY_MAX)], mom[3], qp[1];
+    if (belt_at_u(nx, ny, fnd, S, u, bwork, cwork, ud, mom)) return TC_NOT_CONVERGED;
     ud[nu - 1] = th;
-    tc_dual mom[3], qp[1];
-    if (moments_at(S, nx, ny, fnd == TC_FOUNDATION_TENSIONLESS, ud, mom, cwork)) return TC_NOT_CONVERGED;
     tc_dual row[TC_BELT_NU(NXM, TC_BELT_NY_MAX) + TC_N_BELT_SETUP + TC_N_REPORT + 3];
     int o = 0;
     for (int i = 0; i < nu; ++i) row[o++] = ud[i];
@@ -254,30 +257,15 @@ static int sens_pass(const sens_problem *P, int nd, const double *seeds, double 
     tc_dual *o[2] = {S, rep};
     if (tc__call(tcg_belt_setup, in, 5, o, 2, cw)) return 1;
   }
-  belt_ws w;
-  belt_layout(P->nx, P->ny, &w, P->bwork);
-  const int nb = w.nb;
-  if (assemble(&w, S, nb, cw)) return 1;
-  line_rule R;
-  rule_tables(w.mx, w.ms, w.lts, w.smps, w.ltx, w.smpx, &R);
-  memcpy(w.A0, w.A, sizeof(tc_dual) * (size_t)w.n * w.n);
-  w.ncut = 2, w.cuts[0] = -1.0, w.cuts[1] = 1.0, w.nv = w.mx;
-  for (int j = 0; j < w.nv; ++j) w.vseg[(size_t)j * SEGW] = 0.0;
-  tc_dual ud[TC_BELT_NU(NXM, TC_BELT_NY_MAX)];
-  for (int i = 0; i < P->nu; ++i) ud[i] = P->u[i];
-  if (P->fnd == TC_FOUNDATION_TENSIONLESS) {
-    rule_q(&w, nb, ud, w.sc);
-    if (set_contact(&w, nb, w.sc, NULL, cw)) return 1;
-  }
-  if (linear_solve(&w, nb, ud)) return 1;
+  const int nb = P->nb;
+  tc_dual ud[TC_BELT_NU(NXM, TC_BELT_NY_MAX)], mom[3], g[4];
+  if (belt_at_u(P->nx, P->ny, P->fnd, S, P->u, P->bwork, cw, ud, mom)) return 1;
   /* u must be the belt's solution at its contact line (the caller's tc_solve_belt at this op): the
    * solve there gives it back to the rows' round-off times the basis' condition (measured 1e-13) */
   double um = 0.0, gap = 0.0;
   for (int i = 0; i < P->nu - 1; ++i) um = fmax(um, fabs(P->u[i])), gap = fmax(gap, fabs(ud[i].v - P->u[i]));
   if (!(gap <= 1e-8 * um)) return 2;
   ud[P->nu - 1] = th;
-  tc_dual mom[3], g[4];
-  if (moments_at(S, P->nx, P->ny, P->fnd == TC_FOUNDATION_TENSIONLESS, ud, mom, cw)) return 1;
   if (P->junction) {   /* tc_junction.c junction_rows, unscaled (the scale does not change the root's derivative) */
     g[0] = S[TC_BS_up57] - S[TC_BS_W];
     g[1] = ud[nb] - en[0];
